@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+# C is needed by FindHDF5 (models.md §6).
+project(soarsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SOARSIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SOARSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SOARSIM_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+
+include(cmake/SoarsimOptions.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUNDIALS REQUIRED CONFIG)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+
+# Three layers, one direction: common <- thermals <- planner <- sim.
+add_subdirectory(common)
+add_subdirectory(thermals)
+add_subdirectory(planner)
+add_subdirectory(sim)
+
+if(SOARSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SOARSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/SoarsimInstall.cmake)

@@ -1,0 +1,7 @@
+# Google Benchmark executables (never timed unit tests). Run, for example:
+#   build/bench/soarsim_bench --benchmark_filter=Engine
+find_package(benchmark REQUIRED)
+
+add_executable(soarsim_bench
+  engine_bench.cpp)
+target_link_libraries(soarsim_bench PRIVATE soarsim::sim soarsim::options benchmark::benchmark_main)

@@ -1,0 +1,32 @@
+# Compiler settings shared by every soarsim target, carried by the INTERFACE
+# target soarsim_options so that they apply to libraries, tests and benchmarks alike.
+add_library(soarsim_options INTERFACE)
+add_library(soarsim::options ALIAS soarsim_options)
+
+target_compile_options(soarsim_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # Determinism: never fuse a*b+c differently from one build to another.
+  -ffp-contract=off)
+
+if(SOARSIM_SANITIZE)
+  target_compile_options(soarsim_options INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(soarsim_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Adds a soarsim library from <dir>/include and <dir>/src/*.cpp.
+#   soarsim_add_library(NAME name DIR dir PUBLIC_DEPS ... PRIVATE_DEPS ...)
+function(soarsim_add_library)
+  cmake_parse_arguments(ARG "" "NAME;DIR" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(soarsim_${ARG_NAME} ${ARG_SOURCES})
+  add_library(soarsim::${ARG_NAME} ALIAS soarsim_${ARG_NAME})
+  set_target_properties(soarsim_${ARG_NAME} PROPERTIES EXPORT_NAME ${ARG_NAME})
+  target_include_directories(soarsim_${ARG_NAME} PUBLIC
+    $<BUILD_INTERFACE:${ARG_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(soarsim_${ARG_NAME}
+    PUBLIC ${ARG_PUBLIC_DEPS}
+    PRIVATE soarsim::options ${ARG_PRIVATE_DEPS})
+  install(DIRECTORY ${ARG_DIR}/include/ DESTINATION include)
+  set_property(GLOBAL APPEND PROPERTY SOARSIM_INSTALLED_TARGETS soarsim_${ARG_NAME})
+endfunction()

@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// Random streams: one per consumer, derived from (run seed, stream name, index),
+/// with portable variates (our own transforms; never std::*_distribution, whose
+/// algorithms differ between standard libraries). No global state.
+///
+/// Two kinds of generator:
+///  - RandomStream: a sequential xoshiro256** stream, for consumers that draw in
+///    a fixed order (PoI placement, the thermal generator, births).
+///  - hashed_uniform01 / hashed_normal: stateless, counter-based variates for
+///    values that must not depend on who asked first or how often (the noise of
+///    a wind-map cell at a given epoch).
+
+#include <cstdint>
+#include <string_view>
+
+namespace soarsim {
+
+/// SplitMix64 finaliser (Steele, Lea, Flood 2014): a bijective 64-bit mix.
+constexpr std::uint64_t mix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+/// FNV-1a hash of a stream name.
+constexpr std::uint64_t name_hash(std::string_view name) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : name) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+/// Identity of one random stream of one run.
+struct StreamKey {
+  std::uint64_t value = 0;
+};
+
+/// The key of stream `name`[`index`] in a run seeded with `seed`.
+constexpr StreamKey stream_key(std::uint64_t seed, std::string_view name, std::uint64_t index = 0) {
+  return StreamKey{mix64(mix64(mix64(seed) ^ name_hash(name)) ^ index)};
+}
+
+/// Sequential generator (xoshiro256**, Blackman and Vigna 2018) with portable variates.
+class RandomStream {
+ public:
+  explicit RandomStream(StreamKey key);
+  RandomStream(std::uint64_t seed, std::string_view name, std::uint64_t index = 0)
+      : RandomStream(stream_key(seed, name, index)) {}
+
+  std::uint64_t next_u64();
+  /// Uniform on [0, 1), 53 random bits.
+  double uniform01();
+  /// Uniform on [lo, hi).
+  double uniform(double lo, double hi);
+  /// Uniform integer on [0, n). @pre n > 0.
+  std::uint64_t uniform_index(std::uint64_t n);
+  /// Standard normal (Marsaglia polar method).
+  double normal();
+  double normal(double mean, double stddev) { return mean + stddev * normal(); }
+  /// True with probability p (p <= 0: never; p >= 1: always).
+  bool bernoulli(double p) { return uniform01() < p; }
+
+ private:
+  std::uint64_t s_[4];
+};
+
+/// Uniform on [0, 1) from the counters alone: the same arguments, the same value.
+double hashed_uniform01(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c);
+
+/// Standard normal from the counters alone: the same arguments, the same value.
+double hashed_normal(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c);
+
+}  // namespace soarsim

@@ -1,0 +1,7 @@
+# planner: decisions on belief only (points, plans, thermal access, deconfliction).
+# It links the belief side of thermals/, never the true field.
+soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES
+    src/flight_plan.cpp
+    src/nearest_first.cpp
+  PUBLIC_DEPS soarsim::common)

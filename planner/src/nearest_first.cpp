@@ -1,0 +1,72 @@
+#include "soarsim/planner/nearest_first.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace soarsim::planner {
+namespace {
+
+Waypoint start_waypoint(const UavReport& uav) {
+  Waypoint w;
+  w.kind = WaypointKind::start;
+  w.position_m = uav.position_m;
+  w.reference_time_s = uav.t_s;
+  w.eta_s = uav.t_s;
+  return w;
+}
+
+FlightPlan hold_plan(double now_s, const UavReport& uav) {
+  Waypoint hold = start_waypoint(uav);
+  hold.kind = WaypointKind::hold;
+  hold.hold_until_s = std::numeric_limits<double>::infinity();
+  return FlightPlan{uav.id, now_s, PlanKind::hold, {start_waypoint(uav), hold}};
+}
+
+}  // namespace
+
+std::vector<FlightPlan> plan_nearest_first(double now_s, std::span<const UavReport> uavs,
+                                           std::span<const MissionPoint> points,
+                                           std::span<const PointId> reserved) {
+  std::vector<const UavReport*> order;
+  for (const UavReport& uav : uavs) {
+    if (uav.active) order.push_back(&uav);
+  }
+  std::sort(order.begin(), order.end(),
+            [](const UavReport* a, const UavReport* b) { return a->id < b->id; });
+
+  std::vector<bool> taken(points.size(), false);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    taken[i] = std::find(reserved.begin(), reserved.end(), points[i].id) != reserved.end();
+  }
+  std::vector<FlightPlan> plans;
+  plans.reserve(order.size());
+  for (const UavReport* uav : order) {
+    const Vec2 here = uav->position_m.head<2>();
+    std::size_t best = points.size();
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (points[i].visited || taken[i] || points[i].kind != PointKind::poi) continue;
+      const double d = (points[i].position_m - here).norm();
+      // Strictly nearer wins; equal distances keep the lower index.
+      if (d < best_distance) {
+        best_distance = d;
+        best = i;
+      }
+    }
+    if (best == points.size()) {
+      plans.push_back(hold_plan(now_s, *uav));
+      continue;
+    }
+    taken[best] = true;
+    Waypoint target;
+    target.kind = WaypointKind::poi;
+    target.point = points[best].id;
+    target.position_m = Vec3(points[best].position_m.x(), points[best].position_m.y(),
+                             uav->position_m.z());
+    target.reference_time_s = now_s;
+    plans.push_back(FlightPlan{uav->id, now_s, PlanKind::to_point, {start_waypoint(*uav), target}});
+  }
+  return plans;
+}
+
+}  // namespace soarsim::planner

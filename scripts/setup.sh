@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Installs what soarsim needs from Debian 12 when it is missing (as root, with
+# apt-get), or prints the one apt-get line to run; then configures build/ if it
+# is not configured yet and builds it.
+#
+#   scripts/setup.sh [--build-dir DIR] [--cmake-option -DX=Y ...]
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir="$root/build"
+cmake_options=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --build-dir) build_dir="$2"; shift 2 ;;
+    --cmake-option) cmake_options+=("$2"); shift 2 ;;
+    *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+
+# Build and test dependencies (models.md §6). OMPL's CMake config names Boost
+# libraries that libompl-dev does not pull in, hence the three Boost packages.
+packages=(
+  g++ make cmake
+  libeigen3-dev libsundials-dev libhdf5-dev libyaml-cpp-dev
+  libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if [[ "$(dpkg-query -W -f='${db:Status-Abbrev}' "$p" 2>/dev/null)" != "ii " ]]; then
+    missing+=("$p")
+  fi
+done
+if [[ ${#missing[@]} -gt 0 ]]; then
+  if [[ $(id -u) -eq 0 ]]; then
+    echo "soarsim: installing ${missing[*]}" >&2
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+  else
+    echo "soarsim: missing Debian packages; install them with:" >&2
+    echo "  sudo apt-get install -y ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
+  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${cmake_options[@]}" >&2
+fi
+cmake --build "$build_dir" -j "$(nproc)" >&2

@@ -1,0 +1,24 @@
+# sim: the world that runs it all: glider model, autopilot, engine, scenario
+# loading (the only YAML reader), HDF5 output; and the soarsim executable.
+soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES
+    src/autopilot.cpp
+    src/engine.cpp
+    src/glider.cpp
+    src/glider_integrator.cpp
+    src/hdf5_file.cpp
+    src/run_log.cpp
+    src/run_output.cpp
+    src/scenario.cpp
+    src/scenario_error.cpp
+    src/summary.cpp
+    src/yaml_reader.cpp
+  PUBLIC_DEPS soarsim::planner soarsim::common nlohmann_json::nlohmann_json
+  PRIVATE_DEPS SUNDIALS::arkode SUNDIALS::nvecserial yaml-cpp hdf5::hdf5)
+
+add_executable(soarsim
+  app/main.cpp
+  app/run_command.cpp)
+target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::options CLI11::CLI11)
+# The executable is build/soarsim.
+set_target_properties(soarsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,24 @@
+#pragma once
+// The soarsim subcommands. Each registers its options on the CLI11 app and
+// returns the function that runs it; that function returns the exit status:
+// 0 success, 2 usage or bad input, 1 runtime failure.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace soarsim::app {
+
+using Command = std::function<int()>;
+
+Command add_run_command(CLI::App& app);
+
+/// Exit statuses.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRuntimeFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+/// Prints "soarsim: error: <message>" on stderr.
+void print_error(const std::string& message);
+
+}  // namespace soarsim::app

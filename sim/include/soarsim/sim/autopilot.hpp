@@ -1,0 +1,101 @@
+#pragma once
+/// @file
+/// The Autopilot block (paper §III, Fig. 2): flies a FlightPlan, circles a given
+/// centre while climbing in a thermal, holds, and reports its mode.
+///
+/// Guidance, all horizontal (the vertical channel is the glider model's):
+///  - to a point: turn toward it at a rate proportional to the heading error,
+///    bank-limited; when the point lies inside the circle the UAV would fly at
+///    full bank (it could never reach it by turning), fly wings level first.
+///  - orbit: the vector field of Nelson et al. (2007) around a centre that may
+///    move (a drifting thermal), with the circle's turn rate as feed-forward.
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "soarsim/planner/flight_plan.hpp"
+#include "soarsim/sim/glider.hpp"
+
+namespace soarsim::sim {
+
+struct AutopilotParams {
+  double waypoint_radius_m = 30.0;          ///< a waypoint is reached this close (horizontal)
+  double orbit_radius_m = 40.0;             ///< circling radius in thermals and holds
+  double exit_altitude_tolerance_m = 10.0;  ///< a thermal exit is reached this far below its altitude
+  double heading_gain_per_s = 1.0;          ///< turn-rate command per radian of heading error
+  double orbit_gain = 2.0;                  ///< vector-field convergence gain
+  double stall_window_s = 40.0;             ///< a climb that gains less than stall_min_gain_m ...
+  double stall_min_gain_m = 5.0;            ///< ... in stall_window_s is abandoned
+};
+
+/// The autopilot's mode, as logged in /uavs/<id>/mode.
+enum class FlightMode : std::uint8_t {
+  glide = 0,   ///< flying to the active waypoint
+  climb = 1,   ///< circling in a thermal toward the exit altitude
+  hold = 2,    ///< circling a point without climbing (hold waypoint or no plan left)
+  failed = 3,  ///< below minimum altitude: out of the mission
+};
+
+inline constexpr int kFlightModeCount = 4;
+std::string_view to_string(FlightMode mode);
+
+/// Something the autopilot reports while flying a plan.
+enum class AutopilotEventKind : std::uint8_t {
+  waypoint_reached,  ///< the active waypoint was reached
+  climb_started,     ///< reached a thermal entry: circling and climbing
+  climb_stalled,     ///< left a thermal early: no height gained over the stall window
+};
+
+struct AutopilotEvent {
+  AutopilotEventKind kind = AutopilotEventKind::waypoint_reached;
+  std::size_t waypoint_index = 0;
+  planner::Waypoint waypoint;
+};
+
+/// The command for one step and what happened while computing it.
+struct AutopilotOutput {
+  GliderCommand command;
+  std::vector<AutopilotEvent> events;
+};
+
+class Autopilot {
+ public:
+  Autopilot(const AutopilotParams& params, const GliderParams& glider);
+
+  /// Replaces the plan. When the new plan's first target is the one being flown
+  /// (same kind, same point or thermal) the current mode carries on, so a
+  /// replanning every second does not interrupt a climb or an orbit.
+  void set_plan(planner::FlightPlan plan, const GliderState& state);
+
+  /// This step's command from the current state; advances past reached waypoints.
+  AutopilotOutput update(double t_s, const GliderState& state);
+
+  /// The UAV is out of the mission: the command is frozen from now on.
+  void fail() { mode_ = FlightMode::failed; }
+
+  FlightMode mode() const { return mode_; }
+  const planner::FlightPlan& plan() const { return plan_; }
+  /// Index of the waypoint being flown to (plan().waypoints.size() once all are done).
+  std::size_t active_index() const { return active_; }
+  /// The waypoint being flown to, or nullptr once the plan is finished.
+  const planner::Waypoint* active_waypoint() const;
+
+ private:
+  double turn_rate_to(const GliderState& state, const Vec2& target) const;
+  double orbit_turn_rate(const GliderState& state, const Vec2& centre) const;
+  double bank_for_turn_rate(double turn_rate_radps) const;
+  void begin_orbit(const GliderState& state, const Vec2& centre, double t_s);
+
+  AutopilotParams params_;
+  GliderParams glider_;
+  planner::FlightPlan plan_;
+  std::size_t active_ = 0;
+  FlightMode mode_ = FlightMode::hold;
+  Vec2 hold_centre_ = Vec2::Zero();
+  double orbit_direction_ = 1.0;  ///< +1 counter-clockwise, -1 clockwise
+  double stall_window_start_s_ = 0.0;
+  double stall_window_start_z_m_ = 0.0;
+};
+
+}  // namespace soarsim::sim

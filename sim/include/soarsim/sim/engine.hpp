@@ -1,0 +1,136 @@
+#pragma once
+/// @file
+/// The deterministic fixed-step engine. Simulated time only: the tick counter k
+/// gives t = k dt; nothing in the model reads a clock.
+///
+/// One tick, from t_k to t_{k+1} = t_k + dt, runs these stages in order, each
+/// timed into the StageProfile:
+///
+///   1. sense      every UAV reports its state (UavReport) from the truth at t_k;
+///   2. detect     thermal detectors consume the reports (every tick);
+///   3. learn      detections become shared belief;
+///   4. plan       the planners due at tick k plan from the same snapshot of
+///                 reports and points; their plans commit together, in
+///                 ascending UAV id;
+///   5. control    each autopilot turns its plan and state into a command;
+///   6. integrate  one fixed step of all gliders against the true air (ARKODE);
+///   7. account    at t_{k+1}: distance flown, PoI visits (lowest id first),
+///                 failures below the minimum altitude, the end of the mission;
+///   8. log        UAV tracks when the log schedule is due at k+1.
+///
+/// Agents are scheduled (Schedule): planners every planner.period_s with an
+/// offset (spread over the period per UAV when planner.stagger is set),
+/// detectors every tick, the logger every output.log_period_s.
+///
+/// The mission ends when every PoI is visited (elapsed time = the last visit),
+/// when every UAV has failed, or at simulation.duration_limit_s.
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "soarsim/planner/flight_plan.hpp"
+#include "soarsim/planner/points.hpp"
+#include "soarsim/sim/autopilot.hpp"
+#include "soarsim/sim/glider.hpp"
+#include "soarsim/sim/glider_integrator.hpp"
+#include "soarsim/sim/profile.hpp"
+#include "soarsim/sim/run_log.hpp"
+#include "soarsim/sim/scenario.hpp"
+#include "soarsim/sim/schedule.hpp"
+#include "soarsim/sim/summary.hpp"
+
+namespace soarsim::sim {
+
+class CycleClock;
+
+/// Everything a finished run produced.
+struct RunResult {
+  RunSummary summary;
+  RunLog log;
+  std::vector<planner::MissionPoint> points;  ///< every point at the end, visited or not
+  StageProfile profile;
+};
+
+class Engine {
+ public:
+  /// @pre scenario is resolved (resolve_scenario).
+  /// @throws std::invalid_argument if it is not.
+  explicit Engine(Scenario scenario);
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  /// Runs one tick. @pre !finished()
+  void step();
+  bool finished() const { return finished_; }
+
+  /// Steps until finished; the log and summary move out of the engine.
+  RunResult run();
+
+  std::int64_t tick() const { return tick_; }
+  double time_s() const { return static_cast<double>(tick_) * scenario_.simulation.dt_s; }
+  const Scenario& scenario() const { return scenario_; }
+  const std::vector<GliderState>& gliders() const { return gliders_; }
+  const std::vector<planner::MissionPoint>& points() const { return points_; }
+  const Autopilot& autopilot(std::size_t uav) const { return autopilots_[uav]; }
+  /// Wall time per stage so far.
+  StageProfile profile() const;
+  const RunLog& log() const { return log_; }
+
+ private:
+  void sense();
+  void detect();
+  void learn();
+  void plan();
+  void control();
+  void integrate();
+  void account();
+  void log_tracks();
+
+  void record_track_sample(std::size_t uav);
+  void record_autopilot_events(std::size_t uav, const AutopilotOutput& out);
+  void fail_uav(std::size_t uav);
+  RunSummary summarize(double wall_s) const;
+
+  Scenario scenario_;
+  std::unique_ptr<CycleClock> clock_;  ///< profiling only
+  std::unique_ptr<AirSource> air_;
+  GliderIntegrator integrator_;
+
+  std::int64_t tick_ = 0;
+  bool finished_ = false;
+  std::string end_reason_;
+
+  // Truth: the gliders as they are.
+  std::vector<GliderState> gliders_;
+  std::vector<GliderState> previous_;  ///< the gliders at t_k, during account
+  std::vector<GliderCommand> commands_;
+  std::vector<bool> failed_;
+
+  // The UAVs' side: reports, autopilots, shared points.
+  std::vector<planner::UavReport> reports_;
+  std::vector<Autopilot> autopilots_;
+  std::vector<planner::MissionPoint> points_;
+
+  std::vector<Schedule> planner_schedules_;  ///< one per UAV
+  Schedule log_schedule_;
+
+  // Accounting.
+  std::vector<double> distance_m_;
+  std::vector<double> climbing_s_;
+  std::vector<double> gained_m_;
+  std::vector<double> climb_rate_mps_;
+  std::vector<std::int64_t> pois_visited_;
+  std::vector<std::int64_t> last_logged_tick_;
+  double min_altitude_m_ = 0.0;
+  double last_visit_s_ = 0.0;
+  std::size_t unvisited_pois_ = 0;
+  std::vector<std::size_t> open_points_;  ///< indices of unvisited points, ascending
+
+  RunLog log_;
+  std::array<std::uint64_t, kStageCount> stage_counts_{};
+  std::int64_t ticks_ = 0;
+};
+
+}  // namespace soarsim::sim

@@ -1,0 +1,114 @@
+#pragma once
+/// @file
+/// The gliding UAV: parameters, state and the kinematic model (paper §V, after
+/// its ref. [22]; models.md §2). Constant airspeed, constant descent angle,
+/// bank-limited turns, plus the vertical velocity of the air.
+///
+///   xdot = V cos(heading)        ydot = V sin(heading)
+///   zdot = -V sin(gamma) + w     headingdot = (g / V) tan(bank),  |bank| <= bank_max
+///
+/// V is the horizontal speed (models.md §2), so the still-air glide loses
+/// sin(gamma) metres of height per metre flown.
+
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+
+#include "soarsim/common/angles.hpp"
+
+namespace soarsim::sim {
+
+/// How a UAV circling in a thermal gains height (models.md §2).
+enum class ClimbModel : std::uint8_t {
+  fixed_rate,  ///< the paper's simulation: climb_rate_mps while inside a living thermal's lift
+  physical,    ///< w - sink everywhere, thermal or not
+};
+
+/// Airframe and performance, with the paper's Table I defaults.
+struct GliderParams {
+  double airspeed_mps = 13.89;
+  double descent_angle_rad = 0.08;
+  double climb_rate_mps = 1.9;
+  double min_altitude_m = 80.0;
+  double max_bank_rad = deg_to_rad(30.0);
+  ClimbModel climb_model = ClimbModel::fixed_rate;
+
+  /// Own sink rate in still air, V sin(gamma) (1.11 m/s with Table I).
+  double sink_rate_mps() const { return airspeed_mps * std::sin(descent_angle_rad); }
+  /// Horizontal metres flown per metre of height lost in still air.
+  double glide_ratio() const { return 1.0 / std::sin(descent_angle_rad); }
+  /// Turn rate at full bank (0.41 rad/s with Table I).
+  double max_turn_rate_radps() const {
+    return kGravity_mps2 * std::tan(max_bank_rad) / airspeed_mps;
+  }
+  /// Turn radius at full bank, V^2 / (g tan(bank_max)) (34 m with Table I).
+  double min_turn_radius_m() const {
+    return airspeed_mps * airspeed_mps / (kGravity_mps2 * std::tan(max_bank_rad));
+  }
+};
+
+/// Position (m, world frame) and heading (rad, from x, counter-clockwise) of one glider.
+struct GliderState {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double z_m = 0.0;
+  double heading_rad = 0.0;
+};
+
+/// Time derivative of a GliderState.
+struct GliderRates {
+  double x_mps = 0.0;
+  double y_mps = 0.0;
+  double z_mps = 0.0;
+  double heading_radps = 0.0;
+};
+
+/// What the vertical channel does during a step.
+enum class VerticalMode : std::uint8_t {
+  glide,          ///< sink plus the air's vertical velocity
+  thermal_climb,  ///< circling in a thermal: see ClimbModel
+  frozen,         ///< out of the mission (failed or finished): the glider does not move
+};
+
+/// The autopilot's command, held for one engine step.
+struct GliderCommand {
+  double bank_rad = 0.0;
+  VerticalMode vertical = VerticalMode::glide;
+};
+
+/// The vertical motion of the air at one point and time.
+struct VerticalAir {
+  double total_mps = 0.0;         ///< everything: thermals, sink, noise
+  double thermal_lift_mps = 0.0;  ///< the thermal updraft alone (no noise), 0 outside thermals
+};
+
+/// Where the glider model reads the vertical air from. The engine gives it the
+/// true field; tests give it analytic air.
+class AirSource {
+ public:
+  virtual ~AirSource() = default;
+  virtual VerticalAir at(double x_m, double y_m, double z_m, double t_s) const = 0;
+};
+
+/// Still air everywhere.
+class StillAir final : public AirSource {
+ public:
+  VerticalAir at(double, double, double, double) const override { return {}; }
+};
+
+/// Bank angle limited to +-max_bank_rad.
+double clamp_bank(const GliderParams& params, double bank_rad);
+
+/// Turn rate (g / V) tan(bank), the bank clamped to its limit.
+double turn_rate_radps(const GliderParams& params, double bank_rad);
+
+/// The model's time derivative for one glider, its turn rate already known
+/// (constant over a step: the integrator computes it once, not at every stage).
+GliderRates glider_rates(const GliderParams& params, const GliderState& state,
+                         double turn_rate_radps, VerticalMode vertical, const VerticalAir& air);
+
+/// The model's time derivative for one glider. A bank beyond the limit is clamped.
+GliderRates glider_rates(const GliderParams& params, const GliderState& state,
+                         const GliderCommand& command, const VerticalAir& air);
+
+}  // namespace soarsim::sim

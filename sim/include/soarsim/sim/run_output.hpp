@@ -1,0 +1,28 @@
+#pragma once
+/// @file
+/// Writing outputs: one HDF5 file per run (layout in README.md, "Run file"),
+/// always atomically: a temporary file next to the target, renamed onto it only
+/// once complete, so a failed run never leaves a partial file behind.
+
+#include <functional>
+#include <string>
+
+#include "soarsim/sim/engine.hpp"
+#include "soarsim/sim/scenario.hpp"
+
+namespace soarsim::sim {
+
+/// The soarsim version string written into every file.
+const char* version();
+
+/// Calls write(temporary_path), then renames the temporary file onto path.
+/// Creates path's parent folders. If write throws, the temporary file is removed
+/// and the exception propagates; path is untouched.
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string& temporary_path)>& write);
+
+/// Writes a run's HDF5 file at path, atomically.
+/// @throws std::runtime_error on an I/O or HDF5 failure.
+void write_run_file(const std::string& path, const Scenario& scenario, const RunResult& result);
+
+}  // namespace soarsim::sim

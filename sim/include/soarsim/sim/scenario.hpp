@@ -1,0 +1,134 @@
+#pragma once
+/// @file
+/// A scenario: everything one run needs, loaded strictly from YAML (schema in
+/// scenarios/README.md; defaults are the paper's Table I). This is the only part
+/// of soarsim that knows YAML; the engine sees plain structs.
+///
+/// Loading has two steps: parse (the file, with every key checked) and resolve
+/// (apply command-line overrides and draw the random placements from the seed).
+/// Both throw ScenarioError naming file, line, column and key.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "soarsim/common/geometry.hpp"
+#include "soarsim/sim/autopilot.hpp"
+#include "soarsim/sim/glider.hpp"
+#include "soarsim/sim/scenario_error.hpp"
+
+namespace soarsim::sim {
+
+struct SimulationParams {
+  double dt_s = 0.1;
+  double duration_limit_s = 7200.0;
+  std::uint64_t seed = 1;
+};
+
+/// A WGS-84 point that the local frame's origin (0, 0) sits at (for KML export).
+struct GeodeticOrigin {
+  double latitude_deg = 0.0;
+  double longitude_deg = 0.0;
+  double altitude_m = 0.0;
+};
+
+/// The mission area is [0, width_m] x [0, height_m], divided in square cells.
+struct EnvironmentParams {
+  double width_m = 2000.0;
+  double height_m = 2000.0;
+  double cell_size_m = 10.0;
+  std::optional<GeodeticOrigin> origin;
+};
+
+struct UavStart {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double z_m = 0.0;
+  double heading_rad = 0.0;
+};
+
+/// UAVs: an explicit list, or a count placed at random (uniform in the area,
+/// away from its edges and from each other).
+struct UavSpec {
+  std::vector<UavStart> list;
+  int count = 1;
+  double z_m = 500.0;
+  double min_spacing_m = 200.0;
+  double margin_m = 100.0;
+};
+
+/// PoIs: an explicit list, or a count drawn uniformly in the area (away from its edges).
+struct PoiSpec {
+  std::vector<Vec2> list;
+  int count = 10;
+  double margin_m = 100.0;
+  double visit_radius_m = 30.0;
+};
+
+/// Separation (paper §III, §V; Table I).
+struct SeparationParams {
+  double horizontal_m = 50.0;
+  double vertical_m = 25.0;
+  double d_safety_m = 25.0;
+  double t_visit_s = 5.0;
+};
+
+enum class PlannerKind : std::uint8_t {
+  nearest_first,  ///< fly to the nearest unvisited PoI (the baseline)
+};
+
+struct PlannerConfig {
+  PlannerKind kind = PlannerKind::nearest_first;
+  double period_s = 1.0;
+  double offset_s = 0.0;
+  bool stagger = false;  ///< spread the UAVs' planning over the period
+};
+
+struct OutputParams {
+  double log_period_s = 1.0;
+};
+
+/// Values the command line may override.
+struct ScenarioOverrides {
+  std::optional<std::uint64_t> seed = std::nullopt;
+  std::optional<int> uav_count = std::nullopt;
+};
+
+struct Scenario {
+  std::string file;         ///< path as given
+  std::string source_text;  ///< the YAML text, stored in every run's /meta
+  SimulationParams simulation;
+  EnvironmentParams environment;
+  UavSpec uavs;
+  GliderParams glider;
+  AutopilotParams autopilot;
+  PoiSpec pois;
+  SeparationParams separation;
+  PlannerConfig planner;
+  OutputParams output;
+
+  /// Where each key read from the file was (key path -> mark), for errors found later.
+  std::map<std::string, SourceMark> marks;
+
+  /// The mark of key (or of its nearest enclosing section that the file has).
+  SourceMark mark_of(const std::string& key) const;
+  /// A ScenarioError about key, at its mark in this scenario's file.
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+  // Resolved: the actual starts and PoIs of this run (after overrides and draws).
+  std::vector<UavStart> uav_starts;
+  std::vector<Vec2> poi_positions;
+};
+
+/// Parses a scenario file without resolving it. @throws ScenarioError
+Scenario parse_scenario_file(const std::string& path);
+/// Parses scenario text (file names it in errors). @throws ScenarioError
+Scenario parse_scenario_text(const std::string& file, const std::string& text);
+/// Applies overrides and draws random placements. @throws ScenarioError
+Scenario resolve_scenario(Scenario parsed, const ScenarioOverrides& overrides);
+/// parse_scenario_file, then resolve_scenario. @throws ScenarioError
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides = {});
+
+}  // namespace soarsim::sim

@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// The one error type for bad input files (scenarios, conflict cases).
+
+#include <stdexcept>
+#include <string>
+
+namespace soarsim::sim {
+
+/// A position in an input file, 1-based.
+struct SourceMark {
+  int line = 1;
+  int column = 1;
+};
+
+/// Bad input: what() is "FILE:LINE:COL: KEY: what is wrong", the line the CLI
+/// prints after "soarsim: error: " before exiting with status 2.
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(const std::string& file, SourceMark mark, const std::string& key,
+                const std::string& message);
+
+  const std::string& file() const { return file_; }
+  SourceMark mark() const { return mark_; }
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  SourceMark mark_;
+  std::string key_;
+  std::string message_;
+};
+
+}  // namespace soarsim::sim

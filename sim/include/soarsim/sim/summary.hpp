@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// A run's summary: written as /summary attributes in the run file and printed
+/// by `soarsim run --json` with the same keys.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace soarsim::sim {
+
+struct UavSummary {
+  std::int64_t id = 0;
+  double distance_m = 0.0;       ///< horizontal distance flown
+  double time_climbing_s = 0.0;  ///< time in thermal-climb mode
+  double altitude_gained_m = 0.0;
+  std::int64_t pois_visited = 0;
+  bool failed = false;
+  double final_z_m = 0.0;
+};
+
+struct RunSummary {
+  bool mission_complete = false;  ///< every PoI visited and no UAV failed
+  double elapsed_s = 0.0;         ///< time of the last PoI visit (or the end time if incomplete)
+  std::int64_t pois_total = 0;
+  std::int64_t pois_visited = 0;
+  double min_altitude_m = 0.0;    ///< lowest altitude any UAV reached
+  double wall_s = 0.0;            ///< wall-clock time of the run (the only non-deterministic key)
+  std::uint64_t seed = 0;
+  std::int64_t uavs = 0;
+  std::int64_t uavs_failed = 0;
+  double sim_time_s = 0.0;  ///< simulated time at the end
+  std::int64_t steps = 0;
+  std::string end_reason;   ///< all_pois_visited, all_uavs_failed or duration_limit
+  std::vector<UavSummary> per_uav;
+};
+
+/// The summary as one JSON object; per-UAV values under "per_uav".
+nlohmann::json to_json(const RunSummary& summary);
+
+/// A readable multi-line summary for a terminal.
+std::string to_text(const RunSummary& summary);
+
+}  // namespace soarsim::sim

@@ -1,0 +1,208 @@
+#include "soarsim/sim/autopilot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "soarsim/common/angles.hpp"
+
+namespace soarsim::sim {
+
+using planner::Waypoint;
+using planner::WaypointKind;
+
+std::string_view to_string(FlightMode mode) {
+  switch (mode) {
+    case FlightMode::glide: return "glide";
+    case FlightMode::climb: return "climb";
+    case FlightMode::hold: return "hold";
+    case FlightMode::failed: return "failed";
+  }
+  return "?";
+}
+
+namespace {
+
+bool same_target(const Waypoint& a, const Waypoint& b) {
+  if (a.kind != b.kind) return false;
+  switch (a.kind) {
+    case WaypointKind::poi:
+    case WaypointKind::thermal_point: return a.point == b.point;
+    case WaypointKind::thermal_entry:
+    case WaypointKind::thermal_exit: return a.thermal == b.thermal;
+    case WaypointKind::hold:
+      return (a.position_m - b.position_m).norm() < 1e-6 && a.hold_until_s == b.hold_until_s;
+    case WaypointKind::start: return false;
+  }
+  return false;
+}
+
+Vec2 position_of(const GliderState& s) { return {s.x_m, s.y_m}; }
+
+}  // namespace
+
+Autopilot::Autopilot(const AutopilotParams& params, const GliderParams& glider)
+    : params_(params), glider_(glider) {}
+
+const Waypoint* Autopilot::active_waypoint() const {
+  return active_ < plan_.waypoints.size() ? &plan_.waypoints[active_] : nullptr;
+}
+
+void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
+  if (mode_ == FlightMode::failed) return;
+  const Waypoint* current = active_waypoint();
+  std::size_t first = plan.waypoints.empty() ? 0 : 1;  // waypoint 0 is the start
+  // A climb in progress targets the exit that follows the entry.
+  const bool climbing_same = mode_ == FlightMode::climb && current != nullptr &&
+                             first < plan.waypoints.size() &&
+                             plan.waypoints[first].kind == WaypointKind::thermal_entry &&
+                             plan.waypoints[first].thermal == current->thermal;
+  const bool same = current != nullptr && first < plan.waypoints.size() &&
+                    same_target(*current, plan.waypoints[first]);
+  // A plan that only says "hold where you are" leaves a hold in progress where it is.
+  const bool hold_in_place = plan.kind == planner::PlanKind::hold && mode_ == FlightMode::hold;
+  const Vec2 kept_centre = hold_centre_;
+  plan_ = std::move(plan);
+  active_ = first;
+  if (hold_in_place) {
+    for (Waypoint& w : plan_.waypoints) {
+      if (w.kind == WaypointKind::hold) w.position_m.head<2>() = kept_centre;
+    }
+    return;
+  }
+  if (climbing_same) {
+    active_ = first + 1;  // keep climbing toward the new plan's exit
+    return;
+  }
+  if (same && (mode_ == FlightMode::hold || mode_ == FlightMode::glide)) return;
+  mode_ = FlightMode::glide;
+  if (active_waypoint() == nullptr) begin_orbit(state, position_of(state), plan_.created_s);
+}
+
+void Autopilot::begin_orbit(const GliderState& state, const Vec2& centre, double t_s) {
+  mode_ = FlightMode::hold;
+  hold_centre_ = centre;
+  orbit_direction_ = 1.0;
+  stall_window_start_s_ = t_s;
+  stall_window_start_z_m_ = state.z_m;
+}
+
+double Autopilot::bank_for_turn_rate(double turn_rate_radps) const {
+  return clamp_bank(glider_, std::atan(glider_.airspeed_mps * turn_rate_radps / kGravity_mps2));
+}
+
+double Autopilot::turn_rate_to(const GliderState& state, const Vec2& target) const {
+  const Vec2 here = position_of(state);
+  const Vec2 to_target = target - here;
+  const double error = wrap_pi(std::atan2(to_target.y(), to_target.x()) - state.heading_rad);
+  // The circle flown at full bank toward the target: a target inside it cannot be
+  // reached by turning, so fly straight until it is outside.
+  const double side = error >= 0.0 ? 1.0 : -1.0;
+  const double r_min = glider_.min_turn_radius_m();
+  const Vec2 centre =
+      here + side * r_min * Vec2(-std::sin(state.heading_rad), std::cos(state.heading_rad));
+  if ((target - centre).norm() < 1.05 * r_min) return 0.0;
+  return params_.heading_gain_per_s * error;
+}
+
+double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre) const {
+  const Vec2 offset = position_of(state) - centre;
+  const double d = offset.norm();
+  const double rho = params_.orbit_radius_m;
+  const double lambda = orbit_direction_;
+  const double phi = std::atan2(offset.y(), offset.x());
+  const double course =
+      phi + lambda * (0.5 * kPi + std::atan(params_.orbit_gain * (d - rho) / rho));
+  const double feed_forward = lambda * glider_.airspeed_mps / rho;
+  return feed_forward + params_.heading_gain_per_s * wrap_pi(course - state.heading_rad);
+}
+
+AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
+  AutopilotOutput out;
+  if (mode_ == FlightMode::failed) {
+    out.command.vertical = VerticalMode::frozen;
+    return out;
+  }
+  const Vec2 here = position_of(state);
+
+  // Walk through every waypoint already satisfied, then steer toward the next.
+  for (;;) {
+    const Waypoint* wp = active_waypoint();
+    if (wp == nullptr) {
+      if (mode_ != FlightMode::hold) begin_orbit(state, here, t_s);
+      out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(state, hold_centre_));
+      return out;
+    }
+    const Vec2 target = wp->horizontal_at(t_s);
+    const double distance = (target - here).norm();
+    switch (wp->kind) {
+      case WaypointKind::start:
+        ++active_;
+        continue;
+      case WaypointKind::poi:
+      case WaypointKind::thermal_point:
+        if (distance <= params_.waypoint_radius_m) {
+          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
+          ++active_;
+          continue;
+        }
+        mode_ = FlightMode::glide;
+        out.command.bank_rad = bank_for_turn_rate(turn_rate_to(state, target));
+        return out;
+      case WaypointKind::thermal_entry:
+        if (distance <= params_.orbit_radius_m) {
+          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
+          out.events.push_back({AutopilotEventKind::climb_started, active_, *wp});
+          mode_ = FlightMode::climb;
+          orbit_direction_ = 1.0;
+          stall_window_start_s_ = t_s;
+          stall_window_start_z_m_ = state.z_m;
+          ++active_;
+          continue;
+        }
+        mode_ = FlightMode::glide;
+        out.command.bank_rad = bank_for_turn_rate(turn_rate_to(state, target));
+        return out;
+      case WaypointKind::thermal_exit: {
+        if (mode_ != FlightMode::climb) {
+          // An exit without a climb in progress: it is where the climb would end.
+          ++active_;
+          continue;
+        }
+        if (state.z_m >= wp->position_m.z() - params_.exit_altitude_tolerance_m) {
+          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
+          mode_ = FlightMode::glide;
+          ++active_;
+          continue;
+        }
+        if (t_s - stall_window_start_s_ >= params_.stall_window_s) {
+          if (state.z_m - stall_window_start_z_m_ < params_.stall_min_gain_m) {
+            out.events.push_back({AutopilotEventKind::climb_stalled, active_, *wp});
+            mode_ = FlightMode::glide;
+            ++active_;
+            continue;
+          }
+          stall_window_start_s_ = t_s;
+          stall_window_start_z_m_ = state.z_m;
+        }
+        out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(state, target));
+        out.command.vertical = VerticalMode::thermal_climb;
+        return out;
+      }
+      case WaypointKind::hold:
+        if (t_s >= wp->hold_until_s) {
+          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
+          ++active_;
+          continue;
+        }
+        if (mode_ != FlightMode::hold) {
+          mode_ = FlightMode::hold;
+          orbit_direction_ = 1.0;
+        }
+        hold_centre_ = target;
+        out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(state, hold_centre_));
+        return out;
+    }
+  }
+}
+
+}  // namespace soarsim::sim

@@ -1,0 +1,165 @@
+#include "soarsim/sim/run_output.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+#include <system_error>
+
+#include "hdf5_file.hpp"
+#include "soarsim/planner/flight_plan.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+void write_meta(h5::Group& root, const Scenario& scenario) {
+  const h5::Group meta = root.group("meta");
+  meta.attribute("soarsim_version", std::string(version()));
+  meta.attribute("seed", static_cast<std::uint64_t>(scenario.simulation.seed));
+  meta.attribute("scenario_file", scenario.file);
+  meta.attribute("scenario_yaml", scenario.source_text);
+  meta.attribute("dt_s", scenario.simulation.dt_s);
+  meta.attribute("log_period_s", scenario.output.log_period_s);
+  meta.attribute("frame", std::string("x east, y north, z up (m); heading from x, counter-clockwise (rad)"));
+}
+
+void write_tracks(h5::Group& root, const RunLog& log) {
+  const h5::Group uavs = root.group("uavs");
+  std::string mode_names;
+  for (int m = 0; m < kFlightModeCount; ++m) {
+    if (m > 0) mode_names += ',';
+    mode_names += std::to_string(m);
+    mode_names += '=';
+    mode_names += to_string(static_cast<FlightMode>(m));
+  }
+  for (std::size_t i = 0; i < log.tracks.size(); ++i) {
+    const UavTrack& t = log.tracks[i];
+    const h5::Group g = uavs.group(std::to_string(i));
+    g.write("t_s", t.t_s);
+    g.write("x_m", t.x_m);
+    g.write("y_m", t.y_m);
+    g.write("z_m", t.z_m);
+    g.write("heading_rad", t.heading_rad);
+    g.write("bank_rad", t.bank_rad);
+    g.write("climb_rate_mps", t.climb_rate_mps);
+    g.write("mode", t.mode);
+    g.attribute("mode_values", mode_names);
+  }
+}
+
+void write_pois(h5::Group& root, const std::vector<planner::MissionPoint>& points) {
+  const h5::Group pois = root.group("pois");
+  std::vector<std::int64_t> id, visitor;
+  std::vector<double> x, y, visit_t;
+  for (const planner::MissionPoint& p : points) {
+    if (p.kind != planner::PointKind::poi) continue;
+    id.push_back(p.id.value());
+    x.push_back(p.position_m.x());
+    y.push_back(p.position_m.y());
+    visit_t.push_back(p.visited ? p.visited_s : std::numeric_limits<double>::quiet_NaN());
+    visitor.push_back(p.visited ? p.visitor.value() : -1);
+  }
+  pois.write("id", id);
+  pois.write("x_m", x);
+  pois.write("y_m", y);
+  pois.write("visit_t_s", visit_t);
+  pois.write("visitor", visitor);
+}
+
+void write_events(h5::Group& root, const RunLog& log) {
+  const h5::Group events = root.group("events");
+  for (const EventTable& table : log.events) {
+    std::vector<h5::Group::Field> fields;
+    for (const EventTable::Column& c : table.columns()) {
+      fields.push_back({c.name, c.type == EventTable::Type::i64});
+    }
+    std::vector<double> values;
+    values.reserve(table.rows() * table.columns().size());
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+      for (std::size_t c = 0; c < table.columns().size(); ++c) values.push_back(table.at(r, c));
+    }
+    events.write_table(table.name(), fields, values);
+  }
+}
+
+void write_summary(h5::Group& root, const RunSummary& s) {
+  const h5::Group g = root.group("summary");
+  g.attribute("mission_complete", static_cast<std::int64_t>(s.mission_complete));
+  g.attribute("elapsed_s", s.elapsed_s);
+  g.attribute("pois_total", s.pois_total);
+  g.attribute("pois_visited", s.pois_visited);
+  g.attribute("min_altitude_m", s.min_altitude_m);
+  g.attribute("wall_s", s.wall_s);
+  g.attribute("seed", static_cast<std::uint64_t>(s.seed));
+  g.attribute("uavs", s.uavs);
+  g.attribute("uavs_failed", s.uavs_failed);
+  g.attribute("sim_time_s", s.sim_time_s);
+  g.attribute("steps", s.steps);
+  g.attribute("end_reason", s.end_reason);
+  std::vector<double> rows;
+  for (const UavSummary& u : s.per_uav) {
+    rows.insert(rows.end(), {static_cast<double>(u.id), u.distance_m, u.time_climbing_s,
+                             u.altitude_gained_m, static_cast<double>(u.pois_visited),
+                             static_cast<double>(u.failed), u.final_z_m});
+  }
+  g.write_table("per_uav",
+                {{"id", true},
+                 {"distance_m", false},
+                 {"time_climbing_s", false},
+                 {"altitude_gained_m", false},
+                 {"pois_visited", true},
+                 {"failed", true},
+                 {"final_z_m", false}},
+                rows);
+}
+
+void write_profile(h5::Group& root, const StageProfile& profile) {
+  // Wall-clock measurements: the only part of the file that differs between runs.
+  const h5::Group g = root.group("profile");
+  g.attribute("ticks", profile.ticks);
+  for (const Stage stage : kStages) {
+    g.attribute(std::string(to_string(stage)) + "_s",
+                profile.seconds[static_cast<std::size_t>(stage)]);
+  }
+}
+
+}  // namespace
+
+const char* version() { return "0.1.0"; }
+
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string& temporary_path)>& write) {
+  static std::atomic<unsigned> counter{0};
+  const fs::path target(path);
+  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  const fs::path temporary = target.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                             std::to_string(counter++);
+  try {
+    write(temporary.string());
+    fs::rename(temporary, target);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
+  }
+}
+
+void write_run_file(const std::string& path, const Scenario& scenario, const RunResult& result) {
+  write_atomically(path, [&](const std::string& temporary) {
+    h5::File file(temporary);
+    h5::Group& root = file.root();
+    write_meta(root, scenario);
+    write_tracks(root, result.log);
+    write_pois(root, result.points);
+    write_events(root, result.log);
+    write_summary(root, result.summary);
+    write_profile(root, result.profile);
+    file.close();
+  });
+}
+
+}  // namespace soarsim::sim

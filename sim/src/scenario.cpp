@@ -1,0 +1,297 @@
+#include "soarsim/sim/scenario.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "soarsim/common/angles.hpp"
+#include "soarsim/common/random.hpp"
+#include "yaml_reader.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+using yaml::Bounds;
+using yaml::Map;
+
+constexpr int kMaxUavs = 1000;
+constexpr int kMaxPois = 100000;
+constexpr int kPlacementAttempts = 10000;
+
+/// The number of whole steps in period_s, or 0 when it is not a whole number.
+std::int64_t whole_steps(double period_s, double dt_s) {
+  const double n = std::round(period_s / dt_s);
+  if (n < 1.0 || std::abs(n * dt_s - period_s) > 1e-9 * std::max(1.0, period_s)) return 0;
+  return static_cast<std::int64_t>(n);
+}
+
+void require_multiple_of_dt(Map& map, std::string_view key, double value_s, double dt_s,
+                            bool zero_allowed) {
+  if (zero_allowed && value_s == 0.0) return;
+  if (whole_steps(value_s, dt_s) == 0) {
+    map.fail(key, "must be a whole number of simulation.dt_s steps (dt_s = " +
+                      std::to_string(dt_s) + ")");
+  }
+}
+
+void read_simulation(Map m, SimulationParams& p) {
+  m.read("dt_s", p.dt_s, Bounds::open_closed(0.0, 1.0));
+  m.read("duration_limit_s", p.duration_limit_s, Bounds::open_closed(0.0, 1e7));
+  m.read("seed", p.seed);
+  m.finish();
+}
+
+void read_environment(Map m, EnvironmentParams& p) {
+  m.read("width_m", p.width_m, Bounds::open_closed(0.0, 1e6));
+  m.read("height_m", p.height_m, Bounds::open_closed(0.0, 1e6));
+  m.read("cell_size_m", p.cell_size_m, Bounds::open_closed(0.0, std::min(p.width_m, p.height_m)));
+  Map origin = m.map("origin");
+  if (m.has("origin")) {
+    GeodeticOrigin o;
+    origin.require("latitude_deg", o.latitude_deg, Bounds::closed(-90.0, 90.0));
+    origin.require("longitude_deg", o.longitude_deg, Bounds::closed(-180.0, 180.0));
+    origin.read("altitude_m", o.altitude_m, Bounds::closed(-500.0, 9000.0));
+    p.origin = o;
+  }
+  origin.finish();
+  m.finish();
+}
+
+void require_inside(Map& m, std::string_view key, double v, double extent_m, const char* axis) {
+  if (v < 0.0 || v > extent_m) {
+    m.fail(key, "is outside the environment (" + std::string(axis) + " in [0, " +
+                    std::to_string(extent_m) + "] m)");
+  }
+}
+
+void read_uavs(Map m, const EnvironmentParams& env, UavSpec& spec, GliderParams& glider) {
+  m.read("airspeed_mps", glider.airspeed_mps, Bounds::open_closed(0.0, 100.0));
+  m.read("descent_angle_rad", glider.descent_angle_rad, Bounds::open_closed(0.0, 0.5));
+  m.read("climb_rate_mps", glider.climb_rate_mps, Bounds::open_closed(0.0, 20.0));
+  m.read("min_altitude_m", glider.min_altitude_m, Bounds::closed(0.0, 20000.0));
+  m.read("max_bank_rad", glider.max_bank_rad, Bounds::open_closed(0.0, deg_to_rad(80.0)));
+  m.read_enum("climb_model", glider.climb_model,
+              {{"fixed_rate", ClimbModel::fixed_rate}, {"physical", ClimbModel::physical}});
+  m.read("z_m", spec.z_m, Bounds::open_closed(glider.min_altitude_m, 20000.0));
+  m.read("min_spacing_m", spec.min_spacing_m, Bounds::closed(0.0, 1e6));
+  m.read("margin_m", spec.margin_m, Bounds::closed(0.0, 1e6));
+  const bool has_count = m.read("count", spec.count, Bounds::closed(1, kMaxUavs));
+  const double default_z = spec.z_m;
+  const bool has_list = m.sequence("list", [&](const YAML::Node& node, const std::string& path,
+                                               SourceMark where) {
+    Map item(m.document(), node, path, where);
+    UavStart s;
+    s.z_m = default_z;
+    item.require("x_m", s.x_m);
+    item.require("y_m", s.y_m);
+    item.read("z_m", s.z_m, Bounds::open_closed(glider.min_altitude_m, 20000.0));
+    item.read("heading_rad", s.heading_rad);
+    require_inside(item, "x_m", s.x_m, env.width_m, "x");
+    require_inside(item, "y_m", s.y_m, env.height_m, "y");
+    s.heading_rad = wrap_pi(s.heading_rad);
+    item.finish();
+    spec.list.push_back(s);
+  });
+  if (has_count && has_list) m.fail("list", "give either uavs.count or uavs.list, not both");
+  if (has_list && spec.list.empty()) m.fail("list", "the list is empty: give at least one UAV");
+  if (has_list) spec.count = static_cast<int>(spec.list.size());
+  if (!has_list && 2.0 * spec.margin_m >= std::min(env.width_m, env.height_m)) {
+    m.fail("margin_m", "leaves no room in the environment for the UAVs");
+  }
+  m.finish();
+}
+
+void read_autopilot(Map m, const GliderParams& glider, AutopilotParams& p) {
+  m.read("waypoint_radius_m", p.waypoint_radius_m, Bounds::open_closed(0.0, 10000.0));
+  const double r_min = glider.min_turn_radius_m();
+  m.read("orbit_radius_m", p.orbit_radius_m, Bounds::closed(r_min, 10000.0));
+  if (p.orbit_radius_m < r_min) {
+    m.fail("orbit_radius_m", "is tighter than the turn radius at max_bank_rad (" +
+                                 std::to_string(r_min) + " m)");
+  }
+  m.read("exit_altitude_tolerance_m", p.exit_altitude_tolerance_m, Bounds::closed(0.0, 1000.0));
+  m.read("heading_gain_per_s", p.heading_gain_per_s, Bounds::open_closed(0.0, 100.0));
+  m.read("orbit_gain", p.orbit_gain, Bounds::open_closed(0.0, 100.0));
+  m.read("stall_window_s", p.stall_window_s, Bounds::open_closed(0.0, 1e5));
+  m.read("stall_min_gain_m", p.stall_min_gain_m, Bounds::closed(0.0, 1e4));
+  m.finish();
+}
+
+void read_pois(Map m, const EnvironmentParams& env, PoiSpec& p) {
+  m.read("margin_m", p.margin_m, Bounds::closed(0.0, 1e6));
+  m.read("visit_radius_m", p.visit_radius_m, Bounds::open_closed(0.0, 10000.0));
+  const bool has_count = m.read("count", p.count, Bounds::closed(1, kMaxPois));
+  const bool has_list = m.sequence("list", [&](const YAML::Node& node, const std::string& path,
+                                               SourceMark where) {
+    Map item(m.document(), node, path, where);
+    Vec2 poi;
+    item.require("x_m", poi.x());
+    item.require("y_m", poi.y());
+    require_inside(item, "x_m", poi.x(), env.width_m, "x");
+    require_inside(item, "y_m", poi.y(), env.height_m, "y");
+    item.finish();
+    p.list.push_back(poi);
+  });
+  if (has_count && has_list) m.fail("list", "give either pois.count or pois.list, not both");
+  if (has_list && p.list.empty()) m.fail("list", "the list is empty: give at least one PoI");
+  if (has_list) p.count = static_cast<int>(p.list.size());
+  if (!has_list && 2.0 * p.margin_m >= std::min(env.width_m, env.height_m)) {
+    m.fail("margin_m", "leaves no room in the environment for the PoIs");
+  }
+  m.finish();
+}
+
+void read_separation(Map m, SeparationParams& p) {
+  m.read("horizontal_m", p.horizontal_m, Bounds::closed(0.0, 1e5));
+  m.read("vertical_m", p.vertical_m, Bounds::closed(0.0, 1e5));
+  m.read("d_safety_m", p.d_safety_m, Bounds::closed(0.0, 1e5));
+  m.read("t_visit_s", p.t_visit_s, Bounds::closed(0.0, 1e5));
+  m.finish();
+}
+
+void read_planner(Map m, double dt_s, PlannerConfig& p) {
+  m.read_enum("kind", p.kind, {{"nearest_first", PlannerKind::nearest_first}});
+  if (m.read("period_s", p.period_s, Bounds::open_closed(0.0, 3600.0))) {
+    require_multiple_of_dt(m, "period_s", p.period_s, dt_s, false);
+  }
+  if (m.read("offset_s", p.offset_s, Bounds::closed(0.0, 3600.0))) {
+    require_multiple_of_dt(m, "offset_s", p.offset_s, dt_s, true);
+  }
+  m.read("stagger", p.stagger);
+  m.finish();
+}
+
+void read_output(Map m, double dt_s, OutputParams& p) {
+  if (m.read("log_period_s", p.log_period_s, Bounds::open_closed(0.0, 3600.0))) {
+    require_multiple_of_dt(m, "log_period_s", p.log_period_s, dt_s, false);
+  }
+  m.finish();
+}
+
+void check_defaults_fit_dt(const Scenario& s, Map& root) {
+  // Defaults too must be whole numbers of steps once dt_s is changed.
+  if (whole_steps(s.planner.period_s, s.simulation.dt_s) == 0) {
+    root.fail("planner", "planner.period_s (" + std::to_string(s.planner.period_s) +
+                             ") is not a whole number of simulation.dt_s steps");
+  }
+  if (whole_steps(s.output.log_period_s, s.simulation.dt_s) == 0) {
+    root.fail("output", "output.log_period_s (" + std::to_string(s.output.log_period_s) +
+                            ") is not a whole number of simulation.dt_s steps");
+  }
+}
+
+std::vector<UavStart> place_uavs(const Scenario& s) {
+  const UavSpec& spec = s.uavs;
+  const EnvironmentParams& env = s.environment;
+  RandomStream rng(s.simulation.seed, "uavs.placement");
+  std::vector<UavStart> placed;
+  for (int i = 0; i < spec.count; ++i) {
+    bool ok = false;
+    for (int attempt = 0; attempt < kPlacementAttempts && !ok; ++attempt) {
+      UavStart u;
+      u.x_m = rng.uniform(spec.margin_m, env.width_m - spec.margin_m);
+      u.y_m = rng.uniform(spec.margin_m, env.height_m - spec.margin_m);
+      u.z_m = spec.z_m;
+      u.heading_rad = rng.uniform(-kPi, kPi);
+      ok = true;
+      for (const UavStart& other : placed) {
+        ok = ok && std::hypot(u.x_m - other.x_m, u.y_m - other.y_m) >= spec.min_spacing_m;
+      }
+      if (ok) placed.push_back(u);
+    }
+    if (!ok) {
+      s.fail("uavs.min_spacing_m",
+             "cannot place " + std::to_string(spec.count) + " UAVs " +
+                 std::to_string(spec.min_spacing_m) + " m apart in the area (placed " +
+                 std::to_string(placed.size()) + ")");
+    }
+  }
+  return placed;
+}
+
+std::vector<Vec2> place_pois(const Scenario& s) {
+  const EnvironmentParams& env = s.environment;
+  RandomStream rng(s.simulation.seed, "pois");
+  std::vector<Vec2> pois;
+  pois.reserve(static_cast<std::size_t>(s.pois.count));
+  for (int i = 0; i < s.pois.count; ++i) {
+    const double x = rng.uniform(s.pois.margin_m, env.width_m - s.pois.margin_m);
+    const double y = rng.uniform(s.pois.margin_m, env.height_m - s.pois.margin_m);
+    pois.emplace_back(x, y);
+  }
+  return pois;
+}
+
+}  // namespace
+
+SourceMark Scenario::mark_of(const std::string& key) const {
+  for (std::string k = key;;) {
+    if (const auto it = marks.find(k); it != marks.end()) return it->second;
+    const auto dot = k.rfind('.');
+    if (dot == std::string::npos) return SourceMark{};
+    k.resize(dot);
+  }
+}
+
+void Scenario::fail(const std::string& key, const std::string& message) const {
+  throw ScenarioError(file, mark_of(key), key, message);
+}
+
+Scenario parse_scenario_text(const std::string& file, const std::string& text) {
+  Scenario s;
+  s.file = file;
+  s.source_text = text;
+  yaml::Document doc = yaml::parse(file, text);
+  doc.marks = &s.marks;
+  if (!doc.root.IsDefined() || doc.root.IsNull()) {
+    throw ScenarioError(file, SourceMark{}, "(document)",
+                        "the scenario is empty: expected a mapping with sections such as "
+                        "simulation, uavs and pois");
+  }
+  Map root(doc, doc.root, "", SourceMark{});
+  read_simulation(root.map("simulation"), s.simulation);
+  read_environment(root.map("environment"), s.environment);
+  read_uavs(root.map("uavs"), s.environment, s.uavs, s.glider);
+  read_autopilot(root.map("autopilot"), s.glider, s.autopilot);
+  read_pois(root.map("pois"), s.environment, s.pois);
+  read_separation(root.map("separation"), s.separation);
+  read_planner(root.map("planner"), s.simulation.dt_s, s.planner);
+  root.map("thermals").finish();
+  read_output(root.map("output"), s.simulation.dt_s, s.output);
+  check_defaults_fit_dt(s, root);
+  root.finish();
+  return s;
+}
+
+Scenario parse_scenario_file(const std::string& path) {
+  std::string text;
+  yaml::load(path, &text);  // reports unreadable files and syntax errors
+  return parse_scenario_text(path, text);
+}
+
+Scenario resolve_scenario(Scenario s, const ScenarioOverrides& overrides) {
+  if (overrides.seed) s.simulation.seed = *overrides.seed;
+  if (overrides.uav_count) {
+    const int n = *overrides.uav_count;
+    if (n < 1 || n > kMaxUavs) {
+      throw ScenarioError(s.file, s.mark_of("uavs"), "--uavs",
+                          "must be between 1 and " + std::to_string(kMaxUavs) + " (got " +
+                              std::to_string(n) + ")");
+    }
+    if (!s.uavs.list.empty() && static_cast<std::size_t>(n) > s.uavs.list.size()) {
+      throw ScenarioError(s.file, s.mark_of("uavs.list"), "--uavs",
+                          "asks for " + std::to_string(n) + " UAVs but uavs.list has " +
+                              std::to_string(s.uavs.list.size()));
+    }
+    if (!s.uavs.list.empty()) s.uavs.list.resize(static_cast<std::size_t>(n));
+    s.uavs.count = n;
+  }
+  s.uav_starts = s.uavs.list.empty() ? place_uavs(s) : s.uavs.list;
+  s.poi_positions = s.pois.list.empty() ? place_pois(s) : s.pois.list;
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
+  return resolve_scenario(parse_scenario_file(path), overrides);
+}
+
+}  // namespace soarsim::sim

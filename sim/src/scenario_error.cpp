@@ -1,0 +1,14 @@
+#include "soarsim/sim/scenario_error.hpp"
+
+namespace soarsim::sim {
+
+ScenarioError::ScenarioError(const std::string& file, SourceMark mark, const std::string& key,
+                             const std::string& message)
+    : std::runtime_error(file + ":" + std::to_string(mark.line) + ":" +
+                         std::to_string(mark.column) + ": " + key + ": " + message),
+      file_(file),
+      mark_(mark),
+      key_(key),
+      message_(message) {}
+
+}  // namespace soarsim::sim

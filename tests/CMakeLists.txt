@@ -1,0 +1,42 @@
+# Tests mirror the sources: tests/<lib>/<file>_test.cpp tests <lib>/src/<file>.cpp.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# soarsim_add_test(NAME name SOURCES ... LIBS ...)
+function(soarsim_add_test)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SOURCES})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} soarsim::options GTest::gtest_main)
+  target_include_directories(${ARG_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    SOARSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SOARSIM_EXE="$<TARGET_FILE:soarsim>")
+  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "SOARSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+soarsim_add_test(NAME common_tests
+  SOURCES common/random_test.cpp common/angles_test.cpp
+  LIBS soarsim::common)
+
+soarsim_add_test(NAME planner_tests
+  SOURCES planner/nearest_first_test.cpp
+  LIBS soarsim::planner)
+
+soarsim_add_test(NAME sim_tests
+  SOURCES
+    sim/glider_test.cpp
+    sim/glider_integrator_test.cpp
+    sim/autopilot_test.cpp
+    sim/scenario_test.cpp
+    sim/engine_test.cpp
+    sim/run_output_test.cpp
+    sim/cli_test.cpp
+    support/temp_dir.cpp
+  LIBS soarsim::sim hdf5::hdf5)
+add_dependencies(sim_tests soarsim)
+
+# cmake --install, then find_package(soarsim) from another project.
+add_test(NAME Install.FindPackageFromAnotherProject
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.FindPackageFromAnotherProject PROPERTIES TIMEOUT 600)

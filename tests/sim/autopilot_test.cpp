@@ -1,0 +1,225 @@
+#include "soarsim/sim/autopilot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "soarsim/common/random.hpp"
+#include "soarsim/sim/glider_integrator.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+using planner::FlightPlan;
+using planner::PlanKind;
+using planner::Waypoint;
+using planner::WaypointKind;
+
+/// Air with lift inside a disc (possibly drifting), still outside.
+class DiscThermal final : public AirSource {
+ public:
+  DiscThermal(Vec2 centre, double radius_m, double w_mps, Vec2 drift = Vec2::Zero())
+      : centre_(centre), radius_(radius_m), w_(w_mps), drift_(drift) {}
+  VerticalAir at(double x, double y, double, double t) const override {
+    const Vec2 c = centre_ + drift_ * t;
+    if (std::hypot(x - c.x(), y - c.y()) > radius_) return {};
+    return {w_, w_};
+  }
+
+ private:
+  Vec2 centre_;
+  double radius_, w_;
+  Vec2 drift_;
+};
+
+/// One UAV flown by its autopilot, step by step.
+struct Flight {
+  GliderParams glider;
+  AutopilotParams params;
+  GliderState state;
+  Autopilot autopilot{params, glider};
+  GliderIntegrator integrator{glider, 1, 0.1};
+  std::vector<AutopilotEvent> events;
+  double t_s = 0.0;
+  double max_orbit_error_m = 0.0;
+
+  explicit Flight(GliderState s) : state(s) {}
+
+  void fly(double seconds, const AirSource& air) {
+    const int steps = static_cast<int>(std::lround(seconds / 0.1));
+    for (int k = 0; k < steps; ++k) {
+      AutopilotOutput out = autopilot.update(t_s, state);
+      events.insert(events.end(), out.events.begin(), out.events.end());
+      integrator.step(t_s, std::span<GliderState>(&state, 1),
+                      std::span<const GliderCommand>(&out.command, 1), air);
+      t_s += 0.1;
+    }
+  }
+  int count(AutopilotEventKind kind) const {
+    int n = 0;
+    for (const auto& e : events) n += e.kind == kind;
+    return n;
+  }
+};
+
+Waypoint point(double x, double y, int id, WaypointKind kind = WaypointKind::poi) {
+  Waypoint w;
+  w.kind = kind;
+  w.position_m = Vec3(x, y, 0.0);
+  w.point = PointId{id};
+  return w;
+}
+
+Waypoint start_at(const GliderState& s) {
+  Waypoint w;
+  w.kind = WaypointKind::start;
+  w.position_m = Vec3(s.x_m, s.y_m, s.z_m);
+  return w;
+}
+
+TEST(Autopilot, ReachesEveryWaypointOfRandomPlans) {
+  // Includes waypoints closer than the turn diameter and behind the UAV.
+  RandomStream rng(11, "autopilot-test");
+  for (int trial = 0; trial < 40; ++trial) {
+    Flight f(GliderState{0.0, 0.0, 5000.0, rng.uniform(-kPi, kPi)});
+    FlightPlan plan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state)}};
+    Vec2 p(0.0, 0.0);
+    for (int i = 0; i < 12; ++i) {
+      const double d = rng.uniform(5.0, 600.0);
+      const double a = rng.uniform(-kPi, kPi);
+      p += d * Vec2(std::cos(a), std::sin(a));
+      plan.waypoints.push_back(point(p.x(), p.y(), i));
+    }
+    f.autopilot.set_plan(plan, f.state);
+    f.fly(1500.0, StillAir{});
+    ASSERT_EQ(f.count(AutopilotEventKind::waypoint_reached), 12) << "trial " << trial;
+    for (int i = 0; i < 12; ++i) EXPECT_EQ(f.events[i].waypoint.point, PointId{i});
+    EXPECT_EQ(f.autopilot.active_waypoint(), nullptr);
+    EXPECT_EQ(f.autopilot.mode(), FlightMode::hold);
+  }
+}
+
+TEST(Autopilot, WaypointIsReachedWithinItsRadius) {
+  Flight f(GliderState{0.0, 0.0, 500.0, 0.0});
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::to_point,
+                                  {start_at(f.state), point(1000.0, 200.0, 0)}},
+                       f.state);
+  while (f.count(AutopilotEventKind::waypoint_reached) == 0 && f.t_s < 200.0) f.fly(0.1, StillAir{});
+  ASSERT_EQ(f.count(AutopilotEventKind::waypoint_reached), 1);
+  EXPECT_LE(std::hypot(f.state.x_m - 1000.0, f.state.y_m - 200.0), 30.0 + 13.89 * 0.1);
+}
+
+TEST(Autopilot, ClimbsInAThermalToTheExitThenLeaves) {
+  Flight f(GliderState{-500.0, 0.0, 300.0, 0.0});
+  Waypoint entry;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{7};
+  entry.position_m = Vec3(0.0, 0.0, 280.0);
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 500.0;
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal_to_point,
+                                  {start_at(f.state), entry, exit, point(800.0, 0.0, 3)}},
+                       f.state);
+  const DiscThermal air(Vec2(0.0, 0.0), 80.0, 3.0);
+  double exit_z = 0.0;
+  while (f.count(AutopilotEventKind::waypoint_reached) < 3 && f.t_s < 400.0) {
+    f.fly(0.1, air);
+    if (exit_z == 0.0 && f.count(AutopilotEventKind::waypoint_reached) == 2) exit_z = f.state.z_m;
+  }
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
+  EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 3);  // entry, exit, PoI
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_stalled), 0);
+  // It left at the exit altitude less the tolerance, having climbed at 1.9 m/s.
+  EXPECT_GE(exit_z, 490.0);
+  EXPECT_LT(exit_z, 491.0);
+  EXPECT_GT(f.state.z_m, 400.0);
+}
+
+TEST(Autopilot, OrbitConvergesOnTheRadiusAroundADriftingCentre) {
+  Flight f(GliderState{-300.0, 50.0, 300.0, 0.0});
+  Waypoint entry;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{1};
+  entry.position_m = Vec3(0.0, 0.0, 0.0);
+  entry.drift_mps = Vec2(0.5, -0.3);
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 100000.0;  // never reached
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  const DiscThermal air(Vec2(0.0, 0.0), 100.0, 3.0, Vec2(0.5, -0.3));
+  f.fly(120.0, air);
+  ASSERT_EQ(f.autopilot.mode(), FlightMode::climb);
+  double worst = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    f.fly(0.1, air);
+    const Vec2 c = Vec2(0.5, -0.3) * f.t_s;
+    worst = std::max(worst, std::abs(std::hypot(f.state.x_m - c.x(), f.state.y_m - c.y()) -
+                                     f.params.orbit_radius_m));
+  }
+  EXPECT_LT(worst, 2.0);
+}
+
+TEST(Autopilot, AbandonsAClimbThatGainsNothing) {
+  Flight f(GliderState{-200.0, 0.0, 300.0, 0.0});
+  Waypoint entry;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{2};
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 600.0;
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  f.fly(120.0, StillAir{});  // the believed thermal is not there
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_stalled), 1);
+}
+
+TEST(Autopilot, ReplanningTheSameThermalKeepsClimbing) {
+  Flight f(GliderState{-100.0, 0.0, 300.0, 0.0});
+  Waypoint entry;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{4};
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 2000.0;
+  const DiscThermal air(Vec2(0.0, 0.0), 80.0, 3.0);
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  f.fly(30.0, air);
+  ASSERT_EQ(f.autopilot.mode(), FlightMode::climb);
+  f.autopilot.set_plan(FlightPlan{UavId{0}, f.t_s, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  EXPECT_EQ(f.autopilot.mode(), FlightMode::climb);
+  EXPECT_EQ(f.autopilot.active_waypoint()->kind, WaypointKind::thermal_exit);
+}
+
+TEST(Autopilot, HoldsUntilItsTimeThenGoesOn) {
+  Flight f(GliderState{0.0, 0.0, 500.0, 0.0});
+  Waypoint hold;
+  hold.kind = WaypointKind::hold;
+  hold.position_m = Vec3(0.0, 0.0, 0.0);
+  hold.hold_until_s = 60.0;
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi,
+                                  {start_at(f.state), hold, point(700.0, 0.0, 5)}},
+                       f.state);
+  f.fly(59.0, StillAir{});
+  EXPECT_EQ(f.autopilot.mode(), FlightMode::hold);
+  EXPECT_LT(std::hypot(f.state.x_m, f.state.y_m), f.params.orbit_radius_m + 10.0);
+  f.fly(120.0, StillAir{});
+  EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 2);
+}
+
+TEST(Autopilot, FailedAutopilotFreezesTheGlider) {
+  Flight f(GliderState{0.0, 0.0, 500.0, 0.0});
+  f.autopilot.fail();
+  const AutopilotOutput out = f.autopilot.update(0.0, f.state);
+  EXPECT_EQ(out.command.vertical, VerticalMode::frozen);
+  EXPECT_EQ(f.autopilot.mode(), FlightMode::failed);
+}
+
+}  // namespace
+}  // namespace soarsim::sim

@@ -1,0 +1,122 @@
+// The soarsim executable as a user meets it: exit statuses, error lines, outputs.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "support/temp_dir.hpp"
+
+namespace soarsim {
+namespace {
+
+using test::run_command;
+using test::TempDir;
+
+std::string exe() { return SOARSIM_EXE; }
+
+TEST(Cli, HelpExitsZero) {
+  TempDir dir;
+  const auto top = run_command(exe() + " --help", dir.path());
+  EXPECT_EQ(top.status, 0);
+  EXPECT_NE(top.out.find("run"), std::string::npos);
+  const auto run = run_command(exe() + " run --help", dir.path());
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("--seed"), std::string::npos);
+  EXPECT_NE(run.out.find("--uavs"), std::string::npos);
+  EXPECT_NE(run.out.find("--json"), std::string::npos);
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  TempDir dir;
+  EXPECT_EQ(run_command(exe(), dir.path()).status, 2);
+  EXPECT_EQ(run_command(exe() + " frobnicate", dir.path()).status, 2);
+  dir.write("ok.yaml", "uavs: {count: 1}\n");
+  const auto bad_number = run_command(exe() + " run ok.yaml --uavs many", dir.path());
+  EXPECT_EQ(bad_number.status, 2);
+  EXPECT_EQ(bad_number.err.rfind("soarsim: error: ", 0), 0u) << bad_number.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "results"));
+}
+
+struct BadInput {
+  const char* name;
+  const char* yaml;  ///< nullptr: the file does not exist
+  const char* expected_line;  ///< regex for the stderr line
+};
+
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, ExitsTwoWithOneErrorLineAndNoOutput) {
+  TempDir dir;
+  const BadInput& c = GetParam();
+  if (c.yaml != nullptr) dir.write("s.yaml", c.yaml);
+  const auto r = run_command(exe() + " run s.yaml --out out.h5", dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(test::line_count(r.err), 1) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(c.expected_line))) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "out.h5"));
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(e.path().filename(), "s.yaml");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryClass, CliBadInput,
+    ::testing::Values(
+        BadInput{"unknown_key", "uavs: {count: 1, colour: red}\n",
+                 R"(^soarsim: error: s\.yaml:1:18: uavs\.colour: unknown key)"},
+        BadInput{"wrong_type", "simulation: {dt_s: abc}\n",
+                 R"(^soarsim: error: s\.yaml:1:14: simulation\.dt_s: expected a number)"},
+        BadInput{"missing_required", "pois: {list: [{x_m: 3}]}\n",
+                 R"(^soarsim: error: s\.yaml:1:15: pois\.list\[0\]: missing required value)"},
+        BadInput{"out_of_range", "separation: {horizontal_m: -5}\n",
+                 R"(^soarsim: error: s\.yaml:1:14: separation\.horizontal_m: must be >= 0)"},
+        BadInput{"not_finite", "simulation: {dt_s: .nan}\n",
+                 R"(^soarsim: error: s\.yaml:1:14: simulation\.dt_s: must be a finite number)"},
+        BadInput{"syntax", "simulation: {dt_s: 0.1\n",
+                 R"(^soarsim: error: s\.yaml:\d+:\d+: \(yaml\): syntax error)"},
+        BadInput{"missing_file", nullptr,
+                 R"(^soarsim: error: s\.yaml:1:1: \(file\): cannot read the file)"}),
+    [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(Cli, RunWritesItsFileAndPrintsJson) {
+  TempDir dir;
+  dir.write("s.yaml", "uavs: {count: 2, z_m: 900}\npois: {count: 4}\n");
+  const auto r = run_command(exe() + " run s.yaml --seed 3 --uavs 3 --json", dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"mission_complete", "elapsed_s", "pois_total", "pois_visited",
+                          "min_altitude_m", "wall_s", "seed", "uavs"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_EQ(j["uavs"], 3);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "results" / "runs" / "s.h5"));
+}
+
+TEST(Cli, RunPrintsAReadableSummary) {
+  TempDir dir;
+  dir.write("s.yaml", "uavs: {count: 1, z_m: 900}\npois: {count: 2}\n");
+  const auto r = run_command(exe() + " run s.yaml --out o.h5", dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("PoIs"), std::string::npos);
+  EXPECT_NE(r.out.find("o.h5"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "o.h5"));
+}
+
+TEST(Cli, ARuntimeFailureExitsOneAndWritesNothing) {
+  TempDir dir;
+  dir.write("s.yaml", "uavs: {count: 1, z_m: 900}\npois: {count: 2}\n");
+  dir.write("blocker", "a file where a folder should be");
+  const auto r = run_command(exe() + " run s.yaml --out blocker/o.h5", dir.path());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind("soarsim: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(test::line_count(r.err), 1);
+}
+
+}  // namespace
+}  // namespace soarsim

@@ -1,0 +1,172 @@
+#include "soarsim/sim/engine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace soarsim::sim {
+namespace {
+
+Scenario scenario(const std::string& text, ScenarioOverrides o = {}) {
+  return resolve_scenario(parse_scenario_text("engine_test.yaml", text), o);
+}
+
+const std::string kThreeUavs = R"(
+simulation: {seed: 5, duration_limit_s: 3000}
+uavs: {count: 3, z_m: 900}
+pois: {count: 15}
+)";
+
+bool same_tracks(const RunLog& a, const RunLog& b) {
+  if (a.tracks.size() != b.tracks.size()) return false;
+  for (std::size_t i = 0; i < a.tracks.size(); ++i) {
+    const UavTrack& x = a.tracks[i];
+    const UavTrack& y = b.tracks[i];
+    if (x.t_s != y.t_s || x.x_m != y.x_m || x.y_m != y.y_m || x.z_m != y.z_m ||
+        x.heading_rad != y.heading_rad || x.mode != y.mode || x.bank_rad != y.bank_rad) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool same_events(const RunLog& a, const RunLog& b) {
+  if (a.events.size() != b.events.size()) return false;
+  for (std::size_t t = 0; t < a.events.size(); ++t) {
+    const EventTable& x = a.events[t];
+    const EventTable& y = b.events[t];
+    if (x.name() != y.name() || x.rows() != y.rows()) return false;
+    for (std::size_t r = 0; r < x.rows(); ++r) {
+      for (std::size_t c = 0; c < x.columns().size(); ++c) {
+        if (x.at(r, c) != y.at(r, c)) return false;
+      }
+    }
+  }
+  return true;
+}
+
+TEST(Engine, SameScenarioAndSeedGiveIdenticalLogs) {
+  const RunResult a = Engine(scenario(kThreeUavs)).run();
+  const RunResult b = Engine(scenario(kThreeUavs)).run();
+  EXPECT_TRUE(same_tracks(a.log, b.log));
+  EXPECT_TRUE(same_events(a.log, b.log));
+  EXPECT_EQ(a.summary.elapsed_s, b.summary.elapsed_s);
+  EXPECT_EQ(a.summary.min_altitude_m, b.summary.min_altitude_m);
+}
+
+TEST(Engine, AnotherSeedWithRandomPoisDiffers) {
+  const RunResult a = Engine(scenario(kThreeUavs)).run();
+  const RunResult b = Engine(scenario(kThreeUavs, {.seed = 6})).run();
+  EXPECT_FALSE(same_tracks(a.log, b.log));
+  EXPECT_NE(a.summary.elapsed_s, b.summary.elapsed_s);
+}
+
+TEST(Engine, MissionEndsAtTheLastVisitWithEveryPoiVisitedOnce) {
+  const RunResult r = Engine(scenario(kThreeUavs)).run();
+  ASSERT_TRUE(r.summary.mission_complete);
+  EXPECT_EQ(r.summary.end_reason, "all_pois_visited");
+  EXPECT_EQ(r.summary.pois_visited, 15);
+  const EventTable& visits = r.log.table("poi_visited");
+  ASSERT_EQ(visits.rows(), 15u);
+  std::set<double> points;
+  double last = 0.0;
+  for (std::size_t i = 0; i < visits.rows(); ++i) {
+    points.insert(visits.at(i, visits.column("point")));
+    last = std::max(last, visits.at(i, visits.column("t_s")));
+  }
+  EXPECT_EQ(points.size(), 15u);
+  EXPECT_DOUBLE_EQ(r.summary.elapsed_s, last);
+  EXPECT_DOUBLE_EQ(r.summary.sim_time_s, last);
+  std::int64_t per_uav = 0;
+  for (const UavSummary& u : r.summary.per_uav) per_uav += u.pois_visited;
+  EXPECT_EQ(per_uav, 15);
+}
+
+TEST(Engine, UavBelowMinimumAltitudeFailsAndTheRunEnds) {
+  const RunResult r = Engine(scenario(R"(
+uavs: {list: [{x_m: 100, y_m: 100, z_m: 100}]}
+pois: {list: [{x_m: 1900, y_m: 1900}]}
+)")).run();
+  EXPECT_FALSE(r.summary.mission_complete);
+  EXPECT_EQ(r.summary.uavs_failed, 1);
+  EXPECT_EQ(r.summary.end_reason, "all_uavs_failed");
+  const EventTable& failed = r.log.table("uav_failed");
+  ASSERT_EQ(failed.rows(), 1u);
+  EXPECT_LT(failed.at(0, failed.column("z_m")), 80.0);
+  EXPECT_GT(failed.at(0, failed.column("z_m")), 79.0);
+  // 20 m of height at sin(0.08) per metre flown is about 250 m, 18 s.
+  EXPECT_NEAR(failed.at(0, failed.column("t_s")), 20.0 / 1.1102, 0.2);
+  EXPECT_EQ(r.log.tracks[0].mode.back(), static_cast<std::int8_t>(FlightMode::failed));
+  EXPECT_LT(r.summary.min_altitude_m, 80.0);
+}
+
+TEST(Engine, OneFailureMarksTheMissionFailedWhileOthersGoOn) {
+  const RunResult r = Engine(scenario(R"(
+uavs: {list: [{x_m: 100, y_m: 100, z_m: 90}, {x_m: 1000, y_m: 1000, z_m: 900}]}
+pois: {list: [{x_m: 1500, y_m: 1000}, {x_m: 500, y_m: 1500}]}
+)")).run();
+  EXPECT_EQ(r.summary.uavs_failed, 1);
+  EXPECT_EQ(r.summary.pois_visited, 2);
+  EXPECT_FALSE(r.summary.mission_complete);
+  EXPECT_EQ(r.summary.end_reason, "all_pois_visited");
+}
+
+TEST(Engine, StopsAtTheDurationLimit) {
+  const RunResult r = Engine(scenario(R"(
+simulation: {duration_limit_s: 30}
+uavs: {list: [{x_m: 100, y_m: 100, z_m: 900}]}
+pois: {list: [{x_m: 1900, y_m: 1900}]}
+)")).run();
+  EXPECT_EQ(r.summary.end_reason, "duration_limit");
+  EXPECT_EQ(r.summary.steps, 300);
+  EXPECT_NEAR(r.summary.sim_time_s, 30.0, 1e-9);
+}
+
+TEST(Engine, TracksAreLoggedAtTheLogPeriodAndAtTheEnd) {
+  const RunResult r = Engine(scenario(R"(
+simulation: {duration_limit_s: 10.3}
+uavs: {list: [{x_m: 100, y_m: 100, z_m: 900}]}
+pois: {list: [{x_m: 1900, y_m: 1900}]}
+output: {log_period_s: 0.5}
+)")).run();
+  const UavTrack& t = r.log.tracks[0];
+  ASSERT_EQ(t.size(), 22u);  // 0, 0.5, ..., 10.0, then the end at 10.3
+  EXPECT_DOUBLE_EQ(t.t_s[1], 0.5);
+  EXPECT_NEAR(t.t_s.back(), 10.3, 1e-9);
+}
+
+TEST(Engine, ProfileTimesEveryStageOfEveryTick) {
+  Engine engine(scenario(kThreeUavs));
+  for (int i = 0; i < 50; ++i) engine.step();
+  EXPECT_EQ(engine.profile().ticks, 50);
+  EXPECT_GT(engine.profile().seconds[static_cast<std::size_t>(Stage::integrate)], 0.0);
+  EXPECT_EQ(engine.tick(), 50);
+  EXPECT_NEAR(engine.time_s(), 5.0, 1e-12);
+}
+
+TEST(Schedule, PeriodAndOffsetInTicks) {
+  const Schedule s = Schedule::from_seconds(1.0, 0.3, 0.1);
+  EXPECT_EQ(s.period_ticks, 10);
+  EXPECT_EQ(s.offset_ticks, 3);
+  EXPECT_FALSE(s.due(0));
+  EXPECT_TRUE(s.due(3));
+  EXPECT_FALSE(s.due(4));
+  EXPECT_TRUE(s.due(13));
+  EXPECT_THROW(Schedule::from_seconds(0.15, 0.0, 0.1), std::invalid_argument);
+}
+
+TEST(Engine, StaggeredPlannersSpreadOverThePeriod) {
+  const RunResult r = Engine(scenario(R"(
+simulation: {duration_limit_s: 3}
+uavs: {count: 2}
+planner: {stagger: true}
+)")).run();
+  const EventTable& plans = r.log.table("flight_plan");
+  ASSERT_GE(plans.rows(), 2u);
+  // UAV 0 plans at t = 0, UAV 1 half a period later.
+  EXPECT_DOUBLE_EQ(plans.at(0, plans.column("t_s")), 0.0);
+  EXPECT_DOUBLE_EQ(plans.at(1, plans.column("t_s")), 0.5);
+}
+
+}  // namespace
+}  // namespace soarsim::sim

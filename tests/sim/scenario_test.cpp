@@ -1,0 +1,197 @@
+#include "soarsim/sim/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "support/temp_dir.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+/// The error that parsing text (and resolving it) raises; fails the test if none.
+ScenarioError error_of(const std::string& text, const ScenarioOverrides& overrides = {}) {
+  try {
+    resolve_scenario(parse_scenario_text("case.yaml", text), overrides);
+  } catch (const ScenarioError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return ScenarioError("", {}, "", "");
+}
+
+void expect_error(const std::string& text, const std::string& key, int line, int column,
+                  const std::string& message_part) {
+  const ScenarioError e = error_of(text);
+  EXPECT_EQ(e.file(), "case.yaml");
+  EXPECT_EQ(e.key(), key) << e.what();
+  EXPECT_EQ(e.mark().line, line) << e.what();
+  EXPECT_EQ(e.mark().column, column) << e.what();
+  EXPECT_NE(e.message().find(message_part), std::string::npos) << e.what();
+  // The one line the CLI prints after "soarsim: error: ".
+  EXPECT_EQ(std::string(e.what()), "case.yaml:" + std::to_string(line) + ":" +
+                                       std::to_string(column) + ": " + key + ": " + e.message());
+}
+
+TEST(Scenario, DefaultsAreThePapersTableI) {
+  const Scenario s = resolve_scenario(parse_scenario_text("d.yaml", "uavs: {count: 2}\n"), {});
+  EXPECT_DOUBLE_EQ(s.simulation.dt_s, 0.1);
+  EXPECT_DOUBLE_EQ(s.environment.cell_size_m, 10.0);
+  EXPECT_DOUBLE_EQ(s.glider.airspeed_mps, 13.89);
+  EXPECT_DOUBLE_EQ(s.glider.descent_angle_rad, 0.08);
+  EXPECT_DOUBLE_EQ(s.glider.climb_rate_mps, 1.9);
+  EXPECT_DOUBLE_EQ(s.glider.min_altitude_m, 80.0);
+  EXPECT_NEAR(s.glider.max_bank_rad, deg_to_rad(30.0), 1e-15);
+  EXPECT_DOUBLE_EQ(s.separation.horizontal_m, 50.0);
+  EXPECT_DOUBLE_EQ(s.separation.vertical_m, 25.0);
+  EXPECT_DOUBLE_EQ(s.separation.d_safety_m, 25.0);
+  EXPECT_DOUBLE_EQ(s.separation.t_visit_s, 5.0);
+  EXPECT_DOUBLE_EQ(s.planner.period_s, 1.0);
+  EXPECT_EQ(s.uav_starts.size(), 2u);
+  EXPECT_EQ(s.poi_positions.size(), 10u);
+}
+
+TEST(Scenario, ReadsEverySection) {
+  const std::string text = R"(simulation: {dt_s: 0.05, duration_limit_s: 100, seed: 99}
+environment: {width_m: 3000, height_m: 1000, cell_size_m: 20,
+              origin: {latitude_deg: 37.41, longitude_deg: -6.0, altitude_m: 10}}
+uavs:
+  airspeed_mps: 15
+  descent_angle_rad: 0.11
+  climb_rate_mps: 2
+  min_altitude_m: 50
+  max_bank_rad: 0.6
+  climb_model: physical
+  list:
+    - {x_m: 10, y_m: 20, z_m: 300, heading_rad: 7}
+    - {x_m: 30, y_m: 40}
+autopilot: {waypoint_radius_m: 20, orbit_radius_m: 45}
+pois: {list: [{x_m: 1, y_m: 2}, {x_m: 3, y_m: 4}], visit_radius_m: 25}
+separation: {horizontal_m: 60, vertical_m: 30, d_safety_m: 20, t_visit_s: 4}
+planner: {kind: nearest_first, period_s: 0.5, stagger: true}
+output: {log_period_s: 0.25}
+)";
+  const Scenario s = resolve_scenario(parse_scenario_text("all.yaml", text), {});
+  EXPECT_DOUBLE_EQ(s.simulation.dt_s, 0.05);
+  EXPECT_EQ(s.simulation.seed, 99u);
+  EXPECT_DOUBLE_EQ(s.environment.width_m, 3000.0);
+  ASSERT_TRUE(s.environment.origin.has_value());
+  EXPECT_DOUBLE_EQ(s.environment.origin->latitude_deg, 37.41);
+  EXPECT_EQ(s.glider.climb_model, ClimbModel::physical);
+  ASSERT_EQ(s.uav_starts.size(), 2u);
+  EXPECT_NEAR(s.uav_starts[0].heading_rad, 7.0 - kTwoPi, 1e-12);  // wrapped
+  EXPECT_DOUBLE_EQ(s.uav_starts[1].z_m, 500.0);                    // the section default
+  EXPECT_EQ(s.poi_positions.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.autopilot.orbit_radius_m, 45.0);
+  EXPECT_TRUE(s.planner.stagger);
+  EXPECT_DOUBLE_EQ(s.output.log_period_s, 0.25);
+  EXPECT_EQ(s.source_text, text);
+}
+
+TEST(Scenario, RandomPlacementFollowsTheSeed) {
+  const Scenario parsed = parse_scenario_text("r.yaml", "uavs: {count: 4}\npois: {count: 30}\n");
+  const Scenario a = resolve_scenario(parsed, {});
+  const Scenario b = resolve_scenario(parsed, {});
+  const Scenario c = resolve_scenario(parsed, {.seed = 2});
+  ASSERT_EQ(a.poi_positions.size(), 30u);
+  EXPECT_EQ(a.poi_positions, b.poi_positions);
+  EXPECT_NE(a.poi_positions, c.poi_positions);
+  for (const Vec2& p : a.poi_positions) {
+    EXPECT_GE(p.x(), 100.0);
+    EXPECT_LE(p.x(), 1900.0);
+  }
+  for (std::size_t i = 0; i < a.uav_starts.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_GE(std::hypot(a.uav_starts[i].x_m - a.uav_starts[j].x_m,
+                           a.uav_starts[i].y_m - a.uav_starts[j].y_m),
+                200.0);
+    }
+  }
+}
+
+TEST(Scenario, UavOverrideChangesTheCountOrTruncatesTheList) {
+  const Scenario counted =
+      resolve_scenario(parse_scenario_text("o.yaml", "uavs: {count: 2}\n"), {.uav_count = 5});
+  EXPECT_EQ(counted.uav_starts.size(), 5u);
+  const Scenario listed = resolve_scenario(
+      parse_scenario_text("o.yaml", "uavs: {list: [{x_m: 1, y_m: 1}, {x_m: 2, y_m: 2}]}\n"),
+      {.uav_count = 1});
+  EXPECT_EQ(listed.uav_starts.size(), 1u);
+}
+
+TEST(ScenarioErrors, UnknownKey) {
+  expect_error("simulation:\n  dt_s: 0.1\n  dtt: 3\n", "simulation.dtt", 3, 3, "unknown key");
+  expect_error("simulations: {}\n", "simulations", 1, 1, "unknown key");
+}
+
+TEST(ScenarioErrors, WrongType) {
+  expect_error("simulation: {dt_s: fast}\n", "simulation.dt_s", 1, 14, "expected a number");
+  expect_error("simulation: {dt_s: [1, 2]}\n", "simulation.dt_s", 1, 14, "expected a number");
+  expect_error("simulation: {dt_s: \"0.1\"}\n", "simulation.dt_s", 1, 14, "expected a number");
+  expect_error("uavs: {count: 2.5}\n", "uavs.count", 1, 8, "expected an integer");
+  expect_error("simulation: {seed: -1}\n", "simulation.seed", 1, 14, "non-negative integer");
+  expect_error("planner: {stagger: maybe}\n", "planner.stagger", 1, 11, "true or false");
+  expect_error("uavs: {climb_model: magic}\n", "uavs.climb_model", 1, 8, "unknown value");
+  expect_error("simulation: 3\n", "simulation", 1, 13, "expected a mapping");
+}
+
+TEST(ScenarioErrors, MissingRequiredValue) {
+  expect_error("uavs:\n  list:\n    - {x_m: 10}\n", "uavs.list[0]", 3, 7, "missing required value uavs.list[0].y_m");
+}
+
+TEST(ScenarioErrors, OutOfRange) {
+  expect_error("simulation: {dt_s: -0.1}\n", "simulation.dt_s", 1, 14, "must be > 0");
+  expect_error("uavs: {count: 0}\n", "uavs.count", 1, 8, "must be >= 1");
+  expect_error("uavs: {z_m: 50}\n", "uavs.z_m", 1, 8, "must be > 80");
+  expect_error("uavs:\n  list: [{x_m: 2500, y_m: 10}]\n", "uavs.list[0].x_m", 2, 11, "outside the environment");
+  expect_error("autopilot: {orbit_radius_m: 20}\n", "autopilot.orbit_radius_m", 1, 13, "must be >=");
+}
+
+TEST(ScenarioErrors, NotFinite) {
+  expect_error("simulation: {duration_limit_s: .inf}\n", "simulation.duration_limit_s", 1, 14, "finite");
+  expect_error("uavs: {airspeed_mps: .nan}\n", "uavs.airspeed_mps", 1, 8, "finite");
+  expect_error("uavs: {airspeed_mps: 1e999}\n", "uavs.airspeed_mps", 1, 8, "finite");
+}
+
+TEST(ScenarioErrors, YamlSyntax) {
+  const ScenarioError e = error_of("simulation: {dt_s: 0.1\nuavs: [\n");
+  EXPECT_EQ(e.key(), "(yaml)");
+  EXPECT_GE(e.mark().line, 1);
+  EXPECT_NE(e.message().find("syntax error"), std::string::npos);
+}
+
+TEST(ScenarioErrors, DuplicateKey) {
+  expect_error("simulation:\n  dt_s: 0.1\n  dt_s: 0.2\n", "simulation.dt_s", 3, 3, "duplicate key");
+}
+
+TEST(ScenarioErrors, InconsistentValues) {
+  expect_error("uavs: {count: 2, list: [{x_m: 1, y_m: 1}]}\n", "uavs.list", 1, 18, "either");
+  expect_error("output: {log_period_s: 0.15}\n", "output.log_period_s", 1, 10, "whole number");
+  expect_error("simulation: {dt_s: 0.3}\n", "planner", 1, 1, "whole number");
+  expect_error("", "(document)", 1, 1, "empty");
+}
+
+TEST(ScenarioErrors, ImpossiblePlacementIsReportedNotLooped) {
+  expect_error("uavs:\n  count: 200\n  min_spacing_m: 400\n", "uavs.min_spacing_m", 3, 3,
+               "cannot place 200 UAVs");
+}
+
+TEST(ScenarioErrors, UavOverrideBeyondTheList) {
+  const ScenarioError e =
+      error_of("uavs:\n  list: [{x_m: 1, y_m: 1}]\n", ScenarioOverrides{.uav_count = 3});
+  EXPECT_EQ(e.key(), "--uavs");
+  EXPECT_EQ(e.mark().line, 2);
+}
+
+TEST(ScenarioErrors, MissingFile) {
+  try {
+    load_scenario("/nonexistent/soarsim.yaml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.key(), "(file)");
+    EXPECT_NE(e.message().find("No such file"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace soarsim::sim

@@ -1,0 +1,1 @@
+# thermals: the atmosphere and what a glider can learn about it.

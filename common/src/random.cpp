@@ -13,15 +13,58 @@ constexpr double to_unit(std::uint64_t bits) {
   return static_cast<double>(bits >> 11) * 0x1.0p-53;
 }
 
-// Marsaglia's polar method over any source of uniforms on [0, 1).
-template <class Uniform>
-double polar_normal(Uniform&& uniform01) {
-  for (;;) {
-    const double u = 2.0 * uniform01() - 1.0;
-    const double v = 2.0 * uniform01() - 1.0;
-    const double s = u * u + v * v;
-    if (s > 0.0 && s < 1.0) return u * std::sqrt(-2.0 * std::log(s) / s);
+// The ziggurat of Marsaglia and Tsang (2000), 256 layers, in the form given by
+// Doornik (2005, "An improved ziggurat method"). Tables are built once from
+// exp/log; draws take one uniform and one layer index on the fast path (98.8 %).
+struct Ziggurat {
+  static constexpr int kLayers = 256;
+  static constexpr double kR = 3.6541528853610088;      // start of the tail
+  static constexpr double kArea = 0.00492867323399;     // area of each layer
+  double x[kLayers + 1];
+  double ratio[kLayers];
+
+  Ziggurat() {
+    double f = std::exp(-0.5 * kR * kR);
+    x[0] = kArea / f;
+    x[1] = kR;
+    for (int i = 2; i < kLayers; ++i) {
+      x[i] = std::sqrt(-2.0 * std::log(kArea / x[i - 1] + f));
+      f = std::exp(-0.5 * x[i] * x[i]);
+    }
+    x[kLayers] = 0.0;
+    for (int i = 0; i < kLayers; ++i) ratio[i] = x[i + 1] / x[i];
   }
+
+  // bits() yields independent uniform 64-bit words.
+  template <class Bits>
+  double draw(Bits&& bits) const {
+    for (;;) {
+      const std::uint64_t b = bits();
+      const int layer = static_cast<int>(b & 0xff);
+      const double u = 2.0 * to_unit(b) - 1.0;  // the top 53 bits, on [-1, 1)
+      if (std::abs(u) < ratio[layer]) return u * x[layer];
+      if (layer == 0) return tail(bits, u < 0.0);
+      const double xx = u * x[layer];
+      const double f0 = std::exp(-0.5 * (x[layer] * x[layer] - xx * xx));
+      const double f1 = std::exp(-0.5 * (x[layer + 1] * x[layer + 1] - xx * xx));
+      if (f1 + to_unit(bits()) * (f0 - f1) < 1.0) return xx;
+    }
+  }
+
+  template <class Bits>
+  static double tail(Bits&& bits, bool negative) {
+    for (;;) {
+      // 1 - to_unit(.) is on (0, 1]: the logarithms are finite.
+      const double a = -std::log(1.0 - to_unit(bits())) / kR;
+      const double b = -std::log(1.0 - to_unit(bits()));
+      if (2.0 * b > a * a) return negative ? -(kR + a) : kR + a;
+    }
+  }
+};
+
+const Ziggurat& ziggurat() {
+  static const Ziggurat table;
+  return table;
 }
 
 std::uint64_t counter_hash(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c,
@@ -66,7 +109,7 @@ std::uint64_t RandomStream::uniform_index(std::uint64_t n) {
 }
 
 double RandomStream::normal() {
-  return polar_normal([this] { return uniform01(); });
+  return ziggurat().draw([this] { return next_u64(); });
 }
 
 double hashed_uniform01(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
@@ -75,7 +118,7 @@ double hashed_uniform01(StreamKey key, std::uint64_t a, std::uint64_t b, std::ui
 
 double hashed_normal(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
   std::uint64_t draw = 0;
-  return polar_normal([&] { return to_unit(counter_hash(key, a, b, c, draw++)); });
+  return ziggurat().draw([&] { return counter_hash(key, a, b, c, draw++); });
 }
 
 }  // namespace soarsim

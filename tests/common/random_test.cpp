@@ -73,6 +73,23 @@ TEST(RandomStream, NormalHasUnitVarianceAndZeroMean) {
   EXPECT_NEAR(std, 0.3, 0.003);
 }
 
+TEST(RandomStream, NormalTailsMatchTheGaussian) {
+  // Exercises the ziggurat's wedges and tail: P(|X| > 2) = 4.55 %, P(|X| > 3.5) = 0.0465 %.
+  RandomStream r(4, "tails");
+  constexpr int n = 2000000;
+  int beyond2 = 0, beyond35 = 0;
+  double sum4 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double x = r.normal();
+    beyond2 += std::abs(x) > 2.0;
+    beyond35 += std::abs(x) > 3.5;
+    sum4 += x * x * x * x;
+  }
+  EXPECT_NEAR(beyond2 / double(n), 0.0455, 0.0006);
+  EXPECT_NEAR(beyond35 / double(n), 0.000465, 0.00005);
+  EXPECT_NEAR(sum4 / n, 3.0, 0.03);  // kurtosis of the normal
+}
+
 TEST(RandomStream, BernoulliMatchesItsProbability) {
   RandomStream r(5, "coin");
   int hits = 0;

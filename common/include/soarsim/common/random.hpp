@@ -58,7 +58,7 @@ class RandomStream {
   double uniform(double lo, double hi);
   /// Uniform integer on [0, n). @pre n > 0.
   std::uint64_t uniform_index(std::uint64_t n);
-  /// Standard normal (Marsaglia polar method).
+  /// Standard normal (256-layer ziggurat, Marsaglia and Tsang 2000).
   double normal();
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
   /// True with probability p (p <= 0: never; p >= 1: always).
@@ -71,7 +71,7 @@ class RandomStream {
 /// Uniform on [0, 1) from the counters alone: the same arguments, the same value.
 double hashed_uniform01(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c);
 
-/// Standard normal from the counters alone: the same arguments, the same value.
+/// Standard normal (ziggurat) from the counters alone: the same arguments, the same value.
 double hashed_normal(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c);
 
 }  // namespace soarsim

@@ -4,4 +4,4 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     src/flight_plan.cpp
     src/nearest_first.cpp
-  PUBLIC_DEPS soarsim::common)
+  PUBLIC_DEPS soarsim::thermals soarsim::common)

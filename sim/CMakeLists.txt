@@ -13,11 +13,12 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/scenario_error.cpp
     src/summary.cpp
     src/yaml_reader.cpp
-  PUBLIC_DEPS soarsim::planner soarsim::common nlohmann_json::nlohmann_json
+  PUBLIC_DEPS soarsim::planner soarsim::thermals_truth soarsim::common nlohmann_json::nlohmann_json
   PRIVATE_DEPS SUNDIALS::arkode SUNDIALS::nvecserial yaml-cpp hdf5::hdf5)
 
 add_executable(soarsim
   app/main.cpp
+  app/field_command.cpp
   app/run_command.cpp)
 target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::options CLI11::CLI11)
 # The executable is build/soarsim.

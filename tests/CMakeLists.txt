@@ -19,6 +19,10 @@ soarsim_add_test(NAME common_tests
   SOURCES common/random_test.cpp common/angles_test.cpp
   LIBS soarsim::common)
 
+soarsim_add_test(NAME thermals_tests
+  SOURCES thermals/updraft_test.cpp thermals/truth/field_test.cpp thermals/truth/generator_test.cpp
+  LIBS soarsim::thermals_truth)
+
 soarsim_add_test(NAME planner_tests
   SOURCES planner/nearest_first_test.cpp
   LIBS soarsim::planner)
@@ -27,6 +31,7 @@ soarsim_add_test(NAME sim_tests
   SOURCES
     sim/glider_test.cpp
     sim/glider_integrator_test.cpp
+    sim/field_air_test.cpp
     sim/autopilot_test.cpp
     sim/scenario_test.cpp
     sim/engine_test.cpp
@@ -35,6 +40,8 @@ soarsim_add_test(NAME sim_tests
     support/temp_dir.cpp
   LIBS soarsim::sim hdf5::hdf5)
 add_dependencies(sim_tests soarsim)
+
+add_subdirectory(architecture)
 
 # cmake --install, then find_package(soarsim) from another project.
 add_test(NAME Install.FindPackageFromAnotherProject

@@ -9,19 +9,16 @@ __extension__ typedef unsigned __int128 uint128;
 
 constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
-constexpr double to_unit(std::uint64_t bits) {
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;
-}
+using detail::counter_hash;
+using detail::to_unit;
 
 // The ziggurat of Marsaglia and Tsang (2000), 256 layers, in the form given by
 // Doornik (2005, "An improved ziggurat method"). Tables are built once from
 // exp/log; draws take one uniform and one layer index on the fast path (98.8 %).
-struct Ziggurat {
+struct Ziggurat : detail::ZigguratLayers {
   static constexpr int kLayers = 256;
   static constexpr double kR = 3.6541528853610088;      // start of the tail
   static constexpr double kArea = 0.00492867323399;     // area of each layer
-  double x[kLayers + 1];
-  double ratio[kLayers];
 
   Ziggurat() {
     double f = std::exp(-0.5 * kR * kR);
@@ -67,11 +64,6 @@ const Ziggurat& ziggurat() {
   return table;
 }
 
-std::uint64_t counter_hash(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c,
-                           std::uint64_t draw) {
-  return mix64(mix64(mix64(mix64(key.value ^ a) ^ b) ^ c) ^ draw);
-}
-
 }  // namespace
 
 RandomStream::RandomStream(StreamKey key) {
@@ -112,13 +104,15 @@ double RandomStream::normal() {
   return ziggurat().draw([this] { return next_u64(); });
 }
 
-double hashed_uniform01(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-  return to_unit(counter_hash(key, a, b, c, 0));
-}
+namespace detail {
 
-double hashed_normal(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+const ZigguratLayers& build_ziggurat_layers() { return ziggurat(); }
+
+double hashed_normal_full(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
   std::uint64_t draw = 0;
   return ziggurat().draw([&] { return counter_hash(key, a, b, c, draw++); });
 }
+
+}  // namespace detail
 
 }  // namespace soarsim

@@ -12,6 +12,7 @@ namespace soarsim::app {
 using Command = std::function<int()>;
 
 Command add_run_command(CLI::App& app);
+Command add_field_command(CLI::App& app);
 
 /// Exit statuses.
 inline constexpr int kExitOk = 0;

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     commands[app.get_subcommands({}).back()] = std::move(run);
   };
   add(&app::add_run_command);
+  add(&app::add_field_command);
 
   try {
     app.parse(argc, argv);

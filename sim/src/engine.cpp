@@ -8,6 +8,7 @@
 
 #include "cycle_clock.hpp"
 #include "soarsim/planner/nearest_first.hpp"
+#include "soarsim/sim/field_air.hpp"
 
 namespace soarsim::sim {
 namespace {
@@ -39,6 +40,21 @@ std::vector<EventTable> make_event_tables() {
                                                  {"x_m", Type::f64},
                                                  {"y_m", Type::f64},
                                                  {"z_m", Type::f64}});
+  t.emplace_back("thermal_born", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                 {"thermal", Type::i64},
+                                                                 {"x_m", Type::f64},
+                                                                 {"y_m", Type::f64},
+                                                                 {"peak_mps", Type::f64},
+                                                                 {"radius_m", Type::f64},
+                                                                 {"max_altitude_m", Type::f64},
+                                                                 {"drift_x_mps", Type::f64},
+                                                                 {"drift_y_mps", Type::f64},
+                                                                 {"lifetime_s", Type::f64}});
+  t.emplace_back("thermal_died", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                 {"thermal", Type::i64},
+                                                                 {"x_m", Type::f64},
+                                                                 {"y_m", Type::f64}});
+  t.emplace_back("thermal_birth_skipped", std::vector<EventTable::Column>{{"t_s", Type::f64}});
   t.emplace_back("flight_plan", std::vector<EventTable::Column>{{"t_s", Type::f64},
                                                                 {"uav", Type::i64},
                                                                 {"plan", Type::i64},
@@ -56,8 +72,6 @@ std::vector<EventTable> make_event_tables() {
                                                  {"thermal", Type::i64}});
   return t;
 }
-
-std::unique_ptr<AirSource> make_air(const Scenario&) { return std::make_unique<StillAir>(); }
 
 /// Two plans fly to the same targets in the same order.
 bool same_targets(const planner::FlightPlan& a, const planner::FlightPlan& b) {
@@ -89,7 +103,8 @@ std::string_view to_string(Stage stage) {
 Engine::Engine(Scenario scenario)
     : scenario_(std::move(scenario)),
       clock_(std::make_unique<CycleClock>()),
-      air_(make_air(scenario_)),
+      field_(scenario_.thermals.field, scenario_.initial_thermals, scenario_.simulation.seed),
+      air_(std::make_unique<FieldAir>(field_)),
       integrator_(scenario_.glider,
                   scenario_.uav_starts.empty() ? 1 : scenario_.uav_starts.size(),
                   scenario_.simulation.dt_s) {
@@ -139,6 +154,7 @@ Engine::Engine(Scenario scenario)
   log_.tracks.resize(n);
   log_.events = make_event_tables();
   for (std::size_t i = 0; i < n; ++i) record_track_sample(i);
+  record_thermal_tracks();
 }
 
 Engine::~Engine() = default;
@@ -182,6 +198,7 @@ RunResult Engine::run() {
   result.summary = summarize(wall_s);
   result.log = std::move(log_);
   result.points = points_;
+  result.thermals = field_.ever_lived();
   result.profile = profile();
   return result;
 }
@@ -248,8 +265,9 @@ void Engine::control() {
   }
 }
 
-// 6. integrate: one fixed step of every glider against the true air.
+// 6. integrate: the true field comes to t_k, then every glider takes one step in it.
 void Engine::integrate() {
+  record_field_events(field_.advance_to(time_s()));
   previous_ = gliders_;
   integrator_.step(time_s(), gliders_, commands_, *air_);
   ++tick_;
@@ -311,12 +329,45 @@ void Engine::account() {
   }
 }
 
-// 8. log: UAV tracks at the log period, and everyone's last state at the end.
+// 8. log: UAV tracks and true thermal centres at the log period, and at the end.
 void Engine::log_tracks() {
   const bool due = log_schedule_.due(tick_);
   for (std::size_t i = 0; i < gliders_.size(); ++i) {
     if (failed_[i]) continue;
     if (due || finished_) record_track_sample(i);
+  }
+  if (due || finished_) record_thermal_tracks();
+}
+
+void Engine::record_thermal_tracks() {
+  const double t = time_s();
+  for (const thermals::truth::Thermal& th : field_.living()) {
+    if (!th.alive_at(t)) continue;
+    const Vec2 c = th.centre_at(t);
+    log_.thermal_track.append(
+        {t, static_cast<double>(th.id.value()), c.x(), c.y(), field_.peak_at(th, t)});
+  }
+}
+
+void Engine::record_field_events(const std::vector<thermals::truth::FieldEvent>& events) {
+  using Kind = thermals::truth::FieldEvent::Kind;
+  for (const thermals::truth::FieldEvent& e : events) {
+    const thermals::truth::Thermal& th = e.thermal;
+    const Vec2 c = th.centre_at(e.t_s);
+    switch (e.kind) {
+      case Kind::born:
+        log_.table("thermal_born")
+            .append({e.t_s, static_cast<double>(th.id.value()), c.x(), c.y(), th.peak_mps,
+                     th.radius_m, th.max_altitude_m, th.drift_mps.x(), th.drift_mps.y(),
+                     th.lifetime_s});
+        break;
+      case Kind::died:
+        log_.table("thermal_died").append({e.t_s, static_cast<double>(th.id.value()), c.x(), c.y()});
+        break;
+      case Kind::birth_skipped:
+        log_.table("thermal_birth_skipped").append({e.t_s});
+        break;
+    }
   }
 }
 

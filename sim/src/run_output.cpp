@@ -70,20 +70,64 @@ void write_pois(h5::Group& root, const std::vector<planner::MissionPoint>& point
   pois.write("visitor", visitor);
 }
 
+std::vector<double> table_values(const EventTable& table) {
+  std::vector<double> values;
+  values.reserve(table.rows() * table.columns().size());
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    for (std::size_t c = 0; c < table.columns().size(); ++c) values.push_back(table.at(r, c));
+  }
+  return values;
+}
+
+std::vector<h5::Group::Field> table_fields(const EventTable& table) {
+  std::vector<h5::Group::Field> fields;
+  for (const EventTable::Column& c : table.columns()) {
+    fields.push_back({c.name, c.type == EventTable::Type::i64});
+  }
+  return fields;
+}
+
 void write_events(h5::Group& root, const RunLog& log) {
   const h5::Group events = root.group("events");
   for (const EventTable& table : log.events) {
-    std::vector<h5::Group::Field> fields;
-    for (const EventTable::Column& c : table.columns()) {
-      fields.push_back({c.name, c.type == EventTable::Type::i64});
-    }
-    std::vector<double> values;
-    values.reserve(table.rows() * table.columns().size());
-    for (std::size_t r = 0; r < table.rows(); ++r) {
-      for (std::size_t c = 0; c < table.columns().size(); ++c) values.push_back(table.at(r, c));
-    }
-    events.write_table(table.name(), fields, values);
+    events.write_table(table.name(), table_fields(table), table_values(table));
   }
+}
+
+// One row per thermal: where it is and how strong at t_s (or at its birth when
+// at_birth), and its fixed parameters.
+void write_thermal_table(const h5::Group& group, const std::string& name,
+                         const std::vector<thermals::truth::Thermal>& thermals,
+                         const thermals::truth::ThermalField* field, double t_s) {
+  std::vector<double> rows;
+  for (const thermals::truth::Thermal& th : thermals) {
+    const double t = field != nullptr ? t_s : th.birth_s;
+    const Vec2 c = th.centre_at(t);
+    const double peak = field != nullptr ? field->peak_at(th, t) : th.peak_mps;
+    rows.insert(rows.end(), {static_cast<double>(th.id.value()), c.x(), c.y(), peak, th.radius_m,
+                             th.max_altitude_m, th.drift_mps.x(), th.drift_mps.y(), th.birth_s,
+                             th.lifetime_s});
+  }
+  group.write_table(name,
+                    {{"id", true},
+                     {"x_m", false},
+                     {"y_m", false},
+                     {"peak_mps", false},
+                     {"radius_m", false},
+                     {"max_altitude_m", false},
+                     {"drift_x_mps", false},
+                     {"drift_y_mps", false},
+                     {"birth_s", false},
+                     {"lifetime_s", false}},
+                    rows);
+}
+
+void write_thermals(h5::Group& root, const RunResult& result) {
+  const h5::Group g = root.group("thermals");
+  // /thermals/all: every thermal that lived, at its birth.
+  write_thermal_table(g, "all", result.thermals, nullptr, 0.0);
+  g.write_table("track", table_fields(result.log.thermal_track),
+                table_values(result.log.thermal_track));
 }
 
 void write_summary(h5::Group& root, const RunSummary& s) {
@@ -156,8 +200,32 @@ void write_run_file(const std::string& path, const Scenario& scenario, const Run
     write_tracks(root, result.log);
     write_pois(root, result.points);
     write_events(root, result.log);
+    write_thermals(root, result);
     write_summary(root, result.summary);
     write_profile(root, result.profile);
+    file.close();
+  });
+}
+
+void write_field_file(const std::string& path, const Scenario& scenario,
+                      const thermals::truth::ThermalField& field, double t_s, double z_m) {
+  const thermals::truth::WindMap map = field.wind_map(t_s, z_m);
+  std::vector<thermals::truth::Thermal> alive;
+  for (const thermals::truth::Thermal& th : field.living()) {
+    if (th.alive_at(t_s)) alive.push_back(th);
+  }
+  write_atomically(path, [&](const std::string& temporary) {
+    h5::File file(temporary);
+    h5::Group& root = file.root();
+    write_meta(root, scenario);
+    const h5::Group wind = root.group("wind_map");
+    wind.write_matrix("w", map.w_mps, map.ny, map.nx);
+    wind.write("x_m", map.x_m);
+    wind.write("y_m", map.y_m);
+    wind.attribute("t_s", t_s);
+    wind.attribute("z_m", z_m);
+    wind.attribute("layout", std::string("w[j][i] at (x_m[i], y_m[j]), m/s, cell centres"));
+    write_thermal_table(root.group("thermals"), "truth", alive, &field, t_s);
     file.close();
   });
 }

@@ -160,6 +160,73 @@ void read_planner(Map m, double dt_s, PlannerConfig& p) {
   m.finish();
 }
 
+void read_thermals(Map m, const EnvironmentParams& env, ThermalsSpec& spec) {
+  using namespace thermals::truth;
+  FieldParams& f = spec.field;
+  f.area.width_m = env.width_m;
+  f.area.height_m = env.height_m;
+  f.area.cell_size_m = env.cell_size_m;
+  bool still_air = false;
+  m.read("still_air", still_air);
+  if (still_air) {
+    spec.generator.count = 0;
+    f.noise_std_mps = 0.0;
+    f.birth_probability = 0.0;
+  }
+  m.read_enum("model", f.model, {{"paper", UpdraftModel::paper}, {"allen", UpdraftModel::allen}});
+  m.read_enum("decay", f.decay,
+              {{"linear", thermals::DecayProfile::linear},
+               {"constant", thermals::DecayProfile::constant},
+               {"half_sine", thermals::DecayProfile::half_sine}});
+  m.read("count", spec.generator.count, Bounds::closed(0, 10000));
+  m.read("lifetime_s", f.draw.lifetime_s, Bounds::open_closed(0.0, 1e7));
+  m.read_range("initial_age_s", spec.generator.initial_age_s.min, spec.generator.initial_age_s.max,
+               Bounds::closed(0.0, 1e7));
+  if (spec.generator.initial_age_s.max >= f.draw.lifetime_s) {
+    m.fail("initial_age_s", "must be below lifetime_s (" + std::to_string(f.draw.lifetime_s) +
+                                ") or the thermals are dead at the start");
+  }
+  m.read_range("radius_m", f.draw.radius_m.min, f.draw.radius_m.max, Bounds::open_closed(0.0, 1e4));
+  m.read_range("peak_mps", f.draw.peak_mps.min, f.draw.peak_mps.max, Bounds::closed(0.0, 50.0));
+  m.read_range("max_altitude_m", f.draw.max_altitude_m.min, f.draw.max_altitude_m.max,
+               Bounds::open_closed(0.0, 2e4));
+  m.read("drift_speed_mps", f.draw.drift_speed_mps, Bounds::closed(0.0, 50.0));
+  double heading = 0.0;
+  if (m.read("drift_heading_rad", heading)) f.draw.drift_heading_rad = heading;
+  m.read("noise_std_mps", f.noise_std_mps, Bounds::closed(0.0, 50.0));
+  m.read("noise_period_s", f.noise_period_s, Bounds::closed(0.0, 1e7));
+  m.read("birth_probability", f.birth_probability, Bounds::closed(0.0, 1.0));
+  m.read("birth_period_s", f.birth_period_s, Bounds::open_closed(0.0, 1e5));
+  m.read("min_separation_m", f.min_separation_m, Bounds::closed(0.0, 1e6));
+  m.read("margin_m", f.area.margin_m, Bounds::closed(0.0, 1e6));
+  if (2.0 * f.area.margin_m >= std::min(env.width_m, env.height_m)) {
+    m.fail("margin_m", "leaves no room in the environment for the thermals");
+  }
+  m.read_enum("environmental_sink", f.sink,
+              {{"none", EnvironmentalSink::none},
+               {"mass_balance", EnvironmentalSink::mass_balance},
+               {"constant", EnvironmentalSink::constant}});
+  m.read("environmental_sink_mps", f.sink_mps, Bounds::closed(-20.0, 0.0));
+  m.sequence("list", [&](const YAML::Node& node, const std::string& path, SourceMark where) {
+    Map item(m.document(), node, path, where);
+    Thermal t;
+    t.id = ThermalId{static_cast<std::int64_t>(spec.list.size())};
+    item.require("x_m", t.centre_at_birth_m.x());
+    item.require("y_m", t.centre_at_birth_m.y());
+    item.require("peak_mps", t.peak_mps, Bounds::closed(0.0, 50.0));
+    item.require("radius_m", t.radius_m, Bounds::open_closed(0.0, 1e4));
+    item.require("max_altitude_m", t.max_altitude_m, Bounds::open_closed(0.0, 2e4));
+    item.require("lifetime_s", t.lifetime_s, Bounds::open_closed(0.0, 1e7));
+    item.read("drift_x_mps", t.drift_mps.x(), Bounds::closed(-50.0, 50.0));
+    item.read("drift_y_mps", t.drift_mps.y(), Bounds::closed(-50.0, 50.0));
+    item.read("birth_s", t.birth_s, Bounds::closed(-1e7, 1e7));
+    if (t.death_s() <= 0.0) item.fail("lifetime_s", "the thermal is dead before the start");
+    item.finish();
+    spec.list.push_back(t);
+  });
+  m.finish();
+}
+
 void read_output(Map m, double dt_s, OutputParams& p) {
   if (m.read("log_period_s", p.log_period_s, Bounds::open_closed(0.0, 3600.0))) {
     require_multiple_of_dt(m, "log_period_s", p.log_period_s, dt_s, false);
@@ -221,6 +288,24 @@ std::vector<Vec2> place_pois(const Scenario& s) {
   return pois;
 }
 
+std::vector<thermals::truth::Thermal> generate_field_thermals(const Scenario& s) {
+  using namespace thermals::truth;
+  std::vector<Thermal> all = s.thermals.list;
+  IdSource<ThermalId> ids;
+  for (std::size_t i = 0; i < all.size(); ++i) ids.next();
+  RandomStream rng(s.simulation.seed, "thermals.generator");
+  try {
+    const std::vector<Thermal> made =
+        generate_thermals(s.thermals.field, s.thermals.generator, all, rng, ids);
+    all.insert(all.end(), made.begin(), made.end());
+  } catch (const GenerationError& e) {
+    s.fail(s.marks.count("thermals.min_separation_m") ? "thermals.min_separation_m"
+                                                       : "thermals.count",
+           e.what());
+  }
+  return all;
+}
+
 }  // namespace
 
 SourceMark Scenario::mark_of(const std::string& key) const {
@@ -255,7 +340,7 @@ Scenario parse_scenario_text(const std::string& file, const std::string& text) {
   read_pois(root.map("pois"), s.environment, s.pois);
   read_separation(root.map("separation"), s.separation);
   read_planner(root.map("planner"), s.simulation.dt_s, s.planner);
-  root.map("thermals").finish();
+  read_thermals(root.map("thermals"), s.environment, s.thermals);
   read_output(root.map("output"), s.simulation.dt_s, s.output);
   check_defaults_fit_dt(s, root);
   root.finish();
@@ -287,6 +372,7 @@ Scenario resolve_scenario(Scenario s, const ScenarioOverrides& overrides) {
   }
   s.uav_starts = s.uavs.list.empty() ? place_uavs(s) : s.uavs.list;
   s.poi_positions = s.pois.list.empty() ? place_pois(s) : s.pois.list;
+  s.initial_thermals = generate_field_thermals(s);
   return s;
 }
 

@@ -177,6 +177,40 @@ bool Map::read(std::string_view key, double& out, Bounds bounds) {
   return true;
 }
 
+bool Map::read_range(std::string_view key, double& min, double& max, Bounds bounds) {
+  const YAML::Node* value = consume(key);
+  if (value == nullptr) return false;
+  if (value->IsScalar()) {
+    double v = 0.0;
+    read(key, v, bounds);
+    min = max = v;
+    return true;
+  }
+  if (!value->IsSequence() || value->size() != 2) {
+    fail(key, "expected a number or a list [min, max], got " + describe(*value));
+  }
+  double bound[2] = {0.0, 0.0};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const YAML::Node item = (*value)[i];
+    const std::string text = item.IsScalar() ? item.Scalar() : std::string();
+    const char* first = text.data();
+    const char* last = text.data() + text.size();
+    if (first != last && *first == '+') ++first;
+    const auto [ptr, ec] = std::from_chars(first, last, bound[i]);
+    if (!item.IsScalar() || !is_plain(item) || ec != std::errc() || ptr != last || first == last) {
+      fail(key, "expected a list [min, max] of numbers, got " + describe(item) + " in it");
+    }
+    if (!std::isfinite(bound[i]) || is_yaml_non_finite(text)) {
+      fail(key, "must be finite numbers (got " + text + ")");
+    }
+    check_number(key, bound[i], bounds);
+  }
+  if (bound[0] > bound[1]) fail(key, "min is above max in [min, max]");
+  min = bound[0];
+  max = bound[1];
+  return true;
+}
+
 bool Map::read(std::string_view key, int& out, Bounds bounds) {
   const YAML::Node* value = consume(key);
   if (value == nullptr) return false;

@@ -70,6 +70,8 @@ class Map {
   bool read(std::string_view key, std::uint64_t& out);
   bool read(std::string_view key, bool& out);
   bool read(std::string_view key, std::string& out);
+  /// A range: a number (min = max) or a list [min, max] with min <= max, both in bounds.
+  bool read_range(std::string_view key, double& min, double& max, Bounds bounds = Bounds::any());
   /// An enumerated value: the key's text must be one of choices' names.
   template <class Enum>
   bool read_enum(std::string_view key, Enum& out,

@@ -124,5 +124,24 @@ TEST(HashedVariates, NormalOverManyCellsIsStandard) {
   EXPECT_NEAR(std::sqrt(sum2 / count), 1.0, 0.01);
 }
 
+TEST(HashedVariates, NeighbouringCountersAreUncorrelated) {
+  // Adjacent cells and adjacent epochs: correlation within 3 standard errors of 0.
+  const StreamKey key = stream_key(9, "noise");
+  constexpr int n = 300;
+  double sx = 0.0, sy = 0.0, se = 0.0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double v = hashed_normal(key, i, j, 7);
+      sx += v * hashed_normal(key, i + 1, j, 7);
+      sy += v * hashed_normal(key, i, j + 1, 7);
+      se += v * hashed_normal(key, i, j, 8);
+    }
+  }
+  const double count = n * n;
+  EXPECT_NEAR(sx / count, 0.0, 3.0 / n);
+  EXPECT_NEAR(sy / count, 0.0, 3.0 / n);
+  EXPECT_NEAR(se / count, 0.0, 3.0 / n);
+}
+
 }  // namespace
 }  // namespace soarsim

@@ -108,6 +108,33 @@ TEST(Cli, RunPrintsAReadableSummary) {
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "o.h5"));
 }
 
+TEST(Cli, FieldWritesTheWindMapAndTheTruth) {
+  TempDir dir;
+  dir.write("s.yaml", "thermals: {count: 5, birth_probability: 0}\n");
+  const auto r = run_command(exe() + " field s.yaml --time 600 --out f.h5", dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("5 thermals alive"), std::string::npos) << r.out;
+  const auto dump = run_command("h5ls -r f.h5", dir.path());
+  if (dump.status == 0) {
+    EXPECT_NE(dump.out.find("/wind_map/w              Dataset {200, 200}"), std::string::npos)
+        << dump.out;
+    EXPECT_NE(dump.out.find("/thermals/truth"), std::string::npos);
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "f.h5"));
+}
+
+TEST(Cli, FieldBadInputExitsTwo) {
+  TempDir dir;
+  dir.write("s.yaml", "thermals: {birth_probability: 2}\n");
+  const auto r = run_command(exe() + " field s.yaml --time 10 --out f.h5", dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "soarsim: error: s.yaml:1:12: thermals.birth_probability: must be <= 1 (got 2)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "f.h5"));
+  EXPECT_EQ(run_command(exe() + " field s.yaml", dir.path()).status, 2);  // --time is required
+  EXPECT_EQ(run_command(exe() + " field s.yaml --time -5", dir.path()).status, 2);
+}
+
 TEST(Cli, ARuntimeFailureExitsOneAndWritesNothing) {
   TempDir dir;
   dir.write("s.yaml", "uavs: {count: 1, z_m: 900}\npois: {count: 2}\n");

@@ -84,6 +84,7 @@ TEST(Engine, MissionEndsAtTheLastVisitWithEveryPoiVisitedOnce) {
 
 TEST(Engine, UavBelowMinimumAltitudeFailsAndTheRunEnds) {
   const RunResult r = Engine(scenario(R"(
+thermals: {still_air: true}
 uavs: {list: [{x_m: 100, y_m: 100, z_m: 100}]}
 pois: {list: [{x_m: 1900, y_m: 1900}]}
 )")).run();
@@ -142,6 +143,56 @@ TEST(Engine, ProfileTimesEveryStageOfEveryTick) {
   EXPECT_GT(engine.profile().seconds[static_cast<std::size_t>(Stage::integrate)], 0.0);
   EXPECT_EQ(engine.tick(), 50);
   EXPECT_NEAR(engine.time_s(), 5.0, 1e-12);
+}
+
+TEST(Engine, LogsTheTrueFieldOverTime) {
+  const RunResult r = Engine(scenario(R"(
+simulation: {duration_limit_s: 400}
+uavs: {list: [{x_m: 100, y_m: 100, z_m: 900}]}
+pois: {list: [{x_m: 1900, y_m: 1900}]}
+output: {log_period_s: 10}
+thermals:
+  count: 3
+  birth_probability: 0.05
+  list:
+    - {x_m: 1000, y_m: 1000, peak_mps: 3, radius_m: 80, max_altitude_m: 1200, lifetime_s: 100}
+)")).run();
+  const EventTable& born = r.log.table("thermal_born");
+  const EventTable& died = r.log.table("thermal_died");
+  EXPECT_GT(born.rows(), 5u);
+  ASSERT_GE(died.rows(), 1u);
+  EXPECT_DOUBLE_EQ(died.at(0, died.column("t_s")), 100.0);  // the explicit thermal's lifetime
+  EXPECT_EQ(died.at(0, died.column("thermal")), 0.0);
+  // Every thermal that lived: the explicit one, three generated, and the births.
+  EXPECT_EQ(r.thermals.size(), 4u + born.rows());
+  // Centre tracks at the log period: the explicit thermal until it died.
+  const EventTable& track = r.log.thermal_track;
+  int rows_of_0 = 0;
+  for (std::size_t i = 0; i < track.rows(); ++i) rows_of_0 += track.at(i, 1) == 0.0;
+  EXPECT_EQ(rows_of_0, 10);  // t = 0, 10, ..., 90
+}
+
+TEST(Engine, SameSeedSameFieldWhateverTheUavsDo) {
+  // The true field does not depend on the UAVs: other UAVs, same births.
+  const RunResult one = Engine(scenario(R"(
+simulation: {duration_limit_s: 300}
+uavs: {count: 1, z_m: 900}
+pois: {list: [{x_m: 1900, y_m: 1900}]}
+thermals: {birth_probability: 0.05}
+)")).run();
+  const RunResult three = Engine(scenario(R"(
+simulation: {duration_limit_s: 300}
+uavs: {count: 3, z_m: 900}
+pois: {list: [{x_m: 1900, y_m: 1900}]}
+thermals: {birth_probability: 0.05}
+)")).run();
+  const EventTable& a = one.log.table("thermal_born");
+  const EventTable& b = three.log.table("thermal_born");
+  ASSERT_GT(a.rows(), 0u);
+  ASSERT_EQ(a.rows(), b.rows());
+  for (std::size_t i = 0; i < a.rows(); ++i) {
+    for (std::size_t c = 0; c < a.columns().size(); ++c) EXPECT_EQ(a.at(i, c), b.at(i, c));
+  }
 }
 
 TEST(Schedule, PeriodAndOffsetInTicks) {

@@ -119,6 +119,85 @@ TEST(Scenario, UavOverrideChangesTheCountOrTruncatesTheList) {
   EXPECT_EQ(listed.uav_starts.size(), 1u);
 }
 
+TEST(Scenario, ThermalsSection) {
+  const std::string text = R"(thermals:
+  model: allen
+  decay: half_sine
+  count: 4
+  lifetime_s: 1200
+  initial_age_s: [0, 300]
+  radius_m: [60, 100]
+  peak_mps: 2.5
+  max_altitude_m: [900, 1300]
+  drift_speed_mps: 0.8
+  drift_heading_rad: 1.0
+  noise_std_mps: 0.2
+  noise_period_s: 5
+  birth_probability: 0.01
+  birth_period_s: 2
+  min_separation_m: 250
+  margin_m: 50
+  environmental_sink: constant
+  environmental_sink_mps: -0.1
+  list:
+    - {x_m: 500, y_m: 600, peak_mps: 3, radius_m: 80, max_altitude_m: 1200, lifetime_s: 900,
+       drift_x_mps: 0.1, drift_y_mps: -0.2, birth_s: 50}
+)";
+  const Scenario s = resolve_scenario(parse_scenario_text("t.yaml", text), {});
+  const auto& f = s.thermals.field;
+  EXPECT_EQ(f.model, thermals::truth::UpdraftModel::allen);
+  EXPECT_EQ(f.decay, thermals::DecayProfile::half_sine);
+  EXPECT_DOUBLE_EQ(f.draw.radius_m.min, 60.0);
+  EXPECT_DOUBLE_EQ(f.draw.peak_mps.max, 2.5);
+  ASSERT_TRUE(f.draw.drift_heading_rad.has_value());
+  EXPECT_DOUBLE_EQ(f.birth_period_s, 2.0);
+  EXPECT_EQ(f.sink, thermals::truth::EnvironmentalSink::constant);
+  EXPECT_DOUBLE_EQ(f.area.width_m, 2000.0);
+  ASSERT_EQ(s.initial_thermals.size(), 5u);
+  EXPECT_EQ(s.initial_thermals[0].id, ThermalId{0});
+  EXPECT_DOUBLE_EQ(s.initial_thermals[0].birth_s, 50.0);
+  EXPECT_EQ(s.initial_thermals[4].id, ThermalId{4});
+}
+
+TEST(Scenario, DefaultThermalsAreThePapersWindMap) {
+  const Scenario s = resolve_scenario(parse_scenario_text("d.yaml", "uavs: {count: 1}\n"), {});
+  EXPECT_EQ(s.initial_thermals.size(), 12u);
+  EXPECT_DOUBLE_EQ(s.thermals.field.noise_std_mps, 0.3);
+  EXPECT_DOUBLE_EQ(s.thermals.field.draw.lifetime_s, 1500.0);
+  EXPECT_DOUBLE_EQ(s.thermals.field.draw.drift_speed_mps, 0.5);
+  EXPECT_DOUBLE_EQ(s.thermals.field.draw.peak_mps.min, 3.0);
+  EXPECT_DOUBLE_EQ(s.thermals.field.area.cell_size_m, 10.0);
+  const Scenario calm =
+      resolve_scenario(parse_scenario_text("c.yaml", "thermals: {still_air: true}\n"), {});
+  EXPECT_TRUE(calm.initial_thermals.empty());
+  EXPECT_EQ(calm.thermals.field.noise_std_mps, 0.0);
+  EXPECT_EQ(calm.thermals.field.birth_probability, 0.0);
+}
+
+TEST(ScenarioErrors, ThermalsBadInput) {
+  expect_error("environment: {width_m: -2000}\n", "environment.width_m", 1, 15, "must be > 0");
+  expect_error("environment: {cell_size_m: 0}\n", "environment.cell_size_m", 1, 15, "must be > 0");
+  expect_error("thermals: {radius_m: 0}\n", "thermals.radius_m", 1, 12, "must be > 0");
+  expect_error("thermals: {radius_m: [90, 60]}\n", "thermals.radius_m", 1, 12, "min is above max");
+  expect_error("thermals: {lifetime_s: 0}\n", "thermals.lifetime_s", 1, 12, "must be > 0");
+  expect_error("thermals: {birth_probability: 1.2}\n", "thermals.birth_probability", 1, 12, "must be <= 1");
+  expect_error("thermals: {birth_probability: -0.1}\n", "thermals.birth_probability", 1, 12, "must be >= 0");
+  expect_error("thermals: {model: fancy}\n", "thermals.model", 1, 12, "unknown value");
+  expect_error("thermals:\n  list:\n    - {x_m: 1, y_m: 2, peak_mps: 3, radius_m: 80, max_altitude_m: 900}\n",
+               "thermals.list[0]", 3, 7, "missing required value thermals.list[0].lifetime_s");
+  expect_error("thermals:\n  list:\n    - {x_m: 1, y_m: 2, peak_mps: 3, radius_m: -8, max_altitude_m: 900, lifetime_s: 9}\n",
+               "thermals.list[0].radius_m", 3, 37, "must be > 0");
+}
+
+TEST(ScenarioErrors, MoreThermalsThanFitAtTheSeparation) {
+  expect_error("thermals:\n  count: 50\n  min_separation_m: 600\n", "thermals.min_separation_m", 3, 3,
+               "cannot be 600");
+  // Possible in principle but not by random placement: still an error, in bounded time.
+  expect_error("thermals:\n  count: 30\n  min_separation_m: 330\n", "thermals.min_separation_m", 3, 3,
+               "could not place");
+  expect_error("thermals: {count: 1000}\n", "thermals.count", 1, 12, "cannot be");
+}
+
 TEST(ScenarioErrors, UnknownKey) {
   expect_error("simulation:\n  dt_s: 0.1\n  dtt: 3\n", "simulation.dtt", 3, 3, "unknown key");
   expect_error("simulations: {}\n", "simulations", 1, 1, "unknown key");

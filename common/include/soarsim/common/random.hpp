@@ -68,10 +68,51 @@ class RandomStream {
   std::uint64_t s_[4];
 };
 
-/// Uniform on [0, 1) from the counters alone: the same arguments, the same value.
-double hashed_uniform01(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c);
+namespace detail {
 
-/// Standard normal (ziggurat) from the counters alone: the same arguments, the same value.
-double hashed_normal(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c);
+/// One round of SplitMix64 mixing over the key and the counters, each counter
+/// multiplied by its own odd constant first so that neighbouring counters land
+/// far apart (tests check the mean, variance and neighbour correlation).
+constexpr std::uint64_t counter_hash(StreamKey key, std::uint64_t a, std::uint64_t b,
+                                     std::uint64_t c, std::uint64_t draw) {
+  return mix64(key.value ^ (a * 0x9e3779b97f4a7c15ULL) ^ (b * 0xc2b2ae3d27d4eb4fULL) ^
+               (c * 0x165667b19e3779f9ULL) ^ (draw * 0xd6e8feb86659fd93ULL));
+}
+
+constexpr double to_unit(std::uint64_t bits) {
+  return static_cast<double>(bits >> 11) * 0x1.0p-53;
+}
+
+/// The layers of the 256-layer normal ziggurat (Marsaglia and Tsang 2000).
+struct ZigguratLayers {
+  double x[257];
+  double ratio[256];
+};
+const ZigguratLayers& build_ziggurat_layers();
+inline const ZigguratLayers& ziggurat_layers() {
+  static const ZigguratLayers& layers = build_ziggurat_layers();
+  return layers;
+}
+
+double hashed_normal_full(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c);
+
+}  // namespace detail
+
+/// Uniform on [0, 1) from the counters alone: the same arguments, the same value.
+inline double hashed_uniform01(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  return detail::to_unit(detail::counter_hash(key, a, b, c, 0));
+}
+
+/// Standard normal (ziggurat) from the counters alone: the same arguments, the
+/// same value. The ziggurat's fast path (98.8 % of draws) is inline; the rest is
+/// the full draw, which starts with the same first word and so gives the same value.
+inline double hashed_normal(StreamKey key, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  const std::uint64_t bits = detail::counter_hash(key, a, b, c, 0);
+  const detail::ZigguratLayers& z = detail::ziggurat_layers();
+  const auto layer = static_cast<unsigned>(bits & 0xff);
+  const double u = 2.0 * detail::to_unit(bits) - 1.0;
+  if (u < z.ratio[layer] && u > -z.ratio[layer]) return u * z.x[layer];
+  return detail::hashed_normal_full(key, a, b, c);
+}
 
 }  // namespace soarsim

@@ -13,10 +13,12 @@
 ///                 reports and points; their plans commit together, in
 ///                 ascending UAV id;
 ///   5. control    each autopilot turns its plan and state into a command;
-///   6. integrate  one fixed step of all gliders against the true air (ARKODE);
+///   6. integrate  the true thermal field advances to t_k (births, deaths), then
+///                 one fixed step of all gliders against it (ARKODE);
 ///   7. account    at t_{k+1}: distance flown, PoI visits (lowest id first),
 ///                 failures below the minimum altitude, the end of the mission;
-///   8. log        UAV tracks when the log schedule is due at k+1.
+///   8. log        UAV tracks and true thermal centres when the log schedule is
+///                 due at k+1.
 ///
 /// Agents are scheduled (Schedule): planners every planner.period_s with an
 /// offset (spread over the period per UAV when planner.stagger is set),
@@ -39,6 +41,7 @@
 #include "soarsim/sim/scenario.hpp"
 #include "soarsim/sim/schedule.hpp"
 #include "soarsim/sim/summary.hpp"
+#include "soarsim/thermals/truth/field.hpp"
 
 namespace soarsim::sim {
 
@@ -49,6 +52,7 @@ struct RunResult {
   RunSummary summary;
   RunLog log;
   std::vector<planner::MissionPoint> points;  ///< every point at the end, visited or not
+  std::vector<thermals::truth::Thermal> thermals;  ///< every thermal that lived (truth)
   StageProfile profile;
 };
 
@@ -77,6 +81,8 @@ class Engine {
   /// Wall time per stage so far.
   StageProfile profile() const;
   const RunLog& log() const { return log_; }
+  /// The true field (for tests and tools; nothing UAV-side reads it).
+  const thermals::truth::ThermalField& field() const { return field_; }
 
  private:
   void sense();
@@ -89,13 +95,16 @@ class Engine {
   void log_tracks();
 
   void record_track_sample(std::size_t uav);
+  void record_thermal_tracks();
+  void record_field_events(const std::vector<thermals::truth::FieldEvent>& events);
   void record_autopilot_events(std::size_t uav, const AutopilotOutput& out);
   void fail_uav(std::size_t uav);
   RunSummary summarize(double wall_s) const;
 
   Scenario scenario_;
   std::unique_ptr<CycleClock> clock_;  ///< profiling only
-  std::unique_ptr<AirSource> air_;
+  thermals::truth::ThermalField field_;  ///< truth: the atmosphere
+  std::unique_ptr<AirSource> air_;       ///< the glider model's view of field_
   GliderIntegrator integrator_;
 
   std::int64_t tick_ = 0;

@@ -53,6 +53,12 @@ class EventTable {
 struct RunLog {
   std::vector<UavTrack> tracks;  ///< by UAV index (= UAV id)
   std::vector<EventTable> events;
+  /// True thermal centres at the log period: t_s, thermal, x_m, y_m, peak_mps.
+  EventTable thermal_track{"track", {{"t_s", EventTable::Type::f64},
+                                     {"thermal", EventTable::Type::i64},
+                                     {"x_m", EventTable::Type::f64},
+                                     {"y_m", EventTable::Type::f64},
+                                     {"peak_mps", EventTable::Type::f64}}};
 
   /// The table called name. @throws std::out_of_range
   EventTable& table(const std::string& name);

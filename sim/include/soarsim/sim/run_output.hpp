@@ -25,4 +25,10 @@ void write_atomically(const std::string& path,
 /// @throws std::runtime_error on an I/O or HDF5 failure.
 void write_run_file(const std::string& path, const Scenario& scenario, const RunResult& result);
 
+/// Writes the wind map of `field` at t_s and altitude z_m (README, "Field file"):
+/// /wind_map/w (ny x nx), /wind_map/x_m, /wind_map/y_m, and /thermals/truth, one
+/// row per thermal alive at t_s. @pre field.time_s() <= t_s
+void write_field_file(const std::string& path, const Scenario& scenario,
+                      const thermals::truth::ThermalField& field, double t_s, double z_m);
+
 }  // namespace soarsim::sim

@@ -18,6 +18,9 @@
 #include "soarsim/sim/autopilot.hpp"
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/scenario_error.hpp"
+#include "soarsim/thermals/truth/field.hpp"
+#include "soarsim/thermals/truth/generator.hpp"
+#include "soarsim/thermals/truth/thermal.hpp"
 
 namespace soarsim::sim {
 
@@ -86,6 +89,14 @@ struct PlannerConfig {
   bool stagger = false;  ///< spread the UAVs' planning over the period
 };
 
+/// The thermal field: its parameters, the generator's inputs and explicit thermals.
+/// The field's area is the environment's (with this section's placement margin).
+struct ThermalsSpec {
+  thermals::truth::FieldParams field;
+  thermals::truth::GeneratorParams generator;
+  std::vector<thermals::truth::Thermal> list;  ///< explicit thermals (ids 0, 1, ...)
+};
+
 struct OutputParams {
   double log_period_s = 1.0;
 };
@@ -107,6 +118,7 @@ struct Scenario {
   PoiSpec pois;
   SeparationParams separation;
   PlannerConfig planner;
+  ThermalsSpec thermals;
   OutputParams output;
 
   /// Where each key read from the file was (key path -> mark), for errors found later.
@@ -120,6 +132,7 @@ struct Scenario {
   // Resolved: the actual starts and PoIs of this run (after overrides and draws).
   std::vector<UavStart> uav_starts;
   std::vector<Vec2> poi_positions;
+  std::vector<thermals::truth::Thermal> initial_thermals;  ///< explicit and generated
 };
 
 /// Parses a scenario file without resolving it. @throws ScenarioError

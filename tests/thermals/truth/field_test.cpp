@@ -1,0 +1,259 @@
+#include "soarsim/thermals/truth/field.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "soarsim/common/angles.hpp"
+#include "soarsim/common/random.hpp"
+
+namespace soarsim::thermals::truth {
+namespace {
+
+FieldParams quiet() {
+  FieldParams p;
+  p.noise_std_mps = 0.0;
+  p.birth_probability = 0.0;
+  return p;
+}
+
+Thermal thermal(int id, double x, double y, double peak = 3.0, double radius = 80.0) {
+  Thermal t;
+  t.id = ThermalId{id};
+  t.centre_at_birth_m = Vec2(x, y);
+  t.peak_mps = peak;
+  t.radius_m = radius;
+  t.max_altitude_m = 1200.0;
+  t.lifetime_s = 1500.0;
+  return t;
+}
+
+TEST(ThermalField, PaperModeMatchesTheProfileAtTheCentreAndAround) {
+  FieldParams p = quiet();
+  p.decay = DecayProfile::constant;
+  const ThermalField f(p, {thermal(0, 1000, 1000)}, 1);
+  EXPECT_NEAR(f.sample(1000, 1000, 300, 0).w_mps, 3.0, 1e-3);
+  EXPECT_NEAR(f.sample(1040, 1000, 300, 0).w_mps, 2.06, 0.005);
+  EXPECT_NEAR(f.sample(1000, 960, 300, 0).updraft_mps, 2.06, 0.005);
+  EXPECT_EQ(f.sample(1000, 1000, 300, 0).thermal, ThermalId{0});
+  EXPECT_EQ(f.sample(1300, 1000, 300, 0).w_mps, 0.0);
+  EXPECT_EQ(f.sample(1300, 1000, 300, 0).thermal, ThermalId::none());
+}
+
+TEST(ThermalField, NoLiftAtAndAboveTheMaximumAltitude) {
+  const ThermalField f(quiet(), {thermal(0, 1000, 1000)}, 1);
+  EXPECT_GT(f.sample(1000, 1000, 1199.9, 0).w_mps, 0.0);
+  EXPECT_EQ(f.sample(1000, 1000, 1200.0, 0).w_mps, 0.0);
+  EXPECT_EQ(f.sample(1000, 1000, 1500.0, 0).w_mps, 0.0);
+}
+
+TEST(ThermalField, DriftMovesTheCentreExactly) {
+  FieldParams p = quiet();
+  p.decay = DecayProfile::constant;
+  Thermal t = thermal(0, 500, 500);
+  t.drift_mps = Vec2(0.5, -0.25);
+  ThermalField f(p, {t}, 1);
+  for (double time : {0.0, 100.0, 733.3, 1400.0}) {
+    f.advance_to(time);
+    const Vec2 c = Vec2(500, 500) + Vec2(0.5, -0.25) * time;
+    EXPECT_EQ(f.living().at(0).centre_at(time), c);
+    EXPECT_NEAR(f.sample(c.x(), c.y(), 300, time).w_mps, 3.0, 1e-3) << time;
+    EXPECT_NEAR(f.sample(c.x() + 40.0, c.y(), 300, time).w_mps, 2.06, 0.005) << time;
+  }
+}
+
+TEST(ThermalField, LinearDecayThenDeathAtTheEndOfLife) {
+  ThermalField f(quiet(), {thermal(0, 1000, 1000)}, 1);
+  f.advance_to(750.0);
+  EXPECT_NEAR(f.sample(1000, 1000, 300, 750.0).w_mps, 1.5, 1e-3);
+  EXPECT_NEAR(f.peak_at(f.living().at(0), 750.0), 1.5, 1e-12);
+  const std::vector<FieldEvent> events = f.advance_to(1600.0);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, FieldEvent::Kind::died);
+  EXPECT_DOUBLE_EQ(events[0].t_s, 1500.0);
+  EXPECT_EQ(events[0].thermal.id, ThermalId{0});
+  EXPECT_TRUE(f.living().empty());
+  EXPECT_EQ(f.sample(1000, 1000, 300, 1600.0).w_mps, 0.0);
+}
+
+TEST(ThermalField, ExplicitThermalIsBornAtItsTime) {
+  Thermal later = thermal(3, 400, 400);
+  later.birth_s = 200.0;
+  ThermalField f(quiet(), {thermal(0, 1500, 1500), later}, 1);
+  EXPECT_EQ(f.living().size(), 1u);
+  EXPECT_TRUE(f.advance_to(199.9).empty());
+  const auto events = f.advance_to(200.0);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, FieldEvent::Kind::born);
+  EXPECT_EQ(events[0].thermal.id, ThermalId{3});
+  EXPECT_EQ(f.living().size(), 2u);
+}
+
+TEST(ThermalField, NearestThermalInUnitsOfItsRadiusApplies) {
+  // A weak wide thermal and a strong narrow one overlapping: at a point 50 m from
+  // the narrow one (0.83 R) and 100 m from the wide one (0.5 R), the wide one applies.
+  FieldParams p = quiet();
+  p.decay = DecayProfile::constant;
+  const ThermalField f(p, {thermal(0, 1000, 1000, 4.0, 60.0), thermal(1, 1150, 1000, 1.0, 200.0)},
+                       1);
+  const AirSample s = f.sample(1050, 1000, 300, 0);
+  EXPECT_EQ(s.thermal, ThermalId{1});
+  EXPECT_NEAR(s.updraft_mps, paper_updraft(1.0, 200.0, 100.0), 1e-4);
+}
+
+TEST(ThermalField, IndexAgreesWithBruteForceEverywhere) {
+  FieldParams p;
+  p.birth_probability = 0.05;
+  std::vector<Thermal> ts;
+  RandomStream placement(3, "test");
+  for (int i = 0; i < 20; ++i) {
+    Thermal t = thermal(i, placement.uniform(0, 2000), placement.uniform(0, 2000), 3.0,
+                        placement.uniform(40, 150));
+    t.drift_mps = Vec2(placement.uniform(-1, 1), placement.uniform(-1, 1));
+    ts.push_back(t);
+  }
+  ThermalField f(p, ts, 7);
+  RandomStream rng(4, "points");
+  for (double t = 0.0; t < 600.0; t += 7.3) {
+    f.advance_to(t);
+    for (int k = 0; k < 500; ++k) {
+      const double x = rng.uniform(-300, 2300), y = rng.uniform(-300, 2300);
+      const double z = rng.uniform(0, 1500), tq = t + rng.uniform(0, 0.1);
+      const AirSample a = f.sample(x, y, z, tq);
+      const AirSample b = f.sample_brute_force(x, y, z, tq);
+      ASSERT_EQ(a.w_mps, b.w_mps) << x << " " << y << " " << tq;
+      ASSERT_EQ(a.thermal, b.thermal);
+    }
+  }
+}
+
+TEST(ThermalField, NoiseHasTheConfiguredMeanAndStdAndIsReproducible) {
+  FieldParams p;
+  p.birth_probability = 0.0;
+  p.noise_std_mps = 0.3;
+  const ThermalField a(p, {}, 11);
+  const ThermalField b(p, {}, 11);
+  const ThermalField other(p, {}, 12);
+  const WindMap m = a.wind_map(0.0, 300.0);
+  double sum = 0.0, sum2 = 0.0;
+  for (double w : m.w_mps) {
+    sum += w;
+    sum2 += w * w;
+  }
+  const double n = static_cast<double>(m.w_mps.size());
+  ASSERT_EQ(n, 200.0 * 200.0);
+  EXPECT_NEAR(sum / n, 0.0, 0.006);  // 4 sigma of the mean of 40,000 cells
+  EXPECT_NEAR(std::sqrt(sum2 / n - (sum / n) * (sum / n)), 0.3, 0.006);
+  EXPECT_EQ(m.w_mps, b.wind_map(0.0, 300.0).w_mps);
+  EXPECT_NE(m.w_mps, other.wind_map(0.0, 300.0).w_mps);
+}
+
+TEST(ThermalField, NoiseIsConstantPerCellAndRefreshedEachPeriod) {
+  FieldParams p = quiet();
+  p.noise_std_mps = 0.3;
+  p.noise_period_s = 10.0;
+  const ThermalField f(p, {}, 5);
+  EXPECT_EQ(f.noise_mps(101.0, 205.0, 1.0), f.noise_mps(109.9, 200.1, 9.9));  // one cell, one epoch
+  EXPECT_NE(f.noise_mps(101.0, 205.0, 1.0), f.noise_mps(111.0, 205.0, 1.0));  // next cell
+  EXPECT_NE(f.noise_mps(101.0, 205.0, 1.0), f.noise_mps(101.0, 205.0, 10.0));  // next epoch
+  p.noise_period_s = 0.0;
+  const ThermalField frozen(p, {}, 5);
+  EXPECT_EQ(frozen.noise_mps(101.0, 205.0, 1.0), frozen.noise_mps(101.0, 205.0, 5000.0));
+}
+
+TEST(ThermalField, BirthRateOverManySeedsMatchesTheProbability) {
+  FieldParams p = quiet();
+  p.birth_probability = 0.01;
+  p.birth_period_s = 1.0;
+  p.min_separation_m = 0.0;
+  p.draw.lifetime_s = 1e6;
+  int births = 0;
+  constexpr int seeds = 200;
+  for (int seed = 0; seed < seeds; ++seed) {
+    ThermalField f(p, {}, static_cast<std::uint64_t>(seed));
+    for (const FieldEvent& e : f.advance_to(1000.0)) births += e.kind == FieldEvent::Kind::born;
+  }
+  // Expected 200 x 1000 x 0.01 = 2000 births; binomial std 44.5: within 3.5 std.
+  EXPECT_NEAR(births, 2000, 156);
+}
+
+TEST(ThermalField, SeparationHoldsAtEveryBirthAndIdsAreNeverReused) {
+  FieldParams p = quiet();
+  p.birth_probability = 0.2;
+  p.min_separation_m = 400.0;
+  p.draw.lifetime_s = 300.0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    ThermalField f(p, {thermal(0, 1000, 1000)}, seed);
+    std::int64_t last_id = 0;
+    for (double t = 1.0; t <= 2000.0; t += 1.0) {
+      const std::vector<Thermal> before = f.living();
+      for (const FieldEvent& e : f.advance_to(t)) {
+        if (e.kind != FieldEvent::Kind::born) continue;
+        EXPECT_GT(e.thermal.id.value(), last_id);
+        last_id = e.thermal.id.value();
+        for (const Thermal& other : before) {
+          if (!other.alive_at(e.t_s)) continue;
+          EXPECT_GE((other.centre_at(e.t_s) - e.thermal.centre_at(e.t_s)).norm(), 400.0);
+        }
+      }
+    }
+    EXPECT_GT(last_id, 5);
+  }
+}
+
+TEST(ThermalField, EnvironmentalSink) {
+  FieldParams p = quiet();
+  p.sink = EnvironmentalSink::constant;
+  p.sink_mps = -0.2;
+  const ThermalField constant(p, {thermal(0, 1000, 1000)}, 1);
+  EXPECT_DOUBLE_EQ(constant.sample(200, 200, 300, 0).w_mps, -0.2);
+  EXPECT_NEAR(constant.sample(1000, 1000, 300, 0).w_mps, 3.0, 1e-3);  // the core is untouched
+  p.sink = EnvironmentalSink::mass_balance;
+  const ThermalField balanced(p, {thermal(0, 1000, 1000), thermal(1, 300, 300)}, 1);
+  const double we = balanced.sample(1700, 200, 300, 0).w_mps;
+  // Two discs of 80 m lifting mean_over_peak x 3 m/s, spread over the rest of 4 km^2.
+  const double disc = kPi * 80.0 * 80.0;
+  EXPECT_NEAR(we, -2.0 * 3.0 * mean_over_peak(80.0) * disc / (4e6 - 2.0 * disc), 1e-12);
+}
+
+TEST(ThermalField, AllenModeIsAllensModelWithTheThermalsZiAndWstar) {
+  FieldParams p = quiet();
+  p.model = UpdraftModel::allen;
+  p.decay = DecayProfile::constant;
+  Thermal t = thermal(0, 1000, 1000, 2.56);
+  t.max_altitude_m = 1401.0;
+  const ThermalField f(p, {t}, 1);
+  AllenInputs in;
+  in.z_m = 280.0;
+  in.mixing_layer_m = 1401.0;
+  in.convective_velocity_mps = 2.56;
+  const AllenProfile profile = allen_profile(in);
+  EXPECT_NEAR(f.sample(1040, 1000, 280.0, 0).w_mps, allen_vertical_velocity(profile, 40.0), 1e-12);
+  EXPECT_NEAR(f.sample(1000, 1000, 280.0, 0).w_mps, 2.7390, 1e-3);
+}
+
+TEST(ThermalField, RejectsBadParameters) {
+  FieldParams p;
+  p.birth_probability = 1.5;
+  EXPECT_THROW(ThermalField(p, {}, 1), std::invalid_argument);
+  p = FieldParams{};
+  p.area.width_m = 0.0;
+  EXPECT_THROW(ThermalField(p, {}, 1), std::invalid_argument);
+  EXPECT_THROW(ThermalField(FieldParams{}, {thermal(1, 0, 0), thermal(1, 5, 5)}, 1),
+               std::invalid_argument);
+  EXPECT_THROW(ThermalField(FieldParams{}, {thermal(0, 0, 0, 3.0, -5.0)}, 1),
+               std::invalid_argument);
+}
+
+TEST(ThermalField, WindMapCoversTheAreaAtCellCentres) {
+  const ThermalField f(quiet(), {thermal(0, 1005, 1005)}, 1);
+  const WindMap m = f.wind_map(0.0, 300.0);
+  EXPECT_EQ(m.nx, 200u);
+  EXPECT_EQ(m.ny, 200u);
+  EXPECT_DOUBLE_EQ(m.x_m.front(), 5.0);
+  EXPECT_DOUBLE_EQ(m.y_m.back(), 1995.0);
+  EXPECT_NEAR(m.w_mps[100 * 200 + 100], 3.0, 1e-3);  // the cell centred on the thermal
+}
+
+}  // namespace
+}  // namespace soarsim::thermals::truth

@@ -1,0 +1,187 @@
+#pragma once
+/// @file
+/// The true thermal field (paper §IV-A; models.md §1): every living thermal, the
+/// nearest one's updraft where several are near, an optional environmental sink,
+/// and zero-mean Gaussian noise per cell of the 2-D wind-map grid. Thermals drift,
+/// decay over their lifetime, die, and are born during the mission.
+///
+/// Time: advance_to(t) processes births and deaths up to t; sample() answers for
+/// any time from then on (the RK stages of the step after t), using the thermals
+/// alive at the last advance.
+///
+/// Randomness, all from the field's own streams: births from "thermals.births";
+/// the noise of cell (i, j) in noise epoch e = floor(t / noise_period_s) is a
+/// counter-based normal of (i, j, e) from "thermals.noise". So the same seed gives
+/// the same field whatever the UAVs do, and samples are independent of the order
+/// in which they are asked.
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "soarsim/common/ids.hpp"
+#include "soarsim/common/random.hpp"
+#include "soarsim/thermals/truth/thermal.hpp"
+#include "soarsim/thermals/updraft.hpp"
+
+namespace soarsim::thermals::truth {
+
+/// How a thermal's vertical velocity depends on position (models.md §1).
+enum class UpdraftModel : std::uint8_t {
+  paper,  ///< peak x Allen's radial shape with r2 = radius; 0 at and above max altitude
+  allen,  ///< Allen's full height-dependent model: zi = max altitude, w* = peak
+};
+
+/// The sink of the air between thermals.
+enum class EnvironmentalSink : std::uint8_t {
+  none,          ///< still air between thermals
+  mass_balance,  ///< Allen's: what the thermals lift sinks over the rest of the area
+  constant,      ///< a fixed sink_mps
+};
+
+std::string_view to_string(UpdraftModel model);
+std::string_view to_string(EnvironmentalSink sink);
+
+/// A closed interval that random values are drawn uniformly from.
+struct Range {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/// How a random thermal is drawn (at the start or when born).
+struct ThermalDraw {
+  Range radius_m{80.0, 80.0};
+  Range peak_mps{3.0, 3.0};
+  Range max_altitude_m{1000.0, 1500.0};
+  double lifetime_s = 1500.0;
+  double drift_speed_mps = 0.5;
+  std::optional<double> drift_heading_rad;  ///< none: a uniform direction per thermal
+};
+
+/// The area thermals live in: [0, width] x [0, height], cells of cell_size.
+struct FieldArea {
+  double width_m = 2000.0;
+  double height_m = 2000.0;
+  double cell_size_m = 10.0;
+  double margin_m = 100.0;  ///< random thermals are placed this far from the edges
+};
+
+struct FieldParams {
+  FieldArea area;
+  UpdraftModel model = UpdraftModel::paper;
+  DecayProfile decay = DecayProfile::linear;
+  EnvironmentalSink sink = EnvironmentalSink::none;
+  double sink_mps = 0.0;          ///< for EnvironmentalSink::constant (<= 0)
+  double noise_std_mps = 0.3;     ///< Table I
+  double noise_period_s = 10.0;   ///< 0: the noise never changes
+  double birth_probability = 0.0035;  ///< per birth period
+  double birth_period_s = 1.0;
+  double min_separation_m = 300.0;    ///< between a new thermal's centre and every living one
+  ThermalDraw draw;
+};
+
+/// The air at one point: everything, and the thermal's own updraft.
+struct AirSample {
+  double w_mps = 0.0;        ///< updraft, sink and noise
+  double updraft_mps = 0.0;  ///< the thermal alone (no sink, no noise); 0 outside thermals
+  ThermalId thermal;         ///< the thermal whose updraft applies, or none
+};
+
+/// What happened to the field in advance_to().
+struct FieldEvent {
+  enum class Kind : std::uint8_t { born, died, birth_skipped };
+  Kind kind = Kind::born;
+  double t_s = 0.0;
+  Thermal thermal;  ///< the thermal born or dead (empty for birth_skipped)
+};
+
+/// The wind map at one time and altitude: w at every cell centre.
+struct WindMap {
+  std::size_t nx = 0, ny = 0;
+  std::vector<double> x_m, y_m;  ///< cell centres
+  std::vector<double> w_mps;     ///< ny x nx, row-major (row = y)
+};
+
+class ThermalField {
+ public:
+  /// @param thermals the field at t = 0 (and explicit thermals born later), ids set.
+  /// @param seed the run's seed (births and noise streams derive from it).
+  /// @throws std::invalid_argument on a parameter out of range or a repeated id.
+  ThermalField(FieldParams params, std::vector<Thermal> thermals, std::uint64_t seed);
+
+  /// Births and deaths up to t_s, in time order. @pre t_s >= time_s()
+  std::vector<FieldEvent> advance_to(double t_s);
+
+  /// The true vertical velocity of the air at (x, y, z) and time t_s >= time_s().
+  AirSample sample(double x_m, double y_m, double z_m, double t_s) const;
+
+  /// The noise of the cell holding (x, y) at t_s.
+  double noise_mps(double x_m, double y_m, double t_s) const;
+
+  /// A thermal's peak after decay at t_s (w* in Allen mode).
+  double peak_at(const Thermal& thermal, double t_s) const;
+
+  WindMap wind_map(double t_s, double z_m) const;
+
+  double time_s() const { return now_s_; }
+  const std::vector<Thermal>& living() const { return living_; }
+  /// Every thermal that has lived so far, dead or alive, in order of id.
+  const std::vector<Thermal>& ever_lived() const { return ever_; }
+  const FieldParams& params() const { return params_; }
+
+  /// The same sample without the spatial index: for tests of the index.
+  AirSample sample_brute_force(double x_m, double y_m, double z_m, double t_s) const;
+
+ private:
+  /// What sampling needs of one living thermal, precomputed.
+  struct Live {
+    double x0_m, y0_m;        ///< centre at birth
+    double vx_mps, vy_mps;    ///< drift
+    double birth_s, death_s, lifetime_s, peak_mps;
+    double max_altitude_m;
+    double inv_radius;        ///< 1 / R
+    double inv_radius2;       ///< 1 / R^2
+    double reach2_m2;         ///< squared influence radius (grown for the index window)
+    double radius_m, r1_m;
+    const ShapeTable* shape;
+    ThermalId id;
+  };
+
+  template <class Indices>
+  AirSample sample_over(const Indices& candidates, double x_m, double y_m, double z_m,
+                        double t_s) const;
+  double decayed_peak(const Live& t, double t_s) const;
+  double noise_at(double x_m, double y_m, double t_s) const;
+  double influence_radius_m(const Thermal& thermal) const;
+  void rebuild_index();
+  void update_sink();
+  std::optional<Thermal> draw_birth(double t_s);
+
+  FieldParams params_;
+  RandomStream birth_rng_;
+  StreamKey noise_key_;
+  IdSource<ThermalId> ids_;
+  double now_s_ = 0.0;
+  std::int64_t birth_epochs_done_ = 0;
+  std::vector<Thermal> living_;
+  std::vector<Thermal> pending_;  ///< explicit thermals not born yet, by birth time
+  std::vector<Thermal> ever_;
+  double environmental_sink_mps_ = 0.0;
+
+  // Spatial index: for each bucket, the living thermals whose influence may reach
+  // it during [index_built_s_, index_valid_until_s_].
+  double bucket_m_ = 100.0;
+  double inv_bucket_m_ = 0.01;
+  double inv_cell_size_ = 0.1;
+  double inv_noise_period_ = 0.0;
+  double grid_x0_ = 0.0, grid_y0_ = 0.0;
+  std::int64_t grid_nx_ = 0, grid_ny_ = 0;
+  std::vector<std::uint32_t> bucket_start_;
+  std::vector<std::uint32_t> bucket_items_;
+  std::vector<Live> live_;  ///< per living thermal, same order as living_
+  double index_built_s_ = 0.0;
+  double index_valid_until_s_ = -1.0;
+};
+
+}  // namespace soarsim::thermals::truth

@@ -1,0 +1,395 @@
+#include "soarsim/thermals/truth/field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "soarsim/common/angles.hpp"
+#include "soarsim/thermals/truth/generator.hpp"
+
+namespace soarsim::thermals::truth {
+namespace {
+
+constexpr double kIndexWindow_s = 20.0;  // the index stays valid this long after a rebuild
+constexpr int kBirthPlacementAttempts = 200;
+
+bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+void check_params(const FieldParams& p) {
+  const auto fail = [](const std::string& what) {
+    throw std::invalid_argument("ThermalField: " + what);
+  };
+  if (!finite_positive(p.area.width_m) || !finite_positive(p.area.height_m)) fail("area size");
+  if (!finite_positive(p.area.cell_size_m)) fail("cell size");
+  if (!(p.noise_std_mps >= 0.0) || !(p.noise_period_s >= 0.0)) fail("noise");
+  if (!(p.birth_probability >= 0.0 && p.birth_probability <= 1.0)) fail("birth probability");
+  if (!finite_positive(p.birth_period_s)) fail("birth period");
+  if (!(p.sink_mps <= 0.0)) fail("a sink is negative");
+  if (!finite_positive(p.draw.lifetime_s)) fail("lifetime");
+  if (!(p.draw.radius_m.min > 0.0)) fail("radius");
+}
+
+// Allen's combination of an updraft w2 (centre velocity wc, inner radius r1) with
+// an environmental sink we (<= 0), at squared distance r2 from the centre.
+double with_sink(double w2, double wc, double r2, double r1, double we) {
+  if (we == 0.0 || r2 <= r1 * r1) return w2;
+  if (std::abs(wc) < 1e-12) return w2 + we;
+  return w2 * (1.0 - we / wc) + we;
+}
+
+// floor() as an inline integer operation: on baseline x86-64 std::floor is a
+// library call, and a sample needs five. Exact for |v| < 2^62.
+inline std::int64_t floor_to_int(double v) {
+  const auto i = static_cast<std::int64_t>(v);
+  return i - (v < static_cast<double>(i));
+}
+
+}  // namespace
+
+std::string_view to_string(UpdraftModel model) {
+  return model == UpdraftModel::paper ? "paper" : "allen";
+}
+
+std::string_view to_string(EnvironmentalSink sink) {
+  switch (sink) {
+    case EnvironmentalSink::none: return "none";
+    case EnvironmentalSink::mass_balance: return "mass_balance";
+    case EnvironmentalSink::constant: return "constant";
+  }
+  return "?";
+}
+
+ThermalField::ThermalField(FieldParams params, std::vector<Thermal> thermals, std::uint64_t seed)
+    : params_(std::move(params)),
+      birth_rng_(seed, "thermals.births"),
+      noise_key_(stream_key(seed, "thermals.noise")) {
+  check_params(params_);
+  inv_cell_size_ = 1.0 / params_.area.cell_size_m;
+  inv_noise_period_ = params_.noise_period_s > 0.0 ? 1.0 / params_.noise_period_s : 0.0;
+  std::set<std::int64_t> ids;
+  std::int64_t max_id = -1;
+  for (const Thermal& t : thermals) {
+    if (!t.id.valid() || !ids.insert(t.id.value()).second) {
+      throw std::invalid_argument("ThermalField: thermal ids must be distinct and valid");
+    }
+    if (!finite_positive(t.radius_m) || !finite_positive(t.lifetime_s) || !(t.peak_mps >= 0.0)) {
+      throw std::invalid_argument("ThermalField: a thermal's radius, lifetime or peak is invalid");
+    }
+    max_id = std::max(max_id, t.id.value());
+  }
+  while (ids_.issued() <= max_id) ids_.next();
+  std::sort(thermals.begin(), thermals.end(),
+            [](const Thermal& a, const Thermal& b) { return a.id < b.id; });
+  ever_ = thermals;
+  for (const Thermal& t : thermals) {
+    if (t.alive_at(0.0)) {
+      living_.push_back(t);
+    } else if (t.birth_s > 0.0) {
+      pending_.push_back(t);
+    }
+  }
+  std::stable_sort(pending_.begin(), pending_.end(),
+                   [](const Thermal& a, const Thermal& b) { return a.birth_s < b.birth_s; });
+  update_sink();
+  rebuild_index();
+}
+
+double ThermalField::peak_at(const Thermal& thermal, double t_s) const {
+  return thermal.peak_mps * decay_factor(params_.decay, thermal.age_s(t_s), thermal.lifetime_s);
+}
+
+std::optional<Thermal> ThermalField::draw_birth(double t_s) {
+  const std::optional<Vec2> p = place_thermal(params_.area, params_.min_separation_m, living_, t_s,
+                                              birth_rng_, kBirthPlacementAttempts);
+  if (!p) return std::nullopt;
+  return draw_thermal(params_.draw, birth_rng_, ids_.next(), *p, t_s, t_s);
+}
+
+std::vector<FieldEvent> ThermalField::advance_to(double t_s) {
+  if (t_s < now_s_) throw std::invalid_argument("ThermalField::advance_to: time goes back");
+  std::vector<FieldEvent> events;
+  bool changed = false;
+  // Walk the moments of change (deaths, explicit births, birth draws) in time order.
+  for (;;) {
+    double next_death = std::numeric_limits<double>::infinity();
+    for (const Thermal& t : living_) next_death = std::min(next_death, t.death_s());
+    const double next_pending =
+        pending_.empty() ? std::numeric_limits<double>::infinity() : pending_.front().birth_s;
+    const double next_draw =
+        static_cast<double>(birth_epochs_done_ + 1) * params_.birth_period_s;
+    const double next = std::min({next_death, next_pending, next_draw});
+    if (next > t_s) break;
+    if (next == next_death) {
+      changed = true;
+      for (auto it = living_.begin(); it != living_.end();) {
+        if (it->death_s() <= next) {
+          events.push_back({FieldEvent::Kind::died, it->death_s(), *it});
+          it = living_.erase(it);
+        } else {
+          ++it;
+        }
+      }
+    } else if (next == next_pending) {
+      changed = true;
+      living_.push_back(pending_.front());
+      events.push_back({FieldEvent::Kind::born, next, pending_.front()});
+      pending_.erase(pending_.begin());
+    } else {
+      ++birth_epochs_done_;
+      if (birth_rng_.bernoulli(params_.birth_probability)) {
+        if (std::optional<Thermal> born = draw_birth(next)) {
+          changed = true;
+          living_.push_back(*born);
+          ever_.push_back(*born);
+          events.push_back({FieldEvent::Kind::born, next, *born});
+        } else {
+          events.push_back({FieldEvent::Kind::birth_skipped, next, Thermal{}});
+        }
+      }
+    }
+  }
+  now_s_ = t_s;
+  // The sink follows the thermals' decay; the index is rebuilt when the living
+  // thermals change or before its window ends.
+  if (params_.sink == EnvironmentalSink::mass_balance) update_sink();
+  if (changed || now_s_ >= index_built_s_ + 0.5 * kIndexWindow_s) rebuild_index();
+  return events;
+}
+
+void ThermalField::update_sink() {
+  environmental_sink_mps_ = 0.0;
+  if (params_.sink == EnvironmentalSink::constant) {
+    environmental_sink_mps_ = params_.sink_mps;
+  } else if (params_.sink == EnvironmentalSink::mass_balance &&
+             params_.model == UpdraftModel::paper) {
+    // What the thermals lift sinks over the rest of the area (Allen's we).
+    double lifted = 0.0, covered = 0.0;
+    for (const Thermal& t : living_) {
+      const double disc = kPi * t.radius_m * t.radius_m;
+      lifted += peak_at(t, now_s_) * mean_over_peak(t.radius_m) * disc;
+      covered += disc;
+    }
+    const double area = params_.area.width_m * params_.area.height_m;
+    if (covered < area) environmental_sink_mps_ = std::min(0.0, -lifted / (area - covered));
+  }
+}
+
+double ThermalField::influence_radius_m(const Thermal& t) const {
+  if (params_.model == UpdraftModel::paper) {
+    return shape_table(inner_radius_ratio(t.radius_m)).cutoff() * t.radius_m;
+  }
+  // Allen: r2 peaks at the top of the mixing layer; the downdraft ring reaches 2 r2.
+  return 2.0 * std::max(0.102 * 0.75 * t.max_altitude_m, 10.0);
+}
+
+void ThermalField::rebuild_index() {
+  index_built_s_ = now_s_;
+  index_valid_until_s_ = now_s_ + kIndexWindow_s;
+  live_.clear();
+  std::vector<double> reach;
+  double widest = 0.0;
+  for (const Thermal& t : living_) {
+    const double r = influence_radius_m(t) + t.drift_mps.norm() * kIndexWindow_s;
+    const double ratio = inner_radius_ratio(t.radius_m);
+    live_.push_back(Live{t.centre_at_birth_m.x(), t.centre_at_birth_m.y(), t.drift_mps.x(),
+                         t.drift_mps.y(), t.birth_s, t.death_s(), t.lifetime_s, t.peak_mps,
+                         t.max_altitude_m, 1.0 / t.radius_m, 1.0 / (t.radius_m * t.radius_m),
+                         r * r, t.radius_m,
+                         ratio * t.radius_m, &shape_table(ratio), t.id});
+    reach.push_back(r);
+    widest = std::max(widest, r);
+  }
+  // A grid over the box that every thermal's reach (swept over the window) lies
+  // in: a point outside it is reached by none.
+  struct Extent {
+    double x0, x1, y0, y1;
+  };
+  std::vector<Extent> extents;
+  double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
+  for (std::size_t i = 0; i < living_.size(); ++i) {
+    const Vec2 a = living_[i].centre_at(index_built_s_);
+    const Vec2 b = living_[i].centre_at(index_valid_until_s_);
+    const Extent e{std::min(a.x(), b.x()) - reach[i], std::max(a.x(), b.x()) + reach[i],
+                   std::min(a.y(), b.y()) - reach[i], std::max(a.y(), b.y()) + reach[i]};
+    x_min = i == 0 ? e.x0 : std::min(x_min, e.x0);
+    x_max = i == 0 ? e.x1 : std::max(x_max, e.x1);
+    y_min = i == 0 ? e.y0 : std::min(y_min, e.y0);
+    y_max = i == 0 ? e.y1 : std::max(y_max, e.y1);
+    extents.push_back(e);
+  }
+  // Buckets about as wide as a thermal's reach, but no more than about 64 a
+  // thermal, so that a rebuild costs in proportion to the thermals, not the area.
+  const double box_area = (x_max - x_min) * (y_max - y_min);
+  const double sparse =
+      std::sqrt(box_area / (64.0 * std::max(1.0, static_cast<double>(living_.size()))));
+  bucket_m_ = std::max(std::clamp(widest, 50.0, 500.0), sparse);
+  inv_bucket_m_ = 1.0 / bucket_m_;
+  grid_x0_ = x_min;
+  grid_y0_ = y_min;
+  grid_nx_ = living_.empty() ? 0 : static_cast<std::int64_t>((x_max - x_min) * inv_bucket_m_) + 1;
+  grid_ny_ = living_.empty() ? 0 : static_cast<std::int64_t>((y_max - y_min) * inv_bucket_m_) + 1;
+  const auto buckets = static_cast<std::size_t>(grid_nx_ * grid_ny_);
+  // Two passes (count, then fill) into one flat array: no allocation per bucket.
+  struct Box {
+    std::int64_t x0, x1, y0, y1;
+  };
+  std::vector<Box> boxes;
+  const auto bucket = [&](double v, double origin, std::int64_t n) {
+    return std::clamp<std::int64_t>(floor_to_int((v - origin) * inv_bucket_m_), 0, n - 1);
+  };
+  for (const Extent& e : extents) {
+    boxes.push_back({bucket(e.x0, grid_x0_, grid_nx_), bucket(e.x1, grid_x0_, grid_nx_),
+                     bucket(e.y0, grid_y0_, grid_ny_), bucket(e.y1, grid_y0_, grid_ny_)});
+  }
+  bucket_start_.assign(buckets + 1, 0);
+  for (const Box& box : boxes) {
+    for (std::int64_t by = box.y0; by <= box.y1; ++by) {
+      for (std::int64_t bx = box.x0; bx <= box.x1; ++bx) {
+        ++bucket_start_[static_cast<std::size_t>(by * grid_nx_ + bx) + 1];
+      }
+    }
+  }
+  for (std::size_t k = 0; k < buckets; ++k) bucket_start_[k + 1] += bucket_start_[k];
+  bucket_items_.assign(bucket_start_[buckets], 0);
+  std::vector<std::uint32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    for (std::int64_t by = boxes[i].y0; by <= boxes[i].y1; ++by) {
+      for (std::int64_t bx = boxes[i].x0; bx <= boxes[i].x1; ++bx) {
+        bucket_items_[fill[static_cast<std::size_t>(by * grid_nx_ + bx)]++] =
+            static_cast<std::uint32_t>(i);
+      }
+    }
+  }
+}
+
+// The hot path (sample -> sample_over -> noise_mps) is inlined into one
+// function: calls and register spills were a third of a sample's instructions.
+[[gnu::always_inline]] inline double ThermalField::noise_at(double x_m, double y_m,
+                                                            double t_s) const {
+  if (params_.noise_std_mps == 0.0) return 0.0;
+  const auto cell = [&](double v) {
+    return static_cast<std::uint64_t>(floor_to_int(v * inv_cell_size_));
+  };
+  const std::uint64_t epoch =
+      inv_noise_period_ > 0.0 ? static_cast<std::uint64_t>(floor_to_int(t_s * inv_noise_period_))
+                              : 0u;
+  return params_.noise_std_mps * hashed_normal(noise_key_, cell(x_m), cell(y_m), epoch);
+}
+
+double ThermalField::noise_mps(double x_m, double y_m, double t_s) const {
+  return noise_at(x_m, y_m, t_s);
+}
+
+double ThermalField::decayed_peak(const Live& t, double t_s) const {
+  return t.peak_mps * decay_factor(params_.decay, t_s - t.birth_s, t.lifetime_s);
+}
+
+template <class Indices>
+[[gnu::always_inline]] inline AirSample ThermalField::sample_over(const Indices& candidates, double x_m, double y_m, double z_m,
+                                    double t_s) const {
+  // The thermal that applies: among those reaching the point, the one nearest in
+  // units of its own radius (Allen's "nearest updraft" when radii are equal).
+  const Live* best = nullptr;
+  double best_ratio2 = std::numeric_limits<double>::infinity();
+  double best_r2 = 0.0;
+  for (const std::uint32_t i : candidates) {
+    const Live& t = live_[i];
+    if (z_m >= t.max_altitude_m || t_s >= t.death_s) continue;
+    const double dx = x_m - (t.x0_m + t.vx_mps * (t_s - t.birth_s));
+    const double dy = y_m - (t.y0_m + t.vy_mps * (t_s - t.birth_s));
+    const double r2 = dx * dx + dy * dy;
+    if (r2 >= t.reach2_m2) continue;
+    const double ratio2 = r2 * t.inv_radius2;
+    if (ratio2 < best_ratio2) {
+      best_ratio2 = ratio2;
+      best = &t;
+      best_r2 = r2;
+    }
+  }
+  AirSample s;
+  double sink = environmental_sink_mps_;
+  if (best != nullptr) {
+    const double peak = decayed_peak(*best, t_s);
+    const double r = std::sqrt(best_r2);
+    s.thermal = best->id;
+    if (params_.model == UpdraftModel::paper) {
+      s.updraft_mps = peak * (*best->shape)(r * best->inv_radius);
+      s.w_mps = with_sink(s.updraft_mps, peak, best_r2, best->r1_m, sink);
+    } else {
+      AllenInputs in;
+      in.z_m = std::max(z_m, 1e-3);
+      in.mixing_layer_m = best->max_altitude_m;
+      in.convective_velocity_mps = peak;
+      if (params_.sink == EnvironmentalSink::mass_balance) {
+        in.area_m2 = params_.area.width_m * params_.area.height_m;
+        in.updraft_count = static_cast<int>(living_.size());
+      }
+      AllenProfile profile = allen_profile(in);
+      if (params_.sink == EnvironmentalSink::constant) profile.sink_mps = sink;
+      s.w_mps = allen_vertical_velocity(profile, r);
+      AllenProfile no_sink = profile;
+      no_sink.sink_mps = 0.0;
+      s.updraft_mps = std::max(0.0, allen_vertical_velocity(no_sink, r));
+    }
+    if (s.updraft_mps <= 0.0) s.thermal = ThermalId::none();
+  } else {
+    s.w_mps = sink;
+  }
+  s.w_mps += noise_at(x_m, y_m, t_s);
+  return s;
+}
+
+AirSample ThermalField::sample(double x_m, double y_m, double z_m, double t_s) const {
+  if (t_s < index_built_s_ || t_s > index_valid_until_s_) {
+    return sample_brute_force(x_m, y_m, z_m, t_s);
+  }
+  const std::int64_t bx = floor_to_int((x_m - grid_x0_) * inv_bucket_m_);
+  const std::int64_t by = floor_to_int((y_m - grid_y0_) * inv_bucket_m_);
+  std::span<const std::uint32_t> candidates;  // none outside the grid: no thermal reaches there
+  if (bx >= 0 && by >= 0 && bx < grid_nx_ && by < grid_ny_) {
+    const auto k = static_cast<std::size_t>(by * grid_nx_ + bx);
+    candidates = std::span<const std::uint32_t>(bucket_items_.data() + bucket_start_[k],
+                                                bucket_start_[k + 1] - bucket_start_[k]);
+  }
+  return sample_over(candidates, x_m, y_m, z_m, t_s);
+}
+
+AirSample ThermalField::sample_brute_force(double x_m, double y_m, double z_m, double t_s) const {
+  // Every living thermal; reach grown for the index window is still an upper bound.
+  struct AllLiving {
+    std::uint32_t n;
+    struct It {
+      std::uint32_t i;
+      std::uint32_t operator*() const { return i; }
+      It& operator++() {
+        ++i;
+        return *this;
+      }
+      bool operator!=(const It& o) const { return i != o.i; }
+    };
+    It begin() const { return {0}; }
+    It end() const { return {n}; }
+  };
+  return sample_over(AllLiving{static_cast<std::uint32_t>(live_.size())}, x_m, y_m, z_m, t_s);
+}
+
+WindMap ThermalField::wind_map(double t_s, double z_m) const {
+  WindMap m;
+  const double cell = params_.area.cell_size_m;
+  m.nx = static_cast<std::size_t>(std::ceil(params_.area.width_m / cell - 1e-9));
+  m.ny = static_cast<std::size_t>(std::ceil(params_.area.height_m / cell - 1e-9));
+  for (std::size_t i = 0; i < m.nx; ++i) m.x_m.push_back((static_cast<double>(i) + 0.5) * cell);
+  for (std::size_t j = 0; j < m.ny; ++j) m.y_m.push_back((static_cast<double>(j) + 0.5) * cell);
+  m.w_mps.resize(m.nx * m.ny);
+  for (std::size_t j = 0; j < m.ny; ++j) {
+    for (std::size_t i = 0; i < m.nx; ++i) {
+      m.w_mps[j * m.nx + i] = sample(m.x_m[i], m.y_m[j], z_m, t_s).w_mps;
+    }
+  }
+  return m;
+}
+
+}  // namespace soarsim::thermals::truth

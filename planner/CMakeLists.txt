@@ -3,5 +3,8 @@
 soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     src/flight_plan.cpp
+    src/mission_planner.cpp
     src/nearest_first.cpp
+    src/points.cpp
+    src/thermal_manager.cpp
   PUBLIC_DEPS soarsim::thermals soarsim::common)

@@ -18,6 +18,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
 
 add_executable(soarsim
   app/main.cpp
+  app/bench_detect_command.cpp
   app/field_command.cpp
   app/run_command.cpp)
 target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::options CLI11::CLI11)

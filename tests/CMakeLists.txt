@@ -20,11 +20,20 @@ soarsim_add_test(NAME common_tests
   LIBS soarsim::common)
 
 soarsim_add_test(NAME thermals_tests
-  SOURCES thermals/updraft_test.cpp thermals/truth/field_test.cpp thermals/truth/generator_test.cpp
+  SOURCES
+    thermals/updraft_test.cpp
+    thermals/detector_test.cpp
+    thermals/pass_estimate_test.cpp
+    thermals/centre_track_test.cpp
+    thermals/truth/field_test.cpp
+    thermals/truth/generator_test.cpp
   LIBS soarsim::thermals_truth)
 
 soarsim_add_test(NAME planner_tests
-  SOURCES planner/nearest_first_test.cpp
+  SOURCES
+    planner/nearest_first_test.cpp
+    planner/mission_planner_test.cpp
+    planner/thermal_manager_test.cpp
   LIBS soarsim::planner)
 
 soarsim_add_test(NAME sim_tests
@@ -32,6 +41,7 @@ soarsim_add_test(NAME sim_tests
     sim/glider_test.cpp
     sim/glider_integrator_test.cpp
     sim/field_air_test.cpp
+    sim/detection_test.cpp
     sim/autopilot_test.cpp
     sim/scenario_test.cpp
     sim/engine_test.cpp

@@ -6,6 +6,10 @@
 #                            and its headers are not on planner/'s include path.
 soarsim_add_library(NAME thermals DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
+    src/centre_track.cpp
+    src/detector.cpp
+    src/ekf.cpp
+    src/pass_estimate.cpp
     src/updraft.cpp
   PUBLIC_DEPS soarsim::common)
 

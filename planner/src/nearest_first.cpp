@@ -41,11 +41,36 @@ std::vector<FlightPlan> plan_nearest_first(double now_s, std::span<const UavRepo
   std::vector<FlightPlan> plans;
   plans.reserve(order.size());
   for (const UavReport* uav : order) {
+    // Thermal points assigned to this UAV come first, in their sequence.
+    std::vector<const MissionPoint*> own;
+    for (const MissionPoint& p : points) {
+      if (p.kind == PointKind::thermal_point && p.open() && p.assigned_to == uav->id) {
+        own.push_back(&p);
+      }
+    }
+    if (!own.empty()) {
+      std::stable_sort(own.begin(), own.end(), [](const MissionPoint* a, const MissionPoint* b) {
+        return a->thermal != b->thermal ? a->thermal < b->thermal : a->sequence < b->sequence;
+      });
+      FlightPlan plan{uav->id, now_s, own.size() == 1 ? PlanKind::to_point : PlanKind::multi,
+                      {start_waypoint(*uav)}};
+      for (const MissionPoint* p : own) {
+        Waypoint w;
+        w.kind = WaypointKind::thermal_point;
+        w.point = p->id;
+        w.thermal = p->thermal;
+        w.position_m = Vec3(p->position_m.x(), p->position_m.y(), uav->position_m.z());
+        w.reference_time_s = now_s;
+        plan.waypoints.push_back(w);
+      }
+      plans.push_back(std::move(plan));
+      continue;
+    }
     const Vec2 here = uav->position_m.head<2>();
     std::size_t best = points.size();
     double best_distance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < points.size(); ++i) {
-      if (points[i].visited || taken[i] || points[i].kind != PointKind::poi) continue;
+      if (!points[i].open() || taken[i] || points[i].kind != PointKind::poi) continue;
       const double d = (points[i].position_m - here).norm();
       // Strictly nearer wins; equal distances keep the lower index.
       if (d < best_distance) {

@@ -13,6 +13,7 @@ using Command = std::function<int()>;
 
 Command add_run_command(CLI::App& app);
 Command add_field_command(CLI::App& app);
+Command add_bench_detect_command(CLI::App& app);
 
 /// Exit statuses.
 inline constexpr int kExitOk = 0;

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   };
   add(&app::add_run_command);
   add(&app::add_field_command);
+  add(&app::add_bench_detect_command);
 
   try {
     app.parse(argc, argv);

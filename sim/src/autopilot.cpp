@@ -73,9 +73,28 @@ void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
     active_ = first + 1;  // keep climbing toward the new plan's exit
     return;
   }
-  if (same && (mode_ == FlightMode::hold || mode_ == FlightMode::glide)) return;
+  if (same && (mode_ == FlightMode::hold || mode_ == FlightMode::glide)) return;  // same leg
   mode_ = FlightMode::glide;
+  start_leg(position_of(state));
   if (active_waypoint() == nullptr) begin_orbit(state, position_of(state), plan_.created_s);
+}
+
+void Autopilot::start_leg(const Vec2& from) { leg_start_ = from; }
+
+double Autopilot::course_along_leg(const GliderState& state, const Vec2& target) const {
+  const Vec2 here = position_of(state);
+  const Vec2 leg = target - leg_start_;
+  const double length = leg.norm();
+  const Vec2 to_target = target - here;
+  const double pursuit = std::atan2(to_target.y(), to_target.x());
+  if (length < 1.0) return pursuit;
+  const Vec2 u = leg / length;
+  const Vec2 offset = here - leg_start_;
+  // Past the end of the leg (the waypoint was missed): go for the point itself.
+  if (u.dot(offset) > length) return pursuit;
+  const double cross = u.x() * offset.y() - u.y() * offset.x();  // left of the leg: > 0
+  return std::atan2(u.y(), u.x()) -
+         params_.line_approach_rad * (2.0 / kPi) * std::atan(params_.line_gain_per_m * cross);
 }
 
 void Autopilot::begin_orbit(const GliderState& state, const Vec2& centre, double t_s) {
@@ -92,8 +111,7 @@ double Autopilot::bank_for_turn_rate(double turn_rate_radps) const {
 
 double Autopilot::turn_rate_to(const GliderState& state, const Vec2& target) const {
   const Vec2 here = position_of(state);
-  const Vec2 to_target = target - here;
-  const double error = wrap_pi(std::atan2(to_target.y(), to_target.x()) - state.heading_rad);
+  const double error = wrap_pi(course_along_leg(state, target) - state.heading_rad);
   // The circle flown at full bank toward the target: a target inside it cannot be
   // reached by turning, so fly straight until it is outside.
   const double side = error >= 0.0 ? 1.0 : -1.0;
@@ -142,6 +160,7 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
       case WaypointKind::thermal_point:
         if (distance <= params_.waypoint_radius_m) {
           out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
+          start_leg(target);  // the next leg starts at this waypoint
           ++active_;
           continue;
         }
@@ -149,6 +168,7 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
         out.command.bank_rad = bank_for_turn_rate(turn_rate_to(state, target));
         return out;
       case WaypointKind::thermal_entry:
+        start_leg(target);  // a drifting centre: pursue it
         if (distance <= params_.orbit_radius_m) {
           out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
           out.events.push_back({AutopilotEventKind::climb_started, active_, *wp});
@@ -170,6 +190,7 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
         }
         if (state.z_m >= wp->position_m.z() - params_.exit_altitude_tolerance_m) {
           out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
+          start_leg(here);
           mode_ = FlightMode::glide;
           ++active_;
           continue;
@@ -177,6 +198,7 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
         if (t_s - stall_window_start_s_ >= params_.stall_window_s) {
           if (state.z_m - stall_window_start_z_m_ < params_.stall_min_gain_m) {
             out.events.push_back({AutopilotEventKind::climb_stalled, active_, *wp});
+            start_leg(here);
             mode_ = FlightMode::glide;
             ++active_;
             continue;
@@ -191,6 +213,7 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
       case WaypointKind::hold:
         if (t_s >= wp->hold_until_s) {
           out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
+          start_leg(here);
           ++active_;
           continue;
         }

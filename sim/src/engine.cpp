@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "cycle_clock.hpp"
+#include "soarsim/planner/mission_planner.hpp"
 #include "soarsim/planner/nearest_first.hpp"
 #include "soarsim/sim/field_air.hpp"
 
@@ -40,6 +42,47 @@ std::vector<EventTable> make_event_tables() {
                                                  {"x_m", Type::f64},
                                                  {"y_m", Type::f64},
                                                  {"z_m", Type::f64}});
+  t.emplace_back("thermal_point_visited",
+                 std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                 {"uav", Type::i64},
+                                                 {"point", Type::i64},
+                                                 {"thermal", Type::i64},
+                                                 {"sequence", Type::i64},
+                                                 {"x_m", Type::f64},
+                                                 {"y_m", Type::f64},
+                                                 {"z_m", Type::f64}});
+  t.emplace_back("thermal_detected",
+                 std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                 {"uav", Type::i64},
+                                                 {"thermal", Type::i64},
+                                                 {"kind", Type::i64},
+                                                 {"x_m", Type::f64},
+                                                 {"y_m", Type::f64},
+                                                 {"w_mps", Type::f64},
+                                                 {"radius_m", Type::f64},
+                                                 {"pass_heading_rad", Type::f64},
+                                                 {"truth_id", Type::i64},
+                                                 {"centre_error_m", Type::f64},
+                                                 {"strength_error_mps", Type::f64},
+                                                 {"radius_error_m", Type::f64}});
+  t.emplace_back("thermal_identified",
+                 std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                 {"uav", Type::i64},
+                                                 {"thermal", Type::i64},
+                                                 {"passes", Type::i64},
+                                                 {"x_m", Type::f64},
+                                                 {"y_m", Type::f64},
+                                                 {"w_mps", Type::f64},
+                                                 {"radius_m", Type::f64},
+                                                 {"drift_x_mps", Type::f64},
+                                                 {"drift_y_mps", Type::f64},
+                                                 {"truth_id", Type::i64},
+                                                 {"centre_error_m", Type::f64},
+                                                 {"strength_error_mps", Type::f64},
+                                                 {"radius_error_m", Type::f64},
+                                                 {"drift_error_mps", Type::f64}});
+  t.emplace_back("thermal_forgotten", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                      {"thermal", Type::i64}});
   t.emplace_back("thermal_born", std::vector<EventTable::Column>{{"t_s", Type::f64},
                                                                  {"thermal", Type::i64},
                                                                  {"x_m", Type::f64},
@@ -107,7 +150,8 @@ Engine::Engine(Scenario scenario)
       air_(std::make_unique<FieldAir>(field_)),
       integrator_(scenario_.glider,
                   scenario_.uav_starts.empty() ? 1 : scenario_.uav_starts.size(),
-                  scenario_.simulation.dt_s) {
+                  scenario_.simulation.dt_s),
+      thermal_manager_(scenario_.detection.manager) {
   if (scenario_.uav_starts.empty() || scenario_.poi_positions.empty()) {
     throw std::invalid_argument("Engine: the scenario is not resolved (no UAVs or no PoIs)");
   }
@@ -120,15 +164,8 @@ Engine::Engine(Scenario scenario)
   failed_.assign(n, false);
   reports_.resize(n);
   autopilots_.assign(n, Autopilot(scenario_.autopilot, scenario_.glider));
-  for (std::size_t i = 0; i < scenario_.poi_positions.size(); ++i) {
-    planner::MissionPoint p;
-    p.id = PointId{static_cast<std::int64_t>(i)};
-    p.kind = planner::PointKind::poi;
-    p.position_m = scenario_.poi_positions[i];
-    points_.push_back(p);
-  }
-  unvisited_pois_ = points_.size();
-  for (std::size_t i = 0; i < points_.size(); ++i) open_points_.push_back(i);
+  detectors_.assign(n, thermals::ThermalDetector(scenario_.detection.detector));
+  for (const Vec2& p : scenario_.poi_positions) points_.add_poi(p);
 
   const Schedule planner = Schedule::from_seconds(scenario_.planner.period_s,
                                                   scenario_.planner.offset_s, dt);
@@ -197,7 +234,7 @@ RunResult Engine::run() {
   RunResult result;
   result.summary = summarize(wall_s);
   result.log = std::move(log_);
-  result.points = points_;
+  result.points.assign(points_.all().begin(), points_.all().end());
   result.thermals = field_.ever_lived();
   result.profile = profile();
   return result;
@@ -213,11 +250,58 @@ void Engine::sense() {
   }
 }
 
-// 2. detect: thermal detection arrives with the thermal field.
-void Engine::detect() {}
+// 2. detect: every UAV's Algorithm 1 on its own altitude, except while it circles
+// in a thermal (a climb there is exploitation, not a pass).
+void Engine::detect() {
+  const double sink = scenario_.glider.sink_rate_mps();
+  for (std::size_t i = 0; i < gliders_.size(); ++i) {
+    if (failed_[i]) continue;
+    if (autopilots_[i].mode() == FlightMode::climb) {
+      detectors_[i].reset();
+      continue;
+    }
+    const planner::UavReport& r = reports_[i];
+    if (std::optional<thermals::Pass> pass =
+            detectors_[i].step(thermals::AltitudeSample{r.t_s, r.position_m, r.heading_rad})) {
+      detections_.push_back({r.id, std::move(*pass), sink});
+    }
+  }
+}
 
-// 3. learn: nothing is learnt until there are detections.
-void Engine::learn() {}
+// 3. learn: the tick's detections become shared belief, in ascending UAV id; first
+// detections get thermal points, identified and forgotten thermals lose theirs.
+void Engine::learn() {
+  const double t = time_s();
+  if (!detections_.empty()) {
+    for (const planner::ThermalUpdate& u : thermal_manager_.learn(detections_)) {
+      record_thermal_update(u);
+      if (u.kind == planner::ThermalUpdate::Kind::first_detection) {
+        const Vec2 here = reports_[static_cast<std::size_t>(u.uav.value())].position_m.head<2>();
+        points_.add_thermal_points(
+            u.thermal.id,
+            planner::thermal_points(u.pass.centre_m, u.pass.heading_rad,
+                                    scenario_.detection.mission.tp_distance_m, here),
+            u.uav);
+      } else {
+        points_.drop_thermal_points(u.thermal.id);
+      }
+      points_changed_ = true;
+    }
+    detections_.clear();
+  }
+  for (const ThermalId gone : thermal_manager_.expire(t)) {
+    log_.table("thermal_forgotten").append({t, static_cast<double>(gone.value())});
+    points_.drop_thermal_points(gone);
+    points_changed_ = true;
+  }
+  if (points_changed_) {
+    open_points_.clear();
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      if (points_[i].open()) open_points_.push_back(i);
+    }
+    points_changed_ = false;
+  }
+}
 
 // 4. plan: the due planners plan from the same snapshot; plans commit in ascending id.
 void Engine::plan() {
@@ -234,7 +318,7 @@ void Engine::plan() {
   }
   if (due.empty()) return;
   const std::vector<planner::FlightPlan> plans =
-      planner::plan_nearest_first(time_s(), due, points_, reserved);
+      planner::plan_nearest_first(time_s(), due, points_.all(), reserved);
   EventTable& plan_table = log_.table("flight_plan");
   EventTable& waypoint_table = log_.table("flight_plan_waypoints");
   for (const planner::FlightPlan& p : plans) {
@@ -293,31 +377,36 @@ void Engine::account() {
 
   // Visits: UAVs in ascending id, so the lowest id within reach is the visitor.
   const double radius_sq = scenario_.pois.visit_radius_m * scenario_.pois.visit_radius_m;
-  EventTable& visits = log_.table("poi_visited");
   for (std::size_t i = 0; i < gliders_.size() && !open_points_.empty(); ++i) {
     if (failed_[i]) continue;
     const GliderState& g = gliders_[i];
     for (std::size_t k = 0; k < open_points_.size();) {
-      planner::MissionPoint& p = points_[open_points_[k]];
+      const planner::MissionPoint& p = points_[open_points_[k]];
       const double dx = g.x_m - p.position_m.x();
       const double dy = g.y_m - p.position_m.y();
       if (dx * dx + dy * dy > radius_sq) {
         ++k;
         continue;
       }
-      p.visited = true;
-      p.visited_s = t;
-      p.visitor = UavId{static_cast<std::int64_t>(i)};
-      ++pois_visited_[i];
-      --unvisited_pois_;
-      last_visit_s_ = t;
-      visits.append({t, static_cast<double>(i), static_cast<double>(p.id.value()), g.x_m, g.y_m,
+      const UavId uav{static_cast<std::int64_t>(i)};
+      if (p.kind == planner::PointKind::poi) {
+        ++pois_visited_[i];
+        last_visit_s_ = t;
+        log_.table("poi_visited")
+            .append({t, static_cast<double>(i), static_cast<double>(p.id.value()), g.x_m, g.y_m,
                      g.z_m});
+      } else {
+        log_.table("thermal_point_visited")
+            .append({t, static_cast<double>(i), static_cast<double>(p.id.value()),
+                     static_cast<double>(p.thermal.value()), static_cast<double>(p.sequence),
+                     g.x_m, g.y_m, g.z_m});
+      }
+      points_.visit(open_points_[k], t, uav);
       open_points_.erase(open_points_.begin() + static_cast<std::ptrdiff_t>(k));
     }
   }
 
-  if (unvisited_pois_ == 0) {
+  if (points_.unvisited_pois() == 0) {
     finished_ = true;
     end_reason_ = "all_pois_visited";
   } else if (std::all_of(failed_.begin(), failed_.end(), [](bool f) { return f; })) {
@@ -407,14 +496,73 @@ void Engine::fail_uav(std::size_t uav) {
   record_track_sample(uav);
 }
 
+const thermals::truth::Thermal* Engine::truth_near(const Vec2& centre_m, double t_s) const {
+  const thermals::truth::Thermal* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const thermals::truth::Thermal& th : field_.living()) {
+    if (!th.alive_at(t_s)) continue;
+    const double d = (th.centre_at(t_s) - centre_m).norm();
+    if (d <= 1.5 * th.radius_m + 20.0 && d < best_d) {
+      best_d = d;
+      best = &th;
+    }
+  }
+  return best;
+}
+
+// Logs a belief update with its errors against the truth (which only the engine sees).
+void Engine::record_thermal_update(const planner::ThermalUpdate& u) {
+  const auto note_once = [](std::vector<std::int64_t>& seen, std::int64_t id) {
+    if (std::find(seen.begin(), seen.end(), id) == seen.end()) seen.push_back(id);
+  };
+  const double t = u.t_s;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const thermals::truth::Thermal* truth = truth_near(u.pass.centre_m, u.pass.t_s);
+  ++detection_count_;
+  if (truth == nullptr) {
+    ++false_detections_;
+  } else {
+    note_once(detected_truth_, truth->id.value());
+  }
+  const auto truth_id = truth != nullptr ? static_cast<double>(truth->id.value()) : -1.0;
+  log_.table("thermal_detected")
+      .append({t, static_cast<double>(u.uav.value()), static_cast<double>(u.thermal.id.value()),
+               static_cast<double>(u.kind), u.pass.centre_m.x(), u.pass.centre_m.y(),
+               u.pass.strength_mps, u.pass.radius_m, u.pass.heading_rad, truth_id,
+               truth != nullptr ? (truth->centre_at(u.pass.t_s) - u.pass.centre_m).norm() : nan,
+               truth != nullptr ? u.pass.strength_mps - field_.peak_at(*truth, u.pass.t_s) : nan,
+               truth != nullptr ? u.pass.radius_m - truth->radius_m : nan});
+  if (u.kind == planner::ThermalUpdate::Kind::first_detection) return;
+  const planner::BelievedThermal& b = u.thermal;
+  const Vec2 centre = b.centre_at(t);
+  const thermals::truth::Thermal* matched = truth_near(centre, t);
+  if (matched != nullptr) note_once(identified_truth_, matched->id.value());
+  log_.table("thermal_identified")
+      .append({t, static_cast<double>(u.uav.value()), static_cast<double>(b.id.value()),
+               static_cast<double>(b.passes), centre.x(), centre.y(), b.strength_mps, b.radius_m,
+               b.drift_mps.x(), b.drift_mps.y(),
+               matched != nullptr ? static_cast<double>(matched->id.value()) : -1.0,
+               matched != nullptr ? (matched->centre_at(t) - centre).norm() : nan,
+               matched != nullptr ? b.strength_mps - field_.peak_at(*matched, t) : nan,
+               matched != nullptr ? b.radius_m - matched->radius_m : nan,
+               matched != nullptr ? (b.drift_mps - matched->drift_mps).norm() : nan});
+}
+
 RunSummary Engine::summarize(double wall_s) const {
   RunSummary s;
-  s.pois_total = static_cast<std::int64_t>(points_.size());
-  s.pois_visited = s.pois_total - static_cast<std::int64_t>(unvisited_pois_);
+  s.pois_total = static_cast<std::int64_t>(scenario_.poi_positions.size());
+  s.pois_visited = s.pois_total - static_cast<std::int64_t>(points_.unvisited_pois());
   s.uavs = static_cast<std::int64_t>(gliders_.size());
   s.uavs_failed = std::count(failed_.begin(), failed_.end(), true);
-  s.mission_complete = unvisited_pois_ == 0 && s.uavs_failed == 0;
-  s.elapsed_s = unvisited_pois_ == 0 ? last_visit_s_ : time_s();
+  s.mission_complete = points_.unvisited_pois() == 0 && s.uavs_failed == 0;
+  s.elapsed_s = points_.unvisited_pois() == 0 ? last_visit_s_ : time_s();
+  s.detections = detection_count_;
+  s.thermals_detected = static_cast<std::int64_t>(detected_truth_.size());
+  s.thermals_identified = static_cast<std::int64_t>(identified_truth_.size());
+  s.false_detections = false_detections_;
+  s.thermal_beliefs = thermal_manager_.thermals().empty()
+                          ? 0
+                          : thermal_manager_.thermals().back().id.value() + 1;
   s.min_altitude_m = min_altitude_m_;
   s.wall_s = wall_s;
   s.seed = scenario_.simulation.seed;

@@ -56,7 +56,7 @@ void write_pois(h5::Group& root, const std::vector<planner::MissionPoint>& point
   std::vector<std::int64_t> id, visitor;
   std::vector<double> x, y, visit_t;
   for (const planner::MissionPoint& p : points) {
-    if (p.kind != planner::PointKind::poi) continue;
+    if (p.kind != planner::PointKind::poi) continue;  // thermal points: /events/thermal_point_visited
     id.push_back(p.id.value());
     x.push_back(p.position_m.x());
     y.push_back(p.position_m.y());
@@ -144,6 +144,11 @@ void write_summary(h5::Group& root, const RunSummary& s) {
   g.attribute("sim_time_s", s.sim_time_s);
   g.attribute("steps", s.steps);
   g.attribute("end_reason", s.end_reason);
+  g.attribute("detections", s.detections);
+  g.attribute("thermals_detected", s.thermals_detected);
+  g.attribute("thermals_identified", s.thermals_identified);
+  g.attribute("false_detections", s.false_detections);
+  g.attribute("thermal_beliefs", s.thermal_beliefs);
   std::vector<double> rows;
   for (const UavSummary& u : s.per_uav) {
     rows.insert(rows.end(), {static_cast<double>(u.id), u.distance_m, u.time_climbing_s,

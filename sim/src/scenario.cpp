@@ -111,6 +111,8 @@ void read_autopilot(Map m, const GliderParams& glider, AutopilotParams& p) {
   m.read("exit_altitude_tolerance_m", p.exit_altitude_tolerance_m, Bounds::closed(0.0, 1000.0));
   m.read("heading_gain_per_s", p.heading_gain_per_s, Bounds::open_closed(0.0, 100.0));
   m.read("orbit_gain", p.orbit_gain, Bounds::open_closed(0.0, 100.0));
+  m.read("line_gain_per_m", p.line_gain_per_m, Bounds::open_closed(0.0, 10.0));
+  m.read("line_approach_rad", p.line_approach_rad, Bounds::open_closed(0.0, 1.5707963));
   m.read("stall_window_s", p.stall_window_s, Bounds::open_closed(0.0, 1e5));
   m.read("stall_min_gain_m", p.stall_min_gain_m, Bounds::closed(0.0, 1e4));
   m.finish();
@@ -224,6 +226,29 @@ void read_thermals(Map m, const EnvironmentParams& env, ThermalsSpec& spec) {
     item.finish();
     spec.list.push_back(t);
   });
+  m.finish();
+}
+
+void read_detection(Map m, double lifetime_s, DetectionConfig& d) {
+  d.manager.belief_lifetime_s = lifetime_s;  // belief ages like the thermals do
+  m.read("h_threshold_m", d.detector.h_threshold_m, Bounds::open_closed(0.0, 1000.0));
+  m.read("context_s", d.detector.context_s, Bounds::closed(0.0, 600.0));
+  m.read_enum("estimator", d.manager.estimator,
+              {{"centroid", thermals::EstimatorKind::centroid}, {"ekf", thermals::EstimatorKind::ekf}});
+  m.read("association_distance_m", d.manager.association_distance_m, Bounds::open_closed(0.0, 1e5));
+  m.read("belief_lifetime_s", d.manager.belief_lifetime_s, Bounds::open_closed(0.0, 1e7));
+  m.read("drift_sigma_mps", d.manager.drift_sigma_mps, Bounds::open_closed(0.0, 100.0));
+  m.read("along_track_sigma_m", d.manager.centroid.along_track_sigma_m, Bounds::open_closed(0.0, 1e4));
+  m.read("cross_track_sigma_m", d.manager.centroid.cross_track_sigma_m, Bounds::open_closed(0.0, 1e4));
+  m.read("tp_distance_m", d.mission.tp_distance_m, Bounds::open_closed(0.0, 1e4));
+  Map ekf = m.map("ekf");
+  thermals::EkfParams& e = d.manager.ekf;
+  ekf.read("process_strength", e.process_strength, Bounds::non_negative());
+  ekf.read("process_radius", e.process_radius, Bounds::non_negative());
+  ekf.read("process_position", e.process_position, Bounds::non_negative());
+  ekf.read("measurement_sigma_mps", e.measurement_sigma_mps, Bounds::positive());
+  ekf.read("min_radius_m", e.min_radius_m, Bounds::positive());
+  ekf.finish();
   m.finish();
 }
 
@@ -341,6 +366,7 @@ Scenario parse_scenario_text(const std::string& file, const std::string& text) {
   read_separation(root.map("separation"), s.separation);
   read_planner(root.map("planner"), s.simulation.dt_s, s.planner);
   read_thermals(root.map("thermals"), s.environment, s.thermals);
+  read_detection(root.map("detection"), s.thermals.field.draw.lifetime_s, s.detection);
   read_output(root.map("output"), s.simulation.dt_s, s.output);
   check_defaults_fit_dt(s, root);
   root.finish();

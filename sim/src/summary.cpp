@@ -29,6 +29,11 @@ nlohmann::json to_json(const RunSummary& s) {
                         {"sim_time_s", s.sim_time_s},
                         {"steps", s.steps},
                         {"end_reason", s.end_reason},
+                        {"detections", s.detections},
+                        {"thermals_detected", s.thermals_detected},
+                        {"thermals_identified", s.thermals_identified},
+                        {"false_detections", s.false_detections},
+                        {"thermal_beliefs", s.thermal_beliefs},
                         {"per_uav", per_uav}};
 }
 
@@ -47,6 +52,12 @@ std::string to_text(const RunSummary& s) {
   std::snprintf(line, sizeof line, "UAVs        %lld, %lld failed; lowest altitude %.1f m\n",
                 static_cast<long long>(s.uavs), static_cast<long long>(s.uavs_failed),
                 s.min_altitude_m);
+  out << line;
+  std::snprintf(line, sizeof line,
+                "thermals    %lld detected, %lld identified (%lld passes, %lld false)\n",
+                static_cast<long long>(s.thermals_detected),
+                static_cast<long long>(s.thermals_identified),
+                static_cast<long long>(s.detections), static_cast<long long>(s.false_detections));
   out << line;
   out << "  uav  distance_km  climbing_s  gained_m  pois  final_z_m\n";
   for (const UavSummary& u : s.per_uav) {

@@ -12,7 +12,9 @@
 
 namespace soarsim::planner {
 
-/// Plans the given UAVs from one snapshot. UAVs choose in ascending id among the
+/// Plans the given UAVs from one snapshot. A UAV with thermal points assigned flies
+/// them first, in sequence (the paper's TP1, TPc, TP2). Otherwise UAVs choose in
+/// ascending id among the
 /// unvisited PoIs not in `reserved` (the targets of UAVs not planning now) and
 /// not taken by a lower id; a UAV left with nothing holds where it is.
 /// @return one plan per active UAV, in ascending id.

@@ -4,7 +4,9 @@
 /// the operator and TPs generated from detections. Their positions and whether
 /// they have been visited are shared knowledge of the whole team.
 
+#include <array>
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -27,6 +29,39 @@ struct MissionPoint {
   bool visited = false;
   double visited_s = 0.0;
   UavId visitor;
+  // Thermal points only:
+  ThermalId thermal;     ///< the believed thermal they explore
+  int sequence = 0;      ///< 0, 1, 2 for TP1, TPc, TP2
+  UavId assigned_to;     ///< the UAV that flies them (the detecting one, for now)
+  bool dropped = false;  ///< no longer to visit (its thermal was identified or forgotten)
+
+  bool open() const { return !visited && !dropped; }
+};
+
+/// The points still to visit and those visited: PoIs set at the start, thermal
+/// points added on detections and dropped when their thermal is identified or
+/// forgotten. Ids are never reused.
+class MissionPoints {
+ public:
+  PointId add_poi(const Vec2& position_m);
+  /// Adds (TP1, TPc, TP2) of a believed thermal, assigned to uav.
+  std::array<PointId, 3> add_thermal_points(ThermalId thermal, const std::array<Vec2, 3>& points,
+                                            UavId uav);
+  /// Drops the unvisited thermal points of a thermal (they stay listed, marked
+  /// dropped); returns how many.
+  int drop_thermal_points(ThermalId thermal);
+  /// Marks a point visited. @pre it is not visited
+  void visit(std::size_t index, double t_s, UavId uav);
+
+  std::span<const MissionPoint> all() const { return points_; }
+  const MissionPoint& operator[](std::size_t i) const { return points_[i]; }
+  std::size_t size() const { return points_.size(); }
+  std::size_t unvisited_pois() const { return unvisited_pois_; }
+
+ private:
+  IdSource<PointId> ids_;
+  std::vector<MissionPoint> points_;
+  std::size_t unvisited_pois_ = 0;
 };
 
 /// What the Autopilot reports of its UAV (paper Fig. 2), the planners' view of it.

@@ -4,9 +4,13 @@
 /// centre while climbing in a thermal, holds, and reports its mode.
 ///
 /// Guidance, all horizontal (the vertical channel is the glider model's):
-///  - to a point: turn toward it at a rate proportional to the heading error,
-///    bank-limited; when the point lies inside the circle the UAV would fly at
-///    full bank (it could never reach it by turning), fly wings level first.
+///  - to a fixed point: follow the leg from the previous waypoint to it with the
+///    straight-line vector field of Nelson et al. (2007), so that consecutive
+///    waypoints (a thermal's TP1, TPc, TP2) are flown as one line; to a moving
+///    point (a drifting thermal), or once past the leg's end, pursue it. Turns
+///    are bank-limited, at a rate proportional to the course error; when the
+///    point lies inside the circle the UAV would fly at full bank (it could never
+///    reach it by turning), it flies wings level first.
 ///  - orbit: the vector field of Nelson et al. (2007) around a centre that may
 ///    move (a drifting thermal), with the circle's turn rate as feed-forward.
 
@@ -24,6 +28,8 @@ struct AutopilotParams {
   double orbit_radius_m = 40.0;             ///< circling radius in thermals and holds
   double exit_altitude_tolerance_m = 10.0;  ///< a thermal exit is reached this far below its altitude
   double heading_gain_per_s = 1.0;          ///< turn-rate command per radian of heading error
+  double line_gain_per_m = 0.05;            ///< straight-line vector field: convergence gain
+  double line_approach_rad = 1.0472;        ///< ... and the course far from the line (60 deg)
   double orbit_gain = 2.0;                  ///< vector-field convergence gain
   double stall_window_s = 40.0;             ///< a climb that gains less than stall_min_gain_m ...
   double stall_min_gain_m = 5.0;            ///< ... in stall_window_s is abandoned
@@ -83,6 +89,8 @@ class Autopilot {
 
  private:
   double turn_rate_to(const GliderState& state, const Vec2& target) const;
+  double course_along_leg(const GliderState& state, const Vec2& target) const;
+  void start_leg(const Vec2& from);
   double orbit_turn_rate(const GliderState& state, const Vec2& centre) const;
   double bank_for_turn_rate(double turn_rate_radps) const;
   void begin_orbit(const GliderState& state, const Vec2& centre, double t_s);
@@ -93,6 +101,7 @@ class Autopilot {
   std::size_t active_ = 0;
   FlightMode mode_ = FlightMode::hold;
   Vec2 hold_centre_ = Vec2::Zero();
+  Vec2 leg_start_ = Vec2::Zero();  ///< where the leg to the active waypoint begins
   double orbit_direction_ = 1.0;  ///< +1 counter-clockwise, -1 clockwise
   double stall_window_start_s_ = 0.0;
   double stall_window_start_z_m_ = 0.0;

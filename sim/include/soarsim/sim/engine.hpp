@@ -7,8 +7,12 @@
 /// timed into the StageProfile:
 ///
 ///   1. sense      every UAV reports its state (UavReport) from the truth at t_k;
-///   2. detect     thermal detectors consume the reports (every tick);
-///   3. learn      detections become shared belief;
+///   2. detect     each UAV's Thermal Detector (Algorithm 1) takes its altitude
+///                 sample (not while circling in a thermal);
+///   3. learn      the Thermal Manager turns the tick's detections into shared
+///                 belief (first detections, identifications, refinements), the
+///                 Mission Planner adds thermal points for first detections,
+///                 and expired belief is forgotten;
 ///   4. plan       the planners due at tick k plan from the same snapshot of
 ///                 reports and points; their plans commit together, in
 ///                 ascending UAV id;
@@ -33,6 +37,8 @@
 
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/planner/points.hpp"
+#include "soarsim/planner/thermal_manager.hpp"
+#include "soarsim/thermals/detector.hpp"
 #include "soarsim/sim/autopilot.hpp"
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/glider_integrator.hpp"
@@ -76,7 +82,8 @@ class Engine {
   double time_s() const { return static_cast<double>(tick_) * scenario_.simulation.dt_s; }
   const Scenario& scenario() const { return scenario_; }
   const std::vector<GliderState>& gliders() const { return gliders_; }
-  const std::vector<planner::MissionPoint>& points() const { return points_; }
+  const planner::MissionPoints& points() const { return points_; }
+  const planner::ThermalManager& thermal_manager() const { return thermal_manager_; }
   const Autopilot& autopilot(std::size_t uav) const { return autopilots_[uav]; }
   /// Wall time per stage so far.
   StageProfile profile() const;
@@ -97,6 +104,9 @@ class Engine {
   void record_track_sample(std::size_t uav);
   void record_thermal_tracks();
   void record_field_events(const std::vector<thermals::truth::FieldEvent>& events);
+  void record_thermal_update(const planner::ThermalUpdate& update);
+  /// The true thermal nearest a believed centre at t_s (within 1.5 R + 20 m), or none.
+  const thermals::truth::Thermal* truth_near(const Vec2& centre_m, double t_s) const;
   void record_autopilot_events(std::size_t uav, const AutopilotOutput& out);
   void fail_uav(std::size_t uav);
   RunSummary summarize(double wall_s) const;
@@ -120,7 +130,10 @@ class Engine {
   // The UAVs' side: reports, autopilots, shared points.
   std::vector<planner::UavReport> reports_;
   std::vector<Autopilot> autopilots_;
-  std::vector<planner::MissionPoint> points_;
+  std::vector<thermals::ThermalDetector> detectors_;
+  std::vector<planner::DetectionReport> detections_;  ///< this tick's, until learnt
+  planner::ThermalManager thermal_manager_;
+  planner::MissionPoints points_;
 
   std::vector<Schedule> planner_schedules_;  ///< one per UAV
   Schedule log_schedule_;
@@ -134,8 +147,12 @@ class Engine {
   std::vector<std::int64_t> last_logged_tick_;
   double min_altitude_m_ = 0.0;
   double last_visit_s_ = 0.0;
-  std::size_t unvisited_pois_ = 0;
-  std::vector<std::size_t> open_points_;  ///< indices of unvisited points, ascending
+  std::vector<std::size_t> open_points_;  ///< indices of open points, ascending
+  bool points_changed_ = true;
+  std::vector<std::int64_t> detected_truth_;    ///< true thermals detected (distinct)
+  std::vector<std::int64_t> identified_truth_;  ///< true thermals identified (distinct)
+  std::int64_t detection_count_ = 0;
+  std::int64_t false_detections_ = 0;
 
   RunLog log_;
   std::array<std::uint64_t, kStageCount> stage_counts_{};

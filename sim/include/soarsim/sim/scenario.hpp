@@ -15,7 +15,10 @@
 #include <vector>
 
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/planner/mission_planner.hpp"
+#include "soarsim/planner/thermal_manager.hpp"
 #include "soarsim/sim/autopilot.hpp"
+#include "soarsim/thermals/detector.hpp"
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/scenario_error.hpp"
 #include "soarsim/thermals/truth/field.hpp"
@@ -97,6 +100,14 @@ struct ThermalsSpec {
   std::vector<thermals::truth::Thermal> list;  ///< explicit thermals (ids 0, 1, ...)
 };
 
+/// Thermal detection (paper §IV-B, C): the detectors, the Thermal Manager's
+/// estimation and the Mission Planner's thermal points.
+struct DetectionConfig {
+  thermals::DetectorParams detector;
+  planner::ThermalManagerParams manager;
+  planner::MissionPlannerParams mission;
+};
+
 struct OutputParams {
   double log_period_s = 1.0;
 };
@@ -119,6 +130,7 @@ struct Scenario {
   SeparationParams separation;
   PlannerConfig planner;
   ThermalsSpec thermals;
+  DetectionConfig detection;
   OutputParams output;
 
   /// Where each key read from the file was (key path -> mark), for errors found later.

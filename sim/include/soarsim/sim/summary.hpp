@@ -34,6 +34,11 @@ struct RunSummary {
   double sim_time_s = 0.0;  ///< simulated time at the end
   std::int64_t steps = 0;
   std::string end_reason;   ///< all_pois_visited, all_uavs_failed or duration_limit
+  std::int64_t detections = 0;           ///< passes detected (Algorithm 1 events)
+  std::int64_t thermals_detected = 0;    ///< distinct true thermals detected at least once
+  std::int64_t thermals_identified = 0;  ///< distinct true thermals identified
+  std::int64_t false_detections = 0;     ///< detections with no true thermal near
+  std::int64_t thermal_beliefs = 0;      ///< believed thermals created
   std::vector<UavSummary> per_uav;
 };
 

@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// The Mission Planner block (paper §III, §IV-C): from the first detection of a
+/// thermal, its thermal points. On the line through the estimated centre,
+/// perpendicular to the first pass, TP1 and TP2 lie tp_distance_m either side of
+/// the centre and TPc at it; flying TP1, TPc, TP2 crosses the thermal through its
+/// estimated centre at right angles to the first pass.
+
+#include <array>
+
+#include "soarsim/common/geometry.hpp"
+
+namespace soarsim::planner {
+
+struct MissionPlannerParams {
+  double tp_distance_m = 150.0;  ///< the radius of the paper's dashed red circle
+};
+
+/// (TP1, TPc, TP2), TP1 being the one nearer `from` (where the detecting UAV is),
+/// so that it flies the line in one go.
+std::array<Vec2, 3> thermal_points(const Vec2& centre_m, double pass_heading_rad,
+                                   double distance_m, const Vec2& from_m);
+
+}  // namespace soarsim::planner

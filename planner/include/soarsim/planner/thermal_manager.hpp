@@ -1,0 +1,100 @@
+#pragma once
+/// @file
+/// The Thermal Manager block (paper §III, Fig. 2): it stores what the team
+/// believes about thermals, from the UAVs' detections only. A pass that does not
+/// fall near a believed thermal starts a new one (a first detection); a pass near
+/// one is a pass through it again: a second pass identifies it (refined centre,
+/// strength, radius, and the drift from the passes' centres and times), later
+/// passes keep refining. Believed thermals move with their estimated drift and
+/// are forgotten belief_lifetime_s after their first detection. Every UAV reads
+/// the same store: what one detects, all know at once.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "soarsim/common/geometry.hpp"
+#include "soarsim/common/ids.hpp"
+#include "soarsim/thermals/centre_track.hpp"
+#include "soarsim/thermals/detector.hpp"
+#include "soarsim/thermals/ekf.hpp"
+#include "soarsim/thermals/pass_estimate.hpp"
+
+namespace soarsim::planner {
+
+/// A thermal as the team believes it to be.
+struct BelievedThermal {
+  ThermalId id;  ///< the team's own numbering (not the truth's), never reused
+  bool identified = false;
+  int passes = 0;
+  UavId detected_by;
+  double first_detected_s = 0.0;
+  double last_pass_s = 0.0;
+  double expires_s = 0.0;
+  double strength_mps = 0.0;
+  double radius_m = 0.0;
+  Vec2 reference_centre_m = Vec2::Zero();  ///< at reference_time_s
+  double reference_time_s = 0.0;
+  Vec2 drift_mps = Vec2::Zero();
+
+  Vec2 centre_at(double t_s) const { return reference_centre_m + drift_mps * (t_s - reference_time_s); }
+  bool alive_at(double t_s) const { return t_s < expires_s; }
+};
+
+struct ThermalManagerParams {
+  thermals::EstimatorKind estimator = thermals::EstimatorKind::centroid;
+  thermals::CentroidParams centroid;
+  thermals::EkfParams ekf;
+  double association_distance_m = 150.0;  ///< a pass this near a believed centre is a re-pass
+  double belief_lifetime_s = 1500.0;      ///< Table I lifetime: belief ages like the thermals
+  double drift_sigma_mps = 0.5;           ///< prior on the drift (Table I drift as its scale)
+};
+
+/// A detection handed to the Thermal Manager.
+struct DetectionReport {
+  UavId uav;
+  thermals::Pass pass;
+  double sink_rate_mps = 0.0;  ///< the detecting UAV's own sink
+};
+
+/// What one detection did to the belief.
+struct ThermalUpdate {
+  enum class Kind : std::uint8_t { first_detection, identification, refinement };
+  Kind kind = Kind::first_detection;
+  UavId uav;
+  double t_s = 0.0;
+  thermals::PassEstimate pass;  ///< the pass's own estimate
+  BelievedThermal thermal;      ///< the believed thermal after the update
+};
+
+class ThermalManager {
+ public:
+  explicit ThermalManager(const ThermalManagerParams& params) : params_(params) {}
+
+  /// Applies the detections of one tick, in the order given (ascending UAV id).
+  std::vector<ThermalUpdate> learn(std::span<const DetectionReport> reports);
+
+  /// Forgets the thermals whose belief has expired at t_s; returns their ids.
+  std::vector<ThermalId> expire(double t_s);
+
+  /// Every believed thermal, identified or not, in ascending id.
+  const std::vector<BelievedThermal>& thermals() const { return thermals_; }
+  const BelievedThermal* find(ThermalId id) const;
+  const ThermalManagerParams& params() const { return params_; }
+
+ private:
+  struct Track {
+    thermals::CentreTrack centre;
+    thermals::EkfState ekf;
+  };
+  thermals::PassEstimate estimate(const DetectionReport& report, const Track* track,
+                                  const thermals::PassEstimate& centroid) const;
+
+  ThermalManagerParams params_;
+  IdSource<ThermalId> ids_;
+  std::vector<BelievedThermal> thermals_;
+  std::vector<Track> tracks_;  ///< parallel to thermals_
+};
+
+}  // namespace soarsim::planner

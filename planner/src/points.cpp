@@ -1,0 +1,54 @@
+#include "soarsim/planner/points.hpp"
+
+#include <algorithm>
+
+namespace soarsim::planner {
+
+PointId MissionPoints::add_poi(const Vec2& position_m) {
+  MissionPoint p;
+  p.id = ids_.next();
+  p.kind = PointKind::poi;
+  p.position_m = position_m;
+  points_.push_back(p);
+  ++unvisited_pois_;
+  return p.id;
+}
+
+std::array<PointId, 3> MissionPoints::add_thermal_points(ThermalId thermal,
+                                                        const std::array<Vec2, 3>& points,
+                                                        UavId uav) {
+  std::array<PointId, 3> ids;
+  for (int k = 0; k < 3; ++k) {
+    MissionPoint p;
+    p.id = ids_.next();
+    p.kind = PointKind::thermal_point;
+    p.position_m = points[static_cast<std::size_t>(k)];
+    p.thermal = thermal;
+    p.sequence = k;
+    p.assigned_to = uav;
+    points_.push_back(p);
+    ids[static_cast<std::size_t>(k)] = p.id;
+  }
+  return ids;
+}
+
+int MissionPoints::drop_thermal_points(ThermalId thermal) {
+  int dropped = 0;
+  for (MissionPoint& p : points_) {
+    if (p.kind == PointKind::thermal_point && p.thermal == thermal && p.open()) {
+      p.dropped = true;
+      ++dropped;
+    }
+  }
+  return dropped;
+}
+
+void MissionPoints::visit(std::size_t index, double t_s, UavId uav) {
+  MissionPoint& p = points_.at(index);
+  p.visited = true;
+  p.visited_s = t_s;
+  p.visitor = uav;
+  if (p.kind == PointKind::poi) --unvisited_pois_;
+}
+
+}  // namespace soarsim::planner

@@ -1,0 +1,113 @@
+#include "soarsim/planner/thermal_manager.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace soarsim::planner {
+
+using thermals::PassEstimate;
+
+const BelievedThermal* ThermalManager::find(ThermalId id) const {
+  for (const BelievedThermal& t : thermals_) {
+    if (t.id == id) return &t;
+  }
+  return nullptr;
+}
+
+PassEstimate ThermalManager::estimate(const DetectionReport& report, const Track* track,
+                                      const PassEstimate& centroid) const {
+  if (params_.estimator == thermals::EstimatorKind::centroid) return centroid;
+  // The EKF starts from what is believed, or from the centroid on a first pass.
+  thermals::EkfState initial;
+  if (track != nullptr) {
+    initial = track->ekf;
+  } else {
+    initial.strength_mps = centroid.strength_mps;
+    initial.gaussian_radius_m = thermals::gaussian_radius_from_allen(centroid.radius_m);
+    initial.centre_m = centroid.centre_m;
+  }
+  return thermals::estimate_by_ekf(report.pass, report.sink_rate_mps, params_.ekf, initial);
+}
+
+std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport> reports) {
+  std::vector<ThermalUpdate> updates;
+  for (const DetectionReport& report : reports) {
+    const PassEstimate centroid =
+        thermals::estimate_by_centroid(report.pass, report.sink_rate_mps, params_.centroid);
+    // The believed thermal nearest the pass, if near enough: a pass through it again.
+    std::size_t nearest = thermals_.size();
+    double nearest_d = params_.association_distance_m;
+    for (std::size_t i = 0; i < thermals_.size(); ++i) {
+      const double d = (thermals_[i].centre_at(centroid.t_s) - centroid.centre_m).norm();
+      if (d < nearest_d) {
+        nearest_d = d;
+        nearest = i;
+      }
+    }
+    const bool known = nearest < thermals_.size();
+    const PassEstimate pass = estimate(report, known ? &tracks_[nearest] : nullptr, centroid);
+
+    ThermalUpdate update;
+    update.uav = report.uav;
+    update.t_s = report.pass.detected_s;
+    update.pass = pass;
+    if (!known) {
+      BelievedThermal t;
+      t.id = ids_.next();
+      t.passes = 1;
+      t.detected_by = report.uav;
+      t.first_detected_s = t.last_pass_s = update.t_s;
+      t.expires_s = update.t_s + params_.belief_lifetime_s;
+      t.strength_mps = pass.strength_mps;
+      t.radius_m = pass.radius_m;
+      Track track{thermals::CentreTrack(params_.drift_sigma_mps), {}};
+      track.centre.add(pass);
+      track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m),
+                   pass.centre_m};
+      t.reference_time_s = track.centre.reference_time_s();
+      t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
+      thermals_.push_back(t);
+      tracks_.push_back(track);
+      update.kind = ThermalUpdate::Kind::first_detection;
+      update.thermal = t;
+    } else {
+      BelievedThermal& t = thermals_[nearest];
+      Track& track = tracks_[nearest];
+      track.centre.add(pass);
+      track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m),
+                   pass.centre_m};
+      ++t.passes;
+      t.last_pass_s = update.t_s;
+      // Passes off the centre see less than the peak and a shorter chord: keep the most.
+      t.strength_mps = params_.estimator == thermals::EstimatorKind::ekf
+                           ? pass.strength_mps
+                           : std::max(t.strength_mps, pass.strength_mps);
+      t.radius_m = params_.estimator == thermals::EstimatorKind::ekf
+                       ? pass.radius_m
+                       : std::max(t.radius_m, pass.radius_m);
+      t.reference_time_s = track.centre.reference_time_s();
+      t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
+      t.drift_mps = track.centre.drift_mps();
+      update.kind = t.identified ? ThermalUpdate::Kind::refinement
+                                 : ThermalUpdate::Kind::identification;
+      t.identified = true;
+      update.thermal = t;
+    }
+    updates.push_back(update);
+  }
+  return updates;
+}
+
+std::vector<ThermalId> ThermalManager::expire(double t_s) {
+  std::vector<ThermalId> gone;
+  for (std::size_t i = thermals_.size(); i-- > 0;) {
+    if (thermals_[i].alive_at(t_s)) continue;
+    gone.push_back(thermals_[i].id);
+    thermals_.erase(thermals_.begin() + static_cast<std::ptrdiff_t>(i));
+    tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  std::reverse(gone.begin(), gone.end());
+  return gone;
+}
+
+}  // namespace soarsim::planner

@@ -1,0 +1,107 @@
+#include "soarsim/planner/thermal_manager.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "soarsim/planner/points.hpp"
+#include "soarsim/thermals/updraft.hpp"
+
+namespace soarsim::planner {
+namespace {
+
+constexpr double kSink = 13.89 * 0.0799147;
+
+/// A noise-free straight pass through a paper-mode thermal centred at `centre`.
+DetectionReport pass_through(Vec2 centre, double heading, double t0, int uav = 0) {
+  const Vec2 u(std::cos(heading), std::sin(heading));
+  thermals::ThermalDetector d(thermals::DetectorParams{1.0, 15.0});
+  double z = 500.0;
+  for (int k = 0; k <= 400; ++k) {
+    const Vec2 p = centre + (-280.0 + 1.389 * k) * u;
+    z += 0.1 * (thermals::paper_updraft(3.0, 80.0, (p - centre).norm()) - kSink);
+    if (auto pass = d.step({t0 + 0.1 * k, Vec3(p.x(), p.y(), z), heading})) {
+      return DetectionReport{UavId{uav}, *pass, kSink};
+    }
+  }
+  ADD_FAILURE() << "no detection";
+  return {};
+}
+
+TEST(ThermalManager, FirstPassCreatesABeliefSecondIdentifiesLaterRefine) {
+  ThermalManager tm(ThermalManagerParams{});
+  const std::vector<DetectionReport> first = {pass_through(Vec2(1000, 1000), 0.0, 0.0)};
+  auto u = tm.learn(first);
+  ASSERT_EQ(u.size(), 1u);
+  EXPECT_EQ(u[0].kind, ThermalUpdate::Kind::first_detection);
+  EXPECT_FALSE(u[0].thermal.identified);
+  EXPECT_EQ(tm.thermals().size(), 1u);
+
+  const std::vector<DetectionReport> second = {pass_through(Vec2(1000, 1000), 1.57, 60.0, 1)};
+  u = tm.learn(second);
+  ASSERT_EQ(u.size(), 1u);
+  EXPECT_EQ(u[0].kind, ThermalUpdate::Kind::identification);
+  EXPECT_TRUE(u[0].thermal.identified);
+  EXPECT_EQ(u[0].thermal.passes, 2);
+  EXPECT_EQ(tm.thermals().size(), 1u);
+  EXPECT_LT((u[0].thermal.centre_at(60.0) - Vec2(1000, 1000)).norm(), 3.0);
+  EXPECT_NEAR(u[0].thermal.strength_mps, 3.0, 0.1);
+  EXPECT_NEAR(u[0].thermal.radius_m, 80.0, 5.0);
+
+  const std::vector<DetectionReport> third = {pass_through(Vec2(1000, 1000), 0.8, 120.0)};
+  EXPECT_EQ(tm.learn(third).at(0).kind, ThermalUpdate::Kind::refinement);
+}
+
+TEST(ThermalManager, FarPassesAreOtherThermalsWithNewIds) {
+  ThermalManager tm(ThermalManagerParams{});
+  const std::vector<DetectionReport> two = {pass_through(Vec2(500, 500), 0.0, 0.0, 0),
+                                            pass_through(Vec2(1500, 500), 0.0, 0.0, 1)};
+  const auto u = tm.learn(two);
+  ASSERT_EQ(u.size(), 2u);
+  EXPECT_EQ(u[0].thermal.id, ThermalId{0});
+  EXPECT_EQ(u[1].thermal.id, ThermalId{1});
+  EXPECT_EQ(u[1].thermal.detected_by, UavId{1});
+}
+
+TEST(ThermalManager, BeliefExpiresAfterItsLifetimeAndIdsAreNotReused) {
+  ThermalManagerParams params;
+  params.belief_lifetime_s = 100.0;
+  ThermalManager tm(params);
+  const std::vector<DetectionReport> first = {pass_through(Vec2(500, 500), 0.0, 0.0)};
+  tm.learn(first);
+  EXPECT_TRUE(tm.expire(50.0).empty());
+  const auto gone = tm.expire(200.0);
+  ASSERT_EQ(gone.size(), 1u);
+  EXPECT_TRUE(tm.thermals().empty());
+  const std::vector<DetectionReport> again = {pass_through(Vec2(500, 500), 0.0, 300.0)};
+  EXPECT_EQ(tm.learn(again).at(0).thermal.id, ThermalId{1});
+}
+
+TEST(ThermalManager, EkfEstimatorIsSelectable) {
+  ThermalManagerParams params;
+  params.estimator = thermals::EstimatorKind::ekf;
+  ThermalManager tm(params);
+  const std::vector<DetectionReport> first = {pass_through(Vec2(700, 300), 0.4, 0.0)};
+  const auto u = tm.learn(first);
+  EXPECT_LT((u[0].pass.centre_m - Vec2(700, 300)).norm(), 15.0);
+  EXPECT_GT(u[0].pass.strength_mps, 1.5);
+}
+
+TEST(MissionPoints, ThermalPointsAreAddedAssignedAndDropped) {
+  MissionPoints points;
+  points.add_poi(Vec2(0, 0));
+  const auto ids = points.add_thermal_points(ThermalId{3}, {Vec2(1, 1), Vec2(2, 2), Vec2(3, 3)},
+                                             UavId{2});
+  EXPECT_EQ(ids[0], PointId{1});
+  EXPECT_EQ(points.size(), 4u);
+  EXPECT_EQ(points[2].sequence, 1);
+  EXPECT_EQ(points[3].assigned_to, UavId{2});
+  points.visit(1, 10.0, UavId{2});
+  EXPECT_EQ(points.drop_thermal_points(ThermalId{3}), 2);
+  EXPECT_FALSE(points[2].open());
+  EXPECT_TRUE(points[1].visited);
+  EXPECT_EQ(points.unvisited_pois(), 1u);
+}
+
+}  // namespace
+}  // namespace soarsim::planner

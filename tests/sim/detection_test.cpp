@@ -1,0 +1,142 @@
+// Thermal detection as the engine flies it: the glider model through the true
+// field, Algorithm 1 on the UAV's altitude, the Thermal Manager, the Mission
+// Planner's thermal points flown by the detecting UAV.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "soarsim/sim/engine.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+Scenario scenario(const std::string& text) {
+  return resolve_scenario(parse_scenario_text("detection_test.yaml", text), {});
+}
+
+const EventTable& table(const RunResult& r, const char* name) { return r.log.table(name); }
+double at(const EventTable& t, std::size_t row, const char* column) {
+  return t.at(row, t.column(column));
+}
+
+TEST(Detection, StraightPassThroughANoiseFreeThermalIsDetectedNearItsCentre) {
+  // Offsets of 0 and 0.2 R from the centre, on a heading of 0.4 rad.
+  for (const double offset : {0.0, 16.0}) {
+    const double h = 0.4;
+    const double cx = 1000.0 - offset * std::sin(h), cy = 1000.0 + offset * std::cos(h);
+    const std::string text =
+        "simulation: {duration_limit_s: 90}\n"
+        "thermals: {still_air: true, list: [{x_m: " + std::to_string(cx) + ", y_m: " +
+        std::to_string(cy) + ", peak_mps: 3, radius_m: 80, max_altitude_m: 1500, lifetime_s: 3000}]}\n"
+        "uavs: {list: [{x_m: " + std::to_string(1000.0 - 500.0 * std::cos(h)) + ", y_m: " +
+        std::to_string(1000.0 - 500.0 * std::sin(h)) + ", z_m: 600, heading_rad: 0.4}]}\n"
+        "pois: {list: [{x_m: " + std::to_string(1000.0 + 900.0 * std::cos(h)) + ", y_m: " +
+        std::to_string(1000.0 + 900.0 * std::sin(h)) + "}]}\n";
+    const RunResult r = Engine(scenario(text)).run();
+    const EventTable& d = table(r, "thermal_detected");
+    ASSERT_GE(d.rows(), 1u) << "offset " << offset;
+    EXPECT_EQ(at(d, 0, "truth_id"), 0.0);
+    EXPECT_LT(at(d, 0, "centre_error_m"), 0.3 * 80.0) << "offset " << offset;
+    EXPECT_NEAR(at(d, 0, "w_mps"), 3.0, 0.35);
+    EXPECT_NEAR(at(d, 0, "pass_heading_rad"), h, 0.05);
+    EXPECT_EQ(r.summary.false_detections, 0);
+    EXPECT_EQ(r.summary.thermals_detected, 1);
+  }
+}
+
+TEST(Detection, NothingInStillAir) {
+  const RunResult r = Engine(scenario(R"(
+simulation: {duration_limit_s: 3600}
+environment: {width_m: 20000, height_m: 20000}
+thermals: {still_air: true}
+uavs: {count: 1, z_m: 5000}
+pois: {count: 50}
+)")).run();
+  EXPECT_EQ(r.summary.detections, 0);
+}
+
+TEST(Detection, AnHourOfNoiseWithoutThermalsGivesNoFalseDetection) {
+  // Table I noise (0.3 m/s per 10 m cell, redrawn every 10 s), no thermals, the
+  // default H_threshold; one UAV on an hour of PoI-to-PoI flight.
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    Scenario s = scenario(R"(
+simulation: {duration_limit_s: 3600}
+environment: {width_m: 20000, height_m: 20000}
+thermals: {count: 0, birth_probability: 0, noise_std_mps: 0.3}
+uavs: {count: 1, z_m: 5000}
+pois: {count: 50}
+)");
+    s = resolve_scenario(s, {.seed = seed});
+    const RunResult r = Engine(s).run();
+    EXPECT_NEAR(r.summary.sim_time_s, 3600.0, 1.0);
+    EXPECT_EQ(r.summary.detections, 0) << "seed " << seed;
+  }
+}
+
+TEST(Detection, FirstDetectionGetsThermalPointsTheDetectingUavFlies) {
+  const RunResult r = Engine(scenario(R"(
+simulation: {duration_limit_s: 200}
+thermals: {still_air: true, list: [{x_m: 1000, y_m: 1000, peak_mps: 3, radius_m: 80, max_altitude_m: 1500, lifetime_s: 3000}]}
+uavs: {list: [{x_m: 500, y_m: 1000, z_m: 600, heading_rad: 0}]}
+pois: {list: [{x_m: 1900, y_m: 1000}]}
+)")).run();
+  const EventTable& tp = table(r, "thermal_point_visited");
+  ASSERT_GE(tp.rows(), 2u);
+  EXPECT_EQ(at(tp, 0, "sequence"), 0.0);
+  EXPECT_EQ(at(tp, 1, "sequence"), 1.0);
+  EXPECT_EQ(at(tp, 0, "uav"), 0.0);
+  // The second pass, along the thermal points' line, identifies the thermal.
+  const EventTable& id = table(r, "thermal_identified");
+  ASSERT_EQ(id.rows(), 1u);
+  EXPECT_EQ(at(id, 0, "truth_id"), 0.0);
+  EXPECT_LT(at(id, 0, "centre_error_m"), 5.0);
+  EXPECT_EQ(r.summary.thermals_identified, 1);
+}
+
+TEST(Detection, DriftWithinATenthAfterTwoPasses) {
+  // A thermal drifting north at 0.5 m/s, placed so that the UAV's eastbound
+  // first pass is central; the thermal points' line (north-south) then fixes the
+  // drift along it. With each centroid taken as the centre (a small cross-track
+  // sigma: the paper's (C2 - C1) / (t2 - t1)), two passes give the drift.
+  // centre_track.hpp says why the drift along the first pass needs a later pass,
+  // and why the default weighs a pass line less (results/detection_quality.md).
+  const RunResult r = Engine(scenario(R"(
+simulation: {duration_limit_s: 200}
+detection: {cross_track_sigma_m: 1, drift_sigma_mps: 10}
+thermals: {still_air: true, list: [{x_m: 1000, y_m: 982, peak_mps: 3, radius_m: 80, max_altitude_m: 1500, lifetime_s: 3000, drift_y_mps: 0.5}]}
+uavs: {list: [{x_m: 500, y_m: 1000, z_m: 600, heading_rad: 0}]}
+pois: {list: [{x_m: 1900, y_m: 1000}]}
+)")).run();
+  const EventTable& id = table(r, "thermal_identified");
+  ASSERT_EQ(id.rows(), 1u);
+  EXPECT_LT(at(id, 0, "drift_error_mps"), 0.1);
+  EXPECT_NEAR(at(id, 0, "drift_y_mps"), 0.5, 0.1);
+}
+
+TEST(Detection, EstimatorsCompareOnTheSameThermal) {
+  for (const char* estimator : {"centroid", "ekf"}) {
+    const RunResult r = Engine(scenario(std::string(R"(
+simulation: {duration_limit_s: 200}
+detection: {estimator: )") + estimator + R"(}
+thermals: {still_air: true, list: [{x_m: 1000, y_m: 1000, peak_mps: 3, radius_m: 80, max_altitude_m: 1500, lifetime_s: 3000}]}
+uavs: {list: [{x_m: 500, y_m: 1010, z_m: 600, heading_rad: 0}]}
+pois: {list: [{x_m: 1900, y_m: 1000}]}
+)")).run();
+    const EventTable& d = table(r, "thermal_detected");
+    ASSERT_GE(d.rows(), 1u) << estimator;
+    EXPECT_LT(at(d, 0, "centre_error_m"), 20.0) << estimator;
+    EXPECT_EQ(r.summary.thermals_identified, 1) << estimator;
+  }
+}
+
+TEST(Detection, DefaultMissionDetectsAndIdentifiesThermals) {
+  const RunResult r =
+      Engine(load_scenario(std::string(SOARSIM_SOURCE_DIR) + "/scenarios/default.yaml")).run();
+  EXPECT_GT(r.summary.thermals_detected, 0);
+  EXPECT_GT(r.summary.thermals_identified, 0);
+  EXPECT_EQ(r.summary.false_detections, 0);
+}
+
+}  // namespace
+}  // namespace soarsim::sim

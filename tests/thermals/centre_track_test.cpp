@@ -1,0 +1,57 @@
+#include "soarsim/thermals/centre_track.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "soarsim/common/angles.hpp"
+
+namespace soarsim::thermals {
+namespace {
+
+/// A centroid-like pass measurement: exact along heading, the pass line's
+/// cross-track position (offset metres from the true centre), at time t.
+PassEstimate pass_at(const Vec2& true_centre, double heading, double offset, double t,
+                     double cross_sigma = 10.0) {
+  const Vec2 u(std::cos(heading), std::sin(heading));
+  const Vec2 n(-u.y(), u.x());
+  PassEstimate e;
+  e.t_s = t;
+  e.heading_rad = heading;
+  e.centre_m = true_centre + offset * n;
+  e.centre_covariance = 25.0 * u * u.transpose() + cross_sigma * cross_sigma * n * n.transpose();
+  return e;
+}
+
+TEST(CentreTrack, OnePassGivesItsCentreAndNoDrift) {
+  CentreTrack track;
+  track.add(pass_at(Vec2(100, 200), 0.0, 0.0, 50.0));
+  EXPECT_LT((track.centre_at(50.0) - Vec2(100, 200)).norm(), 1e-6);
+  EXPECT_EQ(track.drift_mps(), Vec2::Zero());
+}
+
+TEST(CentreTrack, TwoPerpendicularCentralPassesGiveTheDriftAlongTheSecond) {
+  // Drifting north at 0.5 m/s; first pass east through the centre, second pass
+  // north (the paper's perpendicular TP line) 40 s later.
+  const Vec2 c0(500, 500), v(0.0, 0.5);
+  CentreTrack track(1.0);
+  track.add(pass_at(c0, 0.0, 0.0, 100.0));
+  track.add(pass_at(c0 + v * 40.0, kPi / 2.0, 0.0, 140.0));
+  EXPECT_NEAR(track.drift_mps().y(), 0.5, 0.05);
+  EXPECT_NEAR(track.drift_mps().x(), 0.0, 0.05);
+}
+
+TEST(CentreTrack, LaterPassesRecoverAnyDrift) {
+  // Drift at 30 degrees; four passes in two directions over 300 s.
+  const Vec2 c0(800, 300);
+  const Vec2 v = 0.5 * Vec2(std::cos(0.5236), std::sin(0.5236));
+  CentreTrack track(1.0);
+  const double times[] = {0.0, 60.0, 200.0, 300.0};
+  const double headings[] = {0.0, kPi / 2.0, 0.1, kPi / 2.0 + 0.2};
+  for (int k = 0; k < 4; ++k) track.add(pass_at(c0 + v * times[k], headings[k], 0.0, times[k]));
+  EXPECT_LT((track.drift_mps() - v).norm(), 0.1);
+  EXPECT_LT((track.centre_at(300.0) - (c0 + v * 300.0)).norm(), 5.0);
+}
+
+}  // namespace
+}  // namespace soarsim::thermals

@@ -1,0 +1,111 @@
+#include "soarsim/thermals/pass_estimate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "soarsim/thermals/ekf.hpp"
+#include "soarsim/thermals/updraft.hpp"
+
+namespace soarsim::thermals {
+namespace {
+
+constexpr double kSink = 13.89 * 0.0799147;  // V sin(0.08)
+
+/// A noise-free straight pass along heading through a paper-mode thermal
+/// (peak, R) at the origin, offset metres to its left; Algorithm 1 picks the climb.
+Pass straight_pass(double offset, double heading, double peak = 3.0, double radius = 80.0) {
+  const Vec2 u(std::cos(heading), std::sin(heading));
+  const Vec2 n(-u.y(), u.x());
+  ThermalDetector d(DetectorParams{0.5, 15.0});
+  double z = 500.0;
+  for (int k = 0; k <= 400; ++k) {
+    const double s = -280.0 + 1.389 * k;
+    const Vec2 p = s * u + offset * n;
+    const double w = paper_updraft(peak, radius, p.norm());
+    z += 0.1 * (w - kSink);
+    if (auto pass = d.step({0.1 * k, Vec3(p.x(), p.y(), z), heading})) return *pass;
+  }
+  ADD_FAILURE() << "no detection at offset " << offset;
+  return {};
+}
+
+TEST(CentroidEstimate, CentralPassFindsCentreStrengthAndRadius) {
+  const PassEstimate e = estimate_by_centroid(straight_pass(0.0, 0.3), kSink);
+  EXPECT_LT(e.centre_m.norm(), 2.0);
+  EXPECT_NEAR(e.strength_mps, 3.0, 0.05);
+  EXPECT_NEAR(e.radius_m, 80.0, 4.0);
+  EXPECT_NEAR(e.heading_rad, 0.3, 1e-6);
+}
+
+TEST(CentroidEstimate, OffsetPassFindsTheAlongTrackCentre) {
+  // Offset 20 m (0.25 R): the centroid lies on the pass line, 20 m from the centre.
+  const double heading = 1.0;
+  const PassEstimate e = estimate_by_centroid(straight_pass(20.0, heading), kSink);
+  const Vec2 u(std::cos(heading), std::sin(heading));
+  EXPECT_NEAR(u.dot(e.centre_m), 0.0, 2.0);  // along the track: on the centre
+  EXPECT_NEAR(e.centre_m.norm(), 20.0, 2.0);
+  EXPECT_LT(e.centre_m.norm(), 0.3 * 80.0);
+  EXPECT_LT(e.strength_mps, 3.0);
+  // The covariance says so: tight along the track, loose across it.
+  EXPECT_LT(u.dot(e.centre_covariance * u), 30.0);
+  const Vec2 n(-u.y(), u.x());
+  EXPECT_GT(n.dot(e.centre_covariance * n), 90.0);
+}
+
+TEST(CentroidEstimate, RadiusFromChordInvertsThePaperProfile) {
+  for (double radius : {50.0, 80.0, 150.0}) {
+    const ShapeConstants& k = shape_constants(inner_radius_ratio(radius));
+    double lo = 0.0, hi = shape_cutoff(k);  // where 3 m/s x shape = sink
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (updraft_shape(k, mid) * 3.0 > kSink ? lo : hi) = mid;
+    }
+    EXPECT_NEAR(radius_from_chord(lo * radius, 3.0, kSink), radius, 0.5) << radius;
+  }
+}
+
+TEST(CentroidEstimate, RejectsAPassWithoutClimb) {
+  Pass empty;
+  empty.samples.resize(3);
+  EXPECT_THROW(estimate_by_centroid(empty, kSink), std::invalid_argument);
+}
+
+TEST(Ekf, ConvergesOnACirclingFlight) {
+  // Circling 40 m around the EKF's own estimate (re-centred once an orbit, as
+  // ArduPilot flies it), starting 35 m off a Gaussian thermal's centre. A circle
+  // about a fixed point would not do: it shows amplitude, modulation and phase,
+  // three numbers for four unknowns, and the EKF settles on another exact fit.
+  const Vec2 centre(120.0, -60.0);
+  const double strength = 3.0, radius = 55.0;
+  EkfState start;
+  start.centre_m = centre + Vec2(35.0, 0.0);
+  start.strength_mps = 2.0;
+  start.gaussian_radius_m = 70.0;
+  ThermalEkf ekf(EkfParams{}, start);
+  Vec2 orbit = start.centre_m;
+  for (int k = 0; k < 1500; ++k) {
+    if (k % 180 == 0) orbit = ekf.state().centre_m;
+    const double a = 13.89 / 40.0 * 0.1 * k;
+    const Vec2 p = orbit + 40.0 * Vec2(std::cos(a), std::sin(a));
+    ekf.update(p, strength * std::exp(-(p - centre).squaredNorm() / (radius * radius)));
+  }
+  EXPECT_LT((ekf.state().centre_m - centre).norm(), 1.0);
+  EXPECT_NEAR(ekf.state().strength_mps, strength, 0.1);
+  EXPECT_NEAR(ekf.state().gaussian_radius_m, radius, 2.0);
+}
+
+TEST(Ekf, RadiusIsFlooredAt40Metres) {
+  EkfState start;
+  start.gaussian_radius_m = 10.0;
+  EXPECT_DOUBLE_EQ(ThermalEkf(EkfParams{}, start).state().gaussian_radius_m, 40.0);
+}
+
+TEST(Ekf, GaussianAndAllenRadiiShareTheirOneOverEWidth) {
+  const double r2 = allen_radius_from_gaussian(52.0);
+  EXPECT_NEAR(paper_updraft(1.0, r2, 52.0), std::exp(-1.0), 0.01);
+  EXPECT_NEAR(gaussian_radius_from_allen(r2), 52.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace soarsim::thermals

@@ -4,6 +4,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(soarsim_bench
   engine_bench.cpp
-  field_bench.cpp)
+  field_bench.cpp
+  planner_bench.cpp)
 target_link_libraries(soarsim_bench PRIVATE soarsim::sim soarsim::thermals_truth soarsim::options
   benchmark::benchmark_main)

@@ -2,7 +2,11 @@
 # It links the belief side of thermals/, never the true field.
 soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
+    src/cooperative_planner.cpp
     src/flight_plan.cpp
+    src/local_path_planner.cpp
+    src/point_assigner.cpp
+    src/thermal_access.cpp
     src/mission_planner.cpp
     src/nearest_first.cpp
     src/points.cpp

@@ -34,6 +34,9 @@ soarsim_add_test(NAME planner_tests
     planner/nearest_first_test.cpp
     planner/mission_planner_test.cpp
     planner/thermal_manager_test.cpp
+    planner/point_assigner_test.cpp
+    planner/thermal_access_test.cpp
+    planner/local_path_planner_test.cpp
   LIBS soarsim::planner)
 
 soarsim_add_test(NAME sim_tests
@@ -42,6 +45,7 @@ soarsim_add_test(NAME sim_tests
     sim/glider_integrator_test.cpp
     sim/field_air_test.cpp
     sim/detection_test.cpp
+    sim/planning_test.cpp
     sim/autopilot_test.cpp
     sim/scenario_test.cpp
     sim/engine_test.cpp

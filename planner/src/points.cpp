@@ -32,12 +32,12 @@ std::array<PointId, 3> MissionPoints::add_thermal_points(ThermalId thermal,
   return ids;
 }
 
-int MissionPoints::drop_thermal_points(ThermalId thermal) {
-  int dropped = 0;
+std::vector<PointId> MissionPoints::drop_thermal_points(ThermalId thermal) {
+  std::vector<PointId> dropped;
   for (MissionPoint& p : points_) {
     if (p.kind == PointKind::thermal_point && p.thermal == thermal && p.open()) {
       p.dropped = true;
-      ++dropped;
+      dropped.push_back(p.id);
     }
   }
   return dropped;

@@ -56,7 +56,7 @@ std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport
       t.id = ids_.next();
       t.passes = 1;
       t.detected_by = report.uav;
-      t.first_detected_s = t.last_pass_s = update.t_s;
+      t.first_detected_s = t.last_pass_s = t.last_observed_s = update.t_s;
       t.expires_s = update.t_s + params_.belief_lifetime_s;
       t.strength_mps = pass.strength_mps;
       t.radius_m = pass.radius_m;
@@ -77,7 +77,8 @@ std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport
       track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m),
                    pass.centre_m};
       ++t.passes;
-      t.last_pass_s = update.t_s;
+      t.last_pass_s = t.last_observed_s = update.t_s;
+      t.lost = false;  // seen again
       // Passes off the centre see less than the peak and a shorter chord: keep the most.
       t.strength_mps = params_.estimator == thermals::EstimatorKind::ekf
                            ? pass.strength_mps
@@ -96,6 +97,36 @@ std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport
     updates.push_back(update);
   }
   return updates;
+}
+
+void ThermalManager::climb_stalled(ThermalId id, double z_m, bool lost) {
+  for (BelievedThermal& t : thermals_) {
+    if (t.id != id) continue;
+    if (lost) {
+      t.lost = true;
+    } else {
+      t.believed_top_m = std::min(t.believed_top_m, z_m);
+    }
+  }
+}
+
+void ThermalManager::centred(ThermalId id, double t_s, const Vec2& centre_m, double sigma_m) {
+  for (std::size_t i = 0; i < thermals_.size(); ++i) {
+    if (thermals_[i].id != id) continue;
+    PassEstimate m;
+    m.t_s = t_s;
+    m.centre_m = centre_m;
+    m.centre_covariance = sigma_m * sigma_m * Eigen::Matrix2d::Identity();
+    Track& track = tracks_[i];
+    track.centre.add(m);
+    BelievedThermal& t = thermals_[i];
+    t.reference_time_s = track.centre.reference_time_s();
+    t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
+    t.drift_mps = track.centre.drift_mps();
+    track.ekf.centre_m = track.centre.centre_at(t_s);
+    t.last_observed_s = std::max(t.last_observed_s, t_s);
+    t.lost = false;
+  }
 }
 
 std::vector<ThermalId> ThermalManager::expire(double t_s) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "soarsim/common/angles.hpp"
 
@@ -47,6 +48,14 @@ const Waypoint* Autopilot::active_waypoint() const {
   return active_ < plan_.waypoints.size() ? &plan_.waypoints[active_] : nullptr;
 }
 
+std::optional<ClimbState> Autopilot::climb_state() const {
+  const Waypoint* w = active_waypoint();
+  if (mode_ != FlightMode::climb || w == nullptr || w->kind != WaypointKind::thermal_exit) {
+    return std::nullopt;
+  }
+  return ClimbState{w->thermal, climb_entry_s_, climb_entry_z_m_, w->position_m.z()};
+}
+
 void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
   if (mode_ == FlightMode::failed) return;
   const Waypoint* current = active_waypoint();
@@ -80,6 +89,73 @@ void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
 }
 
 void Autopilot::start_leg(const Vec2& from) { leg_start_ = from; }
+
+void Autopilot::start_climb(const GliderState& state, double t_s) {
+  mode_ = FlightMode::climb;
+  orbit_direction_ = 1.0;
+  climb_entry_s_ = t_s;
+  climb_entry_z_m_ = state.z_m;
+  stall_window_start_s_ = t_s;
+  stall_window_start_z_m_ = state.z_m;
+  centring_offset_ = Vec2::Zero();
+  centred_ = false;
+  last_lift_offset_ = 1.0;  // nothing felt yet: as good as lost
+  searching_ = false;  // the first orbit is flown where the thermal is believed
+  lift_since_s_ = -1.0;
+  orbit_start_s_ = t_s;
+  orbit_samples_.clear();
+}
+
+// Around an orbit, climb rates within this of each other are even lift.
+constexpr double kEvenLiftMps = 0.2;
+
+void Autopilot::centre_on_lift(const GliderState& state, double t_s) {
+  orbit_samples_.emplace_back(position_of(state), climb_rate_mps_);
+  const double orbit_s = kTwoPi * params_.orbit_radius_m / glider_.airspeed_mps;
+  if (params_.centring_gain <= 0.0 || t_s - orbit_start_s_ < orbit_s) return;
+  double lowest = std::numeric_limits<double>::infinity();
+  double highest = -lowest;
+  Vec2 centre = Vec2::Zero();
+  for (const auto& [p, rate] : orbit_samples_) {
+    lowest = std::min(lowest, rate);
+    highest = std::max(highest, rate);
+    centre += p;
+  }
+  centre /= static_cast<double>(orbit_samples_.size());
+  double weight = 0.0;
+  Vec2 weighted = Vec2::Zero();
+  for (const auto& [p, rate] : orbit_samples_) {
+    weight += rate - lowest;
+    weighted += (rate - lowest) * p;
+  }
+  // The lift-weighted centroid lies toward the thermal's core; even lift all
+  // round puts it on the circle's centre.
+  const bool felt_lift =
+      std::any_of(orbit_samples_.begin(), orbit_samples_.end(),
+                  [](const auto& sample) { return sample.second > 0.0; });
+  if (!felt_lift && !centred_) {
+    // Nothing all round where it was believed: search outward.
+    searching_ = true;
+    search_start_s_ = t_s;
+  } else if (highest - lowest > kEvenLiftMps) {  // lift even all round: centred already
+    const Vec2 shift = weighted / weight - centre;
+    last_lift_offset_ = shift.norm() / params_.orbit_radius_m;
+    centring_offset_ += params_.centring_gain * shift;
+    centred_ = true;
+    if (params_.centring_gain * shift.norm() > 10.0) {
+      // Still moving toward the core: not a stall.
+      stall_window_start_s_ = t_s;
+      stall_window_start_z_m_ = state.z_m;
+    }
+  }
+  orbit_start_s_ = t_s;
+  orbit_samples_.clear();
+}
+
+std::optional<Vec2> Autopilot::centred_at(const Waypoint& exit, double t_s) const {
+  if (!centred_) return std::nullopt;
+  return Vec2(exit.horizontal_at(t_s) + centring_offset_);
+}
 
 double Autopilot::course_along_leg(const GliderState& state, const Vec2& target) const {
   const Vec2 here = position_of(state);
@@ -122,10 +198,11 @@ double Autopilot::turn_rate_to(const GliderState& state, const Vec2& target) con
   return params_.heading_gain_per_s * error;
 }
 
-double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre) const {
+double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre,
+                                  double radius_m) const {
   const Vec2 offset = position_of(state) - centre;
   const double d = offset.norm();
-  const double rho = params_.orbit_radius_m;
+  const double rho = radius_m;
   const double lambda = orbit_direction_;
   const double phi = std::atan2(offset.y(), offset.x());
   const double course =
@@ -136,6 +213,11 @@ double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre) 
 
 AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
   AutopilotOutput out;
+  // The climb rate over the last step, for centring.
+  climb_rate_mps_ =
+      last_t_s_ >= 0.0 && t_s > last_t_s_ ? (state.z_m - last_z_m_) / (t_s - last_t_s_) : 0.0;
+  last_z_m_ = state.z_m;
+  last_t_s_ = t_s;
   if (mode_ == FlightMode::failed) {
     out.command.vertical = VerticalMode::frozen;
     return out;
@@ -170,12 +252,9 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
       case WaypointKind::thermal_entry:
         start_leg(target);  // a drifting centre: pursue it
         if (distance <= params_.orbit_radius_m) {
-          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
-          out.events.push_back({AutopilotEventKind::climb_started, active_, *wp});
-          mode_ = FlightMode::climb;
-          orbit_direction_ = 1.0;
-          stall_window_start_s_ = t_s;
-          stall_window_start_z_m_ = state.z_m;
+          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp, std::nullopt});
+          out.events.push_back({AutopilotEventKind::climb_started, active_, *wp, std::nullopt});
+          start_climb(state, t_s);
           ++active_;
           continue;
         }
@@ -189,15 +268,47 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
           continue;
         }
         if (state.z_m >= wp->position_m.z() - params_.exit_altitude_tolerance_m) {
-          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
+          out.events.push_back(
+              {AutopilotEventKind::waypoint_reached, active_, *wp, centred_at(*wp, t_s)});
           start_leg(here);
           mode_ = FlightMode::glide;
           ++active_;
           continue;
         }
+        // Search until lift is felt; then circle where it was felt, and centre.
+        if (searching_) {
+          lift_since_s_ = climb_rate_mps_ > 0.0 ? (lift_since_s_ < 0.0 ? t_s : lift_since_s_) : -1.0;
+          if (lift_since_s_ >= 0.0 && t_s - lift_since_s_ >= params_.search_lift_s) {
+            searching_ = false;
+            centring_offset_ = here - target;  // circle where the lift is
+            stall_window_start_s_ = t_s;
+            stall_window_start_z_m_ = state.z_m;
+            orbit_start_s_ = t_s;
+            orbit_samples_.clear();
+          } else if (t_s - search_start_s_ >= params_.search_timeout_s) {
+            AutopilotEvent stalled{AutopilotEventKind::climb_stalled, active_, *wp, std::nullopt};
+            stalled.lost = true;
+            out.events.push_back(stalled);
+            start_leg(here);
+            mode_ = FlightMode::glide;
+            ++active_;
+            continue;
+          } else {
+            const double radius =
+                std::min(params_.search_radius_m,
+                         params_.orbit_radius_m + params_.search_growth_mps * (t_s - search_start_s_));
+            out.command.bank_rad =
+                bank_for_turn_rate(orbit_turn_rate(state, target + centring_offset_, radius));
+            out.command.vertical = VerticalMode::thermal_climb;
+            return out;
+          }
+        }
         if (t_s - stall_window_start_s_ >= params_.stall_window_s) {
           if (state.z_m - stall_window_start_z_m_ < params_.stall_min_gain_m) {
-            out.events.push_back({AutopilotEventKind::climb_stalled, active_, *wp});
+            AutopilotEvent stalled{AutopilotEventKind::climb_stalled, active_, *wp,
+                                   centred_at(*wp, t_s)};
+            stalled.lost = last_lift_offset_ > 0.3;
+            out.events.push_back(stalled);
             start_leg(here);
             mode_ = FlightMode::glide;
             ++active_;
@@ -206,7 +317,9 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
           stall_window_start_s_ = t_s;
           stall_window_start_z_m_ = state.z_m;
         }
-        out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(state, target));
+        centre_on_lift(state, t_s);
+        out.command.bank_rad =
+            bank_for_turn_rate(orbit_turn_rate(state, target + centring_offset_));
         out.command.vertical = VerticalMode::thermal_climb;
         return out;
       }

@@ -81,6 +81,34 @@ std::vector<EventTable> make_event_tables() {
                                                  {"strength_error_mps", Type::f64},
                                                  {"radius_error_m", Type::f64},
                                                  {"drift_error_mps", Type::f64}});
+  t.emplace_back("assignment", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                               {"uav", Type::i64},
+                                                               {"point", Type::i64},
+                                                               {"eta_s", Type::f64},
+                                                               {"decision", Type::i64},
+                                                               {"previous_uav", Type::i64},
+                                                               {"previous_eta_s", Type::f64}});
+  t.emplace_back("thermal_wait", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                 {"uav", Type::i64},
+                                                                 {"thermal", Type::i64},
+                                                                 {"arrival_s", Type::f64},
+                                                                 {"entry_s", Type::f64},
+                                                                 {"entry_z_m", Type::f64}});
+  t.emplace_back("thermal_entered", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                    {"uav", Type::i64},
+                                                                    {"thermal", Type::i64},
+                                                                    {"z_m", Type::f64}});
+  t.emplace_back("thermal_exited", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                   {"uav", Type::i64},
+                                                                   {"thermal", Type::i64},
+                                                                   {"z_m", Type::f64},
+                                                                   {"gained_m", Type::f64},
+                                                                   {"stalled", Type::i64}});
+  t.emplace_back("no_feasible_plan", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                     {"uav", Type::i64},
+                                                                     {"x_m", Type::f64},
+                                                                     {"y_m", Type::f64},
+                                                                     {"z_m", Type::f64}});
   t.emplace_back("thermal_forgotten", std::vector<EventTable::Column>{{"t_s", Type::f64},
                                                                       {"thermal", Type::i64}});
   t.emplace_back("thermal_born", std::vector<EventTable::Column>{{"t_s", Type::f64},
@@ -151,7 +179,8 @@ Engine::Engine(Scenario scenario)
       integrator_(scenario_.glider,
                   scenario_.uav_starts.empty() ? 1 : scenario_.uav_starts.size(),
                   scenario_.simulation.dt_s),
-      thermal_manager_(scenario_.detection.manager) {
+      thermal_manager_(scenario_.detection.manager),
+      assigner_(scenario_.separation.t_visit_s) {
   if (scenario_.uav_starts.empty() || scenario_.poi_positions.empty()) {
     throw std::invalid_argument("Engine: the scenario is not resolved (no UAVs or no PoIs)");
   }
@@ -165,6 +194,19 @@ Engine::Engine(Scenario scenario)
   reports_.resize(n);
   autopilots_.assign(n, Autopilot(scenario_.autopilot, scenario_.glider));
   detectors_.assign(n, thermals::ThermalDetector(scenario_.detection.detector));
+  infeasible_.assign(n, false);
+  climb_entry_z_m_.assign(n, 0.0);
+  if (scenario_.planner.kind == PlannerKind::brhs) {
+    planner::GlidePerformance g;
+    g.airspeed_mps = scenario_.glider.airspeed_mps;
+    g.sink_rate_mps = scenario_.glider.sink_rate_mps();
+    g.climb_rate_mps = scenario_.glider.climb_rate_mps;
+    g.min_altitude_m = scenario_.glider.min_altitude_m;
+    g.physical_climb = scenario_.glider.climb_model == ClimbModel::physical;
+    g.orbit_radius_m = scenario_.autopilot.orbit_radius_m;
+    planners_.assign(n, planner::CooperativePlanner(
+                            planner::LocalPathPlanner(scenario_.planner.local, g)));
+  }
   for (const Vec2& p : scenario_.poi_positions) points_.add_poi(p);
 
   const Schedule planner = Schedule::from_seconds(scenario_.planner.period_s,
@@ -277,13 +319,15 @@ void Engine::learn() {
       record_thermal_update(u);
       if (u.kind == planner::ThermalUpdate::Kind::first_detection) {
         const Vec2 here = reports_[static_cast<std::size_t>(u.uav.value())].position_m.head<2>();
+        // The cooperative planners share thermal points through the assigner; the
+        // nearest-first baseline gives them to the detecting UAV.
         points_.add_thermal_points(
             u.thermal.id,
             planner::thermal_points(u.pass.centre_m, u.pass.heading_rad,
                                     scenario_.detection.mission.tp_distance_m, here),
-            u.uav);
+            planners_.empty() ? u.uav : UavId::none());
       } else {
-        points_.drop_thermal_points(u.thermal.id);
+        forget_points(points_.drop_thermal_points(u.thermal.id));
       }
       points_changed_ = true;
     }
@@ -291,7 +335,7 @@ void Engine::learn() {
   }
   for (const ThermalId gone : thermal_manager_.expire(t)) {
     log_.table("thermal_forgotten").append({t, static_cast<double>(gone.value())});
-    points_.drop_thermal_points(gone);
+    forget_points(points_.drop_thermal_points(gone));
     points_changed_ = true;
   }
   if (points_changed_) {
@@ -305,38 +349,128 @@ void Engine::learn() {
 
 // 4. plan: the due planners plan from the same snapshot; plans commit in ascending id.
 void Engine::plan() {
-  std::vector<planner::UavReport> due;
+  std::vector<std::size_t> due;
+  for (std::size_t i = 0; i < reports_.size(); ++i) {
+    if (!failed_[i] && planner_schedules_[i].due(tick_)) due.push_back(i);
+  }
+  if (due.empty()) return;
+  if (planners_.empty()) {
+    plan_nearest_first(due);
+  } else {
+    plan_cooperatively(due);
+  }
+}
+
+void Engine::plan_nearest_first(const std::vector<std::size_t>& due) {
+  std::vector<planner::UavReport> reports;
   std::vector<PointId> reserved;
   for (std::size_t i = 0; i < reports_.size(); ++i) {
     if (failed_[i]) continue;
-    if (planner_schedules_[i].due(tick_)) {
-      due.push_back(reports_[i]);
+    if (std::find(due.begin(), due.end(), i) != due.end()) {
+      reports.push_back(reports_[i]);
     } else if (const planner::Waypoint* w = autopilots_[i].active_waypoint();
                w != nullptr && w->point.valid()) {
       reserved.push_back(w->point);
     }
   }
-  if (due.empty()) return;
-  const std::vector<planner::FlightPlan> plans =
-      planner::plan_nearest_first(time_s(), due, points_.all(), reserved);
-  EventTable& plan_table = log_.table("flight_plan");
-  EventTable& waypoint_table = log_.table("flight_plan_waypoints");
-  for (const planner::FlightPlan& p : plans) {
+  for (const planner::FlightPlan& p :
+       planner::plan_nearest_first(time_s(), reports, points_.all(), reserved)) {
     const auto i = static_cast<std::size_t>(p.uav.value());
-    if (!same_targets(autopilots_[i].plan(), p)) {
-      const auto plan_id = static_cast<double>(plan_table.rows());
-      plan_table.append({p.created_s, static_cast<double>(i), plan_id,
-                         static_cast<double>(p.kind), static_cast<double>(p.waypoints.size())});
-      for (std::size_t k = 0; k < p.waypoints.size(); ++k) {
-        const planner::Waypoint& w = p.waypoints[k];
-        waypoint_table.append({plan_id, static_cast<double>(k), static_cast<double>(w.kind),
-                               w.position_m.x(), w.position_m.y(), w.position_m.z(), w.eta_s,
-                               static_cast<double>(w.point.value()),
-                               static_cast<double>(w.thermal.value())});
-      }
-    }
+    record_plan(p);
     autopilots_[i].set_plan(p, gliders_[i]);
   }
+}
+
+planner::PlannerView Engine::view_of(std::size_t uav) const {
+  planner::PlannerView v;
+  v.now_s = time_s();
+  v.self = reports_[uav];
+  if (const std::optional<ClimbState> climb = autopilots_[uav].climb_state()) {
+    v.climbing_in = climb->thermal;
+    v.climbing_exit_m = climb->exit_z_m;
+    v.climbing_entry_s = climb->entry_s;
+    v.climbing_entry_z_m = climb->entry_z_m;
+  }
+  v.points = points_.all();
+  v.thermals = thermal_manager_.thermals();
+  v.assigner = &assigner_;
+  v.access = &thermal_manager_.access();
+  v.d_safety_m = scenario_.separation.d_safety_m;
+  v.team_size = static_cast<int>(std::count(failed_.begin(), failed_.end(), false));
+  return v;
+}
+
+void Engine::plan_cooperatively(const std::vector<std::size_t>& due) {
+  // Propose: every due UAV plans from the same snapshot of belief.
+  std::vector<planner::LocalPlan> proposals;
+  std::vector<std::uint64_t> counts;
+  for (const std::size_t i : due) {
+    const std::uint64_t start = CycleClock::now();
+    proposals.push_back(planners_[i].propose(view_of(i)));
+    counts.push_back(CycleClock::now() - start);
+  }
+  // Commit in ascending id: the assigner and the Thermal Manager arbitrate.
+  const double seconds_per_count = clock_->seconds_per_count();
+  for (std::size_t k = 0; k < due.size(); ++k) {
+    const std::size_t i = due[k];
+    const std::uint64_t start = CycleClock::now();
+    planner::Commitment c = planners_[i].commit(view_of(i), std::move(proposals[k]), assigner_,
+                                                thermal_manager_.access());
+    counts[k] += CycleClock::now() - start;
+    planner_us_.push_back(static_cast<double>(counts[k]) * seconds_per_count * 1e6);
+    record_commitment(i, c);
+    autopilots_[i].set_plan(c.plan.plan, gliders_[i]);
+  }
+}
+
+void Engine::record_plan(const planner::FlightPlan& p) {
+  const auto i = static_cast<std::size_t>(p.uav.value());
+  if (same_targets(autopilots_[i].plan(), p)) return;
+  EventTable& plan_table = log_.table("flight_plan");
+  EventTable& waypoint_table = log_.table("flight_plan_waypoints");
+  const auto plan_id = static_cast<double>(plan_table.rows());
+  plan_table.append({p.created_s, static_cast<double>(i), plan_id, static_cast<double>(p.kind),
+                     static_cast<double>(p.waypoints.size())});
+  for (std::size_t k = 0; k < p.waypoints.size(); ++k) {
+    const planner::Waypoint& w = p.waypoints[k];
+    waypoint_table.append({plan_id, static_cast<double>(k), static_cast<double>(w.kind),
+                           w.position_m.x(), w.position_m.y(), w.position_m.z(), w.eta_s,
+                           static_cast<double>(w.point.value()),
+                           static_cast<double>(w.thermal.value())});
+  }
+}
+
+void Engine::record_commitment(std::size_t uav, const planner::Commitment& c) {
+  const double t = time_s();
+  record_plan(c.plan.plan);
+  EventTable& assignments = log_.table("assignment");
+  for (const planner::AssignmentDecision& d : c.decisions) {
+    if (d.kind == planner::AssignmentDecision::Kind::kept) continue;
+    assignments.append({t, static_cast<double>(uav), static_cast<double>(d.proposal.point.value()),
+                        d.proposal.eta_s, static_cast<double>(d.kind),
+                        static_cast<double>(d.previous_holder.value()), d.previous_eta_s});
+  }
+  // Thermal Manager constraints: a climb that must wait for a safe entry.
+  for (std::size_t k = 0; k + 1 < c.plan.plan.waypoints.size(); ++k) {
+    const planner::Waypoint& w = c.plan.plan.waypoints[k];
+    const planner::Waypoint& next = c.plan.plan.waypoints[k + 1];
+    if (w.kind != planner::WaypointKind::hold || next.kind != planner::WaypointKind::thermal_entry) {
+      continue;
+    }
+    if (same_targets(autopilots_[uav].plan(), c.plan.plan)) continue;
+    log_.table("thermal_wait")
+        .append({t, static_cast<double>(uav), static_cast<double>(next.thermal.value()), w.eta_s,
+                 w.hold_until_s, next.position_m.z()});
+  }
+  if (!c.plan.feasible && !infeasible_[uav]) {
+    const GliderState& g = gliders_[uav];
+    log_.table("no_feasible_plan").append({t, static_cast<double>(uav), g.x_m, g.y_m, g.z_m});
+  }
+  infeasible_[uav] = !c.plan.feasible;
+}
+
+void Engine::forget_points(const std::vector<PointId>& ids) {
+  for (const PointId id : ids) assigner_.remove(id);
 }
 
 // 5. control: each autopilot's command for this step.
@@ -401,6 +535,7 @@ void Engine::account() {
                      static_cast<double>(p.thermal.value()), static_cast<double>(p.sequence),
                      g.x_m, g.y_m, g.z_m});
       }
+      assigner_.remove(p.id);
       points_.visit(open_points_[k], t, uav);
       open_points_.erase(open_points_.begin() + static_cast<std::ptrdiff_t>(k));
     }
@@ -479,7 +614,26 @@ void Engine::record_autopilot_events(std::size_t uav, const AutopilotOutput& out
   if (out.events.empty()) return;
   EventTable& table = log_.table("waypoint_reached");
   const GliderState& g = gliders_[uav];
+  const double t = time_s();
   for (const AutopilotEvent& e : out.events) {
+    const auto thermal = static_cast<double>(e.waypoint.thermal.value());
+    if (e.kind == AutopilotEventKind::climb_started) {
+      ++thermal_climbs_;
+      climb_entry_z_m_[uav] = g.z_m;
+      log_.table("thermal_entered").append({t, static_cast<double>(uav), thermal, g.z_m});
+    } else if (e.kind == AutopilotEventKind::climb_stalled ||
+               (e.kind == AutopilotEventKind::waypoint_reached &&
+                e.waypoint.kind == planner::WaypointKind::thermal_exit)) {
+      const bool stalled = e.kind == AutopilotEventKind::climb_stalled;
+      log_.table("thermal_exited")
+          .append({t, static_cast<double>(uav), thermal, g.z_m, g.z_m - climb_entry_z_m_[uav],
+                   stalled ? 1.0 : 0.0});
+      if (stalled) thermal_manager_.climb_stalled(e.waypoint.thermal, g.z_m, e.lost);
+      if (e.centred_m) {
+        thermal_manager_.centred(e.waypoint.thermal, t, *e.centred_m,
+                                 scenario_.detection.centring_sigma_m);
+      }
+    }
     table.append({time_s(), static_cast<double>(uav), static_cast<double>(e.kind),
                   static_cast<double>(e.waypoint.kind),
                   static_cast<double>(e.waypoint.point.value()),
@@ -490,6 +644,9 @@ void Engine::record_autopilot_events(std::size_t uav, const AutopilotOutput& out
 void Engine::fail_uav(std::size_t uav) {
   failed_[uav] = true;
   autopilots_[uav].fail();
+  // Out of the mission: its points and climb slots are free for the others.
+  assigner_.release(UavId{static_cast<std::int64_t>(uav)});
+  thermal_manager_.access().clear(UavId{static_cast<std::int64_t>(uav)});
   commands_[uav] = GliderCommand{0.0, VerticalMode::frozen};
   const GliderState& g = gliders_[uav];
   log_.table("uav_failed").append({time_s(), static_cast<double>(uav), g.x_m, g.y_m, g.z_m});
@@ -560,9 +717,21 @@ RunSummary Engine::summarize(double wall_s) const {
   s.thermals_detected = static_cast<std::int64_t>(detected_truth_.size());
   s.thermals_identified = static_cast<std::int64_t>(identified_truth_.size());
   s.false_detections = false_detections_;
-  s.thermal_beliefs = thermal_manager_.thermals().empty()
-                          ? 0
-                          : thermal_manager_.thermals().back().id.value() + 1;
+  s.thermal_climbs = thermal_climbs_;
+  s.planner_calls = static_cast<std::int64_t>(planner_us_.size());
+  if (!planner_us_.empty()) {
+    std::vector<double> us = planner_us_;
+    std::sort(us.begin(), us.end());
+    s.planner_median_us = us[us.size() / 2];
+    s.planner_p99_us = us[std::min(us.size() - 1, (us.size() * 99) / 100)];
+  }
+  s.reassignments = 0;
+  const EventTable& assignments = log_.table("assignment");
+  for (std::size_t r = 0; r < assignments.rows(); ++r) {
+    s.reassignments += assignments.at(r, assignments.column("decision")) ==
+                       static_cast<double>(planner::AssignmentDecision::Kind::reassigned);
+  }
+  s.thermal_beliefs = thermal_manager_.created();
   s.min_altitude_m = min_altitude_m_;
   s.wall_s = wall_s;
   s.seed = scenario_.simulation.seed;

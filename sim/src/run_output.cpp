@@ -149,6 +149,11 @@ void write_summary(h5::Group& root, const RunSummary& s) {
   g.attribute("thermals_identified", s.thermals_identified);
   g.attribute("false_detections", s.false_detections);
   g.attribute("thermal_beliefs", s.thermal_beliefs);
+  g.attribute("planner_calls", s.planner_calls);
+  g.attribute("planner_median_us", s.planner_median_us);
+  g.attribute("planner_p99_us", s.planner_p99_us);
+  g.attribute("reassignments", s.reassignments);
+  g.attribute("thermal_climbs", s.thermal_climbs);
   std::vector<double> rows;
   for (const UavSummary& u : s.per_uav) {
     rows.insert(rows.end(), {static_cast<double>(u.id), u.distance_m, u.time_climbing_s,

@@ -115,6 +115,11 @@ void read_autopilot(Map m, const GliderParams& glider, AutopilotParams& p) {
   m.read("line_approach_rad", p.line_approach_rad, Bounds::open_closed(0.0, 1.5707963));
   m.read("stall_window_s", p.stall_window_s, Bounds::open_closed(0.0, 1e5));
   m.read("stall_min_gain_m", p.stall_min_gain_m, Bounds::closed(0.0, 1e4));
+  m.read("centring_gain", p.centring_gain, Bounds::closed(0.0, 1.0));
+  m.read("search_growth_mps", p.search_growth_mps, Bounds::closed(0.0, 100.0));
+  m.read("search_radius_m", p.search_radius_m, Bounds::closed(p.orbit_radius_m, 1e4));
+  m.read("search_timeout_s", p.search_timeout_s, Bounds::closed(0.0, 1e4));
+  m.read("search_lift_s", p.search_lift_s, Bounds::closed(0.0, 600.0));
   m.finish();
 }
 
@@ -151,7 +156,18 @@ void read_separation(Map m, SeparationParams& p) {
 }
 
 void read_planner(Map m, double dt_s, PlannerConfig& p) {
-  m.read_enum("kind", p.kind, {{"nearest_first", PlannerKind::nearest_first}});
+  m.read_enum("kind", p.kind,
+              {{"brhs", PlannerKind::brhs}, {"nearest_first", PlannerKind::nearest_first}});
+  m.read("depth", p.local.depth, Bounds::closed(1, 8));
+  m.read("safety_coefficient", p.local.safety_coefficient, Bounds::closed(1.0, 10.0));
+  m.read("climb_ceiling_m", p.local.climb_ceiling_m, Bounds::open_closed(0.0, 20000.0));
+  m.read("top_margin_m", p.local.top_margin_m, Bounds::closed(0.0, 1000.0));
+  m.read("climb_in_unidentified", p.local.climb_in_unidentified);
+  m.read("hold_offset_m", p.local.hold_offset_m, Bounds::closed(0.0, 5000.0));
+  m.read("min_climb_rate_mps", p.local.min_climb_rate_mps, Bounds::closed(0.0, 20.0));
+  m.read("thermal_reserve_m", p.local.thermal_reserve_m, Bounds::closed(0.0, 10000.0));
+  m.read("max_centre_uncertainty_m", p.local.max_centre_uncertainty_m, Bounds::positive());
+  m.read("scarce_altitude_weight", p.local.scarce_altitude_weight, Bounds::closed(0.0, 10.0));
   if (m.read("period_s", p.period_s, Bounds::open_closed(0.0, 3600.0))) {
     require_multiple_of_dt(m, "period_s", p.period_s, dt_s, false);
   }
@@ -241,6 +257,7 @@ void read_detection(Map m, double lifetime_s, DetectionConfig& d) {
   m.read("along_track_sigma_m", d.manager.centroid.along_track_sigma_m, Bounds::open_closed(0.0, 1e4));
   m.read("cross_track_sigma_m", d.manager.centroid.cross_track_sigma_m, Bounds::open_closed(0.0, 1e4));
   m.read("tp_distance_m", d.mission.tp_distance_m, Bounds::open_closed(0.0, 1e4));
+  m.read("centring_sigma_m", d.centring_sigma_m, Bounds::open_closed(0.0, 1e4));
   Map ekf = m.map("ekf");
   thermals::EkfParams& e = d.manager.ekf;
   ekf.read("process_strength", e.process_strength, Bounds::non_negative());
@@ -365,8 +382,10 @@ Scenario parse_scenario_text(const std::string& file, const std::string& text) {
   read_pois(root.map("pois"), s.environment, s.pois);
   read_separation(root.map("separation"), s.separation);
   read_planner(root.map("planner"), s.simulation.dt_s, s.planner);
+  s.planner.local.exit_tolerance_m = s.autopilot.exit_altitude_tolerance_m;
   read_thermals(root.map("thermals"), s.environment, s.thermals);
   read_detection(root.map("detection"), s.thermals.field.draw.lifetime_s, s.detection);
+  s.planner.local.drift_sigma_mps = s.detection.manager.drift_sigma_mps;
   read_output(root.map("output"), s.simulation.dt_s, s.output);
   check_defaults_fit_dt(s, root);
   root.finish();

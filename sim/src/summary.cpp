@@ -34,6 +34,11 @@ nlohmann::json to_json(const RunSummary& s) {
                         {"thermals_identified", s.thermals_identified},
                         {"false_detections", s.false_detections},
                         {"thermal_beliefs", s.thermal_beliefs},
+                        {"planner_calls", s.planner_calls},
+                        {"planner_median_us", s.planner_median_us},
+                        {"planner_p99_us", s.planner_p99_us},
+                        {"reassignments", s.reassignments},
+                        {"thermal_climbs", s.thermal_climbs},
                         {"per_uav", per_uav}};
 }
 
@@ -58,6 +63,11 @@ std::string to_text(const RunSummary& s) {
                 static_cast<long long>(s.thermals_detected),
                 static_cast<long long>(s.thermals_identified),
                 static_cast<long long>(s.detections), static_cast<long long>(s.false_detections));
+  out << line;
+  std::snprintf(line, sizeof line,
+                "planner     %lld calls, median %.1f us, p99 %.1f us; %lld climbs, %lld reassignments\n",
+                static_cast<long long>(s.planner_calls), s.planner_median_us, s.planner_p99_us,
+                static_cast<long long>(s.thermal_climbs), static_cast<long long>(s.reassignments));
   out << line;
   out << "  uav  distance_km  climbing_s  gained_m  pois  final_z_m\n";
   for (const UavSummary& u : s.per_uav) {

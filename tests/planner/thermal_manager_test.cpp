@@ -97,7 +97,7 @@ TEST(MissionPoints, ThermalPointsAreAddedAssignedAndDropped) {
   EXPECT_EQ(points[2].sequence, 1);
   EXPECT_EQ(points[3].assigned_to, UavId{2});
   points.visit(1, 10.0, UavId{2});
-  EXPECT_EQ(points.drop_thermal_points(ThermalId{3}), 2);
+  EXPECT_EQ(points.drop_thermal_points(ThermalId{3}).size(), 2u);
   EXPECT_FALSE(points[2].open());
   EXPECT_TRUE(points[1].visited);
   EXPECT_EQ(points.unvisited_pois(), 1u);

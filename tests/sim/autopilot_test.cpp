@@ -173,9 +173,35 @@ TEST(Autopilot, AbandonsAClimbThatGainsNothing) {
   exit.position_m.z() = 600.0;
   f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
                        f.state);
-  f.fly(120.0, StillAir{});  // the believed thermal is not there
+  f.fly(200.0, StillAir{});  // the believed thermal is not there: search, then give up
   EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
-  EXPECT_EQ(f.count(AutopilotEventKind::climb_stalled), 1);
+  ASSERT_EQ(f.count(AutopilotEventKind::climb_stalled), 1);
+  for (const auto& e : f.events) {
+    if (e.kind == AutopilotEventKind::climb_stalled) {
+      EXPECT_TRUE(e.lost);
+    }
+  }
+}
+
+TEST(Autopilot, SearchFindsAThermalAwayFromItsBeliefAndCentresOnIt) {
+  // The thermal is 160 m east of where it is believed: no lift on the first
+  // circle (40 m round the belief), so the search circle grows
+  // until it feels lift, then circles there and centres.
+  Flight f(GliderState{-300.0, 0.0, 300.0, 0.0});
+  Waypoint entry;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{3};
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 5000.0;
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  const DiscThermal air(Vec2(160.0, 0.0), 80.0, 3.0);
+  f.fly(400.0, air);
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_stalled), 0);
+  EXPECT_EQ(f.autopilot.mode(), FlightMode::climb);
+  EXPECT_GT(f.state.z_m, 500.0);
+  EXPECT_LT(std::hypot(f.state.x_m - 160.0, f.state.y_m), 80.0);  // circling in the lift
 }
 
 TEST(Autopilot, ReplanningTheSameThermalKeepsClimbing) {

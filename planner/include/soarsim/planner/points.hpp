@@ -48,8 +48,8 @@ class MissionPoints {
   std::array<PointId, 3> add_thermal_points(ThermalId thermal, const std::array<Vec2, 3>& points,
                                             UavId uav);
   /// Drops the unvisited thermal points of a thermal (they stay listed, marked
-  /// dropped); returns how many.
-  int drop_thermal_points(ThermalId thermal);
+  /// dropped); returns their ids.
+  std::vector<PointId> drop_thermal_points(ThermalId thermal);
   /// Marks a point visited. @pre it is not visited
   void visit(std::size_t index, double t_s, UavId uav);
 

@@ -10,12 +10,14 @@
 /// the same store: what one detects, all know at once.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/ids.hpp"
+#include "soarsim/planner/thermal_access.hpp"
 #include "soarsim/thermals/centre_track.hpp"
 #include "soarsim/thermals/detector.hpp"
 #include "soarsim/thermals/ekf.hpp"
@@ -31,15 +33,20 @@ struct BelievedThermal {
   UavId detected_by;
   double first_detected_s = 0.0;
   double last_pass_s = 0.0;
+  double last_observed_s = 0.0;  ///< its last pass or centring
   double expires_s = 0.0;
   double strength_mps = 0.0;
   double radius_m = 0.0;
   Vec2 reference_centre_m = Vec2::Zero();  ///< at reference_time_s
   double reference_time_s = 0.0;
   Vec2 drift_mps = Vec2::Zero();
-
+  /// Where climbs in it ended without reaching their exit (the top it showed), or
+  /// +infinity while no climb has stalled in it.
+  double believed_top_m = std::numeric_limits<double>::infinity();
+  bool lost = false;  ///< a climb could not find it since it was last seen
   Vec2 centre_at(double t_s) const { return reference_centre_m + drift_mps * (t_s - reference_time_s); }
   bool alive_at(double t_s) const { return t_s < expires_s; }
+  bool usable_at(double t_s) const { return alive_at(t_s) && !lost; }
 };
 
 struct ThermalManagerParams {
@@ -75,6 +82,17 @@ class ThermalManager {
   /// Applies the detections of one tick, in the order given (ascending UAV id).
   std::vector<ThermalUpdate> learn(std::span<const DetectionReport> reports);
 
+  /// A climb in a thermal stalled at z_m: at its top, or (lost) because the UAV
+  /// could not find its lift, which makes it unusable until a pass sees it again.
+  void climb_stalled(ThermalId id, double z_m, bool lost);
+
+  /// A UAV circling in the thermal centred on its lift at centre_m at t_s: one
+  /// more measurement of its centre track (sigma_m each way).
+  void centred(ThermalId id, double t_s, const Vec2& centre_m, double sigma_m);
+
+  /// Believed thermals created so far (ids issued).
+  std::int64_t created() const { return ids_.issued(); }
+
   /// Forgets the thermals whose belief has expired at t_s; returns their ids.
   std::vector<ThermalId> expire(double t_s);
 
@@ -82,6 +100,10 @@ class ThermalManager {
   const std::vector<BelievedThermal>& thermals() const { return thermals_; }
   const BelievedThermal* find(ThermalId id) const;
   const ThermalManagerParams& params() const { return params_; }
+
+  /// Access control: the climb slots of the UAVs' plans.
+  ThermalAccess& access() { return access_; }
+  const ThermalAccess& access() const { return access_; }
 
  private:
   struct Track {
@@ -95,6 +117,7 @@ class ThermalManager {
   IdSource<ThermalId> ids_;
   std::vector<BelievedThermal> thermals_;
   std::vector<Track> tracks_;  ///< parallel to thermals_
+  ThermalAccess access_;
 };
 
 }  // namespace soarsim::planner

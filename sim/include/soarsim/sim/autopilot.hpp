@@ -13,9 +13,20 @@
 ///    reach it by turning), it flies wings level first.
 ///  - orbit: the vector field of Nelson et al. (2007) around a centre that may
 ///    move (a drifting thermal), with the circle's turn rate as feed-forward.
+///  - centring, while climbing: after each full orbit the circle moves a part of
+///    the way toward the lift-weighted centroid of the orbit (weights: climb rate
+///    above the orbit's lowest), as soaring pilots centre a thermal; where the
+///    circle ended up is reported when the climb ends.
+///  - search: a thermal believed minutes ago can be far from where it is
+///    believed. Until it feels lift (a climb for search_lift_s), a climbing UAV
+///    circles at a radius growing by search_growth_mps, up to search_radius_m;
+///    where it feels lift becomes the circle's centre. A search that finds
+///    nothing in search_timeout_s ends the climb (stalled, lost).
 
 #include <cstdint>
+#include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "soarsim/planner/flight_plan.hpp"
@@ -33,6 +44,11 @@ struct AutopilotParams {
   double orbit_gain = 2.0;                  ///< vector-field convergence gain
   double stall_window_s = 40.0;             ///< a climb that gains less than stall_min_gain_m ...
   double stall_min_gain_m = 5.0;            ///< ... in stall_window_s is abandoned
+  double centring_gain = 0.5;               ///< part of the way moved each orbit (0: none)
+  double search_growth_mps = 1.5;           ///< search circle radius growth
+  double search_radius_m = 300.0;           ///< largest search circle
+  double search_lift_s = 1.0;               ///< climbing this long is lift found
+  double search_timeout_s = 150.0;          ///< give up a search after this
 };
 
 /// The autopilot's mode, as logged in /uavs/<id>/mode.
@@ -57,6 +73,19 @@ struct AutopilotEvent {
   AutopilotEventKind kind = AutopilotEventKind::waypoint_reached;
   std::size_t waypoint_index = 0;
   planner::Waypoint waypoint;
+  /// When a climb ends: the centre of the circle it had centred on, if it centred.
+  std::optional<Vec2> centred_m = std::nullopt;
+  /// A stalled climb whose last orbit felt lift on one side only: off the thermal,
+  /// not at its top (at the top the little lift left is all round the circle).
+  bool lost = false;
+};
+
+/// A climb in progress, as the autopilot reports it.
+struct ClimbState {
+  ThermalId thermal;
+  double entry_s = 0.0;
+  double entry_z_m = 0.0;
+  double exit_z_m = 0.0;
 };
 
 /// The command for one step and what happened while computing it.
@@ -86,14 +115,23 @@ class Autopilot {
   std::size_t active_index() const { return active_; }
   /// The waypoint being flown to, or nullptr once the plan is finished.
   const planner::Waypoint* active_waypoint() const;
+  /// The climb in progress, if circling in a thermal.
+  std::optional<ClimbState> climb_state() const;
 
  private:
   double turn_rate_to(const GliderState& state, const Vec2& target) const;
   double course_along_leg(const GliderState& state, const Vec2& target) const;
   void start_leg(const Vec2& from);
-  double orbit_turn_rate(const GliderState& state, const Vec2& centre) const;
+  double orbit_turn_rate(const GliderState& state, const Vec2& centre,
+                         double radius_m) const;
+  double orbit_turn_rate(const GliderState& state, const Vec2& centre) const {
+    return orbit_turn_rate(state, centre, params_.orbit_radius_m);
+  }
   double bank_for_turn_rate(double turn_rate_radps) const;
   void begin_orbit(const GliderState& state, const Vec2& centre, double t_s);
+  void start_climb(const GliderState& state, double t_s);
+  void centre_on_lift(const GliderState& state, double t_s);
+  std::optional<Vec2> centred_at(const planner::Waypoint& exit, double t_s) const;
 
   AutopilotParams params_;
   GliderParams glider_;
@@ -103,6 +141,20 @@ class Autopilot {
   Vec2 hold_centre_ = Vec2::Zero();
   Vec2 leg_start_ = Vec2::Zero();  ///< where the leg to the active waypoint begins
   double orbit_direction_ = 1.0;  ///< +1 counter-clockwise, -1 clockwise
+  // Centring: the circle's offset from the believed centre, and this orbit's samples.
+  Vec2 centring_offset_ = Vec2::Zero();
+  bool centred_ = false;
+  bool searching_ = false;
+  double search_start_s_ = 0.0;
+  double lift_since_s_ = -1.0;  ///< when the current run of climbing began
+  double last_lift_offset_ = 0.0;  ///< last orbit: lift centroid's offset, in orbit radii
+  double orbit_start_s_ = 0.0;
+  std::vector<std::pair<Vec2, double>> orbit_samples_;  ///< position, climb rate
+  double last_z_m_ = 0.0;
+  double last_t_s_ = -1.0;
+  double climb_rate_mps_ = 0.0;
+  double climb_entry_s_ = 0.0;
+  double climb_entry_z_m_ = 0.0;
   double stall_window_start_s_ = 0.0;
   double stall_window_start_z_m_ = 0.0;
 };

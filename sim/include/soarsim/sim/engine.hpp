@@ -13,9 +13,11 @@
 ///                 belief (first detections, identifications, refinements), the
 ///                 Mission Planner adds thermal points for first detections,
 ///                 and expired belief is forgotten;
-///   4. plan       the planners due at tick k plan from the same snapshot of
-///                 reports and points; their plans commit together, in
-///                 ascending UAV id;
+///   4. plan       the Local Path Planners due at tick k plan from the same
+///                 snapshot of belief; then, in ascending UAV id, the Point
+///                 Assigner and the Thermal Manager arbitrate (a UAV refused
+///                 its point or its climb plans again against what is
+///                 committed) and the plans go to the autopilots;
 ///   5. control    each autopilot turns its plan and state into a command;
 ///   6. integrate  the true thermal field advances to t_k (births, deaths), then
 ///                 one fixed step of all gliders against it (ARKODE);
@@ -35,7 +37,9 @@
 #include <memory>
 #include <vector>
 
+#include "soarsim/planner/cooperative_planner.hpp"
 #include "soarsim/planner/flight_plan.hpp"
+#include "soarsim/planner/point_assigner.hpp"
 #include "soarsim/planner/points.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
 #include "soarsim/thermals/detector.hpp"
@@ -108,6 +112,12 @@ class Engine {
   /// The true thermal nearest a believed centre at t_s (within 1.5 R + 20 m), or none.
   const thermals::truth::Thermal* truth_near(const Vec2& centre_m, double t_s) const;
   void record_autopilot_events(std::size_t uav, const AutopilotOutput& out);
+  void plan_nearest_first(const std::vector<std::size_t>& due);
+  void plan_cooperatively(const std::vector<std::size_t>& due);
+  planner::PlannerView view_of(std::size_t uav) const;
+  void record_plan(const planner::FlightPlan& plan);
+  void record_commitment(std::size_t uav, const planner::Commitment& c);
+  void forget_points(const std::vector<PointId>& ids);
   void fail_uav(std::size_t uav);
   RunSummary summarize(double wall_s) const;
 
@@ -134,6 +144,10 @@ class Engine {
   std::vector<planner::DetectionReport> detections_;  ///< this tick's, until learnt
   planner::ThermalManager thermal_manager_;
   planner::MissionPoints points_;
+  planner::PointAssigner assigner_;
+  std::vector<planner::CooperativePlanner> planners_;  ///< one per UAV (BRHS)
+  std::vector<double> planner_us_;                     ///< wall time of every planner call
+  std::vector<bool> infeasible_;                       ///< the UAV's last plan was infeasible
 
   std::vector<Schedule> planner_schedules_;  ///< one per UAV
   Schedule log_schedule_;
@@ -152,6 +166,8 @@ class Engine {
   std::vector<std::int64_t> detected_truth_;    ///< true thermals detected (distinct)
   std::vector<std::int64_t> identified_truth_;  ///< true thermals identified (distinct)
   std::int64_t detection_count_ = 0;
+  std::int64_t thermal_climbs_ = 0;
+  std::vector<double> climb_entry_z_m_;  ///< per UAV, at its last climb start
   std::int64_t false_detections_ = 0;
 
   RunLog log_;

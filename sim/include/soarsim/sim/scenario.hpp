@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/planner/local_path_planner.hpp"
 #include "soarsim/planner/mission_planner.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
 #include "soarsim/sim/autopilot.hpp"
@@ -82,11 +83,13 @@ struct SeparationParams {
 };
 
 enum class PlannerKind : std::uint8_t {
+  brhs,           ///< the paper's: BRHS local planners, Point Assigner, Thermal Manager
   nearest_first,  ///< fly to the nearest unvisited PoI (the baseline)
 };
 
 struct PlannerConfig {
-  PlannerKind kind = PlannerKind::nearest_first;
+  PlannerKind kind = PlannerKind::brhs;
+  planner::LocalPlannerParams local;
   double period_s = 1.0;
   double offset_s = 0.0;
   bool stagger = false;  ///< spread the UAVs' planning over the period
@@ -103,6 +106,8 @@ struct ThermalsSpec {
 /// Thermal detection (paper §IV-B, C): the detectors, the Thermal Manager's
 /// estimation and the Mission Planner's thermal points.
 struct DetectionConfig {
+  /// How far off a centred circle's centre is taken to be from the thermal's.
+  double centring_sigma_m = 15.0;
   thermals::DetectorParams detector;
   planner::ThermalManagerParams manager;
   planner::MissionPlannerParams mission;

@@ -39,6 +39,11 @@ struct RunSummary {
   std::int64_t thermals_identified = 0;  ///< distinct true thermals identified
   std::int64_t false_detections = 0;     ///< detections with no true thermal near
   std::int64_t thermal_beliefs = 0;      ///< believed thermals created
+  std::int64_t planner_calls = 0;        ///< Local Path Planner calls (one per UAV and round)
+  double planner_median_us = 0.0;        ///< wall time per call, assignment and access included
+  double planner_p99_us = 0.0;
+  std::int64_t reassignments = 0;        ///< points taken from another UAV
+  std::int64_t thermal_climbs = 0;       ///< climbs started in thermals
   std::vector<UavSummary> per_uav;
 };
 

@@ -1,0 +1,113 @@
+#pragma once
+/// @file
+/// The Local Path Planner (paper §III, after its ref. [4]): Bounded Recursive
+/// Heuristic Search, a depth-bounded depth-first search, one per UAV, every
+/// second, on belief only. Successors of a state (position, altitude, time):
+///
+///  - go to a task: a PoI, or the thermal points of a believed thermal flown as
+///    one line from its nearer end (TP1, TPc, TP2 or the reverse);
+///  - climb in a believed thermal: glide to its centre (moved by its drift),
+///    wait outside if the Thermal Manager says so, climb to its usable top.
+///
+/// A plan ends at a task; its cost is the time it reaches it (the ETA), climbs
+/// and waits included, and the plan with the lowest cost wins (ties: fewer
+/// climbs, then lower ids). When altitude is scarce (the glide the remaining PoIs
+/// need, estimated from their count and spread and shared among the team, is more
+/// than the height above the minimum), the altitude a plan arrives with counts
+/// too (ours: without it a lone UAV saves thermals for the last moment, when its
+/// belief of them is stale). A glide is feasible when the altitude above the
+/// minimum covers the glide's loss times the safety coefficient, and, when a
+/// thermal is believed, the loss onward to the nearest one too, arriving there
+/// with thermal_reserve_m to spare. Searched
+/// depth-first with the nearest candidates first and branch-and-bound on the best
+/// ETA so far. When no task can be reached, the plan climbs in the reachable
+/// thermal with the highest exit (the paper's 3-waypoint plan); when nothing at
+/// all can be reached, it says so (infeasible) and heads for the nearest task.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "soarsim/planner/flight_plan.hpp"
+#include "soarsim/planner/point_assigner.hpp"
+#include "soarsim/planner/points.hpp"
+#include "soarsim/planner/thermal_access.hpp"
+#include "soarsim/planner/thermal_manager.hpp"
+
+namespace soarsim::planner {
+
+/// What the planner knows of its own airframe (the glider model's parameters).
+struct GlidePerformance {
+  double airspeed_mps = 13.89;
+  double sink_rate_mps = 1.11;
+  double climb_rate_mps = 1.9;
+  double min_altitude_m = 80.0;
+  bool physical_climb = false;  ///< climb at believed w minus sink instead of climb_rate_mps
+  double orbit_radius_m = 40.0;
+
+  double glide_slope() const { return sink_rate_mps / airspeed_mps; }
+};
+
+struct LocalPlannerParams {
+  int depth = 3;                      ///< actions in a plan, at most
+  double safety_coefficient = 1.1;    ///< on every glide's altitude loss
+  double climb_ceiling_m = 1000.0;    ///< exit altitude while a thermal's top is unknown
+  double top_margin_m = 20.0;         ///< exit this far below a believed top
+  double exit_tolerance_m = 10.0;     ///< the autopilot's: a climb smaller than this is no climb
+  bool climb_in_unidentified = false; ///< climb in thermals seen once only
+  double hold_offset_m = 60.0;        ///< wait this far outside a thermal's believed radius
+  double min_climb_rate_mps = 0.2;    ///< slower climbs are not worth it
+  /// Height above the minimum to keep for reaching the nearest believed thermal
+  /// (ours, not the paper's: a belief seen minutes ago can be tens of metres off,
+  /// and the UAV needs time to find the lift).
+  double thermal_reserve_m = 100.0;
+  /// How far a belief may have drifted off since it was last observed (drift
+  /// prior times its age) and still be planned on: about the search's reach.
+  double max_centre_uncertainty_m = 150.0;
+  double drift_sigma_mps = 0.5;  ///< the Thermal Manager's drift prior
+  /// When altitude is scarce (below what the rest of the mission needs), a metre
+  /// gained is worth this many seconds of ETA per second of climbing
+  /// (1 / climb rate): above 1, climbing in a good thermal on the way wins.
+  double scarce_altitude_weight = 1.2;
+};
+
+/// Everything one UAV's planner reads (a snapshot of belief).
+struct PlannerView {
+  double now_s = 0.0;
+  UavReport self;
+  ThermalId climbing_in;            ///< the thermal it is circling in now, or none
+  double climbing_exit_m = 0.0;     ///< ... and the altitude it climbs to
+  double climbing_entry_s = 0.0;    ///< ... and when and where it entered
+  double climbing_entry_z_m = 0.0;
+  std::span<const MissionPoint> points;
+  std::span<const BelievedThermal> thermals;
+  const PointAssigner* assigner = nullptr;
+  const ThermalAccess* access = nullptr;
+  double d_safety_m = 25.0;
+  int team_size = 1;  ///< active UAVs sharing the remaining PoIs
+};
+
+struct LocalPlan {
+  bool feasible = false;             ///< a plan within the safety margins exists
+  FlightPlan plan;
+  std::vector<Proposal> proposals;   ///< the plan's points with their ETAs
+  std::vector<ClimbSlot> slots;      ///< the plan's climbs
+  std::int64_t nodes = 0;            ///< search nodes expanded
+};
+
+class LocalPathPlanner {
+ public:
+  LocalPathPlanner(const LocalPlannerParams& params, const GlidePerformance& glider);
+
+  /// @param excluded points not to plan for (the assigner refused them this round)
+  LocalPlan plan(const PlannerView& view, std::span<const PointId> excluded = {}) const;
+
+  const LocalPlannerParams& params() const { return params_; }
+  const GlidePerformance& glider() const { return glider_; }
+
+ private:
+  LocalPlannerParams params_;
+  GlidePerformance glider_;
+};
+
+}  // namespace soarsim::planner

@@ -1,0 +1,449 @@
+#include "soarsim/planner/local_path_planner.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "soarsim/thermals/updraft.hpp"
+
+namespace soarsim::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A PoI, or the open thermal points of one believed thermal in flying order.
+struct Task {
+  std::array<std::size_t, 3> points{};  ///< indices into the view's points
+  int count = 0;
+  Vec2 entry = Vec2::Zero();
+  double line_m = 0.0;       ///< length flown from the entry to the last point
+  PointId key;               ///< its first point: what the assigner holds
+  mutable double limit_eta_s = -1.0;  ///< beat this ETA to take it from its holder; < 0: not yet known
+  Vec2 last = Vec2::Zero();  ///< its last point
+  mutable double onward_m = -1.0;  ///< to the nearest usable thermal from last; < 0: not yet known
+};
+
+/// A believed thermal the UAV could climb in.
+struct Usable {
+  const BelievedThermal* thermal = nullptr;
+  double climb_rate_mps = 0.0;
+  double exit_m = 0.0;
+};
+
+struct State {
+  Vec2 position = Vec2::Zero();
+  double z_m = 0.0;
+  double t_s = 0.0;
+};
+
+struct Climb {
+  int thermal = -1;  ///< index into the usable thermals
+  double arrival_s = 0.0, arrival_z_m = 0.0;
+  ClimbSlot slot;
+};
+
+struct Candidate {
+  std::vector<Climb> climbs;  ///< in order
+  int task = -1;              ///< the task it ends at, or -1 (a climb-only plan)
+  double eta_s = kInf;        ///< at the task's entry
+  double arrival_z_m = 0.0;
+  double cost = kInf;         ///< ETA, less the value of altitude when it is scarce
+};
+
+class Search {
+ public:
+  Search(const LocalPlannerParams& params, const GlidePerformance& glider, const PlannerView& view,
+         std::vector<Task> tasks, std::vector<Usable> usable, double altitude_value_s_per_m)
+      : params_(params), glider_(glider), view_(view), tasks_(std::move(tasks)),
+        usable_(std::move(usable)), altitude_value_(altitude_value_s_per_m) {
+    // Each thermal's nearest task now, for bounds (drift allowed for where used).
+    for (const Usable& u : usable_) nearest_task_from_.push_back(nearest_task_m(u.thermal->centre_at(view_.now_s)));
+  }
+
+  /// Depth-first from s with depth_left actions; last = the thermal just climbed in.
+  void run(const State& s, int depth_left, int last) {
+    ++nodes_;
+    const double slope = glider_.glide_slope();
+    const double k = params_.safety_coefficient;
+    // Go to a task: the nearest feasible by ETA.
+    for (std::size_t i = 0; i < tasks_.size(); ++i) {
+      const Task& task = tasks_[i];
+      const double d = (task.entry - s.position).norm();
+      const double eta = s.t_s + d / glider_.airspeed_mps;
+      const double cost = eta - altitude_value_ * (s.z_m - slope * d);
+      if (cost >= best_.cost || eta >= limit_eta_s(task)) continue;
+      // Arrive at the next thermal (if any is believed) with the reserve to find its lift.
+      const double onward = onward_m(task);
+      const double reserve = usable_.empty() ? 0.0 : params_.thermal_reserve_m;
+      if (s.z_m - k * slope * (d + task.line_m + onward) < glider_.min_altitude_m + reserve) {
+        continue;
+      }
+      best_.climbs = chain_;
+      best_.task = static_cast<int>(i);
+      best_.eta_s = eta;
+      best_.arrival_z_m = s.z_m - slope * d;
+      best_.cost = cost;
+    }
+    if (depth_left < 2) return;  // a climb needs a task after it
+    // Climb in a thermal first.
+    for (std::size_t j = 0; j < usable_.size(); ++j) {
+      if (static_cast<int>(j) == last) continue;
+      // A bound before any work: glide there and climb, no waiting, then the nearest task.
+      const Usable& cand = usable_[j];
+      const double to_centre = (cand.thermal->centre_at(s.t_s) - s.position).norm();
+      const double earliest_top_s = s.t_s + to_centre / glider_.airspeed_mps +
+                                    std::max(0.0, cand.exit_m - s.z_m) / cand.climb_rate_mps;
+      const double nearest_after =
+          std::max(0.0, nearest_task_from_[j] - 2.0 * cand.thermal->drift_mps.norm() *
+                                                    (earliest_top_s - view_.now_s));
+      if (earliest_top_s + nearest_after / glider_.airspeed_mps - altitude_value_ * cand.exit_m >=
+              best_.cost &&
+          !climb_only_wanted()) {
+        continue;
+      }
+      const std::optional<Climb> climb = try_climb(s, static_cast<int>(j));
+      if (!climb) continue;
+      if (chain_.empty()) note_climb_only(*climb);
+      const Usable& u = usable_[j];
+      const State top{u.thermal->centre_at(climb->slot.exit_s()), u.exit_m, climb->slot.exit_s()};
+      // Bound: nothing after this climb arrives sooner (or higher) than this.
+      const double bound = top.t_s + nearest_task_m(top.position) / glider_.airspeed_mps -
+                           altitude_value_ * top.z_m;
+      if (bound >= best_.cost) continue;
+      chain_.push_back(*climb);
+      run(top, depth_left - 1, static_cast<int>(j));
+      chain_.pop_back();
+    }
+  }
+
+  const Candidate& best() const { return best_; }
+  const Candidate& climb_only() const { return climb_only_; }
+  const std::vector<Task>& tasks() const { return tasks_; }
+  const std::vector<Usable>& usable() const { return usable_; }
+  std::int64_t nodes() const { return nodes_; }
+
+  std::optional<Climb> try_climb(const State& s, int j) const {
+    const Usable& u = usable_[static_cast<std::size_t>(j)];
+    const double v = glider_.airspeed_mps;
+    // Where its centre will be when the UAV gets there (one fixed-point step).
+    double arrival = s.t_s + (u.thermal->centre_at(s.t_s) - s.position).norm() / v;
+    const double d = std::max(0.0, (u.thermal->centre_at(arrival) - s.position).norm() -
+                                       glider_.orbit_radius_m);
+    arrival = s.t_s + d / v;
+    const double slope = glider_.glide_slope();
+    if (s.z_m - params_.safety_coefficient * slope * d < glider_.min_altitude_m) return std::nullopt;
+    const double z = s.z_m - slope * d;
+    if (z >= u.exit_m - params_.exit_tolerance_m) return std::nullopt;  // nothing to gain
+    ClimbRequest request;
+    request.uav = view_.self.id;
+    request.thermal = u.thermal->id;
+    request.arrival_s = arrival;
+    request.arrival_z_m = z;
+    request.sink_mps = glider_.sink_rate_mps;
+    request.climb_rate_mps = u.climb_rate_mps;
+    request.top_m = u.exit_m;
+    request.lowest_entry_z_m = glider_.min_altitude_m + params_.exit_tolerance_m;
+    others_.clear();
+    if (view_.access != nullptr) {
+      for (const ClimbSlot& o : view_.access->all()) {
+        if (o.thermal == u.thermal->id && o.uav != view_.self.id) others_.push_back(o);
+      }
+    }
+    const std::optional<ClimbSlot> slot = earliest_safe_slot(request, others_, view_.d_safety_m);
+    if (!slot || !u.thermal->alive_at(slot->exit_s())) return std::nullopt;
+    return Climb{j, arrival, z, *slot};
+  }
+
+ private:
+  void note_climb_only(const Climb& c) {
+    // The paper's 3-waypoint plan: the highest exit, then the earliest.
+    const Usable& u = usable_[static_cast<std::size_t>(c.thermal)];
+    const double exit_s = c.slot.exit_s();
+    const bool better =
+        climb_only_.climbs.empty() ||
+        u.exit_m > climb_only_.arrival_z_m + 1e-9 ||
+        (std::abs(u.exit_m - climb_only_.arrival_z_m) <= 1e-9 &&
+         exit_s < climb_only_.climbs.front().slot.exit_s());
+    if (!better) return;
+    climb_only_.climbs = {c};
+    climb_only_.task = -1;
+    climb_only_.arrival_z_m = u.exit_m;
+  }
+
+  double limit_eta_s(const Task& task) const {
+    if (task.limit_eta_s < 0.0) {
+      task.limit_eta_s = kInf;
+      if (view_.assigner != nullptr) {
+        const std::optional<Assignment> a = view_.assigner->holder(task.key);
+        if (a && a->uav != view_.self.id) task.limit_eta_s = a->eta_s - view_.assigner->t_visit_s();
+      }
+    }
+    return task.limit_eta_s;
+  }
+
+  /// No plan reaches a task yet: every reachable climb is a candidate 3-waypoint plan.
+  bool climb_only_wanted() const { return best_.task < 0; }
+
+  double onward_m(const Task& task) const {
+    if (task.onward_m < 0.0) {
+      double best = usable_.empty() ? 0.0 : kInf;
+      for (const Usable& u : usable_) {
+        best = std::min(best, (u.thermal->centre_at(view_.now_s) - task.last).norm());
+      }
+      task.onward_m = best;
+    }
+    return task.onward_m;
+  }
+
+  double nearest_task_m(const Vec2& p) const {
+    double best = kInf;
+    for (const Task& t : tasks_) best = std::min(best, (t.entry - p).norm());
+    return best;
+  }
+
+  const LocalPlannerParams& params_;
+  const GlidePerformance& glider_;
+  const PlannerView& view_;
+  std::vector<Task> tasks_;
+  std::vector<Usable> usable_;
+  std::vector<Climb> chain_;
+  mutable std::vector<ClimbSlot> others_;  ///< scratch for try_climb
+  std::vector<double> nearest_task_from_;  ///< per usable thermal, at now
+  Candidate best_;
+  Candidate climb_only_;
+  double altitude_value_ = 0.0;
+  std::int64_t nodes_ = 0;
+};
+
+Waypoint make_waypoint(WaypointKind kind, const Vec2& p, double z, double eta) {
+  Waypoint w;
+  w.kind = kind;
+  w.position_m = Vec3(p.x(), p.y(), z);
+  w.eta_s = eta;
+  w.reference_time_s = eta;
+  return w;
+}
+
+}  // namespace
+
+LocalPathPlanner::LocalPathPlanner(const LocalPlannerParams& params, const GlidePerformance& glider)
+    : params_(params), glider_(glider) {}
+
+LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointId> excluded) const {
+  const UavId me = view.self.id;
+  const Vec2 here = view.self.position_m.head<2>();
+  const double now = view.now_s;
+
+  // The thermals it may climb in, and how.
+  std::vector<Usable> usable;
+  for (const BelievedThermal& t : view.thermals) {
+    const bool climbing_here = t.id == view.climbing_in;  // a climb in progress carries on
+    if (!climbing_here) {
+      if (!t.usable_at(now) || (!t.identified && !params_.climb_in_unidentified)) continue;
+      const double arrival = now + (t.centre_at(now) - here).norm() / glider_.airspeed_mps;
+      if (params_.drift_sigma_mps * (arrival - t.last_observed_s) >
+          params_.max_centre_uncertainty_m) {
+        continue;  // it may be anywhere by now
+      }
+    }
+    const double rate =
+        glider_.physical_climb
+            ? thermals::paper_updraft(t.strength_mps, t.radius_m, glider_.orbit_radius_m) -
+                  glider_.sink_rate_mps
+            : glider_.climb_rate_mps;
+    if (rate < params_.min_climb_rate_mps) continue;
+    const double exit = std::min(params_.climb_ceiling_m, t.believed_top_m - params_.top_margin_m);
+    usable.push_back({&t, rate, exit});
+  }
+  const auto is_excluded = [&](PointId id) {
+    return std::find(excluded.begin(), excluded.end(), id) != excluded.end();
+  };
+
+  // Tasks: every open PoI; every believed thermal's open thermal points as one line.
+  std::vector<Task> tasks;
+  std::vector<std::pair<ThermalId, std::vector<std::size_t>>> groups;
+  for (std::size_t i = 0; i < view.points.size(); ++i) {
+    const MissionPoint& p = view.points[i];
+    if (!p.open() || is_excluded(p.id)) continue;
+    if (p.kind == PointKind::poi) {
+      Task t;
+      t.points[0] = i;
+      t.count = 1;
+      t.entry = p.position_m;
+      t.key = p.id;
+      t.last = p.position_m;
+      tasks.push_back(t);
+      continue;
+    }
+    auto g = std::find_if(groups.begin(), groups.end(),
+                          [&](const auto& entry) { return entry.first == p.thermal; });
+    if (g == groups.end()) g = groups.insert(groups.end(), {p.thermal, {}});
+    g->second.push_back(i);
+  }
+  for (auto& [thermal, group] : groups) {
+    std::sort(group.begin(), group.end(), [&](std::size_t a, std::size_t b) {
+      return view.points[a].sequence < view.points[b].sequence;
+    });
+    // A group not started may be flown from either end: the nearer.
+    const bool started = group.size() < 3;
+    if (!started && (view.points[group.back()].position_m - here).squaredNorm() <
+                        (view.points[group.front()].position_m - here).squaredNorm()) {
+      std::reverse(group.begin(), group.end());
+    }
+    Task t;
+    t.count = static_cast<int>(group.size());
+    for (int k = 0; k < t.count; ++k) t.points[static_cast<std::size_t>(k)] = group[static_cast<std::size_t>(k)];
+    t.entry = view.points[group.front()].position_m;
+    for (std::size_t k = 1; k < group.size(); ++k) {
+      t.line_m += (view.points[group[k]].position_m - view.points[group[k - 1]].position_m).norm();
+    }
+    t.key = view.points[group.front()].id;
+    t.last = view.points[group.back()].position_m;
+    tasks.push_back(t);
+  }
+
+  // Nearest thermals first: good climbs are found early and bound the rest.
+  std::sort(usable.begin(), usable.end(), [&](const Usable& a, const Usable& b) {
+    const double da = (a.thermal->centre_at(now) - here).squaredNorm();
+    const double db = (b.thermal->centre_at(now) - here).squaredNorm();
+    return da != db ? da < db : a.thermal->id < b.thermal->id;
+  });
+
+  // Is altitude scarce? The remaining PoIs' tour (Beardwood-Halton-Hammersley:
+  // 0.7124 sqrt(n A) for n points spread over A), shared among the team.
+  double altitude_value = 0.0;
+  if (!usable.empty()) {
+    int n = 0;
+    Vec2 lo = here, hi = here;
+    for (const Task& t : tasks) {
+      ++n;
+      lo = lo.cwiseMin(t.entry);
+      hi = hi.cwiseMax(t.entry);
+    }
+    const Vec2 span = hi - lo;
+    const double tour_m = 0.7124 * std::sqrt(n * span.x() * span.y()) / std::max(1, view.team_size);
+    const double need_m = params_.safety_coefficient * glider_.glide_slope() * tour_m;
+    if (view.self.position_m.z() - glider_.min_altitude_m < need_m) {
+      altitude_value = params_.scarce_altitude_weight / glider_.climb_rate_mps;
+    }
+  }
+  Search search(params_, glider_, view, std::move(tasks), std::move(usable), altitude_value);
+  State root{here, view.self.position_m.z(), now};
+  std::vector<Climb> forced;  // a climb in progress carries on first
+  if (view.climbing_in.valid()) {
+    const auto& u = search.usable();
+    for (std::size_t j = 0; j < u.size(); ++j) {
+      if (u[j].thermal->id != view.climbing_in) continue;
+      // The climb in progress, as a slot through where the UAV is now.
+      ClimbSlot slot;
+      slot.uav = me;
+      slot.thermal = view.climbing_in;
+      slot.entry_s = now;
+      slot.entry_z_m = root.z_m;
+      slot.climb_rate_mps = u[j].climb_rate_mps;
+      slot.top_m = std::max(view.climbing_exit_m, root.z_m);
+      const double exit_s = slot.exit_s();
+      forced.push_back(Climb{static_cast<int>(j), now, root.z_m, slot});
+      root = State{u[j].thermal->centre_at(exit_s), slot.top_m, exit_s};
+      break;
+    }
+  }
+  search.run(root, params_.depth - static_cast<int>(forced.size()), forced.empty() ? -1 : forced.front().thermal);
+
+  LocalPlan out;
+  out.nodes = search.nodes();
+  out.plan.uav = me;
+  out.plan.created_s = now;
+  Waypoint start = make_waypoint(WaypointKind::start, here, view.self.position_m.z(), now);
+  out.plan.waypoints.push_back(start);
+
+  Candidate chosen = search.best();
+  out.feasible = chosen.task >= 0;
+  if (!out.feasible && !search.climb_only().climbs.empty()) {
+    chosen = search.climb_only();
+    out.feasible = true;
+  }
+  if (!forced.empty()) chosen.climbs.insert(chosen.climbs.begin(), forced.front());
+
+  const auto& tasks_ref = search.tasks();
+  if (!out.feasible && chosen.climbs.empty()) {
+    // Nothing reachable within the margins: head for the nearest task anyway.
+    double nearest = kInf;
+    for (std::size_t i = 0; i < tasks_ref.size(); ++i) {
+      const double d = (tasks_ref[i].entry - here).norm();
+      if (d < nearest) {
+        nearest = d;
+        chosen.task = static_cast<int>(i);
+        chosen.eta_s = now + d / glider_.airspeed_mps;
+        chosen.arrival_z_m = view.self.position_m.z() - glider_.glide_slope() * d;
+      }
+    }
+  }
+
+  // Waypoints: for each climb an optional hold, the entry and the exit; then the task.
+  const auto& u = search.usable();
+  for (const Climb& c : chosen.climbs) {
+    const BelievedThermal& t = *u[static_cast<std::size_t>(c.thermal)].thermal;
+    if (c.slot.entry_s > c.arrival_s + 1.0) {
+      const Vec2 centre = t.centre_at(c.arrival_s);
+      const Vec2 from = out.plan.waypoints.back().position_m.head<2>();
+      Vec2 away = from - centre;
+      away = away.norm() > 1.0 ? Vec2(away.normalized()) : Vec2(1.0, 0.0);
+      Waypoint hold = make_waypoint(WaypointKind::hold, centre + (t.radius_m + params_.hold_offset_m) * away,
+                                    c.arrival_z_m, c.arrival_s);
+      hold.drift_mps = t.drift_mps;
+      hold.hold_until_s = c.slot.entry_s;
+      out.plan.waypoints.push_back(hold);
+    }
+    Waypoint entry = make_waypoint(WaypointKind::thermal_entry, t.centre_at(c.slot.entry_s),
+                                   c.slot.entry_z_m, c.slot.entry_s);
+    entry.thermal = t.id;
+    entry.drift_mps = t.drift_mps;
+    Waypoint exit = entry;
+    exit.kind = WaypointKind::thermal_exit;
+    exit.position_m.z() = c.slot.top_m;
+    exit.eta_s = c.slot.exit_s();
+    out.plan.waypoints.push_back(entry);
+    out.plan.waypoints.push_back(exit);
+    out.slots.push_back(c.slot);
+  }
+  if (chosen.task >= 0) {
+    const Task& task = tasks_ref[static_cast<std::size_t>(chosen.task)];
+    double eta = chosen.eta_s;
+    double z = chosen.arrival_z_m;
+    Vec2 previous = task.entry;
+    for (int k = 0; k < task.count; ++k) {
+      const MissionPoint& p = view.points[task.points[static_cast<std::size_t>(k)]];
+      const double d = (p.position_m - previous).norm();
+      eta += d / glider_.airspeed_mps;
+      z -= glider_.glide_slope() * d;
+      previous = p.position_m;
+      Waypoint w = make_waypoint(p.kind == PointKind::poi ? WaypointKind::poi : WaypointKind::thermal_point,
+                                 p.position_m, z, eta);
+      w.point = p.id;
+      w.thermal = p.thermal;
+      out.plan.waypoints.push_back(w);
+      out.proposals.push_back(Proposal{me, p.id, eta});
+    }
+  }
+  if (out.plan.waypoints.size() == 1) {
+    Waypoint hold = start;
+    hold.kind = WaypointKind::hold;
+    hold.hold_until_s = kInf;
+    out.plan.waypoints.push_back(hold);
+    out.plan.kind = PlanKind::hold;
+    out.feasible = out.feasible || tasks_ref.empty();
+    return out;
+  }
+  const std::size_t climbs = chosen.climbs.size();
+  const bool task = chosen.task >= 0;
+  out.plan.kind = climbs == 0   ? PlanKind::to_point
+                  : !task && climbs == 1 ? PlanKind::thermal
+                  : task && climbs == 1  ? PlanKind::thermal_to_point
+                                         : PlanKind::multi;
+  return out;
+}
+
+}  // namespace soarsim::planner

@@ -1,0 +1,96 @@
+#include "soarsim/planner/thermal_access.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace soarsim::planner {
+
+double ClimbSlot::z_at(double t_s) const {
+  return std::min(top_m, entry_z_m + climb_rate_mps * std::max(0.0, t_s - entry_s));
+}
+
+bool slots_compatible(const ClimbSlot& a, const ClimbSlot& b, double d_safety_m) {
+  if (a.thermal != b.thermal || a.uav == b.uav) return true;
+  const double start = std::max(a.entry_s, b.entry_s);
+  const double end = std::min(a.exit_s(), b.exit_s());
+  if (start > end) return true;  // never in the thermal together
+  // Both altitudes are linear (then flat at the top) over [start, end]: the gap is
+  // piecewise linear, so its sign and size at the ends and at the kinks decide.
+  std::vector<double> times = {start, end};
+  for (const double t : {a.exit_s(), b.exit_s()}) {
+    if (t > start && t < end) times.push_back(t);
+  }
+  double sign = 0.0;
+  for (const double t : times) {
+    const double gap = a.z_at(t) - b.z_at(t);
+    if (std::abs(gap) < d_safety_m) return false;
+    const double s = gap > 0.0 ? 1.0 : -1.0;
+    if (sign != 0.0 && s != sign) return false;  // they cross
+    sign = s;
+  }
+  return true;
+}
+
+std::optional<ClimbSlot> earliest_safe_slot(const ClimbRequest& r,
+                                            std::span<const ClimbSlot> others, double d_safety_m) {
+  const auto slot_at = [&](double entry_s) {
+    ClimbSlot s;
+    s.uav = r.uav;
+    s.thermal = r.thermal;
+    s.entry_s = entry_s;
+    s.entry_z_m = r.arrival_z_m - r.sink_mps * (entry_s - r.arrival_s);
+    s.climb_rate_mps = r.climb_rate_mps;
+    s.top_m = r.top_m;
+    return s;
+  };
+  if (std::none_of(others.begin(), others.end(),
+                   [&](const ClimbSlot& o) { return o.thermal == r.thermal; })) {
+    // Nobody else in this thermal: enter on arrival.
+    const ClimbSlot s = slot_at(r.arrival_s);
+    if (s.entry_z_m < r.lowest_entry_z_m || s.entry_z_m >= s.top_m) return std::nullopt;
+    return s;
+  }
+  const auto safe = [&](const ClimbSlot& s) {
+    return std::all_of(others.begin(), others.end(),
+                       [&](const ClimbSlot& o) { return slots_compatible(s, o, d_safety_m); });
+  };
+  // Candidate entry times: now, when each other climber has risen d_safety above
+  // where this one would be, and when each leaves.
+  std::vector<double> candidates = {r.arrival_s};
+  for (const ClimbSlot& o : others) {
+    if (o.thermal != r.thermal) continue;
+    candidates.push_back(o.exit_s() + 1e-6);
+    // o.z_at(t) = arrival_z - sink (t - arrival) + d  =>  linear in t while o climbs.
+    const double rate = o.climb_rate_mps + r.sink_mps;
+    const double t = (r.arrival_z_m + r.sink_mps * r.arrival_s + d_safety_m - o.entry_z_m +
+                      o.climb_rate_mps * o.entry_s) / rate;
+    if (t > r.arrival_s) candidates.push_back(t + 1e-6);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  for (const double t : candidates) {
+    if (t < r.arrival_s) continue;
+    const ClimbSlot s = slot_at(t);
+    if (s.entry_z_m < r.lowest_entry_z_m) return std::nullopt;
+    if (s.entry_z_m >= s.top_m) return std::nullopt;
+    if (safe(s)) return s;
+  }
+  return std::nullopt;
+}
+
+void ThermalAccess::set(UavId uav, std::vector<ClimbSlot> slots) {
+  std::erase_if(slots_, [&](const ClimbSlot& s) { return s.uav == uav; });
+  slots_.insert(slots_.end(), slots.begin(), slots.end());
+  std::sort(slots_.begin(), slots_.end(), [](const ClimbSlot& a, const ClimbSlot& b) {
+    return a.uav != b.uav ? a.uav < b.uav : a.entry_s < b.entry_s;
+  });
+}
+
+std::vector<ClimbSlot> ThermalAccess::others_in(ThermalId thermal, UavId uav) const {
+  std::vector<ClimbSlot> out;
+  for (const ClimbSlot& s : slots_) {
+    if (s.thermal == thermal && s.uav != uav) out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace soarsim::planner

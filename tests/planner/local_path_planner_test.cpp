@@ -1,0 +1,161 @@
+#include "soarsim/planner/local_path_planner.hpp"
+
+#include <gtest/gtest.h>
+
+namespace soarsim::planner {
+namespace {
+
+struct World {
+  MissionPoints points;
+  std::vector<BelievedThermal> thermals;
+  PointAssigner assigner{5.0};
+  ThermalAccess access;
+
+  PlannerView view(Vec3 position, double now = 0.0, int uav = 0) const {
+    PlannerView v;
+    v.now_s = now;
+    v.self = UavReport{UavId{uav}, now, position, 0.0, true};
+    v.points = points.all();
+    v.thermals = thermals;
+    v.assigner = &assigner;
+    v.access = &access;
+    return v;
+  }
+};
+
+BelievedThermal thermal(int id, Vec2 centre, double strength = 3.0) {
+  BelievedThermal t;
+  t.id = ThermalId{id};
+  t.identified = true;
+  t.passes = 2;
+  t.expires_s = 1e9;
+  t.strength_mps = strength;
+  t.radius_m = 80.0;
+  t.reference_centre_m = centre;
+  return t;
+}
+
+LocalPlan plan(const World& w, Vec3 position, double now = 0.0) {
+  const LocalPathPlanner planner{LocalPlannerParams{}, GlidePerformance{}};
+  return planner.plan(w.view(position, now));
+}
+
+TEST(LocalPathPlanner, TwoWaypointPlanToTheReachablePoi) {
+  World w;
+  w.points.add_poi(Vec2(1000, 0));
+  w.points.add_poi(Vec2(400, 0));
+  const LocalPlan p = plan(w, Vec3(0, 0, 500));
+  ASSERT_TRUE(p.feasible);
+  EXPECT_EQ(p.plan.kind, PlanKind::to_point);
+  ASSERT_EQ(p.plan.waypoints.size(), 2u);
+  EXPECT_EQ(p.plan.waypoints[1].point, PointId{1});  // the nearer
+  ASSERT_EQ(p.proposals.size(), 1u);
+  EXPECT_NEAR(p.proposals[0].eta_s, 400.0 / 13.89, 1e-9);
+  EXPECT_NEAR(p.plan.waypoints[1].position_m.z(), 500.0 - 400.0 * 1.11 / 13.89, 1e-9);
+}
+
+TEST(LocalPathPlanner, ThreeWaypointPlanWhenOnlyAThermalIsReachable) {
+  // 2 km to the PoI needs 160 m of height; 100 m above the minimum: climb first,
+  // and even the climb's top (1000 m) is reachable only from the thermal.
+  World w;
+  w.points.add_poi(Vec2(30000, 0));
+  w.thermals.push_back(thermal(0, Vec2(300, 0)));
+  const LocalPlan p = plan(w, Vec3(0, 0, 180));
+  ASSERT_TRUE(p.feasible);
+  EXPECT_EQ(p.plan.kind, PlanKind::thermal);
+  ASSERT_EQ(p.plan.waypoints.size(), 3u);
+  EXPECT_EQ(p.plan.waypoints[1].kind, WaypointKind::thermal_entry);
+  EXPECT_EQ(p.plan.waypoints[2].kind, WaypointKind::thermal_exit);
+  EXPECT_DOUBLE_EQ(p.plan.waypoints[2].position_m.z(), 1000.0);
+  EXPECT_TRUE(p.proposals.empty());
+  ASSERT_EQ(p.slots.size(), 1u);
+}
+
+TEST(LocalPathPlanner, FourWaypointPlanClimbsThenGoesToThePoi) {
+  World w;
+  w.points.add_poi(Vec2(3000, 0));
+  w.thermals.push_back(thermal(0, Vec2(300, 0)));
+  const LocalPlan p = plan(w, Vec3(0, 0, 250));
+  ASSERT_TRUE(p.feasible);
+  EXPECT_EQ(p.plan.kind, PlanKind::thermal_to_point);
+  ASSERT_EQ(p.plan.waypoints.size(), 4u);
+  EXPECT_EQ(p.plan.waypoints[3].kind, WaypointKind::poi);
+  // Cost is time, the climb included: ETA = glide + climb + glide.
+  const double climb = (1000.0 - (250.0 - (300.0 - 40.0) * 1.11 / 13.89)) / 1.9;
+  EXPECT_NEAR(p.proposals.at(0).eta_s, (260.0 + 2700.0) / 13.89 + climb, 0.5);
+}
+
+TEST(LocalPathPlanner, NothingReachableIsInfeasibleAndHeadsForTheNearestPoi) {
+  World w;
+  w.points.add_poi(Vec2(5000, 0));
+  w.points.add_poi(Vec2(9000, 0));
+  const LocalPlan p = plan(w, Vec3(0, 0, 150));
+  EXPECT_FALSE(p.feasible);
+  ASSERT_EQ(p.plan.waypoints.size(), 2u);
+  EXPECT_EQ(p.plan.waypoints[1].point, PointId{0});
+}
+
+TEST(LocalPathPlanner, PointsHeldByOthersNeedABetterEta) {
+  World w;
+  w.points.add_poi(Vec2(400, 0));
+  w.points.add_poi(Vec2(900, 0));
+  w.assigner.offer(std::vector<Proposal>{{UavId{1}, PointId{0}, 20.0}});  // 400 m: ETA 28.8 s
+  const LocalPlan p = plan(w, Vec3(0, 0, 500));
+  EXPECT_EQ(p.plan.waypoints.at(1).point, PointId{1});
+}
+
+TEST(LocalPathPlanner, ThermalPointsAreOneLineFromTheNearerEnd) {
+  World w;
+  w.points.add_thermal_points(ThermalId{4}, {Vec2(500, 300), Vec2(500, 150), Vec2(500, 0)},
+                              UavId::none());
+  const LocalPlan p = plan(w, Vec3(0, 0, 500));
+  ASSERT_EQ(p.plan.waypoints.size(), 4u);
+  EXPECT_EQ(p.plan.waypoints[1].position_m.y(), 0.0);  // TP2 is nearer: flown backwards
+  EXPECT_EQ(p.plan.waypoints[3].position_m.y(), 300.0);
+  EXPECT_EQ(p.proposals.size(), 3u);
+}
+
+TEST(LocalPathPlanner, WaitsOutsideWhenTheThermalManagerSaysSo) {
+  World w;
+  w.points.add_poi(Vec2(30000, 0));
+  w.thermals.push_back(thermal(0, Vec2(300, 0)));
+  ClimbSlot busy;
+  busy.uav = UavId{1};
+  busy.thermal = ThermalId{0};
+  busy.entry_s = 0.0;
+  busy.entry_z_m = 150.0;  // 16 m above where this UAV arrives: it must wait
+  busy.top_m = 1000.0;
+  w.access.set(UavId{1}, {busy});
+  const LocalPlan p = plan(w, Vec3(0, 0, 190));
+  ASSERT_TRUE(p.feasible);
+  ASSERT_GE(p.plan.waypoints.size(), 4u);
+  EXPECT_EQ(p.plan.waypoints[1].kind, WaypointKind::hold);
+  EXPECT_EQ(p.plan.waypoints[2].kind, WaypointKind::thermal_entry);
+  ASSERT_EQ(p.slots.size(), 1u);
+  EXPECT_TRUE(slots_compatible(p.slots[0], busy, 25.0 - 1e-6));
+}
+
+TEST(LocalPathPlanner, TiesAreBrokenByPointOrder) {
+  World w;
+  w.points.add_poi(Vec2(0, 500));
+  w.points.add_poi(Vec2(500, 0));
+  EXPECT_EQ(plan(w, Vec3(0, 0, 500)).plan.waypoints.at(1).point, PointId{0});
+}
+
+TEST(LocalPathPlanner, AClimbInProgressCarriesOn) {
+  World w;
+  w.points.add_poi(Vec2(3000, 0));
+  w.thermals.push_back(thermal(0, Vec2(0, 0)));
+  PlannerView v = w.view(Vec3(40, 0, 400));
+  v.climbing_in = ThermalId{0};
+  v.climbing_exit_m = 1000.0;
+  v.climbing_entry_s = -50.0;
+  v.climbing_entry_z_m = 305.0;
+  const LocalPlan p = LocalPathPlanner{LocalPlannerParams{}, GlidePerformance{}}.plan(v);
+  ASSERT_GE(p.plan.waypoints.size(), 3u);
+  EXPECT_EQ(p.plan.waypoints[1].kind, WaypointKind::thermal_entry);
+  EXPECT_EQ(p.plan.waypoints[2].kind, WaypointKind::thermal_exit);
+}
+
+}  // namespace
+}  // namespace soarsim::planner

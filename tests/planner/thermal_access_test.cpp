@@ -1,0 +1,84 @@
+#include "soarsim/planner/thermal_access.hpp"
+
+#include <gtest/gtest.h>
+
+namespace soarsim::planner {
+namespace {
+
+ClimbSlot slot(int uav, double entry_s, double entry_z, double rate = 1.9, double top = 1000.0) {
+  ClimbSlot s;
+  s.uav = UavId{uav};
+  s.thermal = ThermalId{0};
+  s.entry_s = entry_s;
+  s.entry_z_m = entry_z;
+  s.climb_rate_mps = rate;
+  s.top_m = top;
+  return s;
+}
+
+TEST(ThermalAccess, CrossingClimbersAreUnsafe) {
+  // A slow climber entered at 400 m; a fast one entering below at 350 m overtakes it.
+  EXPECT_FALSE(slots_compatible(slot(0, 0, 400, 1.0), slot(1, 0, 350, 3.0), 25.0));
+  // Same rate, 50 m apart: never closer than 50 m.
+  EXPECT_TRUE(slots_compatible(slot(0, 0, 400), slot(1, 0, 350), 25.0));
+  // 20 m apart is below d_safety.
+  EXPECT_FALSE(slots_compatible(slot(0, 0, 400), slot(1, 0, 380), 25.0));
+  // Not in the thermal at the same time.
+  EXPECT_TRUE(slots_compatible(slot(0, 0, 400, 1.9, 500), slot(1, 60, 400), 25.0));
+  ClimbSlot other = slot(1, 0, 400);
+  other.thermal = ThermalId{1};
+  EXPECT_TRUE(slots_compatible(slot(0, 0, 400), other, 25.0));
+}
+
+TEST(ThermalAccess, EntriesAreSpacedByDSafety) {
+  // UAV 0 entered at t = 0 at 300 m, climbing 1.9 m/s. UAV 1 arrives at t = 0 at
+  // 300 m too: it must wait outside (sinking 1.11 m/s) until 25 m below it.
+  const ClimbSlot first = slot(0, 0, 300);
+  ClimbRequest r;
+  r.uav = UavId{1};
+  r.thermal = ThermalId{0};
+  r.arrival_s = 0.0;
+  r.arrival_z_m = 300.0;
+  r.sink_mps = 1.11;
+  r.climb_rate_mps = 1.9;
+  r.top_m = 1000.0;
+  r.lowest_entry_z_m = 90.0;
+  const auto s = earliest_safe_slot(r, std::span<const ClimbSlot>(&first, 1), 25.0);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_NEAR(s->entry_s, 25.0 / (1.9 + 1.11), 1e-3);
+  EXPECT_NEAR(first.z_at(s->entry_s) - s->entry_z_m, 25.0, 1e-3);
+  EXPECT_TRUE(slots_compatible(first, *s, 25.0 - 1e-6));
+  // Arriving 40 m below, it enters at once.
+  r.arrival_z_m = 260.0;
+  const auto now = earliest_safe_slot(r, std::span<const ClimbSlot>(&first, 1), 25.0);
+  ASSERT_TRUE(now.has_value());
+  EXPECT_DOUBLE_EQ(now->entry_s, 0.0);
+}
+
+TEST(ThermalAccess, WaitingThatWouldGoTooLowIsRefused) {
+  const ClimbSlot first = slot(0, 0, 300, 0.3);
+  ClimbRequest r;
+  r.uav = UavId{1};
+  r.thermal = ThermalId{0};
+  r.arrival_z_m = 300.0;
+  r.climb_rate_mps = 1.9;  // would overtake: must wait until the first leaves
+  r.top_m = 1000.0;
+  r.lowest_entry_z_m = 250.0;
+  EXPECT_FALSE(earliest_safe_slot(r, std::span<const ClimbSlot>(&first, 1), 25.0).has_value());
+}
+
+TEST(ThermalAccess, SlotsPerUavAreReplaced) {
+  ThermalAccess access;
+  access.set(UavId{0}, {slot(0, 0, 300)});
+  access.set(UavId{1}, {slot(1, 10, 200)});
+  access.set(UavId{0}, {slot(0, 50, 400)});
+  EXPECT_EQ(access.all().size(), 2u);
+  const auto others = access.others_in(ThermalId{0}, UavId{1});
+  ASSERT_EQ(others.size(), 1u);
+  EXPECT_DOUBLE_EQ(others[0].entry_s, 50.0);
+  access.clear(UavId{0});
+  EXPECT_TRUE(access.others_in(ThermalId{0}, UavId{1}).empty());
+}
+
+}  // namespace
+}  // namespace soarsim::planner

@@ -2,7 +2,10 @@
 # It links the belief side of thermals/, never the true field.
 soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
+    src/baseline_rrtstar.cpp
+    src/conflict.cpp
     src/cooperative_planner.cpp
+    src/deconfliction.cpp
     src/flight_plan.cpp
     src/local_path_planner.cpp
     src/point_assigner.cpp
@@ -11,4 +14,5 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/nearest_first.cpp
     src/points.cpp
     src/thermal_manager.cpp
-  PUBLIC_DEPS soarsim::thermals soarsim::common)
+  PUBLIC_DEPS soarsim::thermals soarsim::common
+  PRIVATE_DEPS soarsim::ompl)

@@ -3,6 +3,7 @@
 soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     src/autopilot.cpp
+    src/conflict_case.cpp
     src/engine.cpp
     src/glider.cpp
     src/glider_integrator.cpp
@@ -19,8 +20,10 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
 add_executable(soarsim
   app/main.cpp
   app/bench_detect_command.cpp
+  app/bench_rrt_command.cpp
   app/field_command.cpp
+  app/resolve_command.cpp
   app/run_command.cpp)
-target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::options CLI11::CLI11)
+target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::ompl soarsim::options CLI11::CLI11)
 # The executable is build/soarsim.
 set_target_properties(soarsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

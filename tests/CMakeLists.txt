@@ -37,6 +37,8 @@ soarsim_add_test(NAME planner_tests
     planner/point_assigner_test.cpp
     planner/thermal_access_test.cpp
     planner/local_path_planner_test.cpp
+    planner/conflict_test.cpp
+    planner/deconfliction_test.cpp
   LIBS soarsim::planner)
 
 soarsim_add_test(NAME sim_tests
@@ -46,6 +48,7 @@ soarsim_add_test(NAME sim_tests
     sim/field_air_test.cpp
     sim/detection_test.cpp
     sim/planning_test.cpp
+    sim/deconfliction_flight_test.cpp
     sim/autopilot_test.cpp
     sim/scenario_test.cpp
     sim/engine_test.cpp

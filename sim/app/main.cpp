@@ -1,6 +1,7 @@
 // soarsim: cooperative soaring simulator. See README.md.
 
 #include <CLI/CLI.hpp>
+#include <ompl/util/Console.h>
 
 #include <exception>
 #include <iostream>
@@ -12,6 +13,7 @@
 
 int main(int argc, char** argv) {
   using namespace soarsim;
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // OMPL would print on stdout
   CLI::App app{
       "soarsim: a deterministic simulator of cooperative soaring gliders (thermal detection,\n"
       "cooperative mission planning and RRT* deconfliction). Exit status: 0 success,\n"
@@ -28,7 +30,10 @@ int main(int argc, char** argv) {
   };
   add(&app::add_run_command);
   add(&app::add_field_command);
+  add(&app::add_resolve_command);
   add(&app::add_bench_detect_command);
+  add(&app::add_bench_rrt_command);
+  add(&app::add_make_rrt_cases_command);
 
   try {
     app.parse(argc, argv);

@@ -90,6 +90,16 @@ void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
 
 void Autopilot::start_leg(const Vec2& from) { leg_start_ = from; }
 
+void Autopilot::set_maneuver(double start_s, std::vector<planner::ManeuverSegment> segments) {
+  maneuver_ = std::move(segments);
+  maneuver_start_s_ = start_s;
+  maneuver_end_s_ = start_s;
+  for (const auto& s : maneuver_) maneuver_end_s_ += s.duration_s;
+  if (mode_ != FlightMode::failed) mode_ = FlightMode::glide;
+}
+
+bool Autopilot::maneuvering(double t_s) const { return t_s < maneuver_end_s_ - 1e-9; }
+
 void Autopilot::start_climb(const GliderState& state, double t_s) {
   mode_ = FlightMode::climb;
   orbit_direction_ = 1.0;
@@ -223,6 +233,20 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
     return out;
   }
   const Vec2 here = position_of(state);
+
+  // A deconfliction maneuver overrides the plan while it lasts.
+  if (maneuvering(t_s)) {
+    double t = maneuver_start_s_;
+    for (const auto& seg : maneuver_) {
+      if (t_s < t + seg.duration_s - 1e-9) {
+        out.command.bank_rad = bank_for_turn_rate(seg.turn_rate_radps);
+        break;
+      }
+      t += seg.duration_s;
+    }
+    start_leg(here);
+    return out;
+  }
 
   // Walk through every waypoint already satisfied, then steer toward the next.
   for (;;) {

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "cycle_clock.hpp"
+#include "soarsim/planner/conflict.hpp"
+#include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/mission_planner.hpp"
 #include "soarsim/planner/nearest_first.hpp"
 #include "soarsim/sim/field_air.hpp"
@@ -109,6 +111,20 @@ std::vector<EventTable> make_event_tables() {
                                                                      {"x_m", Type::f64},
                                                                      {"y_m", Type::f64},
                                                                      {"z_m", Type::f64}});
+  t.emplace_back("rrt_resolution", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                   {"uav", Type::i64},
+                                                                   {"uavs", Type::i64},
+                                                                   {"conflicts", Type::i64},
+                                                                   {"status", Type::i64},
+                                                                   {"method", Type::i64},
+                                                                   {"iterations", Type::i64},
+                                                                   {"wall_us", Type::f64},
+                                                                   {"min_separation_m", Type::f64}});
+  t.emplace_back("separation_loss", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                    {"uav_a", Type::i64},
+                                                                    {"uav_b", Type::i64},
+                                                                    {"horizontal_m", Type::f64},
+                                                                    {"vertical_m", Type::f64}});
   t.emplace_back("thermal_forgotten", std::vector<EventTable::Column>{{"t_s", Type::f64},
                                                                       {"thermal", Type::i64}});
   t.emplace_back("thermal_born", std::vector<EventTable::Column>{{"t_s", Type::f64},
@@ -196,6 +212,14 @@ Engine::Engine(Scenario scenario)
   detectors_.assign(n, thermals::ThermalDetector(scenario_.detection.detector));
   infeasible_.assign(n, false);
   climb_entry_z_m_.assign(n, 0.0);
+  maneuver_paths_.resize(n);
+  in_loss_.assign(n * n, false);
+  glide_.airspeed_mps = scenario_.glider.airspeed_mps;
+  glide_.sink_rate_mps = scenario_.glider.sink_rate_mps();
+  glide_.climb_rate_mps = scenario_.glider.climb_rate_mps;
+  glide_.min_altitude_m = scenario_.glider.min_altitude_m;
+  glide_.physical_climb = scenario_.glider.climb_model == ClimbModel::physical;
+  glide_.orbit_radius_m = scenario_.autopilot.orbit_radius_m;
   if (scenario_.planner.kind == PlannerKind::brhs) {
     planner::GlidePerformance g;
     g.airspeed_mps = scenario_.glider.airspeed_mps;
@@ -351,13 +375,138 @@ void Engine::learn() {
 void Engine::plan() {
   std::vector<std::size_t> due;
   for (std::size_t i = 0; i < reports_.size(); ++i) {
-    if (!failed_[i] && planner_schedules_[i].due(tick_)) due.push_back(i);
+    // A UAV flying a deconfliction maneuver keeps it (and its points and slots).
+    if (!failed_[i] && planner_schedules_[i].due(tick_) && !autopilots_[i].maneuvering(time_s())) {
+      due.push_back(i);
+    }
   }
   if (due.empty()) return;
   if (planners_.empty()) {
     plan_nearest_first(due);
   } else {
     plan_cooperatively(due);
+    resolve_conflicts();
+  }
+}
+
+planner::PredictedPath Engine::predicted_path(std::size_t uav) const {
+  const double t = time_s();
+  const double horizon = scenario_.deconfliction.horizon_s;
+  const planner::Trajectory& m = maneuver_paths_[uav];
+  if (!autopilots_[uav].maneuvering(t) || m.empty()) {
+    return planner::predict_path(reports_[uav], autopilots_[uav].plan(), glide_, horizon, 1.0);
+  }
+  // The rest of the maneuver, then the plan from where it ends.
+  planner::PredictedPath p;
+  p.uav = reports_[uav].id;
+  for (const planner::TimedState& s : m) {
+    if (s.t_s >= t - 1e-9) p.samples.push_back(s);
+  }
+  const planner::TimedState& end = m.back();
+  const double left = t + horizon - end.t_s;
+  if (left > 0.0) {
+    const planner::UavReport from{reports_[uav].id, end.t_s, end.position_m, end.heading_rad, true};
+    const planner::PredictedPath rest =
+        planner::predict_path(from, autopilots_[uav].plan(), glide_, left, 1.0);
+    p.samples.insert(p.samples.end(), rest.samples.begin() + 1, rest.samples.end());
+  }
+  return p;
+}
+
+// Conflicts ahead: groups of UAVs in conflict get maneuvers (paper §V).
+void Engine::resolve_conflicts() {
+  const DeconflictionConfig& cfg = scenario_.deconfliction;
+  if (!cfg.enabled) return;
+  const double t = time_s();
+  std::vector<planner::PredictedPath> paths;
+  std::vector<std::size_t> index;  // paths[k] is UAV index[k]
+  for (std::size_t i = 0; i < gliders_.size(); ++i) {
+    if (failed_[i]) continue;
+    paths.push_back(predicted_path(i));
+    index.push_back(i);
+  }
+  planner::SeparationMinima minima{scenario_.separation.horizontal_m, scenario_.separation.vertical_m};
+  const std::vector<planner::Conflict> conflicts = planner::find_conflicts(paths, minima);
+  if (conflicts.empty()) return;
+  for (const std::vector<UavId>& group : planner::conflict_groups(conflicts)) {
+    // UAVs flying a maneuver, circling in a thermal (the Thermal Manager's) or
+    // holding are not replanned: they are obstacles for those in transit.
+    // First the UAVs in transit; if that fails, those holding or flying a maneuver
+    // too (those circling in a thermal stay the Thermal Manager's).
+    planner::DeconflictionProblem problem;
+    std::vector<std::size_t> members;
+    planner::DeconflictionResult r;
+    double wall_us = 0.0;
+    for (const bool everyone : {false, true}) {
+      problem = planner::DeconflictionProblem{};
+      problem.glider = glide_;
+      problem.max_turn_rate_radps = scenario_.glider.max_turn_rate_radps();
+      problem.separation = minima;
+      problem.goal_radius_m = scenario_.autopilot.waypoint_radius_m;
+      problem.thermals = thermal_manager_.thermals();
+      std::vector<std::size_t> chosen;
+      for (const UavId id : group) {
+        const auto i = static_cast<std::size_t>(id.value());
+        const bool transit = !autopilots_[i].maneuvering(t) && autopilots_[i].mode() == FlightMode::glide;
+        if (transit || (everyone && autopilots_[i].mode() != FlightMode::climb)) chosen.push_back(i);
+      }
+      if (chosen.empty() || (everyone && chosen == members)) break;
+      members = chosen;
+      for (std::size_t k = 0; k < paths.size(); ++k) {
+        const std::size_t i = index[k];
+        if (std::find(members.begin(), members.end(), i) == members.end()) {
+          problem.others.push_back(paths[k]);
+          continue;
+        }
+        const GliderState& g = gliders_[i];
+        planner::DeconflictionUav u;
+        u.id = UavId{static_cast<std::int64_t>(i)};
+        u.start = planner::TimedState{t, Vec3(g.x_m, g.y_m, g.z_m), g.heading_rad, ThermalId::none()};
+        u.goal_m = horizontal(paths[k].samples.back().position_m);
+        // A goal at least min_goal_distance_m along the predicted path, or ahead.
+        for (const planner::TimedState& p : paths[k].samples) {
+          if (horizontal(p.position_m - u.start.position_m).norm() >= cfg.min_goal_distance_m) {
+            u.goal_m = horizontal(p.position_m);
+            if (p.t_s >= t + 0.5 * cfg.horizon_s) break;
+          }
+        }
+        if ((u.goal_m - horizontal(u.start.position_m)).norm() < cfg.min_goal_distance_m) {
+          u.goal_m = horizontal(u.start.position_m) +
+                     cfg.min_goal_distance_m * Vec2(std::cos(g.heading_rad), std::sin(g.heading_rad));
+        }
+        problem.uavs.push_back(u);
+      }
+      const std::uint64_t seed = mix64(scenario_.simulation.seed ^ mix64(static_cast<std::uint64_t>(tick_)) ^
+                                       static_cast<std::uint64_t>(members.front()));
+      const std::uint64_t start = CycleClock::now();
+      r = planner::deconflict(problem, cfg.planner, seed);
+      wall_us += static_cast<double>(CycleClock::now() - start) * clock_->seconds_per_count() * 1e6;
+      ++rrt_calls_;
+      if (r.status != planner::DeconflictionStatus::failed) break;
+    }
+    if (members.empty()) continue;
+    std::int64_t in_group = 0;
+    for (const planner::Conflict& c : conflicts) {
+      in_group += std::find(group.begin(), group.end(), c.a) != group.end();
+    }
+    conflicts_detected_ += in_group;
+    if (r.status != planner::DeconflictionStatus::solved) ++rrt_failures_;
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      const std::size_t i = members[k];
+      const bool holds = r.status == planner::DeconflictionStatus::fallback_hold &&
+                         problem.uavs[k].id == r.holding;
+      if (r.status == planner::DeconflictionStatus::solved || holds) {
+        autopilots_[i].set_maneuver(t, r.maneuvers[k]);
+        maneuver_paths_[i] = r.trajectories[k];
+      }
+    }
+    const int method = r.method == "sequential" ? 0 : r.method == "sequential-reversed" ? 1
+                       : r.method == "joint"    ? 2 : r.method == "hold" ? 3 : 4;
+    log_.table("rrt_resolution")
+        .append({t, static_cast<double>(members.front()), static_cast<double>(members.size()),
+                 static_cast<double>(in_group), static_cast<double>(r.status),
+                 static_cast<double>(method), static_cast<double>(r.iterations), wall_us,
+                 std::isfinite(r.min_separation_m) ? r.min_separation_m : -1.0});
   }
 }
 
@@ -509,6 +658,8 @@ void Engine::account() {
     if (now.z_m < scenario_.glider.min_altitude_m) fail_uav(i);
   }
 
+  count_separation_losses();
+
   // Visits: UAVs in ascending id, so the lowest id within reach is the visitor.
   const double radius_sq = scenario_.pois.visit_radius_m * scenario_.pois.visit_radius_m;
   for (std::size_t i = 0; i < gliders_.size() && !open_points_.empty(); ++i) {
@@ -554,6 +705,37 @@ void Engine::account() {
 }
 
 // 8. log: UAV tracks and true thermal centres at the log period, and at the end.
+// Losses of separation in the simulated flight: both distances below the minima;
+// two UAVs climbing in the same thermal by the Thermal Manager's rule (d_safety).
+void Engine::count_separation_losses() {
+  const std::size_t n = gliders_.size();
+  const planner::SeparationMinima minima{scenario_.separation.horizontal_m,
+                                         scenario_.separation.vertical_m};
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const GliderState& a = gliders_[i];
+      const GliderState& b = gliders_[j];
+      bool lost = false;
+      if (!failed_[i] && !failed_[j]) {
+        const std::optional<ClimbState> ca = autopilots_[i].climb_state();
+        const std::optional<ClimbState> cb = autopilots_[j].climb_state();
+        if (ca && cb && ca->thermal == cb->thermal) {
+          lost = std::abs(a.z_m - b.z_m) < scenario_.separation.d_safety_m;
+        } else {
+          lost = planner::separation_lost(Vec3(a.x_m, a.y_m, a.z_m), Vec3(b.x_m, b.y_m, b.z_m), minima);
+        }
+      }
+      if (lost && !in_loss_[i * n + j]) {
+        ++separation_losses_;
+        log_.table("separation_loss")
+            .append({time_s(), static_cast<double>(i), static_cast<double>(j),
+                     std::hypot(a.x_m - b.x_m, a.y_m - b.y_m), std::abs(a.z_m - b.z_m)});
+      }
+      in_loss_[i * n + j] = lost;
+    }
+  }
+}
+
 void Engine::log_tracks() {
   const bool due = log_schedule_.due(tick_);
   for (std::size_t i = 0; i < gliders_.size(); ++i) {
@@ -718,6 +900,10 @@ RunSummary Engine::summarize(double wall_s) const {
   s.thermals_identified = static_cast<std::int64_t>(identified_truth_.size());
   s.false_detections = false_detections_;
   s.thermal_climbs = thermal_climbs_;
+  s.conflicts_detected = conflicts_detected_;
+  s.rrt_calls = rrt_calls_;
+  s.rrt_failures = rrt_failures_;
+  s.separation_losses = separation_losses_;
   s.planner_calls = static_cast<std::int64_t>(planner_us_.size());
   if (!planner_us_.empty()) {
     std::vector<double> us = planner_us_;

@@ -154,6 +154,10 @@ void write_summary(h5::Group& root, const RunSummary& s) {
   g.attribute("planner_p99_us", s.planner_p99_us);
   g.attribute("reassignments", s.reassignments);
   g.attribute("thermal_climbs", s.thermal_climbs);
+  g.attribute("conflicts_detected", s.conflicts_detected);
+  g.attribute("rrt_calls", s.rrt_calls);
+  g.attribute("rrt_failures", s.rrt_failures);
+  g.attribute("separation_losses", s.separation_losses);
   std::vector<double> rows;
   for (const UavSummary& u : s.per_uav) {
     rows.insert(rows.end(), {static_cast<double>(u.id), u.distance_m, u.time_climbing_s,

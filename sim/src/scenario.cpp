@@ -269,6 +269,23 @@ void read_detection(Map m, double lifetime_s, DetectionConfig& d) {
   m.finish();
 }
 
+void read_deconfliction(Map m, double dt_s, DeconflictionConfig& d) {
+  d.planner.time_quantum_s = dt_s;
+  m.read("enabled", d.enabled);
+  m.read("horizon_s", d.horizon_s, Bounds::open_closed(0.0, 3600.0));
+  m.read("min_goal_distance_m", d.min_goal_distance_m, Bounds::open_closed(0.0, 1e5));
+  m.read_enum("strategy", d.planner.strategy,
+              {{"sequential", planner::DeconflictionStrategy::sequential},
+               {"joint", planner::DeconflictionStrategy::joint}});
+  m.read("max_iterations", d.planner.max_iterations, Bounds::closed(1, 10000000));
+  m.read("restart_iterations", d.planner.restart_iterations, Bounds::closed(1, 10000000));
+  m.read("improve_iterations", d.planner.improve_iterations, Bounds::closed(0, 10000000));
+  m.read("check_step_s", d.planner.check_step_s, Bounds::open_closed(0.0, 5.0));
+  m.read("margin_m", d.planner.margin_m, Bounds::closed(0.0, 1000.0));
+  m.read("fallback_hold_s", d.planner.fallback_hold_s, Bounds::open_closed(0.0, 3600.0));
+  m.finish();
+}
+
 void read_output(Map m, double dt_s, OutputParams& p) {
   if (m.read("log_period_s", p.log_period_s, Bounds::open_closed(0.0, 3600.0))) {
     require_multiple_of_dt(m, "log_period_s", p.log_period_s, dt_s, false);
@@ -386,6 +403,7 @@ Scenario parse_scenario_text(const std::string& file, const std::string& text) {
   read_thermals(root.map("thermals"), s.environment, s.thermals);
   read_detection(root.map("detection"), s.thermals.field.draw.lifetime_s, s.detection);
   s.planner.local.drift_sigma_mps = s.detection.manager.drift_sigma_mps;
+  read_deconfliction(root.map("deconfliction"), s.simulation.dt_s, s.deconfliction);
   read_output(root.map("output"), s.simulation.dt_s, s.output);
   check_defaults_fit_dt(s, root);
   root.finish();

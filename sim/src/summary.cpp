@@ -39,6 +39,10 @@ nlohmann::json to_json(const RunSummary& s) {
                         {"planner_p99_us", s.planner_p99_us},
                         {"reassignments", s.reassignments},
                         {"thermal_climbs", s.thermal_climbs},
+                        {"conflicts_detected", s.conflicts_detected},
+                        {"rrt_calls", s.rrt_calls},
+                        {"rrt_failures", s.rrt_failures},
+                        {"separation_losses", s.separation_losses},
                         {"per_uav", per_uav}};
 }
 
@@ -68,6 +72,11 @@ std::string to_text(const RunSummary& s) {
                 "planner     %lld calls, median %.1f us, p99 %.1f us; %lld climbs, %lld reassignments\n",
                 static_cast<long long>(s.planner_calls), s.planner_median_us, s.planner_p99_us,
                 static_cast<long long>(s.thermal_climbs), static_cast<long long>(s.reassignments));
+  out << line;
+  std::snprintf(line, sizeof line,
+                "separation %lld conflicts, %lld resolutions (%lld failed); %lld losses in flight\n",
+                static_cast<long long>(s.conflicts_detected), static_cast<long long>(s.rrt_calls),
+                static_cast<long long>(s.rrt_failures), static_cast<long long>(s.separation_losses));
   out << line;
   out << "  uav  distance_km  climbing_s  gained_m  pois  final_z_m\n";
   for (const UavSummary& u : s.per_uav) {

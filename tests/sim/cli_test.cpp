@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <regex>
 
 #include "support/temp_dir.hpp"
@@ -133,6 +134,56 @@ TEST(Cli, FieldBadInputExitsTwo) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "f.h5"));
   EXPECT_EQ(run_command(exe() + " field s.yaml", dir.path()).status, 2);  // --time is required
   EXPECT_EQ(run_command(exe() + " field s.yaml --time -5", dir.path()).status, 2);
+}
+
+TEST(Cli, ResolveSolvesTheHeadOnCaseAsJson) {
+  TempDir dir;
+  dir.write("case.yaml", R"(uavs:
+  - {id: 0, x_m: 0, y_m: 0, z_m: 300, heading_rad: 0, goal_x_m: 2000, goal_y_m: 0}
+  - {id: 1, x_m: 2000, y_m: 0, z_m: 300, heading_rad: -3.14159, goal_x_m: 0, goal_y_m: 0}
+)");
+  const auto r = run_command(exe() + " resolve case.yaml --json", dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["solved"].get<bool>());
+  for (const char* key : {"solve_time_s", "iterations", "trajectories", "path_length_m",
+                          "direct_length_m", "min_separation_m"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_GE(j["min_separation_m"].get<double>(), 50.0);
+  ASSERT_EQ(j["trajectories"].size(), 2u);
+  const double goals[2][2] = {{2000, 0}, {0, 0}};
+  for (int k = 0; k < 2; ++k) {
+    const auto& pts = j["trajectories"][k]["points"];
+    ASSERT_GE(pts.size(), 2u);
+    EXPECT_DOUBLE_EQ(pts[0]["x_m"].get<double>(), k == 0 ? 0.0 : 2000.0);
+    EXPECT_DOUBLE_EQ(pts[0]["z_m"].get<double>(), 300.0);
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      EXPECT_LE(pts[i]["t_s"].get<double>() - pts[i - 1]["t_s"].get<double>(), 1.0 + 1e-9);
+    }
+    const auto& last = pts.back();
+    EXPECT_LE(std::hypot(last["x_m"].get<double>() - goals[k][0], last["y_m"].get<double>() - goals[k][1]),
+              30.0 + 1e-6);
+  }
+}
+
+TEST(Cli, ResolveBadCaseExitsTwoNamingTheKey) {
+  TempDir dir;
+  dir.write("case.yaml", "uavs:\n  - {id: 0, x_m: 0, y_m: 0, z_m: 300, heading_rad: 0, goal_x_m: 20}\n");
+  const auto r = run_command(exe() + " resolve case.yaml", dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(test::line_count(r.err), 1);
+  EXPECT_NE(r.err.find("case.yaml:2:5: uavs[0]: missing required value uavs[0].goal_y_m"),
+            std::string::npos)
+      << r.err;
+  dir.write("case.yaml", "uavs: []\nplanner: {strategy: fastest}\n");
+  const auto e = run_command(exe() + " resolve case.yaml", dir.path());
+  EXPECT_EQ(e.status, 2);
+  EXPECT_NE(e.err.find("uavs: the list is empty"), std::string::npos) << e.err;
+  dir.write("case.yaml", "uavs:\n  - {id: 0, x_m: 0, y_m: 0, z_m: 300, heading_rad: 0, goal_x_m: 20, goal_y_m: 0}\nplanner: {strategy: fastest}\n");
+  const auto s = run_command(exe() + " resolve case.yaml", dir.path());
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.err.find("planner.strategy: unknown value"), std::string::npos) << s.err;
 }
 
 TEST(Cli, ARuntimeFailureExitsOneAndWritesNothing) {

@@ -29,6 +29,7 @@
 #include <utility>
 #include <vector>
 
+#include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/sim/glider.hpp"
 
@@ -106,6 +107,12 @@ class Autopilot {
   /// This step's command from the current state; advances past reached waypoints.
   AutopilotOutput update(double t_s, const GliderState& state);
 
+  /// Flies a deconfliction maneuver (turn rates held for their durations) from
+  /// start_s, then goes back to its plan; a new plan does not interrupt it.
+  void set_maneuver(double start_s, std::vector<planner::ManeuverSegment> segments);
+  /// A maneuver is being flown at t_s.
+  bool maneuvering(double t_s) const;
+
   /// The UAV is out of the mission: the command is frozen from now on.
   void fail() { mode_ = FlightMode::failed; }
 
@@ -140,6 +147,9 @@ class Autopilot {
   FlightMode mode_ = FlightMode::hold;
   Vec2 hold_centre_ = Vec2::Zero();
   Vec2 leg_start_ = Vec2::Zero();  ///< where the leg to the active waypoint begins
+  std::vector<planner::ManeuverSegment> maneuver_;
+  double maneuver_start_s_ = 0.0;
+  double maneuver_end_s_ = -1.0;
   double orbit_direction_ = 1.0;  ///< +1 counter-clockwise, -1 clockwise
   // Centring: the circle's offset from the believed centre, and this orbit's samples.
   Vec2 centring_offset_ = Vec2::Zero();

@@ -17,12 +17,16 @@
 ///                 snapshot of belief; then, in ascending UAV id, the Point
 ///                 Assigner and the Thermal Manager arbitrate (a UAV refused
 ///                 its point or its climb plans again against what is
-///                 committed) and the plans go to the autopilots;
+///                 committed) and the plans go to the autopilots; then every
+///                 UAV's path is predicted from its plan over the horizon and
+///                 each group of UAVs in conflict gets flyable, collision-free
+///                 maneuvers (RRT on OMPL) that their autopilots fly first;
 ///   5. control    each autopilot turns its plan and state into a command;
 ///   6. integrate  the true thermal field advances to t_k (births, deaths), then
 ///                 one fixed step of all gliders against it (ARKODE);
 ///   7. account    at t_{k+1}: distance flown, PoI visits (lowest id first),
-///                 failures below the minimum altitude, the end of the mission;
+///                 losses of separation in the simulated flight, failures below
+///                 the minimum altitude, the end of the mission;
 ///   8. log        UAV tracks and true thermal centres when the log schedule is
 ///                 due at k+1.
 ///
@@ -118,6 +122,9 @@ class Engine {
   void record_plan(const planner::FlightPlan& plan);
   void record_commitment(std::size_t uav, const planner::Commitment& c);
   void forget_points(const std::vector<PointId>& ids);
+  void resolve_conflicts();
+  planner::PredictedPath predicted_path(std::size_t uav) const;
+  void count_separation_losses();
   void fail_uav(std::size_t uav);
   RunSummary summarize(double wall_s) const;
 
@@ -148,6 +155,13 @@ class Engine {
   std::vector<planner::CooperativePlanner> planners_;  ///< one per UAV (BRHS)
   std::vector<double> planner_us_;                     ///< wall time of every planner call
   std::vector<bool> infeasible_;                       ///< the UAV's last plan was infeasible
+  planner::GlidePerformance glide_;                    ///< the planners' view of the airframe
+  std::vector<planner::Trajectory> maneuver_paths_;    ///< per UAV, the maneuver it flies
+  std::vector<bool> in_loss_;                          ///< per pair (i * n + j), losing separation
+  std::int64_t conflicts_detected_ = 0;
+  std::int64_t rrt_calls_ = 0;
+  std::int64_t rrt_failures_ = 0;
+  std::int64_t separation_losses_ = 0;
 
   std::vector<Schedule> planner_schedules_;  ///< one per UAV
   Schedule log_schedule_;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
 #include "soarsim/planner/mission_planner.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
@@ -113,6 +114,14 @@ struct DetectionConfig {
   planner::MissionPlannerParams mission;
 };
 
+/// Conflict detection and resolution (paper §V).
+struct DeconflictionConfig {
+  bool enabled = true;
+  double horizon_s = 60.0;  ///< paths are predicted this far ahead
+  double min_goal_distance_m = 400.0;  ///< a resolution's goal is at least this far along
+  planner::DeconflictionParams planner;
+};
+
 struct OutputParams {
   double log_period_s = 1.0;
 };
@@ -136,6 +145,7 @@ struct Scenario {
   PlannerConfig planner;
   ThermalsSpec thermals;
   DetectionConfig detection;
+  DeconflictionConfig deconfliction;
   OutputParams output;
 
   /// Where each key read from the file was (key path -> mark), for errors found later.

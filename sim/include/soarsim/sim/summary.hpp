@@ -44,6 +44,10 @@ struct RunSummary {
   double planner_p99_us = 0.0;
   std::int64_t reassignments = 0;        ///< points taken from another UAV
   std::int64_t thermal_climbs = 0;       ///< climbs started in thermals
+  std::int64_t conflicts_detected = 0;   ///< predicted conflicts that called for a resolution
+  std::int64_t rrt_calls = 0;            ///< deconfliction calls
+  std::int64_t rrt_failures = 0;         ///< calls that found no plan (fallbacks included)
+  std::int64_t separation_losses = 0;    ///< losses in the simulated flight (pairs, each episode once)
   std::vector<UavSummary> per_uav;
 };
 

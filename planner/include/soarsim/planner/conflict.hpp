@@ -1,0 +1,69 @@
+#pragma once
+/// @file
+/// Conflict detection (paper §V; models.md §4): each UAV is a cylinder;
+/// separation is lost when two UAVs are closer than horizontal_m horizontally
+/// and closer than vertical_m vertically at the same time. At each replanning
+/// every UAV's path is predicted from its flight plan over a horizon, and the
+/// pairs that would lose separation are conflicts. Two UAVs circling in the same
+/// thermal are the Thermal Manager's: its vertical rules apply to them instead.
+
+#include <span>
+#include <vector>
+
+#include "soarsim/common/geometry.hpp"
+#include "soarsim/common/ids.hpp"
+#include "soarsim/planner/flight_plan.hpp"
+#include "soarsim/planner/points.hpp"
+
+namespace soarsim::planner {
+
+struct GlidePerformance;
+
+struct SeparationMinima {
+  double horizontal_m = 50.0;
+  double vertical_m = 25.0;
+};
+
+/// Both distances below their minima at once (strictly).
+bool separation_lost(const Vec3& a, const Vec3& b, const SeparationMinima& minima);
+
+/// A UAV's state at one time.
+struct TimedState {
+  double t_s = 0.0;
+  Vec3 position_m = Vec3::Zero();
+  double heading_rad = 0.0;
+  ThermalId climbing_in;  ///< circling in this thermal (predictions only)
+};
+
+using Trajectory = std::vector<TimedState>;
+
+/// A UAV's expected path.
+struct PredictedPath {
+  UavId uav;
+  Trajectory samples;  ///< every step_s, from now
+};
+
+/// The state on a trajectory at t_s (linear between samples; the last beyond it).
+TimedState state_at(const Trajectory& trajectory, double t_s);
+
+/// The path a UAV flies along its plan over horizon_s, every step_s: turns at
+/// full bank toward each waypoint, glides at the glide slope, circles and climbs
+/// in thermals, holds.
+PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
+                           const GlidePerformance& glider, double horizon_s, double step_s);
+
+struct Conflict {
+  UavId a, b;             ///< a < b
+  double t_s = 0.0;       ///< first predicted loss
+  double horizontal_m = 0.0;
+  double vertical_m = 0.0;
+};
+
+/// Every pair that loses separation (the first time for each pair), in order of (a, b).
+std::vector<Conflict> find_conflicts(std::span<const PredictedPath> paths,
+                                     const SeparationMinima& minima);
+
+/// Groups of UAVs linked by conflicts (each sorted, groups by their first UAV).
+std::vector<std::vector<UavId>> conflict_groups(std::span<const Conflict> conflicts);
+
+}  // namespace soarsim::planner

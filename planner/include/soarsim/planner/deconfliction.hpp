@@ -1,0 +1,139 @@
+#pragma once
+/// @file
+/// Collision-free, flyable trajectories for UAVs in conflict (paper §V;
+/// models.md §4), on OMPL: a space-time state space (x, y, z, heading per UAV,
+/// plus time), its validity checker (separation against the other UAVs' predicted
+/// paths, with a margin for the distance flown between checks; the minimum
+/// altitude), OMPL's nearest-neighbour structure and planner and termination
+/// interfaces.
+///
+/// Our planner (FlyableRrt) is an RRT whose extension propagates the glider model
+/// exactly: a turn rate within the bank limit held for 2 to 5 s (exact arcs at
+/// constant airspeed), the glide slope plus the believed vertical wind, time
+/// from path length. Every edge is therefore flyable and runs forward in time. A
+/// steering sampler turns each UAV toward its part of the sample. The paper's
+/// heuristics are kept: a local bias toward believed thermals near the
+/// start-goal segment, and node rejection (a node whose cost-to-come plus
+/// cost-to-go cannot beat the best solution is dropped). It tries the direct path
+/// first, restarts after an iteration budget that grows 1.5 times, and, after the
+/// first solution, keeps improving for improve_iterations (anytime: further
+/// solutions, then separation-preserving shortcuts to the goal). Everything is
+/// bounded by iteration counts and draws from our own seeded stream: the same
+/// case and seed give the same trajectories.
+///
+/// Strategies: the UAVs in conflict planned jointly, as the paper does, or one
+/// after another in space-time against those already planned (another order,
+/// then a joint plan, when one fails). When nothing is found within the budget,
+/// a safe fallback: one UAV holds in a circle while the others fly on, if that is
+/// checked free of conflict; otherwise failure, and never a plan known to collide.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "soarsim/planner/conflict.hpp"
+#include "soarsim/planner/local_path_planner.hpp"
+#include "soarsim/planner/thermal_manager.hpp"
+
+namespace soarsim::planner {
+
+/// One UAV of a conflict: where it is and where it is going.
+struct DeconflictionUav {
+  UavId id;
+  TimedState start;
+  Vec2 goal_m = Vec2::Zero();
+};
+
+/// A flyable piece of trajectory: a turn rate held for a duration.
+struct ManeuverSegment {
+  double duration_s = 0.0;
+  double turn_rate_radps = 0.0;
+};
+
+struct DeconflictionProblem {
+  std::vector<DeconflictionUav> uavs;
+  std::vector<PredictedPath> others;      ///< UAVs not replanned, in space-time
+  std::vector<BelievedThermal> thermals;  ///< believed vertical wind, thermal bias
+  GlidePerformance glider;
+  /// g tan(max bank) / V: Table I airspeed, 30 degrees.
+  double max_turn_rate_radps = 9.80665 * 0.57735026918962573 / 13.89;
+  SeparationMinima separation;
+  double goal_radius_m = 30.0;
+};
+
+enum class DeconflictionStrategy : std::uint8_t { sequential, joint };
+
+struct DeconflictionParams {
+  DeconflictionStrategy strategy = DeconflictionStrategy::sequential;
+  double check_step_s = 0.25;   ///< validity is checked this often along every edge
+  double margin_m = 4.0;        ///< added to the minima: two UAVs close 3.5 m in half a check step
+  double min_control_s = 2.0;
+  double max_control_s = 5.0;
+  int max_iterations = 20000;   ///< per tree, all restarts included
+  int restart_iterations = 300; ///< first budget before a restart; grows 1.5x
+  int improve_iterations = 400; ///< after the first solution
+  double goal_bias = 0.1;
+  double thermal_bias = 0.05;
+  bool node_rejection = true;
+  double connect_horizon_s = 150.0;  ///< a steered connection to the goal lasts at most this
+  double sample_margin_m = 400.0;    ///< samples in the start-goal box grown by this
+  double fallback_hold_s = 60.0;
+  /// Control durations are whole multiples of this (the engine's step), so that an
+  /// autopilot replaying them tick by tick flies exactly the plan; 0: any.
+  double time_quantum_s = 0.0;
+};
+
+enum class DeconflictionStatus : std::uint8_t { solved, fallback_hold, failed };
+
+struct DeconflictionResult {
+  DeconflictionStatus status = DeconflictionStatus::failed;
+  std::string method;                       ///< sequential, sequential-reversed, joint, hold
+  std::vector<Trajectory> trajectories;     ///< per problem UAV, every check step
+  std::vector<std::vector<ManeuverSegment>> maneuvers;
+  std::vector<double> path_length_m;
+  std::vector<double> direct_length_m;      ///< the steered direct path, ignoring the others
+  double min_separation_m = 0.0;            ///< smallest horizontal distance while vertically within the minimum
+  std::int64_t iterations = 0;
+  UavId holding;                            ///< the UAV holding, for fallback_hold
+};
+
+/// Resolves a conflict. The problem's UAV states are at one common time.
+DeconflictionResult deconflict(const DeconflictionProblem& problem,
+                               const DeconflictionParams& params, std::uint64_t seed);
+
+/// The paper's formulation as a baseline: vanilla OMPL geometric RRTstar on the
+/// joint space (x, y, z, heading per UAV, plus time), straight-line interpolation,
+/// the same validity (separation, altitude) at its interpolated states, time
+/// within time_bound_factor times the direct flight time, iteration-bounded.
+/// @pre ompl::RNG::setSeed was called once, before any OMPL object existed.
+struct BaselineResult {
+  bool solved = false;
+  std::vector<Trajectory> trajectories;  ///< per UAV, the path's states in order
+  std::int64_t iterations = 0;
+};
+BaselineResult baseline_rrtstar(const DeconflictionProblem& problem, int iterations,
+                                double time_bound_factor);
+
+/// Can the glider fly it? Resampled every resample_s: speed within 2 % of the
+/// airspeed, turn rate within 5 % of the limit, sink within 0.25 m/s of the glide
+/// slope plus the believed wind, time running forward.
+struct Flyability {
+  bool flyable = false;
+  double worst_speed_error = 0.0;   ///< relative
+  double worst_turn_rate_radps = 0.0;
+  double worst_sink_error_mps = 0.0;
+};
+Flyability check_flyable(const Trajectory& trajectory, const DeconflictionProblem& problem,
+                         double resample_s = 0.25);
+
+/// The smallest horizontal distance between any two trajectories while
+/// vertically within the minimum (infinity if never).
+double min_separation(const std::vector<Trajectory>& trajectories,
+                      const std::vector<PredictedPath>& others, const SeparationMinima& minima,
+                      double step_s = 0.25);
+
+/// The believed vertical air at p and t (the thermals' paper-mode updrafts).
+double believed_vertical_wind(const std::vector<BelievedThermal>& thermals, const Vec2& p,
+                              double t_s);
+
+}  // namespace soarsim::planner

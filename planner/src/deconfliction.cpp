@@ -1,0 +1,720 @@
+#include "soarsim/planner/deconfliction.hpp"
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "soarsim/common/angles.hpp"
+#include "soarsim/common/random.hpp"
+#include "soarsim/thermals/updraft.hpp"
+
+namespace soarsim::planner {
+
+namespace ob = ompl::base;
+
+double believed_vertical_wind(const std::vector<BelievedThermal>& thermals, const Vec2& p,
+                              double t_s) {
+  for (const BelievedThermal& t : thermals) {
+    if (!t.alive_at(t_s)) continue;
+    const double r = (t.centre_at(t_s) - p).norm();
+    if (r < 1.5 * t.radius_m) return thermals::paper_updraft(t.strength_mps, t.radius_m, r);
+  }
+  return 0.0;
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// One constant-turn-rate step of the glider model (exact arcs; the vertical wind
+/// at the step's midpoint).
+TimedState advance(const TimedState& s, double rate, double dt, const DeconflictionProblem& p) {
+  const double v = p.glider.airspeed_mps;
+  TimedState n = s;
+  const double h0 = s.heading_rad, h1 = h0 + rate * dt;
+  if (std::abs(rate) < 1e-9) {
+    n.position_m.x() += v * dt * std::cos(h0);
+    n.position_m.y() += v * dt * std::sin(h0);
+  } else {
+    n.position_m.x() += v / rate * (std::sin(h1) - std::sin(h0));
+    n.position_m.y() -= v / rate * (std::cos(h1) - std::cos(h0));
+  }
+  const Vec2 mid = 0.5 * (horizontal(s.position_m) + horizontal(n.position_m));
+  const double w = believed_vertical_wind(p.thermals, mid, s.t_s + 0.5 * dt);
+  n.position_m.z() += (w - p.glider.sink_rate_mps) * dt;
+  n.heading_rad = wrap_pi(h1);
+  n.t_s = s.t_s + dt;
+  return n;
+}
+
+/// The space-time validity of a set of UAV states at one time.
+class Separation {
+ public:
+  Separation(const DeconflictionProblem& p, const DeconflictionParams& params,
+             std::vector<PredictedPath> obstacles)
+      : problem_(p), obstacles_(std::move(obstacles)) {
+    minima_.horizontal_m = p.separation.horizontal_m + params.margin_m;
+    minima_.vertical_m = p.separation.vertical_m + params.margin_m;
+  }
+
+  bool valid(const std::vector<TimedState>& agents, const std::vector<bool>& done) const {
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (done[i]) continue;
+      const TimedState& a = agents[i];
+      if (a.position_m.z() < problem_.glider.min_altitude_m) return false;
+      for (const PredictedPath& o : obstacles_) {
+        if (o.samples.empty() || a.t_s > o.samples.back().t_s || a.t_s < o.samples.front().t_s) {
+          continue;
+        }
+        if (separation_lost(a.position_m, state_at(o.samples, a.t_s).position_m, minima_)) {
+          return false;
+        }
+      }
+      for (std::size_t j = i + 1; j < agents.size(); ++j) {
+        if (!done[j] && separation_lost(a.position_m, agents[j].position_m, minima_)) return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  const DeconflictionProblem& problem_;
+  std::vector<PredictedPath> obstacles_;
+  SeparationMinima minima_;
+};
+
+// OMPL's view of the problem: a compound space of (x, y, z) and heading per UAV,
+// plus time (weight 0: distance is spatial).
+ob::StateSpacePtr make_space(const DeconflictionProblem& p, std::size_t agents, double margin_m,
+                             double t_end) {
+  Vec2 lo(kInf, kInf), hi(-kInf, -kInf);
+  for (const DeconflictionUav& u : p.uavs) {
+    lo = lo.cwiseMin(horizontal(u.start.position_m)).cwiseMin(u.goal_m);
+    hi = hi.cwiseMax(horizontal(u.start.position_m)).cwiseMax(u.goal_m);
+  }
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  for (std::size_t k = 0; k < agents; ++k) {
+    auto xyz = std::make_shared<ob::RealVectorStateSpace>(3);
+    ob::RealVectorBounds b(3);
+    b.setLow(0, lo.x() - 4.0 * margin_m);
+    b.setHigh(0, hi.x() + 4.0 * margin_m);
+    b.setLow(1, lo.y() - 4.0 * margin_m);
+    b.setHigh(1, hi.y() + 4.0 * margin_m);
+    b.setLow(2, 0.0);
+    b.setHigh(2, 20000.0);
+    xyz->setBounds(b);
+    space->addSubspace(xyz, 1.0);
+    space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 0.0);
+  }
+  auto time = std::make_shared<ob::RealVectorStateSpace>(1);
+  time->setBounds(p.uavs.front().start.t_s, t_end);
+  space->addSubspace(time, 0.0);
+  return space;
+}
+
+void write_state(ob::State* state, const std::vector<TimedState>& agents) {
+  auto* c = state->as<ob::CompoundState>();
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    auto* xyz = c->as<ob::RealVectorStateSpace::StateType>(static_cast<unsigned>(2 * k));
+    xyz->values[0] = agents[k].position_m.x();
+    xyz->values[1] = agents[k].position_m.y();
+    xyz->values[2] = agents[k].position_m.z();
+    c->as<ob::SO2StateSpace::StateType>(static_cast<unsigned>(2 * k + 1))->value =
+        agents[k].heading_rad;
+  }
+  c->as<ob::RealVectorStateSpace::StateType>(static_cast<unsigned>(2 * agents.size()))->values[0] =
+      agents.empty() ? 0.0 : agents.front().t_s;
+}
+
+std::vector<TimedState> read_state(const ob::State* state, std::size_t agents) {
+  const auto* c = state->as<ob::CompoundState>();
+  const double t = c->as<ob::RealVectorStateSpace::StateType>(static_cast<unsigned>(2 * agents))->values[0];
+  std::vector<TimedState> out(agents);
+  for (std::size_t k = 0; k < agents; ++k) {
+    const auto* xyz = c->as<ob::RealVectorStateSpace::StateType>(static_cast<unsigned>(2 * k));
+    out[k].t_s = t;
+    out[k].position_m = Vec3(xyz->values[0], xyz->values[1], xyz->values[2]);
+    out[k].heading_rad = c->as<ob::SO2StateSpace::StateType>(static_cast<unsigned>(2 * k + 1))->value;
+  }
+  return out;
+}
+
+/// OMPL's state validity: the separation checker on a decoded state (every UAV
+/// in the state active).
+class SpaceTimeValidity : public ob::StateValidityChecker {
+ public:
+  SpaceTimeValidity(const ob::SpaceInformationPtr& si, const Separation& separation, std::size_t n)
+      : ob::StateValidityChecker(si), separation_(separation), n_(n) {}
+  bool isValid(const ob::State* state) const override {
+    return separation_.valid(read_state(state, n_), std::vector<bool>(n_, false));
+  }
+
+ private:
+  const Separation& separation_;
+  std::size_t n_;
+};
+
+/// Goal: every UAV within goal_radius_m of its goal (threshold above 0: OMPL's
+/// test is strict).
+class GoalsWithin : public ob::GoalRegion {
+ public:
+  GoalsWithin(const ob::SpaceInformationPtr& si, std::vector<Vec2> goals, double radius)
+      : ob::GoalRegion(si), goals_(std::move(goals)), radius_(radius) {
+    setThreshold(1e-6);
+  }
+  double distanceGoal(const ob::State* state) const override {
+    const std::vector<TimedState> a = read_state(state, goals_.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < goals_.size(); ++k) {
+      worst = std::max(worst, (horizontal(a[k].position_m) - goals_[k]).norm() - radius_);
+    }
+    return std::max(0.0, worst);
+  }
+
+ private:
+  std::vector<Vec2> goals_;
+  double radius_;
+};
+
+/// One joint step of the tree or of a steered connection: each UAV's segment.
+using JointStep = std::vector<ManeuverSegment>;
+
+struct Motion {
+  ob::State* state = nullptr;
+  Motion* parent = nullptr;
+  std::vector<TimedState> agents;
+  std::vector<bool> done;
+  JointStep step;  ///< from the parent
+  double cost_m = 0.0;
+};
+
+/// Our RRT on OMPL's planner interface.
+class FlyableRrt : public ob::Planner {
+ public:
+  FlyableRrt(const ob::SpaceInformationPtr& si, const DeconflictionProblem& problem,
+             const DeconflictionParams& params, const Separation& separation,
+             std::vector<std::size_t> agents, std::uint64_t seed)
+      : ob::Planner(si, "FlyableRrt"),
+        problem_(problem),
+        params_(params),
+        separation_(separation),
+        agents_(std::move(agents)),
+        rng_(seed, "planner.rrt") {
+    specs_.approximateSolutions = false;
+    specs_.directed = true;
+    for (const std::size_t a : agents_) goals_.push_back(problem_.uavs[a].goal_m);
+  }
+
+  ~FlyableRrt() override { clear(); }
+
+  void clear() override {
+    ob::Planner::clear();
+    for (auto& m : motions_) si_->freeState(m->state);
+    motions_.clear();
+    if (nn_) nn_->clear();
+  }
+
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    checkValidity();
+    const std::size_t n = agents_.size();
+    std::vector<TimedState> start;
+    for (const std::size_t a : agents_) start.push_back(problem_.uavs[a].start);
+    const std::vector<bool> none(n, false);
+    if (!separation_.valid(start, none)) return ob::PlannerStatus::INVALID_START;
+
+    // The direct path first: steer every UAV straight for its goal.
+    reset_tree(start);
+    try_connect(root_);
+    int budget = params_.restart_iterations;
+    int since_restart = 0;
+    int after_solution = 0;
+    while (!ptc() && iterations_ < params_.max_iterations) {
+      ++iterations_;
+      if (best_cost_ < kInf && ++after_solution > params_.improve_iterations) break;
+      if (best_cost_ == kInf && ++since_restart > budget) {
+        reset_tree(start);  // restart: drop the tree, keep the best (none yet)
+        since_restart = 0;
+        budget = static_cast<int>(budget * 1.5);
+      }
+      grow_once();
+    }
+    if (best_cost_ == kInf) return ob::PlannerStatus::TIMEOUT;
+    shortcut();
+    publish();
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+
+  bool solved() const { return best_cost_ < kInf; }
+  std::int64_t iterations() const { return iterations_; }
+
+  /// The solution's steps from the start, in order.
+  std::vector<JointStep> solution_steps() const { return best_steps_; }
+
+ private:
+  void reset_tree(const std::vector<TimedState>& start) {
+    for (auto& m : motions_) si_->freeState(m->state);
+    motions_.clear();
+    nn_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>>();
+    nn_->setDistanceFunction([](const Motion* a, const Motion* b) {
+      double d = 0.0;
+      for (std::size_t k = 0; k < a->agents.size(); ++k) {
+        d += horizontal(a->agents[k].position_m - b->agents[k].position_m).norm();
+      }
+      return d;
+    });
+    auto root = std::make_unique<Motion>();
+    root->agents = start;
+    root->done.assign(start.size(), false);
+    root->state = si_->allocState();
+    write_state(root->state, start);
+    root_ = root.get();
+    best_heuristic_ = kInf;
+    nn_->add(root_);
+    motions_.push_back(std::move(root));
+  }
+
+  double cost_to_go(const Motion& m) const {
+    double d = 0.0;
+    for (std::size_t k = 0; k < m.agents.size(); ++k) {
+      if (!m.done[k]) d += std::max(0.0, (horizontal(m.agents[k].position_m) - goals_[k]).norm() -
+                                              problem_.goal_radius_m);
+    }
+    return d;
+  }
+
+  bool at_goal(const TimedState& s, std::size_t k) const {
+    return (horizontal(s.position_m) - goals_[k]).norm() <= problem_.goal_radius_m;
+  }
+
+  /// Propagates agents by one joint step, checking every check_step_s (through
+  /// OMPL's validity checker); false if it becomes invalid.
+  bool propagate(std::vector<TimedState>& agents, std::vector<bool>& done, const JointStep& step,
+                 double duration) const {
+    const double dt = params_.check_step_s;
+    for (double t = 0.0; t < duration - 1e-9; t += dt) {
+      const double h = std::min(dt, duration - t);
+      for (std::size_t k = 0; k < agents.size(); ++k) {
+        if (done[k]) {
+          agents[k].t_s += h;  // frozen at its goal
+          continue;
+        }
+        agents[k] = advance(agents[k], step[k].turn_rate_radps, h, problem_);
+        if (at_goal(agents[k], k)) done[k] = true;
+      }
+      if (!separation_.valid(agents, done)) return false;
+      write_state(scratch(), agents);
+      if (!si_->satisfiesBounds(scratch())) return false;
+    }
+    return true;
+  }
+
+  ob::State* scratch() const {
+    if (scratch_ == nullptr) scratch_ = si_->allocState();
+    return scratch_;
+  }
+
+  Vec2 sample_point(std::size_t k) {
+    const DeconflictionUav& u = problem_.uavs[agents_[k]];
+    const double r = rng_.uniform01();
+    if (r < params_.goal_bias) return goals_[k];
+    if (r < params_.goal_bias + params_.thermal_bias) {
+      // Thermal local bias: near a believed thermal close to the start-goal segment.
+      const Vec2 a = horizontal(u.start.position_m), b = u.goal_m;
+      std::vector<const BelievedThermal*> near;
+      for (const BelievedThermal& t : problem_.thermals) {
+        const Vec2 c = t.centre_at(u.start.t_s);
+        const Vec2 ab = b - a;
+        const double f = std::clamp((c - a).dot(ab) / std::max(ab.squaredNorm(), 1.0), 0.0, 1.0);
+        if ((a + f * ab - c).norm() < 300.0) near.push_back(&t);
+      }
+      if (!near.empty()) {
+        const BelievedThermal& t = *near[rng_.uniform_index(near.size())];
+        const double angle = rng_.uniform(-kPi, kPi), radius = rng_.uniform(0.0, 2.0 * t.radius_m);
+        return t.centre_at(u.start.t_s) + radius * Vec2(std::cos(angle), std::sin(angle));
+      }
+    }
+    const Vec2 lo = horizontal(u.start.position_m).cwiseMin(u.goal_m) -
+                    Vec2::Constant(params_.sample_margin_m);
+    const Vec2 hi = horizontal(u.start.position_m).cwiseMax(u.goal_m) +
+                    Vec2::Constant(params_.sample_margin_m);
+    return Vec2(rng_.uniform(lo.x(), hi.x()), rng_.uniform(lo.y(), hi.y()));
+  }
+
+  void grow_once() {
+    const std::size_t n = agents_.size();
+    // The steering sampler: a point for each UAV; the nearest node by their sum.
+    Motion probe;
+    probe.agents.resize(n);
+    std::vector<Vec2> targets(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      targets[k] = sample_point(k);
+      probe.agents[k].position_m = Vec3(targets[k].x(), targets[k].y(), 0.0);
+    }
+    Motion* from = nn_->nearest(&probe);
+    double duration = rng_.uniform(params_.min_control_s, params_.max_control_s);
+    if (params_.time_quantum_s > 0.0) {
+      duration = std::max(1.0, std::round(duration / params_.time_quantum_s)) * params_.time_quantum_s;
+    }
+    JointStep step(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const TimedState& s = from->agents[k];
+      const Vec2 to = targets[k] - horizontal(s.position_m);
+      const double error = wrap_pi(std::atan2(to.y(), to.x()) - s.heading_rad);
+      const double rate = std::clamp(2.0 * error / duration, -problem_.max_turn_rate_radps,
+                                     problem_.max_turn_rate_radps);
+      step[k] = ManeuverSegment{from->done[k] ? 0.0 : duration, rate};
+    }
+    std::vector<TimedState> agents = from->agents;
+    std::vector<bool> done = from->done;
+    if (!propagate(agents, done, step, duration)) return;
+    auto m = std::make_unique<Motion>();
+    m->parent = from;
+    m->agents = std::move(agents);
+    m->done = std::move(done);
+    m->step = step;
+    double flown = 0.0;
+    for (std::size_t k = 0; k < n; ++k) flown += from->done[k] ? 0.0 : problem_.glider.airspeed_mps * duration;
+    m->cost_m = from->cost_m + flown;
+    // Node rejection: it cannot beat the best solution.
+    if (params_.node_rejection && m->cost_m + cost_to_go(*m) >= best_cost_) return;
+    m->state = si_->allocState();
+    write_state(m->state, m->agents);
+    Motion* added = m.get();
+    nn_->add(added);
+    motions_.push_back(std::move(m));
+    if (std::all_of(added->done.begin(), added->done.end(), [](bool d) { return d; })) {
+      offer_solution(added, {}, 0.0);
+      return;
+    }
+    // Try to steer on to the goal from promising nodes.
+    const double h = cost_to_go(*added);
+    if (h < best_heuristic_ || rng_.bernoulli(0.05)) {
+      best_heuristic_ = std::min(best_heuristic_, h);
+      try_connect(added);
+    }
+  }
+
+  /// Steers every UAV of m for its goal in short steps; offers a solution if valid.
+  bool try_connect(Motion* m) {
+    const std::size_t n = agents_.size();
+    std::vector<TimedState> agents = m->agents;
+    std::vector<bool> done = m->done;
+    std::vector<JointStep> steps;
+    double length = 0.0;
+    const double dt = 0.5;
+    for (double t = 0.0; t < params_.connect_horizon_s; t += dt) {
+      if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) {
+        offer_solution(m, steps, length);
+        return true;
+      }
+      if (m->cost_m + length >= best_cost_) return false;
+      JointStep step(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        if (done[k]) continue;
+        const Vec2 to = goals_[k] - horizontal(agents[k].position_m);
+        const double error = wrap_pi(std::atan2(to.y(), to.x()) - agents[k].heading_rad);
+        const double rate = std::clamp(error / dt, -problem_.max_turn_rate_radps,
+                                       problem_.max_turn_rate_radps);
+        step[k] = ManeuverSegment{dt, rate};
+        length += problem_.glider.airspeed_mps * dt;
+      }
+      if (!propagate(agents, done, step, dt)) return false;
+      steps.push_back(step);
+    }
+    return false;
+  }
+
+  void offer_solution(Motion* m, const std::vector<JointStep>& connection, double length) {
+    const double cost = m->cost_m + length;
+    if (cost >= best_cost_) return;
+    best_cost_ = cost;
+    best_steps_.clear();
+    std::vector<const Motion*> chain;
+    for (const Motion* p = m; p->parent != nullptr; p = p->parent) chain.push_back(p);
+    std::reverse(chain.begin(), chain.end());
+    for (const Motion* p : chain) best_steps_.push_back(p->step);
+    best_steps_.insert(best_steps_.end(), connection.begin(), connection.end());
+    best_nodes_.assign(chain.begin(), chain.end());
+  }
+
+  /// Separation-preserving shortcuts: steer straight for the goal from the earliest
+  /// node of the best solution that allows it.
+  void shortcut() {
+    std::vector<const Motion*> nodes = best_nodes_;
+    for (const Motion* node : nodes) try_connect(const_cast<Motion*>(node));
+  }
+
+  void publish() {
+    auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+    path->append(root_->state);
+    for (const Motion* node : best_nodes_) path->append(node->state);
+    pdef_->addSolutionPath(path, false, 0.0, getName());
+  }
+
+  const DeconflictionProblem& problem_;
+  const DeconflictionParams& params_;
+  const Separation& separation_;
+  std::vector<std::size_t> agents_;
+  std::vector<Vec2> goals_;
+  RandomStream rng_;
+  std::vector<std::unique_ptr<Motion>> motions_;
+  std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>> nn_;
+  Motion* root_ = nullptr;
+  mutable ob::State* scratch_ = nullptr;
+  double best_cost_ = kInf;
+  double best_heuristic_ = kInf;
+  std::vector<JointStep> best_steps_;
+  std::vector<const Motion*> best_nodes_;
+  std::int64_t iterations_ = 0;
+};
+
+/// An iteration-count termination condition (OMPL 1.5 has none of its own).
+ob::PlannerTerminationCondition after_iterations(std::int64_t limit) {
+  auto count = std::make_shared<std::int64_t>(0);
+  return ob::PlannerTerminationCondition([count, limit] { return ++*count > limit; });
+}
+
+/// Re-propagates a solution into dense trajectories and per-UAV maneuvers.
+void realise(const DeconflictionProblem& p, const DeconflictionParams& params,
+             const std::vector<std::size_t>& agents, const std::vector<JointStep>& steps,
+             DeconflictionResult& out) {
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    const std::size_t a = agents[k];
+    TimedState s = p.uavs[a].start;
+    Trajectory& tr = out.trajectories[a];
+    std::vector<ManeuverSegment>& m = out.maneuvers[a];
+    tr = {s};
+    m.clear();
+    double length = 0.0;
+    for (const JointStep& step : steps) {
+      const ManeuverSegment seg = step[k];
+      if (seg.duration_s <= 0.0) break;  // reached its goal
+      for (double t = 0.0; t < seg.duration_s - 1e-9; t += params.check_step_s) {
+        const double h = std::min(params.check_step_s, seg.duration_s - t);
+        s = advance(s, seg.turn_rate_radps, h, p);
+        tr.push_back(s);
+      }
+      length += p.glider.airspeed_mps * seg.duration_s;
+      if (!m.empty() && std::abs(m.back().turn_rate_radps - seg.turn_rate_radps) < 1e-12) {
+        m.back().duration_s += seg.duration_s;
+      } else {
+        m.push_back(seg);
+      }
+      if ((horizontal(s.position_m) - p.uavs[a].goal_m).norm() <= p.goal_radius_m) break;
+    }
+    out.path_length_m[a] = length;
+  }
+}
+
+/// Plans the given UAVs of the problem together, against obstacles.
+bool plan_group(const DeconflictionProblem& p, const DeconflictionParams& params,
+                const std::vector<std::size_t>& agents, const std::vector<PredictedPath>& obstacles,
+                std::uint64_t seed, DeconflictionResult& out) {
+  const Separation separation(p, params, obstacles);
+  double horizon = 0.0;
+  for (const std::size_t a : agents) {
+    horizon = std::max(horizon, 3.0 * (horizontal(p.uavs[a].start.position_m) - p.uavs[a].goal_m).norm() /
+                                    p.glider.airspeed_mps);
+  }
+  auto si = std::make_shared<ob::SpaceInformation>(
+      make_space(p, agents.size(), params.sample_margin_m, p.uavs.front().start.t_s + horizon + 600.0));
+  si->setStateValidityChecker(std::make_shared<SpaceTimeValidity>(si, separation, agents.size()));
+  si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  std::vector<TimedState> start;
+  std::vector<Vec2> goals;
+  for (const std::size_t a : agents) {
+    start.push_back(p.uavs[a].start);
+    goals.push_back(p.uavs[a].goal_m);
+  }
+  ob::ScopedState<> s(si);
+  write_state(s.get(), start);
+  pdef->addStartState(s);
+  pdef->setGoal(std::make_shared<GoalsWithin>(si, goals, p.goal_radius_m));
+  std::uint64_t key = seed;
+  for (const std::size_t a : agents) key = mix64(key ^ static_cast<std::uint64_t>(p.uavs[a].id.value()));
+  auto planner = std::make_shared<FlyableRrt>(si, p, params, separation, agents, key);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const ob::PlannerStatus status = planner->solve(after_iterations(params.max_iterations + 1));
+  out.iterations += planner->iterations();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) return false;
+  realise(p, params, agents, planner->solution_steps(), out);
+  return true;
+}
+
+PredictedPath as_obstacle(UavId id, const Trajectory& t) { return PredictedPath{id, t}; }
+
+double direct_length(const DeconflictionProblem& p, std::size_t a) {
+  // The steered direct path, ignoring everyone else.
+  TimedState s = p.uavs[a].start;
+  double length = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 to = p.uavs[a].goal_m - horizontal(s.position_m);
+    if (to.norm() <= p.goal_radius_m) break;
+    const double error = wrap_pi(std::atan2(to.y(), to.x()) - s.heading_rad);
+    s = advance(s, std::clamp(error / 0.5, -p.max_turn_rate_radps, p.max_turn_rate_radps), 0.5, p);
+    length += p.glider.airspeed_mps * 0.5;
+  }
+  return length;
+}
+
+}  // namespace
+
+double min_separation(const std::vector<Trajectory>& trajectories,
+                      const std::vector<PredictedPath>& others, const SeparationMinima& minima,
+                      double step_s) {
+  std::vector<const Trajectory*> all;
+  for (const Trajectory& t : trajectories) all.push_back(&t);
+  for (const PredictedPath& o : others) all.push_back(&o.samples);
+  double t0 = kInf, t1 = -kInf;
+  for (const Trajectory* t : all) {
+    if (t->empty()) continue;
+    t0 = std::min(t0, t->front().t_s);
+    t1 = std::max(t1, t->back().t_s);
+  }
+  double best = kInf;
+  for (double t = t0; t <= t1 + 1e-9; t += step_s) {
+    for (std::size_t i = 0; i < trajectories.size(); ++i) {
+      const Trajectory& a = trajectories[i];
+      if (a.empty() || t > a.back().t_s) continue;
+      const TimedState sa = state_at(a, t);
+      for (std::size_t j = 0; j < all.size(); ++j) {
+        if (j <= i && j < trajectories.size()) continue;
+        const Trajectory& b = *all[j];
+        if (b.empty() || t > b.back().t_s || t < b.front().t_s) continue;
+        const TimedState sb = state_at(b, t);
+        if (std::abs(sa.position_m.z() - sb.position_m.z()) < minima.vertical_m) {
+          best = std::min(best, horizontal(sa.position_m - sb.position_m).norm());
+        }
+      }
+    }
+  }
+  return best;
+}
+
+DeconflictionResult deconflict(const DeconflictionProblem& p, const DeconflictionParams& params,
+                               std::uint64_t seed) {
+  DeconflictionResult out;
+  const std::size_t n = p.uavs.size();
+  out.trajectories.resize(n);
+  out.maneuvers.resize(n);
+  out.path_length_m.assign(n, 0.0);
+  out.direct_length_m.resize(n);
+  for (std::size_t a = 0; a < n; ++a) out.direct_length_m[a] = direct_length(p, a);
+
+  const auto sequential = [&](std::vector<std::size_t> order) {
+    std::vector<PredictedPath> obstacles = p.others;
+    for (const std::size_t a : order) {
+      if (!plan_group(p, params, {a}, obstacles, seed, out)) return false;
+      obstacles.push_back(as_obstacle(p.uavs[a].id, out.trajectories[a]));
+    }
+    return true;
+  };
+  std::vector<std::size_t> order(n);
+  for (std::size_t a = 0; a < n; ++a) order[a] = a;
+  std::vector<std::size_t> reversed(order.rbegin(), order.rend());
+
+  bool solved = false;
+  if (params.strategy == DeconflictionStrategy::sequential) {
+    if ((solved = sequential(order))) out.method = "sequential";
+    if (!solved && n > 1 && (solved = sequential(reversed))) out.method = "sequential-reversed";
+    if (!solved && n > 1 && (solved = plan_group(p, params, order, p.others, seed, out))) out.method = "joint";
+  } else {
+    if ((solved = plan_group(p, params, order, p.others, seed, out))) out.method = "joint";
+    if (!solved && (solved = sequential(order))) out.method = "sequential";
+  }
+  if (solved) {
+    out.status = DeconflictionStatus::solved;
+    out.min_separation_m = min_separation(out.trajectories, p.others, p.separation);
+    return out;
+  }
+
+  // Fallback: one UAV holds (a circle either way, or straight on) while the others
+  // steer for their goals, if that is checked to keep separation.
+  const Separation check(p, params, p.others);
+  for (std::size_t h = n; h-- > 0;) {
+    for (const double hold_rate : {p.max_turn_rate_radps, -p.max_turn_rate_radps, 0.0}) {
+      std::vector<TimedState> agents;
+      std::vector<bool> done(n, false);
+      for (const DeconflictionUav& u : p.uavs) agents.push_back(u.start);
+      std::vector<Trajectory> tr(n);
+      for (std::size_t a = 0; a < n; ++a) tr[a] = {agents[a]};
+      bool ok = true;
+      for (double t = 0.0; t < params.fallback_hold_s && ok; t += params.check_step_s) {
+        for (std::size_t a = 0; a < n; ++a) {
+          if (done[a]) {
+            agents[a].t_s += params.check_step_s;
+            continue;
+          }
+          double rate = hold_rate;
+          if (a != h) {
+            const Vec2 to = p.uavs[a].goal_m - horizontal(agents[a].position_m);
+            rate = std::clamp(wrap_pi(std::atan2(to.y(), to.x()) - agents[a].heading_rad) / 0.5,
+                              -p.max_turn_rate_radps, p.max_turn_rate_radps);
+          }
+          agents[a] = advance(agents[a], rate, params.check_step_s, p);
+          tr[a].push_back(agents[a]);
+          if (a != h &&
+              (horizontal(agents[a].position_m) - p.uavs[a].goal_m).norm() <= p.goal_radius_m) {
+            done[a] = true;
+          }
+        }
+        ok = check.valid(agents, done);
+      }
+      if (!ok) continue;
+      out.status = DeconflictionStatus::fallback_hold;
+      out.method = "hold";
+      out.holding = p.uavs[h].id;
+      out.trajectories = tr;
+      for (std::size_t a = 0; a < n; ++a) {
+        out.maneuvers[a] = {};  // the others fly their plans on: only the holder has a maneuver
+        out.path_length_m[a] = p.glider.airspeed_mps * (static_cast<double>(tr[a].size()) - 1.0) *
+                               params.check_step_s;
+      }
+      out.maneuvers[h] = {ManeuverSegment{params.fallback_hold_s, hold_rate}};
+      out.min_separation_m = min_separation(out.trajectories, p.others, p.separation);
+      return out;
+    }
+  }
+  out.status = DeconflictionStatus::failed;
+  out.method = "none";
+  return out;
+}
+
+Flyability check_flyable(const Trajectory& tr, const DeconflictionProblem& p, double resample_s) {
+  Flyability f;
+  f.flyable = tr.size() >= 2;
+  for (std::size_t i = 1; i < tr.size(); ++i) {
+    if (!(tr[i].t_s > tr[i - 1].t_s)) f.flyable = false;  // time must run forward
+  }
+  if (!f.flyable) return f;
+  const double v = p.glider.airspeed_mps;
+  for (double t = tr.front().t_s; t + resample_s <= tr.back().t_s + 1e-9; t += resample_s) {
+    const TimedState a = state_at(tr, t), b = state_at(tr, t + resample_s);
+    const double speed = horizontal(b.position_m - a.position_m).norm() / resample_s;
+    const double rate = std::abs(wrap_pi(b.heading_rad - a.heading_rad)) / resample_s;
+    const Vec2 mid = 0.5 * (horizontal(a.position_m) + horizontal(b.position_m));
+    const double expected = believed_vertical_wind(p.thermals, mid, t) - p.glider.sink_rate_mps;
+    const double climb = (b.position_m.z() - a.position_m.z()) / resample_s;
+    f.worst_speed_error = std::max(f.worst_speed_error, std::abs(speed - v) / v);
+    f.worst_turn_rate_radps = std::max(f.worst_turn_rate_radps, rate);
+    f.worst_sink_error_mps = std::max(f.worst_sink_error_mps, std::abs(climb - expected));
+  }
+  f.flyable = f.worst_speed_error <= 0.02 && f.worst_turn_rate_radps <= 1.05 * p.max_turn_rate_radps &&
+              f.worst_sink_error_mps <= 0.25;
+  return f;
+}
+
+}  // namespace soarsim::planner

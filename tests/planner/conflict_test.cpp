@@ -1,0 +1,72 @@
+#include "soarsim/planner/conflict.hpp"
+
+#include <gtest/gtest.h>
+
+#include "soarsim/common/angles.hpp"
+#include "soarsim/planner/local_path_planner.hpp"
+
+namespace soarsim::planner {
+namespace {
+
+TEST(Conflict, CylinderGeometryIsExact) {
+  const SeparationMinima m;  // 50 m, 25 m
+  const Vec3 a(0, 0, 300);
+  EXPECT_TRUE(separation_lost(a, Vec3(49, 0, 300), m));
+  EXPECT_FALSE(separation_lost(a, Vec3(51, 0, 300), m));
+  EXPECT_TRUE(separation_lost(a, Vec3(0, 0, 324), m));
+  EXPECT_FALSE(separation_lost(a, Vec3(0, 0, 326), m));
+  EXPECT_FALSE(separation_lost(a, Vec3(49, 0, 326), m));  // both must be below at once
+  EXPECT_TRUE(separation_lost(a, Vec3(30, 38, 276), m));  // 48.4 m and 24 m
+  EXPECT_FALSE(separation_lost(a, Vec3(50, 0, 300), m));  // strictly below
+}
+
+FlightPlan straight_to(const Vec2& goal) {
+  FlightPlan p;
+  Waypoint start;
+  start.kind = WaypointKind::start;
+  Waypoint w;
+  w.kind = WaypointKind::poi;
+  w.position_m = Vec3(goal.x(), goal.y(), 0.0);
+  p.waypoints = {start, w};
+  return p;
+}
+
+TEST(Conflict, PredictedHeadOnPathsConflictAndParallelOnesDoNot) {
+  const GlidePerformance g;
+  const UavReport a{UavId{0}, 0.0, Vec3(0, 0, 300), 0.0, true};
+  const UavReport b{UavId{1}, 0.0, Vec3(2000, 10, 305), kPi, true};
+  const UavReport c{UavId{2}, 0.0, Vec3(0, 200, 300), 0.0, true};
+  const std::vector<PredictedPath> paths = {predict_path(a, straight_to({2000, 0}), g, 100, 1),
+                                            predict_path(b, straight_to({0, 10}), g, 100, 1),
+                                            predict_path(c, straight_to({2000, 200}), g, 100, 1)};
+  const std::vector<Conflict> conflicts = find_conflicts(paths, SeparationMinima{});
+  ASSERT_EQ(conflicts.size(), 1u);
+  EXPECT_EQ(conflicts[0].a, UavId{0});
+  EXPECT_EQ(conflicts[0].b, UavId{1});
+  EXPECT_NEAR(conflicts[0].t_s, (2000.0 - 50.0) / (2.0 * 13.89), 1.5);
+  // A path is the glider's: constant speed, the glide slope.
+  const Trajectory& s = paths[0].samples;
+  EXPECT_NEAR(s[10].position_m.x(), 138.9, 1e-6);
+  EXPECT_NEAR(s[10].position_m.z(), 300.0 - 11.1, 1e-6);
+}
+
+TEST(Conflict, TwoClimbersInOneThermalAreTheThermalManagers) {
+  PredictedPath a{UavId{0}, {TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId{4}}}};
+  PredictedPath b{UavId{1}, {TimedState{0.0, Vec3(10, 0, 310), 0.0, ThermalId{4}}}};
+  std::vector<PredictedPath> paths = {a, b};
+  EXPECT_TRUE(find_conflicts(paths, SeparationMinima{}).empty());
+  paths[1].samples[0].climbing_in = ThermalId::none();
+  EXPECT_EQ(find_conflicts(paths, SeparationMinima{}).size(), 1u);
+}
+
+TEST(Conflict, GroupsMergePairsThatShareAUav) {
+  const std::vector<Conflict> c = {{UavId{0}, UavId{3}, 0, 0, 0}, {UavId{1}, UavId{2}, 0, 0, 0},
+                                   {UavId{2}, UavId{3}, 0, 0, 0}, {UavId{5}, UavId{6}, 0, 0, 0}};
+  const auto groups = conflict_groups(c);
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0], (std::vector<UavId>{UavId{0}, UavId{1}, UavId{2}, UavId{3}}));
+  EXPECT_EQ(groups[1], (std::vector<UavId>{UavId{5}, UavId{6}}));
+}
+
+}  // namespace
+}  // namespace soarsim::planner

@@ -1,0 +1,151 @@
+#include "soarsim/planner/deconfliction.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "soarsim/common/angles.hpp"
+
+namespace soarsim::planner {
+namespace {
+
+DeconflictionProblem head_on() {
+  DeconflictionProblem p;
+  p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()}, Vec2(2000, 0)},
+            {UavId{1}, TimedState{0.0, Vec3(2000, 0, 300), wrap_pi(-3.14159), ThermalId::none()},
+             Vec2(0, 0)}};
+  return p;
+}
+
+DeconflictionProblem converging(int n) {
+  DeconflictionProblem p;
+  for (int k = 0; k < n; ++k) {
+    const double a = kTwoPi * k / n;
+    const Vec2 from = Vec2(1500, 1500) + 900.0 * Vec2(std::cos(a), std::sin(a));
+    const Vec2 to = Vec2(1500, 1500) - 900.0 * Vec2(std::cos(a), std::sin(a));
+    p.uavs.push_back({UavId{k}, TimedState{0.0, Vec3(from.x(), from.y(), 400), wrap_pi(a + kPi),
+                                           ThermalId::none()},
+                      to});
+  }
+  return p;
+}
+
+void expect_good(const DeconflictionProblem& p, const DeconflictionResult& r) {
+  ASSERT_EQ(r.status, DeconflictionStatus::solved) << r.method;
+  for (std::size_t k = 0; k < p.uavs.size(); ++k) {
+    const Trajectory& t = r.trajectories[k];
+    ASSERT_GE(t.size(), 2u);
+    EXPECT_EQ(t.front().position_m, p.uavs[k].start.position_m);  // starts at the given state
+    EXPECT_LE((horizontal(t.back().position_m) - p.uavs[k].goal_m).norm(), p.goal_radius_m + 1e-6);
+    const Flyability f = check_flyable(t, p);
+    EXPECT_TRUE(f.flyable) << "uav " << k << ": speed " << f.worst_speed_error << " turn "
+                           << f.worst_turn_rate_radps << " sink " << f.worst_sink_error_mps;
+    // No shorter than the steered direct path, to within where the goal circle is met.
+    EXPECT_GE(r.path_length_m[k], r.direct_length_m[k] - 2.0 * p.goal_radius_m);
+  }
+  EXPECT_GE(r.min_separation_m, p.separation.horizontal_m);
+  EXPECT_GE(min_separation(r.trajectories, p.others, p.separation), p.separation.horizontal_m);
+}
+
+TEST(Deconfliction, HeadOnIsSolvedFlyablyAndSeparatedBothWays) {
+  for (const auto strategy : {DeconflictionStrategy::sequential, DeconflictionStrategy::joint}) {
+    DeconflictionParams params;
+    params.strategy = strategy;
+    expect_good(head_on(), deconflict(head_on(), params, 7));
+  }
+}
+
+TEST(Deconfliction, FiveUavsConvergingOnAPoint) {
+  const DeconflictionProblem p = converging(5);
+  expect_good(p, deconflict(p, DeconflictionParams{}, 3));
+}
+
+TEST(Deconfliction, SameCaseAndSeedSameTrajectoriesAnotherSeedAnother) {
+  const DeconflictionProblem p = converging(3);
+  const DeconflictionResult a = deconflict(p, DeconflictionParams{}, 11);
+  const DeconflictionResult b = deconflict(p, DeconflictionParams{}, 11);
+  ASSERT_EQ(a.trajectories.size(), b.trajectories.size());
+  for (std::size_t k = 0; k < a.trajectories.size(); ++k) {
+    ASSERT_EQ(a.trajectories[k].size(), b.trajectories[k].size());
+    for (std::size_t i = 0; i < a.trajectories[k].size(); ++i) {
+      ASSERT_EQ(a.trajectories[k][i].position_m, b.trajectories[k][i].position_m);
+    }
+  }
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(Deconfliction, ManeuversAreQuantisedToTheEngineStep) {
+  DeconflictionParams params;
+  params.time_quantum_s = 0.1;
+  const DeconflictionResult r = deconflict(head_on(), params, 5);
+  ASSERT_EQ(r.status, DeconflictionStatus::solved);
+  for (const auto& m : r.maneuvers) {
+    for (const ManeuverSegment& s : m) {
+      EXPECT_NEAR(std::remainder(s.duration_s, 0.1), 0.0, 1e-9);
+      EXPECT_LE(std::abs(s.turn_rate_radps), head_on().max_turn_rate_radps + 1e-12);
+    }
+  }
+}
+
+TEST(Deconfliction, AnUnsolvableConflictGetsASafeFallbackOrNothingThatCollides) {
+  // Two UAVs already 40 m apart at one altitude: every plan starts in conflict.
+  DeconflictionProblem p;
+  p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()}, Vec2(1500, 0)},
+            {UavId{1}, TimedState{0.0, Vec3(0, 40, 300), 0.0, ThermalId::none()}, Vec2(1500, 40)}};
+  DeconflictionParams params;
+  params.max_iterations = 3000;
+  const DeconflictionResult r = deconflict(p, params, 1);
+  EXPECT_EQ(r.status, DeconflictionStatus::failed);
+  EXPECT_EQ(r.method, "none");
+  // A conflict ahead that the planner cannot solve in a tiny budget: a checked hold.
+  params.max_iterations = 1;
+  params.improve_iterations = 0;
+  DeconflictionProblem q = head_on();
+  q.uavs[1].start.position_m.x() = 700.0;  // 700 m apart, closing at 28 m/s
+  const DeconflictionResult h = deconflict(q, params, 1);
+  // Whatever it answers, it is never a plan known to lose separation.
+  if (h.status == DeconflictionStatus::fallback_hold) {
+    EXPECT_GE(h.min_separation_m, q.separation.horizontal_m);
+    EXPECT_TRUE(h.holding.valid());
+  } else if (h.status == DeconflictionStatus::solved) {
+    EXPECT_GE(h.min_separation_m, q.separation.horizontal_m);
+  } else {
+    EXPECT_EQ(h.method, "none");
+  }
+  // Abreast, 200 m apart, with crossing goals and one UAV free to circle away: a hold.
+  DeconflictionProblem abreast;
+  abreast.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()}, Vec2(900, 200)},
+                  {UavId{1}, TimedState{0.0, Vec3(0, 200, 300), 0.0, ThermalId::none()}, Vec2(900, 0)}};
+  const DeconflictionResult a = deconflict(abreast, params, 1);
+  ASSERT_NE(a.status, DeconflictionStatus::failed);
+  EXPECT_GE(a.min_separation_m, abreast.separation.horizontal_m);
+}
+
+TEST(Deconfliction, TheBaselinesStraightLinesAreNotFlyable) {
+  // A crossing the baseline can solve: its output still teleports headings.
+  DeconflictionProblem p;
+  p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()}, Vec2(600, 0)},
+            {UavId{1}, TimedState{0.0, Vec3(300, -300, 300), kPi / 2, ThermalId::none()},
+             Vec2(300, 300)}};
+  const BaselineResult b = baseline_rrtstar(p, 3000, 4.0);
+  if (b.solved) {
+    bool all_flyable = true;
+    for (const auto& t : b.trajectories) all_flyable = all_flyable && check_flyable(t, p).flyable;
+    EXPECT_FALSE(all_flyable);
+  }
+  EXPECT_GT(b.iterations, 0);
+}
+
+TEST(Deconfliction, FlyabilityCheckRejectsTeleportsAndBackwardTime) {
+  const DeconflictionProblem p = head_on();
+  Trajectory t = {TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()},
+                  TimedState{1.0, Vec3(13.89, 0, 300 - 1.11), 0.0, ThermalId::none()}};
+  EXPECT_TRUE(check_flyable(t, p).flyable);
+  t.push_back(TimedState{2.0, Vec3(27.78, 0, 297.78), 1.5, ThermalId::none()});  // a 1.5 rad/s turn
+  EXPECT_FALSE(check_flyable(t, p).flyable);
+  t.back() = TimedState{0.5, Vec3(27.78, 0, 297.78), 0.0, ThermalId::none()};
+  EXPECT_FALSE(check_flyable(t, p).flyable);
+}
+
+}  // namespace
+}  // namespace soarsim::planner

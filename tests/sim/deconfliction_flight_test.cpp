@@ -1,0 +1,104 @@
+// Deconfliction as it is flown: every solved trajectory, replayed by the
+// autopilot through the glider model (ARKODE), stays on its plan and keeps
+// separation; conflicts met in missions are resolved.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "soarsim/common/angles.hpp"
+#include "soarsim/planner/deconfliction.hpp"
+#include "soarsim/sim/autopilot.hpp"
+#include "soarsim/sim/engine.hpp"
+#include "soarsim/sim/glider_integrator.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+using planner::TimedState;
+
+planner::DeconflictionProblem converging(int n) {
+  planner::DeconflictionProblem p;
+  for (int k = 0; k < n; ++k) {
+    const double a = kTwoPi * k / n + 0.3;
+    const Vec2 from = Vec2(1500, 1500) + 900.0 * Vec2(std::cos(a), std::sin(a));
+    const Vec2 to = Vec2(1500, 1500) - 900.0 * Vec2(std::cos(a), std::sin(a));
+    p.uavs.push_back({UavId{k}, TimedState{0.0, Vec3(from.x(), from.y(), 400 + 3.0 * k),
+                                           wrap_pi(a + kPi), ThermalId::none()},
+                      to});
+  }
+  return p;
+}
+
+TEST(DeconflictionFlight, ReplayedManeuversStayOnThePlanAndKeepSeparation) {
+  for (const int n : {2, 3, 5}) {
+    const planner::DeconflictionProblem p = converging(n);
+    planner::DeconflictionParams params;
+    params.time_quantum_s = 0.1;
+    const planner::DeconflictionResult r = planner::deconflict(p, params, 21);
+    ASSERT_EQ(r.status, planner::DeconflictionStatus::solved) << n;
+    GliderParams glider;
+    std::vector<planner::Trajectory> flown(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      const auto& u = p.uavs[static_cast<std::size_t>(k)];
+      GliderState s{u.start.position_m.x(), u.start.position_m.y(), u.start.position_m.z(),
+                    u.start.heading_rad};
+      Autopilot autopilot(AutopilotParams{}, glider);
+      autopilot.set_maneuver(0.0, r.maneuvers[static_cast<std::size_t>(k)]);
+      GliderIntegrator integrator(glider, 1, 0.1);
+      double t = 0.0;
+      flown[static_cast<std::size_t>(k)].push_back(u.start);
+      while (autopilot.maneuvering(t)) {
+        const GliderCommand c = autopilot.update(t, s).command;
+        integrator.step(t, std::span<GliderState>(&s, 1), std::span<const GliderCommand>(&c, 1),
+                        StillAir{});
+        t += 0.1;
+        flown[static_cast<std::size_t>(k)].push_back(
+            TimedState{t, Vec3(s.x_m, s.y_m, s.z_m), s.heading_rad, ThermalId::none()});
+      }
+      // Within a metre of the plan all along.
+      double worst = 0.0;
+      for (const TimedState& planned : r.trajectories[static_cast<std::size_t>(k)]) {
+        const TimedState real = planner::state_at(flown[static_cast<std::size_t>(k)], planned.t_s);
+        worst = std::max(worst, (real.position_m - planned.position_m).norm());
+      }
+      EXPECT_LT(worst, 1.0) << n << " UAVs, uav " << k;
+    }
+    EXPECT_GE(planner::min_separation(flown, {}, p.separation, 0.1), p.separation.horizontal_m) << n;
+  }
+}
+
+TEST(DeconflictionFlight, MissionsResolveTheirConflictsWithoutLosingSeparation) {
+  const std::string path = std::string(SOARSIM_SOURCE_DIR) + "/scenarios/default.yaml";
+  for (const std::uint64_t seed : {1u, 3u}) {
+    const RunResult r = Engine(load_scenario(path, {.seed = seed, .uav_count = 5})).run();
+    EXPECT_TRUE(r.summary.mission_complete) << seed;
+    EXPECT_GT(r.summary.conflicts_detected, 0) << seed;
+    EXPECT_GT(r.summary.rrt_calls, 0) << seed;
+    EXPECT_EQ(r.summary.separation_losses, 0) << seed;
+    EXPECT_EQ(r.log.table("separation_loss").rows(), 0u) << seed;
+    EXPECT_GT(r.log.table("rrt_resolution").rows(), 0u) << seed;
+  }
+}
+
+TEST(DeconflictionFlight, WithoutDeconflictionTheSameMissionLosesSeparation) {
+  // Five UAVs starting at one altitude (seed 5): with the deconfliction off one
+  // pair loses separation, and it is counted; with it on, none does.
+  const std::string path = std::string(SOARSIM_SOURCE_DIR) + "/scenarios/default.yaml";
+  Scenario off = load_scenario(path, {.seed = 5, .uav_count = 5});
+  off.deconfliction.enabled = false;
+  const RunResult r = Engine(off).run();
+  EXPECT_EQ(r.summary.rrt_calls, 0);
+  EXPECT_GT(r.summary.separation_losses, 0);
+  EXPECT_EQ(static_cast<std::int64_t>(r.log.table("separation_loss").rows()),
+            r.summary.separation_losses);
+  const EventTable& loss = r.log.table("separation_loss");
+  EXPECT_LT(loss.at(0, loss.column("horizontal_m")), 50.0);
+  EXPECT_LT(loss.at(0, loss.column("vertical_m")), 25.0);
+  const RunResult on = Engine(load_scenario(path, {.seed = 5, .uav_count = 5})).run();
+  EXPECT_EQ(on.summary.separation_losses, 0);
+  EXPECT_GT(on.summary.rrt_calls, 0);
+}
+
+}  // namespace
+}  // namespace soarsim::sim

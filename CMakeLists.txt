@@ -22,6 +22,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
 include(cmake/FindOmplTarget.cmake)
 
 # Three layers, one direction: common <- thermals <- planner <- sim.

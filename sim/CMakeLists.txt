@@ -13,9 +13,10 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/scenario.cpp
     src/scenario_error.cpp
     src/summary.cpp
+    src/sweep.cpp
     src/yaml_reader.cpp
   PUBLIC_DEPS soarsim::planner soarsim::thermals_truth soarsim::common nlohmann_json::nlohmann_json
-  PRIVATE_DEPS SUNDIALS::arkode SUNDIALS::nvecserial yaml-cpp hdf5::hdf5)
+  PRIVATE_DEPS SUNDIALS::arkode SUNDIALS::nvecserial yaml-cpp hdf5::hdf5 Threads::Threads)
 
 add_executable(soarsim
   app/main.cpp
@@ -23,7 +24,12 @@ add_executable(soarsim
   app/bench_rrt_command.cpp
   app/field_command.cpp
   app/resolve_command.cpp
-  app/run_command.cpp)
-target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::ompl soarsim::options CLI11::CLI11)
+  app/run_command.cpp
+  app/sweep_command.cpp)
+find_package(MPI REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
+target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::ompl soarsim::options CLI11::CLI11 MPI::MPI_C Threads::Threads)
+# We use the C API only; keep OpenMPI's deprecated C++ bindings out of mpi.h.
+target_compile_definitions(soarsim PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 # The executable is build/soarsim.
 set_target_properties(soarsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "soarsim/common/angles.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
@@ -31,19 +32,30 @@ TimedState state_at(const Trajectory& trajectory, double t_s) {
 }
 
 PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
-                           const GlidePerformance& g, double horizon_s, double step_s) {
+                           const GlidePerformance& g, double horizon_s, double step_s,
+                           std::size_t first, const std::optional<Circling>& circling) {
   PredictedPath path;
   path.uav = uav.id;
   TimedState s{uav.t_s, uav.position_m, uav.heading_rad, ThermalId::none()};
   path.samples.push_back(s);
   const double v = g.airspeed_mps;
   const double max_rate = v / std::max(g.orbit_radius_m, 1.0);  // no tighter than the orbit
-  std::size_t active = 1;
+  std::size_t active = std::max<std::size_t>(first, 1);
   double hold_until = 0.0;
   const double end = uav.t_s + horizon_s;
+  // The circle flown now, while the first circling phase lasts.
+  bool on_circle = circling.has_value();
+  double angle = 0.0;
+  if (circling) {
+    const Vec2 off = horizontal(s.position_m) - circling->centre_m;
+    angle = std::atan2(off.y(), off.x());
+  }
   while (s.t_s < end - 1e-9) {
     const double dt = std::min(step_s, end - s.t_s);
     const Waypoint* w = active < plan.waypoints.size() ? &plan.waypoints[active] : nullptr;
+    const bool circling_now =
+        w == nullptr || w->kind == WaypointKind::hold || w->kind == WaypointKind::thermal_exit;
+    if (on_circle && !circling_now) on_circle = false;
     double rate = 0.0;
     double vertical = -g.sink_rate_mps;
     s.climbing_in = ThermalId::none();
@@ -69,6 +81,22 @@ PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
       const double error = wrap_pi(std::atan2(to.y(), to.x()) - s.heading_rad);
       rate = std::clamp(error / dt, -max_rate, max_rate);
     }
+    if (on_circle) {
+      // Along the autopilot's circle: its centre drifts and a search's radius grows.
+      const Circling& c = *circling;
+      const double t1 = s.t_s + dt;
+      const double r = std::min(c.max_radius_m > 0.0 ? c.max_radius_m : std::numeric_limits<double>::infinity(),
+                                c.radius_m + c.growth_mps * (t1 - c.t_s));
+      angle += c.direction * v * dt / std::max(r, 1.0);
+      const Vec2 centre = c.centre_m + c.drift_mps * (t1 - c.t_s);
+      s.position_m.x() = centre.x() + r * std::cos(angle);
+      s.position_m.y() = centre.y() + r * std::sin(angle);
+      s.heading_rad = wrap_pi(angle + c.direction * 0.5 * kPi);
+      s.position_m.z() += vertical * dt;
+      s.t_s = t1;
+      path.samples.push_back(s);
+      continue;
+    }
     // Exact constant-turn-rate arc over dt.
     const double h0 = s.heading_rad, h1 = h0 + rate * dt;
     if (std::abs(rate) < 1e-9) {
@@ -87,7 +115,7 @@ PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
 }
 
 std::vector<Conflict> find_conflicts(std::span<const PredictedPath> paths,
-                                     const SeparationMinima& minima) {
+                                     const SeparationMinima& minima, double thermal_vertical_m) {
   std::vector<Conflict> out;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     for (std::size_t j = i + 1; j < paths.size(); ++j) {
@@ -96,7 +124,10 @@ std::vector<Conflict> find_conflicts(std::span<const PredictedPath> paths,
       const std::size_t n = std::min(a.size(), b.size());
       for (std::size_t k = 0; k < n; ++k) {
         const bool same_thermal = a[k].climbing_in.valid() && a[k].climbing_in == b[k].climbing_in;
-        if (same_thermal || !separation_lost(a[k].position_m, b[k].position_m, minima)) continue;
+        const SeparationMinima rule =
+            same_thermal ? SeparationMinima{minima.horizontal_m, thermal_vertical_m} : minima;
+        const bool lost = separation_lost(a[k].position_m, b[k].position_m, rule);
+        if (!lost) continue;
         Conflict c;
         c.a = std::min(paths[i].uav, paths[j].uav);
         c.b = std::max(paths[i].uav, paths[j].uav);

@@ -23,6 +23,7 @@ struct Task {
   mutable double limit_eta_s = -1.0;  ///< beat this ETA to take it from its holder; < 0: not yet known
   Vec2 last = Vec2::Zero();  ///< its last point
   mutable double onward_m = -1.0;  ///< to the nearest usable thermal from last; < 0: not yet known
+  bool thermal_points = false;     ///< a thermal's points, not a PoI
 };
 
 /// A believed thermal the UAV could climb in.
@@ -55,9 +56,11 @@ struct Candidate {
 class Search {
  public:
   Search(const LocalPlannerParams& params, const GlidePerformance& glider, const PlannerView& view,
-         std::vector<Task> tasks, std::vector<Usable> usable, double altitude_value_s_per_m)
+         std::vector<Task> tasks, std::vector<Usable> usable, double altitude_value_s_per_m,
+         double thermal_point_bonus_s)
       : params_(params), glider_(glider), view_(view), tasks_(std::move(tasks)),
-        usable_(std::move(usable)), altitude_value_(altitude_value_s_per_m) {
+        usable_(std::move(usable)), altitude_value_(altitude_value_s_per_m),
+        thermal_point_bonus_s_(thermal_point_bonus_s) {
     // Each thermal's nearest task now, for bounds (drift allowed for where used).
     for (const Usable& u : usable_) nearest_task_from_.push_back(nearest_task_m(u.thermal->centre_at(view_.now_s)));
   }
@@ -72,7 +75,8 @@ class Search {
       const Task& task = tasks_[i];
       const double d = (task.entry - s.position).norm();
       const double eta = s.t_s + d / glider_.airspeed_mps;
-      const double cost = eta - altitude_value_ * (s.z_m - slope * d);
+      const double cost = eta - altitude_value_ * (s.z_m - slope * d) -
+                          (task.thermal_points ? thermal_point_bonus_s_ : 0.0);
       if (cost >= best_.cost || eta >= limit_eta_s(task)) continue;
       // Arrive at the next thermal (if any is believed) with the reserve to find its lift.
       const double onward = onward_m(task);
@@ -214,6 +218,7 @@ class Search {
   Candidate best_;
   Candidate climb_only_;
   double altitude_value_ = 0.0;
+  double thermal_point_bonus_s_ = 0.0;
   std::int64_t nodes_ = 0;
 };
 
@@ -236,27 +241,6 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
   const Vec2 here = view.self.position_m.head<2>();
   const double now = view.now_s;
 
-  // The thermals it may climb in, and how.
-  std::vector<Usable> usable;
-  for (const BelievedThermal& t : view.thermals) {
-    const bool climbing_here = t.id == view.climbing_in;  // a climb in progress carries on
-    if (!climbing_here) {
-      if (!t.usable_at(now) || (!t.identified && !params_.climb_in_unidentified)) continue;
-      const double arrival = now + (t.centre_at(now) - here).norm() / glider_.airspeed_mps;
-      if (params_.drift_sigma_mps * (arrival - t.last_observed_s) >
-          params_.max_centre_uncertainty_m) {
-        continue;  // it may be anywhere by now
-      }
-    }
-    const double rate =
-        glider_.physical_climb
-            ? thermals::paper_updraft(t.strength_mps, t.radius_m, glider_.orbit_radius_m) -
-                  glider_.sink_rate_mps
-            : glider_.climb_rate_mps;
-    if (rate < params_.min_climb_rate_mps) continue;
-    const double exit = std::min(params_.climb_ceiling_m, t.believed_top_m - params_.top_margin_m);
-    usable.push_back({&t, rate, exit});
-  }
   const auto is_excluded = [&](PointId id) {
     return std::find(excluded.begin(), excluded.end(), id) != excluded.end();
   };
@@ -301,9 +285,59 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
     }
     t.key = view.points[group.front()].id;
     t.last = view.points[group.back()].position_m;
+    t.thermal_points = true;
     tasks.push_back(t);
   }
 
+  // The glide the remaining PoIs need, shared among the team: the tour through
+  // them as the UAV flies them, nearest first. Beardwood-Halton-Hammersley gives
+  // an optimal tour of n points spread over A as about 0.7124 sqrt(n A), and
+  // nearest-first tours run about 25 % longer (Johnson and McGeoch).
+  double need_m = 0.0;
+  {
+    int n = 0;
+    double lines_m = 0.0;
+    Vec2 lo = here, hi = here;
+    for (const Task& t : tasks) {
+      ++n;
+      lines_m += t.line_m;
+      lo = lo.cwiseMin(t.entry);
+      hi = hi.cwiseMax(t.entry);
+    }
+    const Vec2 span = hi - lo;
+    const double tour_m =
+        (1.25 * 0.7124 * std::sqrt(n * span.x() * span.y()) + lines_m) / std::max(1, view.team_size);
+    need_m = params_.safety_coefficient * glider_.glide_slope() * tour_m;
+  }
+
+  // The thermals it may climb in, and how.
+  std::vector<Usable> usable;
+  for (const BelievedThermal& t : view.thermals) {
+    const bool climbing_here = t.id == view.climbing_in;  // a climb in progress carries on
+    if (!climbing_here) {
+      if (!t.usable_at(now) || (!t.identified && !params_.climb_in_unidentified)) continue;
+      const double arrival = now + (t.centre_at(now) - here).norm() / glider_.airspeed_mps;
+      if (params_.drift_sigma_mps * (arrival - t.last_observed_s) >
+          params_.max_centre_uncertainty_m) {
+        continue;  // it may be anywhere by now
+      }
+    }
+    const double rate =
+        glider_.physical_climb
+            ? thermals::paper_updraft(t.strength_mps, t.radius_m, glider_.orbit_radius_m) -
+                  glider_.sink_rate_mps
+            : glider_.climb_rate_mps;
+    if (rate < params_.min_climb_rate_mps) continue;
+    // Climb to what the rest of the mission needs (with the reserve), at most to
+    // the ceiling or below the believed top.
+    const double needed = params_.climb_need_factor > 0.0
+                              ? glider_.min_altitude_m + params_.thermal_reserve_m +
+                                    params_.climb_need_factor * need_m + params_.exit_tolerance_m
+                              : kInf;
+    const double exit =
+        std::min({params_.climb_ceiling_m, t.believed_top_m - params_.top_margin_m, needed});
+    usable.push_back({&t, rate, exit});
+  }
   // Nearest thermals first: good climbs are found early and bound the rest.
   std::sort(usable.begin(), usable.end(), [&](const Usable& a, const Usable& b) {
     const double da = (a.thermal->centre_at(now) - here).squaredNorm();
@@ -311,25 +345,14 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
     return da != db ? da < db : a.thermal->id < b.thermal->id;
   });
 
-  // Is altitude scarce? The remaining PoIs' tour (Beardwood-Halton-Hammersley:
-  // 0.7124 sqrt(n A) for n points spread over A), shared among the team.
-  double altitude_value = 0.0;
-  if (!usable.empty()) {
-    int n = 0;
-    Vec2 lo = here, hi = here;
-    for (const Task& t : tasks) {
-      ++n;
-      lo = lo.cwiseMin(t.entry);
-      hi = hi.cwiseMax(t.entry);
-    }
-    const Vec2 span = hi - lo;
-    const double tour_m = 0.7124 * std::sqrt(n * span.x() * span.y()) / std::max(1, view.team_size);
-    const double need_m = params_.safety_coefficient * glider_.glide_slope() * tour_m;
-    if (view.self.position_m.z() - glider_.min_altitude_m < need_m) {
-      altitude_value = params_.scarce_altitude_weight / glider_.climb_rate_mps;
-    }
-  }
-  Search search(params_, glider_, view, std::move(tasks), std::move(usable), altitude_value);
+  // Altitude is scarce when the rest of the mission needs more than the UAV has:
+  // then height gained is worth time, and so is identifying a thermal.
+  const bool scarce = view.self.position_m.z() - glider_.min_altitude_m < need_m;
+  const double altitude_value =
+      scarce && !usable.empty() ? params_.scarce_altitude_weight / glider_.climb_rate_mps : 0.0;
+  const double thermal_point_bonus_s = scarce ? params_.scarce_thermal_point_bonus_s : 0.0;
+  Search search(params_, glider_, view, std::move(tasks), std::move(usable), altitude_value,
+                thermal_point_bonus_s);
   State root{here, view.self.position_m.z(), now};
   std::vector<Climb> forced;  // a climb in progress carries on first
   if (view.climbing_in.valid()) {

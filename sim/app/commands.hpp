@@ -12,6 +12,7 @@ namespace soarsim::app {
 using Command = std::function<int()>;
 
 Command add_run_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
 Command add_field_command(CLI::App& app);
 Command add_bench_detect_command(CLI::App& app);
 Command add_resolve_command(CLI::App& app);

@@ -25,7 +25,7 @@ struct FieldOptions {
 int field(const FieldOptions& o) {
   const sim::Scenario scenario = sim::load_scenario(o.scenario, {o.seed, std::nullopt});
   thermals::truth::ThermalField field(scenario.thermals.field, scenario.initial_thermals,
-                                      scenario.simulation.seed);
+                                      scenario.field_seed());
   field.advance_to(o.time_s);
   const double z = o.altitude_m ? *o.altitude_m : scenario.uavs.z_m;
   std::string out = o.out;

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     commands[app.get_subcommands({}).back()] = std::move(run);
   };
   add(&app::add_run_command);
+  add(&app::add_sweep_command);
   add(&app::add_field_command);
   add(&app::add_resolve_command);
   add(&app::add_bench_detect_command);

@@ -56,6 +56,31 @@ std::optional<ClimbState> Autopilot::climb_state() const {
   return ClimbState{w->thermal, climb_entry_s_, climb_entry_z_m_, w->position_m.z()};
 }
 
+std::optional<planner::Circling> Autopilot::circling(double t_s) const {
+  planner::Circling c;
+  c.t_s = t_s;
+  c.direction = orbit_direction_;
+  c.radius_m = params_.orbit_radius_m;
+  const Waypoint* w = active_waypoint();
+  if (mode_ == FlightMode::climb && w != nullptr && w->kind == WaypointKind::thermal_exit) {
+    c.centre_m = w->horizontal_at(t_s) + centring_offset_;
+    c.drift_mps = w->drift_mps + centring_drift_mps_;
+    if (searching_) {
+      c.radius_m = std::min(params_.search_radius_m,
+                            params_.orbit_radius_m + params_.search_growth_mps * (t_s - search_start_s_));
+      c.growth_mps = params_.search_growth_mps;
+      c.max_radius_m = params_.search_radius_m;
+    }
+    return c;
+  }
+  if (mode_ == FlightMode::hold) {
+    c.centre_m = hold_centre_;
+    if (w != nullptr && w->kind == WaypointKind::hold) c.drift_mps = w->drift_mps;
+    return c;
+  }
+  return std::nullopt;
+}
+
 void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
   if (mode_ == FlightMode::failed) return;
   const Waypoint* current = active_waypoint();
@@ -108,6 +133,7 @@ void Autopilot::start_climb(const GliderState& state, double t_s) {
   stall_window_start_s_ = t_s;
   stall_window_start_z_m_ = state.z_m;
   centring_offset_ = Vec2::Zero();
+  centring_drift_mps_ = Vec2::Zero();
   centred_ = false;
   last_lift_offset_ = 1.0;  // nothing felt yet: as good as lost
   searching_ = false;  // the first orbit is flown where the thermal is believed
@@ -151,6 +177,7 @@ void Autopilot::centre_on_lift(const GliderState& state, double t_s) {
     const Vec2 shift = weighted / weight - centre;
     last_lift_offset_ = shift.norm() / params_.orbit_radius_m;
     centring_offset_ += params_.centring_gain * shift;
+    centring_drift_mps_ += params_.centring_drift_gain * shift / (t_s - orbit_start_s_);
     centred_ = true;
     if (params_.centring_gain * shift.norm() > 10.0) {
       // Still moving toward the core: not a stall.
@@ -224,8 +251,8 @@ double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre,
 AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
   AutopilotOutput out;
   // The climb rate over the last step, for centring.
-  climb_rate_mps_ =
-      last_t_s_ >= 0.0 && t_s > last_t_s_ ? (state.z_m - last_z_m_) / (t_s - last_t_s_) : 0.0;
+  const double step_s = last_t_s_ >= 0.0 && t_s > last_t_s_ ? t_s - last_t_s_ : 0.0;
+  climb_rate_mps_ = step_s > 0.0 ? (state.z_m - last_z_m_) / step_s : 0.0;
   last_z_m_ = state.z_m;
   last_t_s_ = t_s;
   if (mode_ == FlightMode::failed) {
@@ -341,6 +368,7 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
           stall_window_start_s_ = t_s;
           stall_window_start_z_m_ = state.z_m;
         }
+        centring_offset_ += step_s * centring_drift_mps_;
         centre_on_lift(state, t_s);
         out.command.bank_rad =
             bank_for_turn_rate(orbit_turn_rate(state, target + centring_offset_));

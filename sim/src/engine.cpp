@@ -127,6 +127,10 @@ std::vector<EventTable> make_event_tables() {
                                                                     {"vertical_m", Type::f64}});
   t.emplace_back("thermal_forgotten", std::vector<EventTable::Column>{{"t_s", Type::f64},
                                                                       {"thermal", Type::i64}});
+  t.emplace_back("thermal_points_expired", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                           {"thermal", Type::i64}});
+  t.emplace_back("plan_deferred", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                                  {"uav", Type::i64}});
   t.emplace_back("thermal_born", std::vector<EventTable::Column>{{"t_s", Type::f64},
                                                                  {"thermal", Type::i64},
                                                                  {"x_m", Type::f64},
@@ -190,7 +194,7 @@ std::string_view to_string(Stage stage) {
 Engine::Engine(Scenario scenario)
     : scenario_(std::move(scenario)),
       clock_(std::make_unique<CycleClock>()),
-      field_(scenario_.thermals.field, scenario_.initial_thermals, scenario_.simulation.seed),
+      field_(scenario_.thermals.field, scenario_.initial_thermals, scenario_.field_seed()),
       air_(std::make_unique<FieldAir>(field_)),
       integrator_(scenario_.glider,
                   scenario_.uav_starts.empty() ? 1 : scenario_.uav_starts.size(),
@@ -214,6 +218,7 @@ Engine::Engine(Scenario scenario)
   climb_entry_z_m_.assign(n, 0.0);
   maneuver_paths_.resize(n);
   in_loss_.assign(n * n, false);
+  deferred_since_s_.assign(n, -1.0);
   glide_.airspeed_mps = scenario_.glider.airspeed_mps;
   glide_.sink_rate_mps = scenario_.glider.sink_rate_mps();
   glide_.climb_rate_mps = scenario_.glider.climb_rate_mps;
@@ -349,7 +354,8 @@ void Engine::learn() {
             u.thermal.id,
             planner::thermal_points(u.pass.centre_m, u.pass.heading_rad,
                                     scenario_.detection.mission.tp_distance_m, here),
-            planners_.empty() ? u.uav : UavId::none());
+            planners_.empty() ? u.uav : UavId::none(), t);
+        next_tp_expiry_s_ = std::min(next_tp_expiry_s_, t + scenario_.detection.mission.tp_max_age_s);
       } else {
         forget_points(points_.drop_thermal_points(u.thermal.id));
       }
@@ -362,6 +368,7 @@ void Engine::learn() {
     forget_points(points_.drop_thermal_points(gone));
     points_changed_ = true;
   }
+  if (t >= next_tp_expiry_s_) expire_thermal_points(t);
   if (points_changed_) {
     open_points_.clear();
     for (std::size_t i = 0; i < points_.size(); ++i) {
@@ -372,43 +379,50 @@ void Engine::learn() {
 }
 
 // 4. plan: the due planners plan from the same snapshot; plans commit in ascending id.
+// Conflicts are looked for whenever a planner is due, maneuvering or not: UAVs
+// flying maneuvers can still meet.
 void Engine::plan() {
   std::vector<std::size_t> due;
+  bool scheduled = false;
   for (std::size_t i = 0; i < reports_.size(); ++i) {
+    if (failed_[i] || !planner_schedules_[i].due(tick_)) continue;
+    scheduled = true;
     // A UAV flying a deconfliction maneuver keeps it (and its points and slots).
-    if (!failed_[i] && planner_schedules_[i].due(tick_) && !autopilots_[i].maneuvering(time_s())) {
-      due.push_back(i);
-    }
+    if (!autopilots_[i].maneuvering(time_s())) due.push_back(i);
   }
-  if (due.empty()) return;
+  if (!scheduled) return;
   if (planners_.empty()) {
-    plan_nearest_first(due);
-  } else {
-    plan_cooperatively(due);
-    resolve_conflicts();
+    if (!due.empty()) plan_nearest_first(due);
+    return;
   }
+  if (!due.empty()) plan_cooperatively(due);
+  resolve_conflicts();
 }
 
-planner::PredictedPath Engine::predicted_path(std::size_t uav) const {
+planner::PredictedPath Engine::predicted_path(std::size_t uav, double horizon_s) const {
   const double t = time_s();
-  const double horizon = scenario_.deconfliction.horizon_s;
+  const double horizon = horizon_s > 0.0 ? horizon_s : scenario_.deconfliction.horizon_s;
   const planner::Trajectory& m = maneuver_paths_[uav];
   if (!autopilots_[uav].maneuvering(t) || m.empty()) {
-    return planner::predict_path(reports_[uav], autopilots_[uav].plan(), glide_, horizon, 1.0);
+    return planner::predict_path(reports_[uav], autopilots_[uav].plan(), glide_, horizon, 1.0,
+                                 autopilots_[uav].active_index(), autopilots_[uav].circling(t));
   }
-  // The rest of the maneuver, then the plan from where it ends.
+  // The rest of the maneuver, then the plan from where it ends, on the same 1 s
+  // grid as every other prediction (conflicts compare paths sample by sample).
+  const planner::TimedState& end = m.back();
+  planner::Trajectory rest;
+  if (t + horizon > end.t_s) {
+    const planner::UavReport from{reports_[uav].id, end.t_s, end.position_m, end.heading_rad, true};
+    rest = planner::predict_path(from, autopilots_[uav].plan(), glide_, t + horizon - end.t_s, 1.0,
+                                 autopilots_[uav].active_index())
+               .samples;
+  }
   planner::PredictedPath p;
   p.uav = reports_[uav].id;
-  for (const planner::TimedState& s : m) {
-    if (s.t_s >= t - 1e-9) p.samples.push_back(s);
-  }
-  const planner::TimedState& end = m.back();
-  const double left = t + horizon - end.t_s;
-  if (left > 0.0) {
-    const planner::UavReport from{reports_[uav].id, end.t_s, end.position_m, end.heading_rad, true};
-    const planner::PredictedPath rest =
-        planner::predict_path(from, autopilots_[uav].plan(), glide_, left, 1.0);
-    p.samples.insert(p.samples.end(), rest.samples.begin() + 1, rest.samples.end());
+  const auto steps = static_cast<std::int64_t>(std::ceil(horizon - 1e-9));
+  for (std::int64_t k = 0; k <= steps; ++k) {
+    const double tk = std::min(t + static_cast<double>(k), t + horizon);
+    p.samples.push_back(tk <= end.t_s || rest.empty() ? planner::state_at(m, tk) : planner::state_at(rest, tk));
   }
   return p;
 }
@@ -425,23 +439,41 @@ void Engine::resolve_conflicts() {
     paths.push_back(predicted_path(i));
     index.push_back(i);
   }
-  planner::SeparationMinima minima{scenario_.separation.horizontal_m, scenario_.separation.vertical_m};
-  const std::vector<planner::Conflict> conflicts = planner::find_conflicts(paths, minima);
+  // Predicted and resolved with a buffer; losses are counted at the minima.
+  const planner::SeparationMinima minima{scenario_.separation.horizontal_m + cfg.horizontal_buffer_m,
+                                         scenario_.separation.vertical_m + cfg.vertical_buffer_m};
+  std::vector<planner::Conflict> conflicts =
+      planner::find_conflicts(paths, minima, scenario_.separation.d_safety_m);
+  // Conflicts further ahead than act_horizon_s are watched, not yet resolved:
+  // plans change every second, and a maneuver would freeze them.
+  std::erase_if(conflicts, [&](const planner::Conflict& c) { return c.t_s - t > cfg.act_horizon_s; });
   if (conflicts.empty()) return;
   for (const std::vector<UavId>& group : planner::conflict_groups(conflicts)) {
     // UAVs flying a maneuver, circling in a thermal (the Thermal Manager's) or
     // holding are not replanned: they are obstacles for those in transit.
     // First the UAVs in transit; if that fails, those holding or flying a maneuver
-    // too (those circling in a thermal stay the Thermal Manager's).
+    // too (those circling in a thermal stay the Thermal Manager's). Each with the
+    // buffered minima, then, if UAVs are already inside the buffer (no start is
+    // valid then), with the minima themselves.
     planner::DeconflictionProblem problem;
     std::vector<std::size_t> members;
     planner::DeconflictionResult r;
     double wall_us = 0.0;
-    for (const bool everyone : {false, true}) {
+    const planner::SeparationMinima bare{scenario_.separation.horizontal_m,
+                                         scenario_.separation.vertical_m};
+    struct Attempt {
+      bool everyone;
+      planner::SeparationMinima separation;
+    };
+    const Attempt attempts[] = {{false, minima}, {true, minima}, {false, bare}, {true, bare}};
+    std::vector<std::size_t> tried;  // the members of the last attempt with these minima
+    for (std::size_t a = 0; a < std::size(attempts); ++a) {
+      const bool everyone = attempts[a].everyone;
+      if (a == 2) tried.clear();
       problem = planner::DeconflictionProblem{};
       problem.glider = glide_;
       problem.max_turn_rate_radps = scenario_.glider.max_turn_rate_radps();
-      problem.separation = minima;
+      problem.separation = attempts[a].separation;
       problem.goal_radius_m = scenario_.autopilot.waypoint_radius_m;
       problem.thermals = thermal_manager_.thermals();
       std::vector<std::size_t> chosen;
@@ -450,8 +482,8 @@ void Engine::resolve_conflicts() {
         const bool transit = !autopilots_[i].maneuvering(t) && autopilots_[i].mode() == FlightMode::glide;
         if (transit || (everyone && autopilots_[i].mode() != FlightMode::climb)) chosen.push_back(i);
       }
-      if (chosen.empty() || (everyone && chosen == members)) break;
-      members = chosen;
+      if (chosen.empty() || chosen == tried) continue;  // nobody new to replan
+      members = tried = chosen;
       for (std::size_t k = 0; k < paths.size(); ++k) {
         const std::size_t i = index[k];
         if (std::find(members.begin(), members.end(), i) == members.end()) {
@@ -568,8 +600,51 @@ void Engine::plan_cooperatively(const std::vector<std::size_t>& due) {
     counts[k] += CycleClock::now() - start;
     planner_us_.push_back(static_cast<double>(counts[k]) * seconds_per_count * 1e6);
     record_commitment(i, c);
+    if (plan_turns_into_traffic(i, c.plan.plan)) continue;
     autopilots_[i].set_plan(c.plan.plan, gliders_[i]);
   }
+}
+
+// Would this new plan lose separation within plan_check_s where the one flown
+// would not? Then it waits (up to max_plan_deferral_s): no maneuver could
+// resolve a conflict that close.
+bool Engine::plan_turns_into_traffic(std::size_t uav, const planner::FlightPlan& plan) {
+  const DeconflictionConfig& cfg = scenario_.deconfliction;
+  const double t = time_s();
+  if (!cfg.enabled || cfg.plan_check_s <= 0.0 || gliders_.size() < 2 ||
+      autopilots_[uav].maneuvering(t) || same_targets(autopilots_[uav].plan(), plan)) {
+    deferred_since_s_[uav] = -1.0;
+    return false;
+  }
+  if (deferred_since_s_[uav] >= 0.0 && t - deferred_since_s_[uav] >= cfg.max_plan_deferral_s) {
+    deferred_since_s_[uav] = -1.0;
+    return false;
+  }
+  const planner::SeparationMinima minima{scenario_.separation.horizontal_m + cfg.horizontal_buffer_m,
+                                         scenario_.separation.vertical_m + cfg.vertical_buffer_m};
+  std::vector<planner::PredictedPath> paths;
+  for (std::size_t j = 0; j < gliders_.size(); ++j) {
+    if (j != uav && !failed_[j]) paths.push_back(predicted_path(j, cfg.plan_check_s));
+  }
+  // Only conflicts this UAV is part of count: the others' among themselves are in both.
+  const auto own = [&](const planner::PredictedPath& mine) {
+    paths.push_back(mine);
+    bool any = false;
+    for (const planner::Conflict& c : planner::find_conflicts(paths, minima, scenario_.separation.d_safety_m)) {
+      any = any || c.a == mine.uav || c.b == mine.uav;
+    }
+    paths.pop_back();
+    return any;
+  };
+  const planner::PredictedPath next =
+      planner::predict_path(reports_[uav], plan, glide_, cfg.plan_check_s, 1.0);
+  if (!own(next) || own(predicted_path(uav, cfg.plan_check_s))) {
+    deferred_since_s_[uav] = -1.0;
+    return false;
+  }
+  if (deferred_since_s_[uav] < 0.0) deferred_since_s_[uav] = t;
+  log_.table("plan_deferred").append({t, static_cast<double>(uav)});
+  return true;
 }
 
 void Engine::record_plan(const planner::FlightPlan& p) {
@@ -620,6 +695,19 @@ void Engine::record_commitment(std::size_t uav, const planner::Commitment& c) {
 
 void Engine::forget_points(const std::vector<PointId>& ids) {
   for (const PointId id : ids) assigner_.remove(id);
+}
+
+// Thermal points not flown within tp_max_age_s of the detection are dropped; the
+// belief stays, unidentified, for a later pass to identify.
+void Engine::expire_thermal_points(double t_s) {
+  const double max_age_s = scenario_.detection.mission.tp_max_age_s;
+  const planner::MissionPoints::Expired expired = points_.expire_thermal_points(t_s, max_age_s);
+  for (const ThermalId id : expired.thermals) {
+    log_.table("thermal_points_expired").append({t_s, static_cast<double>(id.value())});
+  }
+  forget_points(expired.points);
+  points_changed_ = points_changed_ || !expired.points.empty();
+  next_tp_expiry_s_ = points_.next_thermal_point_expiry_s(max_age_s);
 }
 
 // 5. control: each autopilot's command for this step.
@@ -706,7 +794,8 @@ void Engine::account() {
 
 // 8. log: UAV tracks and true thermal centres at the log period, and at the end.
 // Losses of separation in the simulated flight: both distances below the minima;
-// two UAVs climbing in the same thermal by the Thermal Manager's rule (d_safety).
+// for two UAVs climbing in the same thermal the vertical minimum is the Thermal
+// Manager's d_safety.
 void Engine::count_separation_losses() {
   const std::size_t n = gliders_.size();
   const planner::SeparationMinima minima{scenario_.separation.horizontal_m,
@@ -719,11 +808,11 @@ void Engine::count_separation_losses() {
       if (!failed_[i] && !failed_[j]) {
         const std::optional<ClimbState> ca = autopilots_[i].climb_state();
         const std::optional<ClimbState> cb = autopilots_[j].climb_state();
-        if (ca && cb && ca->thermal == cb->thermal) {
-          lost = std::abs(a.z_m - b.z_m) < scenario_.separation.d_safety_m;
-        } else {
-          lost = planner::separation_lost(Vec3(a.x_m, a.y_m, a.z_m), Vec3(b.x_m, b.y_m, b.z_m), minima);
-        }
+        const bool same_thermal = ca && cb && ca->thermal == cb->thermal;
+        const planner::SeparationMinima rule =
+            same_thermal ? planner::SeparationMinima{minima.horizontal_m, scenario_.separation.d_safety_m}
+                         : minima;
+        lost = planner::separation_lost(Vec3(a.x_m, a.y_m, a.z_m), Vec3(b.x_m, b.y_m, b.z_m), rule);
       }
       if (lost && !in_loss_[i * n + j]) {
         ++separation_losses_;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <system_error>
+#include <type_traits>
 
 #include "hdf5_file.hpp"
 #include "soarsim/planner/flight_plan.hpp"
@@ -189,6 +190,57 @@ void write_profile(h5::Group& root, const StageProfile& profile) {
 
 const char* version() { return "0.1.0"; }
 
+std::mutex& hdf5_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::optional<RunSummary> read_run_summary(const std::string& path) {
+  std::lock_guard<std::mutex> lock(hdf5_mutex());
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (!fs::exists(path)) return std::nullopt;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return std::nullopt;
+  RunSummary s;
+  bool ok = true;
+  const auto number = [&](const char* name, auto& out) {
+    const hid_t a = H5Aopen_by_name(f, "/summary", name, H5P_DEFAULT, H5P_DEFAULT);
+    if (a < 0) {
+      ok = false;
+      return;
+    }
+    double v = 0.0;
+    ok = ok && H5Aread(a, H5T_NATIVE_DOUBLE, &v) >= 0;
+    H5Aclose(a);
+    out = static_cast<std::remove_reference_t<decltype(out)>>(v);
+  };
+  double complete = 0.0;
+  number("mission_complete", complete);
+  s.mission_complete = complete != 0.0;
+  number("elapsed_s", s.elapsed_s);
+  number("pois_total", s.pois_total);
+  number("pois_visited", s.pois_visited);
+  number("min_altitude_m", s.min_altitude_m);
+  number("wall_s", s.wall_s);
+  number("seed", s.seed);
+  number("uavs", s.uavs);
+  number("uavs_failed", s.uavs_failed);
+  number("sim_time_s", s.sim_time_s);
+  number("steps", s.steps);
+  number("detections", s.detections);
+  number("thermals_detected", s.thermals_detected);
+  number("thermals_identified", s.thermals_identified);
+  number("false_detections", s.false_detections);
+  number("conflicts_detected", s.conflicts_detected);
+  number("rrt_calls", s.rrt_calls);
+  number("rrt_failures", s.rrt_failures);
+  number("separation_losses", s.separation_losses);
+  number("thermal_climbs", s.thermal_climbs);
+  H5Fclose(f);
+  if (!ok) return std::nullopt;
+  return s;
+}
+
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string& temporary_path)>& write) {
   static std::atomic<unsigned> counter{0};
@@ -207,6 +259,7 @@ void write_atomically(const std::string& path,
 }
 
 void write_run_file(const std::string& path, const Scenario& scenario, const RunResult& result) {
+  std::lock_guard<std::mutex> lock(hdf5_mutex());
   write_atomically(path, [&](const std::string& temporary) {
     h5::File file(temporary);
     h5::Group& root = file.root();
@@ -228,6 +281,7 @@ void write_field_file(const std::string& path, const Scenario& scenario,
   for (const thermals::truth::Thermal& th : field.living()) {
     if (th.alive_at(t_s)) alive.push_back(th);
   }
+  std::lock_guard<std::mutex> lock(hdf5_mutex());
   write_atomically(path, [&](const std::string& temporary) {
     h5::File file(temporary);
     h5::Group& root = file.root();

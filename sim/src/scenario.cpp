@@ -1,5 +1,6 @@
 #include "soarsim/sim/scenario.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -116,6 +117,7 @@ void read_autopilot(Map m, const GliderParams& glider, AutopilotParams& p) {
   m.read("stall_window_s", p.stall_window_s, Bounds::open_closed(0.0, 1e5));
   m.read("stall_min_gain_m", p.stall_min_gain_m, Bounds::closed(0.0, 1e4));
   m.read("centring_gain", p.centring_gain, Bounds::closed(0.0, 1.0));
+  m.read("centring_drift_gain", p.centring_drift_gain, Bounds::closed(0.0, 1.0));
   m.read("search_growth_mps", p.search_growth_mps, Bounds::closed(0.0, 100.0));
   m.read("search_radius_m", p.search_radius_m, Bounds::closed(p.orbit_radius_m, 1e4));
   m.read("search_timeout_s", p.search_timeout_s, Bounds::closed(0.0, 1e4));
@@ -124,6 +126,8 @@ void read_autopilot(Map m, const GliderParams& glider, AutopilotParams& p) {
 }
 
 void read_pois(Map m, const EnvironmentParams& env, PoiSpec& p) {
+  std::uint64_t seed = 0;
+  if (m.read("seed", seed)) p.seed = seed;
   m.read("margin_m", p.margin_m, Bounds::closed(0.0, 1e6));
   m.read("visit_radius_m", p.visit_radius_m, Bounds::open_closed(0.0, 10000.0));
   const bool has_count = m.read("count", p.count, Bounds::closed(1, kMaxPois));
@@ -161,6 +165,7 @@ void read_planner(Map m, double dt_s, PlannerConfig& p) {
   m.read("depth", p.local.depth, Bounds::closed(1, 8));
   m.read("safety_coefficient", p.local.safety_coefficient, Bounds::closed(1.0, 10.0));
   m.read("climb_ceiling_m", p.local.climb_ceiling_m, Bounds::open_closed(0.0, 20000.0));
+  m.read("climb_need_factor", p.local.climb_need_factor, Bounds::closed(0.0, 100.0));
   m.read("top_margin_m", p.local.top_margin_m, Bounds::closed(0.0, 1000.0));
   m.read("climb_in_unidentified", p.local.climb_in_unidentified);
   m.read("hold_offset_m", p.local.hold_offset_m, Bounds::closed(0.0, 5000.0));
@@ -168,6 +173,7 @@ void read_planner(Map m, double dt_s, PlannerConfig& p) {
   m.read("thermal_reserve_m", p.local.thermal_reserve_m, Bounds::closed(0.0, 10000.0));
   m.read("max_centre_uncertainty_m", p.local.max_centre_uncertainty_m, Bounds::positive());
   m.read("scarce_altitude_weight", p.local.scarce_altitude_weight, Bounds::closed(0.0, 10.0));
+  m.read("scarce_thermal_point_bonus_s", p.local.scarce_thermal_point_bonus_s, Bounds::closed(0.0, 1e5));
   if (m.read("period_s", p.period_s, Bounds::open_closed(0.0, 3600.0))) {
     require_multiple_of_dt(m, "period_s", p.period_s, dt_s, false);
   }
@@ -186,6 +192,8 @@ void read_thermals(Map m, const EnvironmentParams& env, ThermalsSpec& spec) {
   f.area.cell_size_m = env.cell_size_m;
   bool still_air = false;
   m.read("still_air", still_air);
+  std::uint64_t seed = 0;
+  if (m.read("seed", seed)) spec.seed = seed;
   if (still_air) {
     spec.generator.count = 0;
     f.noise_std_mps = 0.0;
@@ -257,6 +265,7 @@ void read_detection(Map m, double lifetime_s, DetectionConfig& d) {
   m.read("along_track_sigma_m", d.manager.centroid.along_track_sigma_m, Bounds::open_closed(0.0, 1e4));
   m.read("cross_track_sigma_m", d.manager.centroid.cross_track_sigma_m, Bounds::open_closed(0.0, 1e4));
   m.read("tp_distance_m", d.mission.tp_distance_m, Bounds::open_closed(0.0, 1e4));
+  m.read("tp_max_age_s", d.mission.tp_max_age_s, Bounds::open_closed(0.0, 1e7));
   m.read("centring_sigma_m", d.centring_sigma_m, Bounds::open_closed(0.0, 1e4));
   Map ekf = m.map("ekf");
   thermals::EkfParams& e = d.manager.ekf;
@@ -273,7 +282,12 @@ void read_deconfliction(Map m, double dt_s, DeconflictionConfig& d) {
   d.planner.time_quantum_s = dt_s;
   m.read("enabled", d.enabled);
   m.read("horizon_s", d.horizon_s, Bounds::open_closed(0.0, 3600.0));
+  m.read("act_horizon_s", d.act_horizon_s, Bounds::open_closed(0.0, 3600.0));
   m.read("min_goal_distance_m", d.min_goal_distance_m, Bounds::open_closed(0.0, 1e5));
+  m.read("horizontal_buffer_m", d.horizontal_buffer_m, Bounds::closed(0.0, 1e4));
+  m.read("vertical_buffer_m", d.vertical_buffer_m, Bounds::closed(0.0, 1e4));
+  m.read("plan_check_s", d.plan_check_s, Bounds::closed(0.0, 3600.0));
+  m.read("max_plan_deferral_s", d.max_plan_deferral_s, Bounds::closed(0.0, 1e5));
   m.read_enum("strategy", d.planner.strategy,
               {{"sequential", planner::DeconflictionStrategy::sequential},
                {"joint", planner::DeconflictionStrategy::joint}});
@@ -283,6 +297,20 @@ void read_deconfliction(Map m, double dt_s, DeconflictionConfig& d) {
   m.read("check_step_s", d.planner.check_step_s, Bounds::open_closed(0.0, 5.0));
   m.read("margin_m", d.planner.margin_m, Bounds::closed(0.0, 1000.0));
   m.read("fallback_hold_s", d.planner.fallback_hold_s, Bounds::open_closed(0.0, 3600.0));
+  m.finish();
+}
+
+void read_sweep(Map m, SweepSpec& sweep) {
+  m.sequence("uavs", [&](const YAML::Node& node, const std::string& path, SourceMark where) {
+    int n = 0;
+    const std::string text = node.IsScalar() ? node.Scalar() : std::string();
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+    if (!node.IsScalar() || ec != std::errc() || ptr != text.data() + text.size() || n < 1 || n > 1000) {
+      throw ScenarioError(m.document().file, where, path, "expected a UAV count from 1 to 1000");
+    }
+    sweep.uav_counts.push_back(n);
+  });
+  m.read("runs", sweep.runs, Bounds::closed(1, 100000));
   m.finish();
 }
 
@@ -336,7 +364,7 @@ std::vector<UavStart> place_uavs(const Scenario& s) {
 
 std::vector<Vec2> place_pois(const Scenario& s) {
   const EnvironmentParams& env = s.environment;
-  RandomStream rng(s.simulation.seed, "pois");
+  RandomStream rng(s.poi_seed(), "pois");
   std::vector<Vec2> pois;
   pois.reserve(static_cast<std::size_t>(s.pois.count));
   for (int i = 0; i < s.pois.count; ++i) {
@@ -352,7 +380,7 @@ std::vector<thermals::truth::Thermal> generate_field_thermals(const Scenario& s)
   std::vector<Thermal> all = s.thermals.list;
   IdSource<ThermalId> ids;
   for (std::size_t i = 0; i < all.size(); ++i) ids.next();
-  RandomStream rng(s.simulation.seed, "thermals.generator");
+  RandomStream rng(s.field_seed(), "thermals.generator");
   try {
     const std::vector<Thermal> made =
         generate_thermals(s.thermals.field, s.thermals.generator, all, rng, ids);
@@ -405,6 +433,7 @@ Scenario parse_scenario_text(const std::string& file, const std::string& text) {
   s.planner.local.drift_sigma_mps = s.detection.manager.drift_sigma_mps;
   read_deconfliction(root.map("deconfliction"), s.simulation.dt_s, s.deconfliction);
   read_output(root.map("output"), s.simulation.dt_s, s.output);
+  read_sweep(root.map("sweep"), s.sweep);
   check_defaults_fit_dt(s, root);
   root.finish();
   return s;

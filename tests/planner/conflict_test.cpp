@@ -50,11 +50,45 @@ TEST(Conflict, PredictedHeadOnPathsConflictAndParallelOnesDoNot) {
   EXPECT_NEAR(s[10].position_m.z(), 300.0 - 11.1, 1e-6);
 }
 
+TEST(Conflict, APredictionFollowsTheCircleBeingFlownAndStartsAtTheActiveWaypoint) {
+  const GlidePerformance g;
+  // A search circle of 100 m round (0, 0), growing 1.5 m/s up to 130 m, drifting east.
+  Circling c;
+  c.centre_m = Vec2(0, 0);
+  c.drift_mps = Vec2(0.5, 0.0);
+  c.radius_m = 100.0;
+  c.growth_mps = 1.5;
+  c.max_radius_m = 130.0;
+  FlightPlan p;
+  Waypoint start, entry, exit;
+  start.kind = WaypointKind::start;
+  entry.kind = WaypointKind::thermal_entry;  // already passed: the climb is on
+  entry.position_m = Vec3(500, 500, 0);
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m = Vec3(0, 0, 1000);
+  p.waypoints = {start, entry, exit};
+  const UavReport u{UavId{0}, 0.0, Vec3(100, 0, 300), 0.5 * kPi, true};
+  const PredictedPath path = predict_path(u, p, g, 40.0, 1.0, 2, c);
+  ASSERT_EQ(path.samples.size(), 41u);
+  for (const TimedState& s : path.samples) {
+    const Vec2 centre = Vec2(0.5 * s.t_s, 0.0);
+    const double r = std::min(130.0, 100.0 + 1.5 * s.t_s);
+    EXPECT_NEAR((horizontal(s.position_m) - centre).norm(), r, 1e-9);
+    EXPECT_NEAR(s.position_m.z(), 300.0 + g.climb_rate_mps * s.t_s, 1e-9);
+  }
+  // Without the circle, it would first fly to the entry it has passed.
+  const PredictedPath from_start = predict_path(u, p, g, 40.0, 1.0);
+  EXPECT_GT(horizontal(from_start.samples.back().position_m).norm(), 300.0);
+}
+
 TEST(Conflict, TwoClimbersInOneThermalAreTheThermalManagers) {
   PredictedPath a{UavId{0}, {TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId{4}}}};
   PredictedPath b{UavId{1}, {TimedState{0.0, Vec3(10, 0, 310), 0.0, ThermalId{4}}}};
   std::vector<PredictedPath> paths = {a, b};
   EXPECT_TRUE(find_conflicts(paths, SeparationMinima{}).empty());
+  // By its rule: closer than d_safety vertically is a conflict there too.
+  EXPECT_EQ(find_conflicts(paths, SeparationMinima{}, 25.0).size(), 1u);
+  EXPECT_TRUE(find_conflicts(paths, SeparationMinima{}, 5.0).empty());
   paths[1].samples[0].climbing_in = ThermalId::none();
   EXPECT_EQ(find_conflicts(paths, SeparationMinima{}).size(), 1u);
 }

@@ -107,12 +107,34 @@ TEST(LocalPathPlanner, PointsHeldByOthersNeedABetterEta) {
 TEST(LocalPathPlanner, ThermalPointsAreOneLineFromTheNearerEnd) {
   World w;
   w.points.add_thermal_points(ThermalId{4}, {Vec2(500, 300), Vec2(500, 150), Vec2(500, 0)},
-                              UavId::none());
+                              UavId::none(), 0.0);
   const LocalPlan p = plan(w, Vec3(0, 0, 500));
   ASSERT_EQ(p.plan.waypoints.size(), 4u);
   EXPECT_EQ(p.plan.waypoints[1].position_m.y(), 0.0);  // TP2 is nearer: flown backwards
   EXPECT_EQ(p.plan.waypoints[3].position_m.y(), 300.0);
   EXPECT_EQ(p.proposals.size(), 3u);
+}
+
+TEST(LocalPathPlanner, WhenAltitudeIsScarceAThermalsPointsComeFirst) {
+  World w;
+  w.points.add_poi(Vec2(200, 0));  // nearer than the thermal points
+  for (int k = 0; k < 10; ++k) w.points.add_poi(Vec2(2000 + 100 * k, 2000 - 150 * k));
+  w.points.add_thermal_points(ThermalId{4}, {Vec2(0, 300), Vec2(0, 450), Vec2(0, 600)},
+                              UavId::none(), 0.0);
+  // Plenty of height: the nearest task.
+  const LocalPlan high = plan(w, Vec3(0, 0, 5000));
+  ASSERT_TRUE(high.feasible);
+  EXPECT_EQ(high.plan.waypoints[1].kind, WaypointKind::poi);
+  // Less than the remaining tour needs (about 5 km of glide): identifying a
+  // thermal is worth the detour.
+  const LocalPlan low = plan(w, Vec3(0, 0, 300));
+  ASSERT_TRUE(low.feasible);
+  EXPECT_EQ(low.plan.waypoints[1].kind, WaypointKind::thermal_point);
+  // With the bonus off, the nearest again.
+  LocalPlannerParams no_bonus;
+  no_bonus.scarce_thermal_point_bonus_s = 0.0;
+  const LocalPlan plain = LocalPathPlanner{no_bonus, GlidePerformance{}}.plan(w.view(Vec3(0, 0, 300)));
+  EXPECT_EQ(plain.plan.waypoints[1].kind, WaypointKind::poi);
 }
 
 TEST(LocalPathPlanner, WaitsOutsideWhenTheThermalManagerSaysSo) {

@@ -91,7 +91,7 @@ TEST(MissionPoints, ThermalPointsAreAddedAssignedAndDropped) {
   MissionPoints points;
   points.add_poi(Vec2(0, 0));
   const auto ids = points.add_thermal_points(ThermalId{3}, {Vec2(1, 1), Vec2(2, 2), Vec2(3, 3)},
-                                             UavId{2});
+                                             UavId{2}, 0.0);
   EXPECT_EQ(ids[0], PointId{1});
   EXPECT_EQ(points.size(), 4u);
   EXPECT_EQ(points[2].sequence, 1);
@@ -101,6 +101,23 @@ TEST(MissionPoints, ThermalPointsAreAddedAssignedAndDropped) {
   EXPECT_FALSE(points[2].open());
   EXPECT_TRUE(points[1].visited);
   EXPECT_EQ(points.unvisited_pois(), 1u);
+}
+
+TEST(MissionPoints, ThermalPointsExpireAtTheirAgeUnlessFlownOrDropped) {
+  MissionPoints points;
+  points.add_thermal_points(ThermalId{1}, {Vec2(1, 1), Vec2(2, 2), Vec2(3, 3)}, UavId::none(), 10.0);
+  points.add_thermal_points(ThermalId{2}, {Vec2(4, 4), Vec2(5, 5), Vec2(6, 6)}, UavId::none(), 50.0);
+  points.visit(0, 20.0, UavId{0});  // TP1 of thermal 1 flown
+  EXPECT_EQ(points.next_thermal_point_expiry_s(300.0), 310.0);
+  EXPECT_TRUE(points.expire_thermal_points(309.9, 300.0).points.empty());
+  const MissionPoints::Expired e = points.expire_thermal_points(310.0, 300.0);
+  EXPECT_EQ(e.thermals, std::vector<ThermalId>{ThermalId{1}});
+  EXPECT_EQ(e.points, (std::vector<PointId>{PointId{1}, PointId{2}}));
+  EXPECT_TRUE(points[0].visited);  // a visited point stays visited
+  EXPECT_TRUE(points[1].dropped);
+  EXPECT_EQ(points.next_thermal_point_expiry_s(300.0), 350.0);
+  EXPECT_EQ(points.expire_thermal_points(400.0, 300.0).thermals, std::vector<ThermalId>{ThermalId{2}});
+  EXPECT_TRUE(std::isinf(points.next_thermal_point_expiry_s(300.0)));
 }
 
 }  // namespace

@@ -163,6 +163,41 @@ TEST(Autopilot, OrbitConvergesOnTheRadiusAroundADriftingCentre) {
   EXPECT_LT(worst, 2.0);
 }
 
+// The fraction of 0.1 s steps climbing over `seconds`, after 60 s to centre,
+// in a disc thermal drifting at 0.5 m/s believed still.
+double share_in_lift(double drift_gain, double seconds) {
+  Flight f(GliderState{-150.0, 0.0, 300.0, 0.0});
+  f.params.centring_drift_gain = drift_gain;
+  f.autopilot = Autopilot(f.params, f.glider);
+  Waypoint entry;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{1};
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 1e5;
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  const DiscThermal air(Vec2(0.0, 0.0), 80.0, 3.0, Vec2(0.5, 0.0));
+  f.fly(60.0, air);
+  int climbing = 0;
+  const int steps = static_cast<int>(seconds / 0.1);
+  for (int k = 0; k < steps; ++k) {
+    const double z = f.state.z_m;
+    f.fly(0.1, air);
+    climbing += f.state.z_m > z;
+  }
+  EXPECT_EQ(f.autopilot.mode(), FlightMode::climb);
+  return static_cast<double>(climbing) / steps;
+}
+
+TEST(Autopilot, CentringFollowsADriftTheBeliefGotWrong) {
+  // Proportional centring alone trails a drifting core; the drift term catches up.
+  const double with_drift = share_in_lift(0.25, 400.0);
+  const double without = share_in_lift(0.0, 400.0);
+  EXPECT_GT(with_drift, 0.93);  // measured 0.95 (0.69 without)
+  EXPECT_LT(without, 0.8);
+}
+
 TEST(Autopilot, AbandonsAClimbThatGainsNothing) {
   Flight f(GliderState{-200.0, 0.0, 300.0, 0.0});
   Waypoint entry;

@@ -196,5 +196,44 @@ TEST(Cli, ARuntimeFailureExitsOneAndWritesNothing) {
   EXPECT_EQ(test::line_count(r.err), 1);
 }
 
+TEST(Cli, SweepWritesOneFilePerRunAndASummaryAndResumes) {
+  TempDir dir;
+  dir.write("s.yaml",
+            "simulation: {seed: 2, duration_limit_s: 1200}\n"
+            "environment: {width_m: 1000, height_m: 1000}\n"
+            "uavs: {z_m: 600, min_spacing_m: 200}\n"
+            "pois: {count: 8, seed: 1}\n"
+            "thermals: {count: 3, seed: 1}\n"
+            "sweep: {uavs: [1, 2], runs: 2}\n");
+  const auto r = run_command(exe() + " sweep s.yaml --jobs 2 --out sw", dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("4 runs"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("4/4 runs done"), std::string::npos) << r.err;  // plain lines off a terminal
+  const auto csv = run_command("cat sw/summary.csv", dir.path());
+  EXPECT_EQ(test::line_count(csv.out), 5);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "sw" /
+                                        ("uavs" + std::to_string(1 + i / 2) + "_run000" +
+                                         std::to_string(i % 2) + ".h5")));
+  }
+  // Options override the file; a rerun skips what is done and adds the rest.
+  const auto more = run_command(exe() + " sweep s.yaml --uavs 1,2 --runs 3 --jobs 1 --out sw", dir.path());
+  ASSERT_EQ(more.status, 0) << more.err;
+  EXPECT_EQ(test::line_count(run_command("cat sw/summary.csv", dir.path()).out), 7);
+}
+
+TEST(Cli, SweepBadInputExitsTwo) {
+  TempDir dir;
+  dir.write("s.yaml", "sweep: {uavs: [1, 0], runs: 2}\n");
+  const auto r = run_command(exe() + " sweep s.yaml --out sw", dir.path());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("s.yaml:1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("uavs"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "sw"));
+  EXPECT_EQ(run_command(exe() + " sweep s.yaml", dir.path()).status, 2);  // --out is required
+  dir.write("ok.yaml", "uavs: {count: 1}\n");
+  EXPECT_EQ(run_command(exe() + " sweep ok.yaml --runs 0 --out sw", dir.path()).status, 2);
+}
+
 }  // namespace
 }  // namespace soarsim

@@ -7,6 +7,7 @@
 /// pairs that would lose separation are conflicts. Two UAVs circling in the same
 /// thermal are the Thermal Manager's: its vertical rules apply to them instead.
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -46,11 +47,28 @@ struct PredictedPath {
 /// The state on a trajectory at t_s (linear between samples; the last beyond it).
 TimedState state_at(const Trajectory& trajectory, double t_s);
 
+/// The circle a UAV is flying (its autopilot's), for predictions: a circle
+/// through the UAV's position would be wrong by up to a diameter, and a search
+/// for lift flies a growing one.
+struct Circling {
+  Vec2 centre_m = Vec2::Zero();    ///< at t_s
+  Vec2 drift_mps = Vec2::Zero();   ///< how the centre moves
+  double t_s = 0.0;
+  double radius_m = 0.0;           ///< at t_s
+  double growth_mps = 0.0;         ///< radius growth (a search) ...
+  double max_radius_m = 0.0;       ///< ... up to this
+  double direction = 1.0;          ///< +1 anticlockwise, -1 clockwise
+};
+
 /// The path a UAV flies along its plan over horizon_s, every step_s: turns at
 /// full bank toward each waypoint, glides at the glide slope, circles and climbs
-/// in thermals, holds.
+/// in thermals, holds. It starts at waypoint `first` (the autopilot's active one;
+/// 1 skips the start). With `circling`, the circle being flown now is followed
+/// (until the climb or hold ends) instead of one through the UAV's position.
 PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
-                           const GlidePerformance& glider, double horizon_s, double step_s);
+                           const GlidePerformance& glider, double horizon_s, double step_s,
+                           std::size_t first = 1,
+                           const std::optional<Circling>& circling = std::nullopt);
 
 struct Conflict {
   UavId a, b;             ///< a < b
@@ -60,8 +78,12 @@ struct Conflict {
 };
 
 /// Every pair that loses separation (the first time for each pair), in order of (a, b).
+/// Two UAVs predicted in the same thermal follow the Thermal Manager's rule
+/// instead: its d_safety (thermal_vertical_m; 0: never) is their vertical
+/// minimum, which catches a climb that fell behind its slot.
 std::vector<Conflict> find_conflicts(std::span<const PredictedPath> paths,
-                                     const SeparationMinima& minima);
+                                     const SeparationMinima& minima,
+                                     double thermal_vertical_m = 0.0);
 
 /// Groups of UAVs linked by conflicts (each sorted, groups by their first UAV).
 std::vector<std::vector<UavId>> conflict_groups(std::span<const Conflict> conflicts);

@@ -51,7 +51,13 @@ struct GlidePerformance {
 struct LocalPlannerParams {
   int depth = 3;                      ///< actions in a plan, at most
   double safety_coefficient = 1.1;    ///< on every glide's altitude loss
-  double climb_ceiling_m = 1000.0;    ///< exit altitude while a thermal's top is unknown
+  /// Climbs end at this ceiling (and below a thermal's believed top) ...
+  double climb_ceiling_m = 1000.0;
+  /// ... or, when this is above 0, at what the remaining PoIs need: this times the
+  /// estimated glide of the remaining tour, plus the reserve. Off by default:
+  /// measured, it shortens missions but strands more of them (the estimate
+  /// ignores detours; 1 gave repeated short climbs that ran out).
+  double climb_need_factor = 0.0;
   double top_margin_m = 20.0;         ///< exit this far below a believed top
   double exit_tolerance_m = 10.0;     ///< the autopilot's: a climb smaller than this is no climb
   bool climb_in_unidentified = false; ///< climb in thermals seen once only
@@ -69,6 +75,10 @@ struct LocalPlannerParams {
   /// gained is worth this many seconds of ETA per second of climbing
   /// (1 / climb rate): above 1, climbing in a good thermal on the way wins.
   double scarce_altitude_weight = 1.2;
+  /// ... and a thermal's points are worth this many seconds of ETA: their second
+  /// pass identifies a thermal the UAV may then climb in (ours: the paper gives
+  /// thermal points no priority).
+  double scarce_thermal_point_bonus_s = 60.0;
 };
 
 /// Everything one UAV's planner reads (a snapshot of belief).

@@ -14,6 +14,10 @@ namespace soarsim::planner {
 
 struct MissionPlannerParams {
   double tp_distance_m = 150.0;  ///< the radius of the paper's dashed red circle
+  /// Thermal points not flown this long after the first detection are dropped
+  /// (ours: they do not drift, and a thermal drifting at the 0.5 m/s prior has
+  /// moved the TP distance by then, so the second pass would likely miss it).
+  double tp_max_age_s = 300.0;
 };
 
 /// (TP1, TPc, TP2), TP1 being the one nearer `from` (where the detecting UAV is),

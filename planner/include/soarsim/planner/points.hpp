@@ -33,6 +33,7 @@ struct MissionPoint {
   ThermalId thermal;     ///< the believed thermal they explore
   int sequence = 0;      ///< 0, 1, 2 for TP1, TPc, TP2
   UavId assigned_to;     ///< the UAV that flies them (the detecting one, for now)
+  double created_s = 0.0;  ///< when the first detection made them
   bool dropped = false;  ///< no longer to visit (its thermal was identified or forgotten)
 
   bool open() const { return !visited && !dropped; }
@@ -44,12 +45,21 @@ struct MissionPoint {
 class MissionPoints {
  public:
   PointId add_poi(const Vec2& position_m);
-  /// Adds (TP1, TPc, TP2) of a believed thermal, assigned to uav.
+  /// Adds (TP1, TPc, TP2) of a believed thermal at t_s, assigned to uav.
   std::array<PointId, 3> add_thermal_points(ThermalId thermal, const std::array<Vec2, 3>& points,
-                                            UavId uav);
+                                            UavId uav, double t_s);
   /// Drops the unvisited thermal points of a thermal (they stay listed, marked
   /// dropped); returns their ids.
   std::vector<PointId> drop_thermal_points(ThermalId thermal);
+  /// Drops the open thermal points made max_age_s or more before t_s; returns
+  /// their thermals (each once, in point order) and ids.
+  struct Expired {
+    std::vector<ThermalId> thermals;
+    std::vector<PointId> points;
+  };
+  Expired expire_thermal_points(double t_s, double max_age_s);
+  /// When the next open thermal point will be max_age_s old (infinity: none open).
+  double next_thermal_point_expiry_s(double max_age_s) const;
   /// Marks a point visited. @pre it is not visited
   void visit(std::size_t index, double t_s, UavId uav);
 

@@ -46,6 +46,10 @@ struct AutopilotParams {
   double stall_window_s = 40.0;             ///< a climb that gains less than stall_min_gain_m ...
   double stall_min_gain_m = 5.0;            ///< ... in stall_window_s is abandoned
   double centring_gain = 0.5;               ///< part of the way moved each orbit (0: none)
+  /// Each orbit's shift, divided by the orbit's duration, also adds this part to a
+  /// drift the circle follows: an error in the believed drift would otherwise
+  /// keep the circle off the core (0: none).
+  double centring_drift_gain = 0.25;
   double search_growth_mps = 1.5;           ///< search circle radius growth
   double search_radius_m = 300.0;           ///< largest search circle
   double search_lift_s = 1.0;               ///< climbing this long is lift found
@@ -124,6 +128,8 @@ class Autopilot {
   const planner::Waypoint* active_waypoint() const;
   /// The climb in progress, if circling in a thermal.
   std::optional<ClimbState> climb_state() const;
+  /// The circle being flown at t_s (in a climb, a search or a hold), for predictions.
+  std::optional<planner::Circling> circling(double t_s) const;
 
  private:
   double turn_rate_to(const GliderState& state, const Vec2& target) const;
@@ -153,6 +159,7 @@ class Autopilot {
   double orbit_direction_ = 1.0;  ///< +1 counter-clockwise, -1 clockwise
   // Centring: the circle's offset from the believed centre, and this orbit's samples.
   Vec2 centring_offset_ = Vec2::Zero();
+  Vec2 centring_drift_mps_ = Vec2::Zero();  ///< what centring adds to the believed drift
   bool centred_ = false;
   bool searching_ = false;
   double search_start_s_ = 0.0;

@@ -122,8 +122,11 @@ class Engine {
   void record_plan(const planner::FlightPlan& plan);
   void record_commitment(std::size_t uav, const planner::Commitment& c);
   void forget_points(const std::vector<PointId>& ids);
+  void expire_thermal_points(double t_s);
   void resolve_conflicts();
-  planner::PredictedPath predicted_path(std::size_t uav) const;
+  /// Its path over horizon_s (0: the deconfliction horizon).
+  planner::PredictedPath predicted_path(std::size_t uav, double horizon_s = 0.0) const;
+  bool plan_turns_into_traffic(std::size_t uav, const planner::FlightPlan& plan);
   void count_separation_losses();
   void fail_uav(std::size_t uav);
   RunSummary summarize(double wall_s) const;
@@ -177,6 +180,8 @@ class Engine {
   double last_visit_s_ = 0.0;
   std::vector<std::size_t> open_points_;  ///< indices of open points, ascending
   bool points_changed_ = true;
+  std::vector<double> deferred_since_s_;  ///< per UAV: a new plan waiting since, or < 0
+  double next_tp_expiry_s_ = std::numeric_limits<double>::infinity();  ///< of the open thermal points
   std::vector<std::int64_t> detected_truth_;    ///< true thermals detected (distinct)
   std::vector<std::int64_t> identified_truth_;  ///< true thermals identified (distinct)
   std::int64_t detection_count_ = 0;

@@ -5,6 +5,8 @@
 /// once complete, so a failed run never leaves a partial file behind.
 
 #include <functional>
+#include <mutex>
+#include <optional>
 #include <string>
 
 #include "soarsim/sim/engine.hpp"
@@ -14,6 +16,13 @@ namespace soarsim::sim {
 
 /// The soarsim version string written into every file.
 const char* version();
+
+/// Debian's serial HDF5 library is not thread-safe: every use of it holds this.
+std::mutex& hdf5_mutex();
+
+/// The /summary of a complete run file, or none if the file is missing, partial
+/// or not a run file (a sweep does not trust it then).
+std::optional<RunSummary> read_run_summary(const std::string& path);
 
 /// Calls write(temporary_path), then renames the temporary file onto path.
 /// Creates path's parent folders. If write throws, the temporary file is removed

@@ -69,6 +69,7 @@ struct UavSpec {
 
 /// PoIs: an explicit list, or a count drawn uniformly in the area (away from its edges).
 struct PoiSpec {
+  std::optional<std::uint64_t> seed;  ///< draws the PoIs on its own (none: the run's seed)
   std::vector<Vec2> list;
   int count = 10;
   double margin_m = 100.0;
@@ -99,6 +100,9 @@ struct PlannerConfig {
 /// The thermal field: its parameters, the generator's inputs and explicit thermals.
 /// The field's area is the environment's (with this section's placement margin).
 struct ThermalsSpec {
+  /// Seeds the wind map (generator, births, noise) on its own: the same wind map
+  /// whatever the run's seed. None: the run's seed.
+  std::optional<std::uint64_t> seed;
   thermals::truth::FieldParams field;
   thermals::truth::GeneratorParams generator;
   std::vector<thermals::truth::Thermal> list;  ///< explicit thermals (ids 0, 1, ...)
@@ -118,12 +122,34 @@ struct DetectionConfig {
 struct DeconflictionConfig {
   bool enabled = true;
   double horizon_s = 60.0;  ///< paths are predicted this far ahead
+  /// ... and conflicts resolved once this close (a UAV flying a maneuver does not
+  /// replan, so a conflict a minute ahead, which the plans would likely change,
+  /// is left to them until then)
+  double act_horizon_s = 30.0;
   double min_goal_distance_m = 400.0;  ///< a resolution's goal is at least this far along
+  /// Conflicts are predicted, and resolved, with the separation minima grown by
+  /// these: the predicted paths and the flown ones differ by metres (turns begun
+  /// late, wind-up at waypoints), and a resolution that clears the minima by a few
+  /// metres would be lost in flight. Losses are still counted at the minima.
+  double horizontal_buffer_m = 15.0;
+  double vertical_buffer_m = 10.0;
+  /// A new plan that would lose the (buffered) separation within this many
+  /// seconds, where the plan being flown would not, waits: the UAV keeps its
+  /// plan until the turn is clear, for at most max_plan_deferral_s (0: off). Too
+  /// close ahead for any maneuver, such a conflict could not be resolved.
+  double plan_check_s = 10.0;
+  double max_plan_deferral_s = 20.0;
   planner::DeconflictionParams planner;
 };
 
 struct OutputParams {
   double log_period_s = 1.0;
+};
+
+/// A sweep's plan (soarsim sweep): the UAV counts and runs per count it makes.
+struct SweepSpec {
+  std::vector<int> uav_counts;  ///< empty: the scenario's own count
+  int runs = 1;
 };
 
 /// Values the command line may override.
@@ -147,6 +173,7 @@ struct Scenario {
   DetectionConfig detection;
   DeconflictionConfig deconfliction;
   OutputParams output;
+  SweepSpec sweep;
 
   /// Where each key read from the file was (key path -> mark), for errors found later.
   std::map<std::string, SourceMark> marks;
@@ -160,7 +187,11 @@ struct Scenario {
   std::vector<UavStart> uav_starts;
   std::vector<Vec2> poi_positions;
   std::vector<thermals::truth::Thermal> initial_thermals;  ///< explicit and generated
+
+  std::uint64_t field_seed() const { return thermals.seed.value_or(simulation.seed); }
+  std::uint64_t poi_seed() const { return pois.seed.value_or(simulation.seed); }
 };
+
 
 /// Parses a scenario file without resolving it. @throws ScenarioError
 Scenario parse_scenario_file(const std::string& path);

@@ -1,0 +1,50 @@
+# The paper's Table III (§VI-A): the wind map and PoIs of paper_single_uav.yaml
+# (the same seeds), 1 to 5 UAVs, ten runs each that vary the UAVs' initial
+# positions (the run's seed draws them). Run it with: soarsim sweep paper_table3.yaml
+# --out results/sweeps/table3. Values the paper does not give are chosen here.
+simulation:
+  dt_s: 0.1
+  duration_limit_s: 7200
+  seed: 1
+environment:
+  width_m: 2000          # not given: 2 km x 2 km (models.md §5) puts 12 thermals of 80 m
+  height_m: 2000         # close enough for the paper's 4 to 7 detections a mission
+  cell_size_m: 10        # Table I
+uavs:
+  count: 1               # the sweep sets 1 to 5
+  min_spacing_m: 300     # not given: starts 300 m apart, uniform in the area
+  z_m: 1000              # not given: the tour needs about 900 m of height; a climb or
+                         # two make up the rest, as in the paper's Fig. 7
+  airspeed_mps: 13.89    # Table I
+  descent_angle_rad: 0.08
+  climb_rate_mps: 1.9
+  min_altitude_m: 80
+  climb_model: fixed_rate  # the paper's simulation: 1.9 m/s while circling in a thermal
+pois:
+  count: 50              # the paper's fifty PoIs
+  seed: 1                # the same PoIs whatever the run's seed
+thermals:
+  seed: 1                # the same wind map whatever the run's seed (Table III reuses it)
+  model: paper
+  decay: constant        # full strength until it dies: Table II has detections at 833 and
+                         # 1089 s, which a linear decay from 3 m/s over 25 min would not allow
+  count: 12              # thermals 1-12 of Fig. 6, all born at the start
+  lifetime_s: 1500       # Table I: 25 min
+  peak_mps: 3.0          # Table I
+  radius_m: 80           # the authors' radius
+  max_altitude_m: [1000, 1600]  # not given
+  drift_speed_mps: 0.5   # Table I, in a random direction per thermal
+  noise_std_mps: 0.3     # Table I
+  noise_period_s: 10
+  birth_probability: 0.0035   # about 5 births in 24 minutes (N1-N5)
+  min_separation_m: 400
+detection:
+  h_threshold_m: 2.0     # not given: scenarios/README.md measures it
+planner:
+  kind: brhs
+  climb_ceiling_m: 1200  # not given: the operating ceiling. 200 m above the start lets a
+                         # climb pay back its detour; the paper's UAV gains about 140 m in
+                         # its one climb (Fig. 7)
+sweep:
+  uavs: [1, 2, 3, 4, 5]
+  runs: 10

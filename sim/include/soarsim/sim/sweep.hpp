@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// Seeded Monte Carlo sweeps (soarsim sweep): a list of runs, each a UAV count
+/// and a seed derived from (scenario seed, run number), so results are the same
+/// whatever the number of jobs or MPI ranks. Run r has the same seed for every
+/// UAV count (common random numbers: the counts are compared on the same draws),
+/// and a longer sweep extends a shorter one. Each run writes its own HDF5 file,
+/// named by UAV count and run number; a run whose file is complete is not run
+/// again (files are written atomically, and one that cannot be read is run again).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "soarsim/sim/scenario.hpp"
+#include "soarsim/sim/summary.hpp"
+
+namespace soarsim::sim {
+
+struct SweepRun {
+  int index = 0;          ///< position in the sweep (how runs are shared among ranks)
+  int uavs = 1;
+  int run = 0;            ///< run number within its UAV count
+  std::uint64_t seed = 0;
+  std::string file;       ///< its HDF5 file in the sweep folder
+};
+
+/// The runs: for each UAV count (the scenario's own if counts is empty), runs
+/// runs, in that order; run r's seed is stream_key(scenario seed, "sweep.run", r).
+std::vector<SweepRun> plan_sweep(const Scenario& parsed, const std::vector<int>& counts, int runs,
+                                 const std::string& folder);
+
+/// Runs one (resolving the parsed scenario with the run's UAV count and seed) and
+/// writes its file; returns its summary.
+RunSummary run_sweep_run(const Scenario& parsed, const SweepRun& run);
+
+struct SweepRecord {
+  SweepRun run;
+  RunSummary summary;
+};
+
+/// Runs the runs whose index is i with i % stride == offset (an MPI rank's share),
+/// on jobs threads, skipping those with a complete file; progress(done, total,
+/// last) after each.
+std::vector<SweepRecord> execute_sweep(
+    const Scenario& parsed, const std::vector<SweepRun>& runs, int jobs, int offset, int stride,
+    const std::function<void(int done, int total, const SweepRecord& last)>& progress);
+
+/// Reads every run's file and writes folder/summary.csv and folder/summary.h5
+/// (atomically). @throws std::runtime_error if a run's file is missing or partial.
+std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs,
+                                             const std::string& folder);
+
+}  // namespace soarsim::sim

@@ -1,0 +1,145 @@
+#include "soarsim/sim/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "soarsim/sim/run_output.hpp"
+#include "support/temp_dir.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+const std::string kSweep = R"(
+simulation: {seed: 11, duration_limit_s: 1500}
+environment: {width_m: 1200, height_m: 1200}
+uavs: {count: 1, z_m: 700, min_spacing_m: 200}
+pois: {count: 12, seed: 3}
+thermals: {count: 4, seed: 3}
+sweep: {uavs: [1, 2], runs: 3}
+)";
+
+Scenario parsed() { return parse_scenario_text("sweep_test.yaml", kSweep); }
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The CSV without its wall_s column (the only one that may change between runs).
+std::string without_wall(const std::string& csv) {
+  std::stringstream in(csv), out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream l(line);
+    std::string cell;
+    while (std::getline(l, cell, ',')) cells.push_back(cell);
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (c != 9) out << cells[c] << ',';
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+TEST(Sweep, PlanGivesEachRunItsOwnSeedAndFile) {
+  test::TempDir dir;
+  const std::vector<SweepRun> plan = plan_sweep(parsed(), {1, 2}, 3, dir.path().string());
+  ASSERT_EQ(plan.size(), 6u);
+  std::set<std::uint64_t> seeds;
+  std::set<std::string> files;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    EXPECT_EQ(plan[i].index, static_cast<int>(i));
+    EXPECT_EQ(plan[i].uavs, i < 3 ? 1 : 2);
+    EXPECT_EQ(plan[i].run, static_cast<int>(i % 3));
+    seeds.insert(plan[i].seed);
+    files.insert(plan[i].file);
+  }
+  // Run r draws the same for every UAV count; the files are apart.
+  EXPECT_EQ(seeds.size(), 3u);
+  EXPECT_EQ(plan[1].seed, plan[4].seed);
+  EXPECT_EQ(files.size(), 6u);
+  // A run's seed and file do not depend on the sweep it is in.
+  const auto other = plan_sweep(parsed(), {2}, 5, dir.path().string());
+  EXPECT_EQ(other[1].seed, plan[4].seed);
+  EXPECT_EQ(other[1].file, plan[4].file);
+}
+
+TEST(Sweep, ResultsAreTheSameWhateverTheJobsAndRankSplit) {
+  test::TempDir one, two, ranks;
+  const Scenario s = parsed();
+  const auto p1 = plan_sweep(s, {1, 2}, 3, one.path().string());
+  const auto p2 = plan_sweep(s, {1, 2}, 3, two.path().string());
+  const auto p3 = plan_sweep(s, {1, 2}, 3, ranks.path().string());
+  execute_sweep(s, p1, 1, 0, 1, nullptr);
+  execute_sweep(s, p2, 2, 0, 1, nullptr);
+  // Two "ranks" of one job each, as mpirun -n 2 shares the runs.
+  const auto r0 = execute_sweep(s, p3, 1, 0, 2, nullptr);
+  const auto r1 = execute_sweep(s, p3, 1, 1, 2, nullptr);
+  EXPECT_EQ(r0.size(), 3u);
+  EXPECT_EQ(r1.size(), 3u);
+  write_sweep_summary(p1, one.path().string());
+  write_sweep_summary(p2, two.path().string());
+  write_sweep_summary(p3, ranks.path().string());
+  const std::string a = without_wall(read(one.file("summary.csv")));
+  EXPECT_EQ(a, without_wall(read(two.file("summary.csv"))));
+  EXPECT_EQ(a, without_wall(read(ranks.file("summary.csv"))));
+  EXPECT_NE(a.find("run,uavs,seed,mission_complete,elapsed_s,thermals_detected,thermals_identified,"
+                   "separation_losses,min_altitude_m,"),
+            std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(one.file("summary.h5")));
+}
+
+TEST(Sweep, ARerunSkipsFinishedRunsAndRedoesPartialOnes) {
+  test::TempDir dir;
+  const Scenario s = parsed();
+  const auto plan = plan_sweep(s, {1}, 3, dir.path().string());
+  int ran = 0;
+  execute_sweep(s, plan, 1, 0, 1, [&](int, int, const SweepRecord&) { ++ran; });
+  ASSERT_EQ(ran, 3);
+  const auto first = std::filesystem::last_write_time(plan[0].file);
+  // Run 1's file is truncated (a crash mid-write would leave no file at all, but
+  // a copied or damaged one must not be trusted either).
+  std::filesystem::resize_file(plan[1].file, 100);
+  std::filesystem::remove(plan[2].file);
+  ASSERT_FALSE(read_run_summary(plan[1].file).has_value());
+  const auto again = execute_sweep(s, plan, 1, 0, 1, nullptr);
+  EXPECT_EQ(std::filesystem::last_write_time(plan[0].file), first);  // not run again
+  ASSERT_TRUE(read_run_summary(plan[1].file).has_value());
+  ASSERT_TRUE(read_run_summary(plan[2].file).has_value());
+  EXPECT_EQ(again[1].summary.elapsed_s, read_run_summary(plan[1].file)->elapsed_s);
+}
+
+TEST(Sweep, SummaryRefusesAMissingRun) {
+  test::TempDir dir;
+  const auto plan = plan_sweep(parsed(), {1}, 2, dir.path().string());
+  EXPECT_THROW(write_sweep_summary(plan, dir.path().string()), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("summary.csv")));
+}
+
+TEST(Sweep, PaperTableThreeSubsetKeepsSeparationAndCompletes) {
+  // The CI subset of the paper's Table III: 2 runs for each of 1 to 5 UAVs.
+  test::TempDir dir;
+  const Scenario s = parse_scenario_file(std::string(SOARSIM_SOURCE_DIR) + "/scenarios/paper_table3.yaml");
+  const auto plan = plan_sweep(s, s.sweep.uav_counts, 2, dir.path().string());
+  ASSERT_EQ(plan.size(), 10u);
+  const auto records = execute_sweep(s, plan, 2, 0, 1, nullptr);
+  double one = 0.0, five = 0.0;
+  for (const SweepRecord& r : records) {
+    EXPECT_TRUE(r.summary.mission_complete) << r.run.file;
+    EXPECT_EQ(r.summary.separation_losses, 0) << r.run.file;
+    EXPECT_GE(r.summary.min_altitude_m, 80.0) << r.run.file;
+    if (r.run.uavs == 1) one += r.summary.elapsed_s;
+    if (r.run.uavs == 5) five += r.summary.elapsed_s;
+  }
+  EXPECT_LT(five, 0.5 * one);  // more UAVs, shorter missions
+}
+
+}  // namespace
+}  // namespace soarsim::sim

@@ -78,9 +78,11 @@ class Search {
       const double cost = eta - altitude_value_ * (s.z_m - slope * d) -
                           (task.thermal_points ? thermal_point_bonus_s_ : 0.0);
       if (cost >= best_.cost || eta >= limit_eta_s(task)) continue;
-      // Arrive at the next thermal (if any is believed) with the reserve to find its lift.
-      const double onward = onward_m(task);
-      const double reserve = usable_.empty() ? 0.0 : params_.thermal_reserve_m;
+      // Arrive at the next thermal (if any is believed) with the reserve to find its
+      // lift; after the last task the mission is over, and nothing is onward.
+      const bool last_task = tasks_.size() == 1;
+      const double onward = last_task ? 0.0 : onward_m(task);
+      const double reserve = usable_.empty() || last_task ? 0.0 : params_.thermal_reserve_m;
       if (s.z_m - k * slope * (d + task.line_m + onward) < glider_.min_altitude_m + reserve) {
         continue;
       }
@@ -139,7 +141,9 @@ class Search {
     const double slope = glider_.glide_slope();
     if (s.z_m - params_.safety_coefficient * slope * d < glider_.min_altitude_m) return std::nullopt;
     const double z = s.z_m - slope * d;
-    if (z >= u.exit_m - params_.exit_tolerance_m) return std::nullopt;  // nothing to gain
+    if (z > u.exit_m - std::max(params_.exit_tolerance_m, params_.min_climb_gain_m)) {
+      return std::nullopt;  // too little to gain
+    }
     ClimbRequest request;
     request.uav = view_.self.id;
     request.thermal = u.thermal->id;

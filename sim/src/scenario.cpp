@@ -173,6 +173,7 @@ void read_planner(Map m, double dt_s, PlannerConfig& p) {
   m.read("thermal_reserve_m", p.local.thermal_reserve_m, Bounds::closed(0.0, 10000.0));
   m.read("max_centre_uncertainty_m", p.local.max_centre_uncertainty_m, Bounds::positive());
   m.read("scarce_altitude_weight", p.local.scarce_altitude_weight, Bounds::closed(0.0, 10.0));
+  m.read("min_climb_gain_m", p.local.min_climb_gain_m, Bounds::closed(0.0, 1e4));
   m.read("scarce_thermal_point_bonus_s", p.local.scarce_thermal_point_bonus_s, Bounds::closed(0.0, 1e5));
   if (m.read("period_s", p.period_s, Bounds::open_closed(0.0, 3600.0))) {
     require_multiple_of_dt(m, "period_s", p.period_s, dt_s, false);

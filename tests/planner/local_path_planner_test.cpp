@@ -85,6 +85,29 @@ TEST(LocalPathPlanner, FourWaypointPlanClimbsThenGoesToThePoi) {
   EXPECT_NEAR(p.proposals.at(0).eta_s, (260.0 + 2700.0) / 13.89 + climb, 0.5);
 }
 
+TEST(LocalPathPlanner, TheLastTaskNeedsNoReserveForAnOnwardThermal) {
+  // 1.5 km to the PoI costs 132 m; from 250 m the UAV arrives at 118 m, short of
+  // the 100 m reserve plus the glide back to the thermal, but the mission ends there.
+  World w;
+  w.points.add_poi(Vec2(1500, 0));
+  w.thermals.push_back(thermal(0, Vec2(-600, 0)));
+  const LocalPlan last = plan(w, Vec3(0, 0, 250));
+  ASSERT_TRUE(last.feasible);
+  EXPECT_EQ(last.plan.kind, PlanKind::to_point);
+  // With another task left, the reserve holds: climb first.
+  w.points.add_poi(Vec2(1500, 3000));
+  EXPECT_NE(plan(w, Vec3(0, 0, 250)).plan.kind, PlanKind::to_point);
+}
+
+TEST(LocalPathPlanner, AClimbMustGainTheMinimum) {
+  // 10 m below the 1000 m ceiling over the thermal: not worth a climb; 40 m is.
+  World w;
+  w.points.add_poi(Vec2(30000, 0));
+  w.thermals.push_back(thermal(0, Vec2(0, 0)));
+  EXPECT_EQ(plan(w, Vec3(0, 0, 990)).plan.kind, PlanKind::to_point);  // unreachable, but no climb
+  EXPECT_EQ(plan(w, Vec3(0, 0, 960)).plan.kind, PlanKind::thermal);
+}
+
 TEST(LocalPathPlanner, NothingReachableIsInfeasibleAndHeadsForTheNearestPoi) {
   World w;
   w.points.add_poi(Vec2(5000, 0));

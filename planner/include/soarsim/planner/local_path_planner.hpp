@@ -60,6 +60,9 @@ struct LocalPlannerParams {
   double climb_need_factor = 0.0;
   double top_margin_m = 20.0;         ///< exit this far below a believed top
   double exit_tolerance_m = 10.0;     ///< the autopilot's: a climb smaller than this is no climb
+  /// A climb gains at least this (ours): without it, a UAV just out of a thermal
+  /// below the ceiling would circle back for a few metres, again and again.
+  double min_climb_gain_m = 30.0;
   bool climb_in_unidentified = false; ///< climb in thermals seen once only
   double hold_offset_m = 60.0;        ///< wait this far outside a thermal's believed radius
   double min_climb_rate_mps = 0.2;    ///< slower climbs are not worth it

@@ -216,7 +216,10 @@ class FlyableRrt : public ob::Planner {
     for (const std::size_t a : agents_) goals_.push_back(problem_.uavs[a].goal_m);
   }
 
-  ~FlyableRrt() override { clear(); }
+  ~FlyableRrt() override {
+    clear();
+    if (scratch_ != nullptr) si_->freeState(scratch_);
+  }
 
   void clear() override {
     ob::Planner::clear();
@@ -641,24 +644,59 @@ DeconflictionResult deconflict(const DeconflictionProblem& p, const Deconflictio
     return out;
   }
 
-  // Fallback: one UAV holds (a circle either way, or straight on) while the others
-  // steer for their goals, if that is checked to keep separation.
+  // Fallback: one UAV holds (a circle either way, or straight on) or escapes (turns
+  // onto another heading at full bank, then flies straight) while the others steer
+  // for their goals, if that is checked to keep separation. Candidates in a fixed
+  // order; the first that is valid is taken.
   const Separation check(p, params, p.others);
+  // As long as the lowest UAV can glide above the minimum altitude (at least 10 s):
+  // a low UAV's fallback is checked for what it can fly, and replanned after.
+  double lowest_z_m = kInf;
+  for (const DeconflictionUav& u : p.uavs) lowest_z_m = std::min(lowest_z_m, u.start.position_m.z());
+  const double glide_s =
+      std::floor((lowest_z_m - p.glider.min_altitude_m) / std::max(p.glider.sink_rate_mps, 1e-3)) - 1.0;
+  const double hold_s = std::min(params.fallback_hold_s, std::max(10.0, glide_s));
+  struct Candidate {
+    std::vector<ManeuverSegment> segments;
+    bool escape = false;
+  };
+  std::vector<Candidate> candidates;
+  for (const double hold_rate : {p.max_turn_rate_radps, -p.max_turn_rate_radps, 0.0}) {
+    candidates.push_back({{ManeuverSegment{hold_s, hold_rate}}, false});
+  }
+  for (const int eighths : {4, 3, -3, 2, -2, 1, -1}) {  // the reverse course first
+    const double turn_rad = eighths * kPi / 4.0;
+    const double rate = std::copysign(p.max_turn_rate_radps, turn_rad);
+    double turn_s = std::abs(turn_rad) / p.max_turn_rate_radps;
+    if (params.time_quantum_s > 0.0) {
+      turn_s = std::max(1.0, std::round(turn_s / params.time_quantum_s)) * params.time_quantum_s;
+    }
+    candidates.push_back({{ManeuverSegment{turn_s, rate},
+                           ManeuverSegment{std::max(0.0, hold_s - turn_s), 0.0}},
+                          true});
+  }
+  const auto rate_at = [](const std::vector<ManeuverSegment>& segments, double t) {
+    for (const ManeuverSegment& m : segments) {
+      if (t < m.duration_s - 1e-9) return m.turn_rate_radps;
+      t -= m.duration_s;
+    }
+    return segments.back().turn_rate_radps;
+  };
   for (std::size_t h = n; h-- > 0;) {
-    for (const double hold_rate : {p.max_turn_rate_radps, -p.max_turn_rate_radps, 0.0}) {
+    for (const Candidate& c : candidates) {
       std::vector<TimedState> agents;
       std::vector<bool> done(n, false);
       for (const DeconflictionUav& u : p.uavs) agents.push_back(u.start);
       std::vector<Trajectory> tr(n);
       for (std::size_t a = 0; a < n; ++a) tr[a] = {agents[a]};
       bool ok = true;
-      for (double t = 0.0; t < params.fallback_hold_s && ok; t += params.check_step_s) {
+      for (double t = 0.0; t < hold_s && ok; t += params.check_step_s) {
         for (std::size_t a = 0; a < n; ++a) {
           if (done[a]) {
             agents[a].t_s += params.check_step_s;
             continue;
           }
-          double rate = hold_rate;
+          double rate = rate_at(c.segments, t);
           if (a != h) {
             const Vec2 to = p.uavs[a].goal_m - horizontal(agents[a].position_m);
             rate = std::clamp(wrap_pi(std::atan2(to.y(), to.x()) - agents[a].heading_rad) / 0.5,
@@ -675,7 +713,7 @@ DeconflictionResult deconflict(const DeconflictionProblem& p, const Deconflictio
       }
       if (!ok) continue;
       out.status = DeconflictionStatus::fallback_hold;
-      out.method = "hold";
+      out.method = c.escape ? "escape" : "hold";
       out.holding = p.uavs[h].id;
       out.trajectories = tr;
       for (std::size_t a = 0; a < n; ++a) {
@@ -683,7 +721,7 @@ DeconflictionResult deconflict(const DeconflictionProblem& p, const Deconflictio
         out.path_length_m[a] = p.glider.airspeed_mps * (static_cast<double>(tr[a].size()) - 1.0) *
                                params.check_step_s;
       }
-      out.maneuvers[h] = {ManeuverSegment{params.fallback_hold_s, hold_rate}};
+      out.maneuvers[h] = c.segments;
       out.min_separation_m = min_separation(out.trajectories, p.others, p.separation);
       return out;
     }

@@ -121,6 +121,53 @@ TEST(Deconfliction, AnUnsolvableConflictGetsASafeFallbackOrNothingThatCollides) 
   EXPECT_GE(a.min_separation_m, abreast.separation.horizontal_m);
 }
 
+TEST(Deconfliction, WhenNoHoldIsClearTheFallbackEscapesOntoAnotherHeading) {
+  // Another UAV (not replanned) comes head-on along our line at our altitude:
+  // holding in a circle here or flying on meets it; turning back and gliding
+  // away keeps clear. The planner gets no budget, so only the fallback can answer.
+  DeconflictionProblem p;
+  p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 400), 0.0, ThermalId::none()}, Vec2(1500, 0)}};
+  PredictedPath other{UavId{1}, {}};
+  for (double t = 0.0; t <= 80.0; t += 0.5) {
+    other.samples.push_back(TimedState{t, Vec3(450.0 - 13.89 * t, 0.0, 400.0 - 1.11 * t), kPi,
+                                       ThermalId::none()});
+  }
+  p.others = {other};
+  DeconflictionParams params;
+  params.max_iterations = 1;
+  params.improve_iterations = 0;
+  const DeconflictionResult r = deconflict(p, params, 1);
+  ASSERT_EQ(r.status, DeconflictionStatus::fallback_hold) << r.method;
+  EXPECT_EQ(r.method, "escape");
+  EXPECT_EQ(r.holding, UavId{0});
+  ASSERT_EQ(r.maneuvers[0].size(), 2u);
+  EXPECT_NEAR(std::abs(r.maneuvers[0][0].turn_rate_radps) * r.maneuvers[0][0].duration_s, kPi, 1e-9);
+  EXPECT_EQ(r.maneuvers[0][1].turn_rate_radps, 0.0);
+  EXPECT_GE(min_separation(r.trajectories, p.others, p.separation), p.separation.horizontal_m);
+  EXPECT_TRUE(check_flyable(r.trajectories[0], p, 0.5).flyable);
+}
+
+TEST(Deconfliction, ALowUavsFallbackIsCheckedForWhatItCanGlide) {
+  // 40 m above the minimum a 60 s hold would end 27 m below it: the fallback is
+  // checked (and flown) for the 35 s it can glide.
+  DeconflictionProblem p = head_on();
+  p.uavs[0].start.position_m.z() = p.glider.min_altitude_m + 40.0;
+  p.uavs[1].start.position_m.x() = 700.0;
+  p.uavs[1].start.position_m.z() = p.glider.min_altitude_m + 40.0;
+  DeconflictionParams params;
+  params.max_iterations = 1;
+  params.improve_iterations = 0;
+  const DeconflictionResult r = deconflict(p, params, 1);
+  ASSERT_EQ(r.status, DeconflictionStatus::fallback_hold) << r.method;
+  double total_s = 0.0;
+  for (const ManeuverSegment& m : r.maneuvers[static_cast<std::size_t>(r.holding.value())]) total_s += m.duration_s;
+  EXPECT_LT(total_s, 40.0 / p.glider.sink_rate_mps);
+  EXPECT_GE(total_s, 10.0);
+  for (const Trajectory& t : r.trajectories) {
+    for (const TimedState& s : t) EXPECT_GE(s.position_m.z(), p.glider.min_altitude_m);
+  }
+}
+
 TEST(Deconfliction, TheBaselinesStraightLinesAreNotFlyable) {
   // A crossing the baseline can solve: its output still teleports headings.
   DeconflictionProblem p;

@@ -96,6 +96,11 @@ std::vector<EventTable> make_event_tables() {
                                                                  {"arrival_s", Type::f64},
                                                                  {"entry_s", Type::f64},
                                                                  {"entry_z_m", Type::f64}});
+  t.emplace_back("climb_held", std::vector<EventTable::Column>{{"t_s", Type::f64},
+                                                               {"uav", Type::i64},
+                                                               {"above_uav", Type::i64},
+                                                               {"z_m", Type::f64},
+                                                               {"gap_m", Type::f64}});
   t.emplace_back("thermal_entered", std::vector<EventTable::Column>{{"t_s", Type::f64},
                                                                     {"uav", Type::i64},
                                                                     {"thermal", Type::i64},
@@ -254,6 +259,8 @@ Engine::Engine(Scenario scenario)
   climbing_s_.assign(n, 0.0);
   gained_m_.assign(n, 0.0);
   climb_rate_mps_.assign(n, 0.0);
+  smoothed_climb_rate_mps_.assign(n, 0.0);
+  held_.assign(n, false);
   pois_visited_.assign(n, 0);
   last_logged_tick_.assign(n, -1);
   min_altitude_m_ = std::numeric_limits<double>::infinity();
@@ -533,7 +540,8 @@ void Engine::resolve_conflicts() {
       }
     }
     const int method = r.method == "sequential" ? 0 : r.method == "sequential-reversed" ? 1
-                       : r.method == "joint"    ? 2 : r.method == "hold" ? 3 : 4;
+                       : r.method == "joint"    ? 2 : r.method == "hold" ? 3
+                       : r.method == "escape" ? 5 : 4;
     log_.table("rrt_resolution")
         .append({t, static_cast<double>(members.front()), static_cast<double>(members.size()),
                  static_cast<double>(in_group), static_cast<double>(r.status),
@@ -718,6 +726,49 @@ void Engine::control() {
     commands_[i] = out.command;
     record_autopilot_events(i, out);
   }
+  stack_climbers();
+}
+
+// The Thermal Manager's vertical rule in flight. Its slots assume every climber
+// reaches its exit altitude; one that stops short of it (the thermal's top is
+// lower than believed, or the lift weaker) would be caught by the climber below.
+// So a climber is held level while a UAV above it (circling in the same thermal,
+// or within horizontal_m + climb_stack_margin_m horizontally) is less than
+// max(vertical_m, d_safety_m) + climb_stack_margin_m higher, and not climbing
+// nearly as fast (its climb rate over about 5 s); it climbs on once that UAV has
+// gone or climbs again.
+void Engine::stack_climbers() {
+  const SeparationParams& sep = scenario_.separation;
+  const double reach_m = sep.horizontal_m + sep.climb_stack_margin_m;
+  const double gap_m = std::max(sep.vertical_m, sep.d_safety_m) + sep.climb_stack_margin_m;
+  const double nominal_mps = scenario_.glider.climb_rate_mps;
+  for (std::size_t lower = 0; lower < gliders_.size(); ++lower) {
+    if (failed_[lower] || commands_[lower].vertical != VerticalMode::thermal_climb) {
+      held_[lower] = false;
+      continue;
+    }
+    const GliderState& me = gliders_[lower];
+    for (std::size_t upper = 0; upper < gliders_.size(); ++upper) {
+      if (upper == lower || failed_[upper]) continue;
+      const GliderState& other = gliders_[upper];
+      const double above_m = other.z_m - me.z_m;
+      if (above_m < 0.0 || above_m >= gap_m) continue;
+      // Two circling in one thermal come close every orbit: no horizontal test.
+      const std::optional<ClimbState> mine = autopilots_[lower].climb_state();
+      const std::optional<ClimbState> theirs = autopilots_[upper].climb_state();
+      const bool same_thermal = mine && theirs && mine->thermal == theirs->thermal;
+      if (!same_thermal && std::hypot(other.x_m - me.x_m, other.y_m - me.y_m) >= reach_m) continue;
+      if (smoothed_climb_rate_mps_[upper] >= nominal_mps - 0.3) continue;  // it keeps ahead
+      commands_[lower].vertical = VerticalMode::held_climb;
+      autopilots_[lower].climb_held(time_s(), me.z_m);
+      if (!held_[lower]) {
+        log_.table("climb_held").append({time_s(), static_cast<double>(lower),
+                                         static_cast<double>(upper), me.z_m, above_m});
+      }
+      break;
+    }
+    held_[lower] = commands_[lower].vertical == VerticalMode::held_climb;
+  }
 }
 
 // 6. integrate: the true field comes to t_k, then every glider takes one step in it.
@@ -738,7 +789,9 @@ void Engine::account() {
     const GliderState& before = previous_[i];
     distance_m_[i] += std::hypot(now.x_m - before.x_m, now.y_m - before.y_m);
     climb_rate_mps_[i] = (now.z_m - before.z_m) / dt;
-    if (commands_[i].vertical == VerticalMode::thermal_climb) {
+    smoothed_climb_rate_mps_[i] += std::min(1.0, dt / 5.0) * (climb_rate_mps_[i] - smoothed_climb_rate_mps_[i]);
+    if (commands_[i].vertical == VerticalMode::thermal_climb ||
+        commands_[i].vertical == VerticalMode::held_climb) {
       climbing_s_[i] += dt;
       gained_m_[i] += std::max(0.0, now.z_m - before.z_m);
     }
@@ -900,6 +953,7 @@ void Engine::record_autopilot_events(std::size_t uav, const AutopilotOutput& out
           .append({t, static_cast<double>(uav), thermal, g.z_m, g.z_m - climb_entry_z_m_[uav],
                    stalled ? 1.0 : 0.0});
       if (stalled) thermal_manager_.climb_stalled(e.waypoint.thermal, g.z_m, e.lost);
+
       if (e.centred_m) {
         thermal_manager_.centred(e.waypoint.thermal, t, *e.centred_m,
                                  scenario_.detection.centring_sigma_m);

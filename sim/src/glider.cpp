@@ -20,10 +20,11 @@ GliderRates glider_rates(const GliderParams& params, const GliderState& state,
   rates.x_mps = v * std::cos(state.heading_rad);
   rates.y_mps = v * std::sin(state.heading_rad);
   rates.heading_radps = turn_rate;
-  const bool fixed_climb = vertical == VerticalMode::thermal_climb &&
-                           params.climb_model == ClimbModel::fixed_rate &&
-                           air.thermal_lift_mps > 0.0;
+  const bool climbing = vertical == VerticalMode::thermal_climb || vertical == VerticalMode::held_climb;
+  const bool fixed_climb =
+      climbing && params.climb_model == ClimbModel::fixed_rate && air.thermal_lift_mps > 0.0;
   rates.z_mps = fixed_climb ? params.climb_rate_mps : air.total_mps - params.sink_rate_mps();
+  if (vertical == VerticalMode::held_climb) rates.z_mps = std::min(rates.z_mps, 0.0);
   return rates;
 }
 

@@ -156,6 +156,7 @@ void read_separation(Map m, SeparationParams& p) {
   m.read("vertical_m", p.vertical_m, Bounds::closed(0.0, 1e5));
   m.read("d_safety_m", p.d_safety_m, Bounds::closed(0.0, 1e5));
   m.read("t_visit_s", p.t_visit_s, Bounds::closed(0.0, 1e5));
+  m.read("climb_stack_margin_m", p.climb_stack_margin_m, Bounds::closed(0.0, 1e4));
   m.finish();
 }
 

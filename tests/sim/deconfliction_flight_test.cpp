@@ -11,6 +11,7 @@
 #include "soarsim/sim/autopilot.hpp"
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/glider_integrator.hpp"
+#include "soarsim/sim/scenario.hpp"
 
 namespace soarsim::sim {
 namespace {
@@ -79,6 +80,29 @@ TEST(DeconflictionFlight, MissionsResolveTheirConflictsWithoutLosingSeparation) 
     EXPECT_EQ(r.log.table("separation_loss").rows(), 0u) << seed;
     EXPECT_GT(r.log.table("rrt_resolution").rows(), 0u) << seed;
   }
+}
+
+TEST(DeconflictionFlight, ClimbersAreHeldBelowOneThatStoppedGaining) {
+  // Three low UAVs share one thermal whose top is below the exit altitude they
+  // believe: the first to arrive stops gaining there, and the ones below would
+  // catch it up. They are held level below it instead, and nobody loses separation.
+  const Scenario s = parse_scenario_text("stack.yaml", R"(
+simulation: {seed: 7, duration_limit_s: 1500}
+environment: {width_m: 1400, height_m: 1400}
+uavs: {count: 3, z_m: 280, min_spacing_m: 250}
+pois: {count: 15, seed: 5}
+thermals: {count: 5, seed: 5, radius_m: 80, peak_mps: 3.0, max_altitude_m: [800, 1000]}
+)");
+  const RunResult r = Engine(resolve_scenario(s, {})).run();
+  EXPECT_TRUE(r.summary.mission_complete);
+  EXPECT_GE(r.summary.thermal_climbs, 3);
+  const EventTable& held = r.log.table("climb_held");
+  ASSERT_GT(held.rows(), 0u);
+  for (std::size_t k = 0; k < held.rows(); ++k) {
+    EXPECT_NE(held.at(k, held.column("uav")), held.at(k, held.column("above_uav")));
+    EXPECT_LT(held.at(k, held.column("gap_m")), s.separation.d_safety_m + s.separation.climb_stack_margin_m);
+  }
+  EXPECT_EQ(r.summary.separation_losses, 0);
 }
 
 TEST(DeconflictionFlight, WithoutDeconflictionTheSameMissionLosesSeparation) {

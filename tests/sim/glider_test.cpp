@@ -95,6 +95,24 @@ TEST(GliderModel, FixedRateClimbOnlyInThermalLift) {
               1e-12);
 }
 
+TEST(GliderModel, AHeldClimbGoesNoHigherAndStillSinksWithoutLift) {
+  for (const ClimbModel model : {ClimbModel::fixed_rate, ClimbModel::physical}) {
+    GliderParams p;
+    p.climb_model = model;
+    GliderCommand held;
+    held.vertical = VerticalMode::held_climb;
+    held.bank_rad = p.max_bank_rad;
+    const GliderState s{0.0, 0.0, 300.0, 0.0};
+    EXPECT_EQ(glider_rates(p, s, held, {2.5, 2.5}).z_mps, 0.0);  // lift: level
+    EXPECT_NEAR(glider_rates(p, s, held, {0.5, 0.5}).z_mps,       // weak lift: as in a climb
+                model == ClimbModel::fixed_rate ? 0.0 : 0.5 - p.sink_rate_mps(), 1e-12);
+    EXPECT_NEAR(glider_rates(p, s, held, {0.0, 0.0}).z_mps, -p.sink_rate_mps(), 1e-12);
+    const GliderState end = fly(p, s, held, UniformAir(3.0, true), 0.1, 600);
+    EXPECT_EQ(end.z_m, 300.0);
+    EXPECT_GT(std::hypot(end.x_m, end.y_m), 0.0);  // still circling
+  }
+}
+
 TEST(GliderModel, PhysicalClimbIsAirMinusSink) {
   GliderParams p;
   p.climb_model = ClimbModel::physical;

@@ -117,6 +117,14 @@ class Autopilot {
   /// A maneuver is being flown at t_s.
   bool maneuvering(double t_s) const;
 
+  /// The engine held this climb level at t_s (a UAV close above: see
+  /// Engine::stack_climbers): the stall window starts again, since not gaining
+  /// height here says nothing about the thermal.
+  void climb_held(double t_s, double z_m) {
+    stall_window_start_s_ = t_s;
+    stall_window_start_z_m_ = z_m;
+  }
+
   /// The UAV is out of the mission: the command is frozen from now on.
   void fail() { mode_ = FlightMode::failed; }
 

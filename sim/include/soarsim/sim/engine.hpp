@@ -105,6 +105,7 @@ class Engine {
   void learn();
   void plan();
   void control();
+  void stack_climbers();
   void integrate();
   void account();
   void log_tracks();
@@ -160,6 +161,7 @@ class Engine {
   std::vector<bool> infeasible_;                       ///< the UAV's last plan was infeasible
   planner::GlidePerformance glide_;                    ///< the planners' view of the airframe
   std::vector<planner::Trajectory> maneuver_paths_;    ///< per UAV, the maneuver it flies
+  std::vector<bool> held_;  ///< per UAV, its climb is held level below another (stack_climbers)
   std::vector<bool> in_loss_;                          ///< per pair (i * n + j), losing separation
   std::int64_t conflicts_detected_ = 0;
   std::int64_t rrt_calls_ = 0;
@@ -174,6 +176,7 @@ class Engine {
   std::vector<double> climbing_s_;
   std::vector<double> gained_m_;
   std::vector<double> climb_rate_mps_;
+  std::vector<double> smoothed_climb_rate_mps_;  ///< climb rate low-passed over about 5 s
   std::vector<std::int64_t> pois_visited_;
   std::vector<std::int64_t> last_logged_tick_;
   double min_altitude_m_ = 0.0;

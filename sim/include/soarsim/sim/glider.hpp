@@ -67,6 +67,8 @@ struct GliderRates {
 enum class VerticalMode : std::uint8_t {
   glide,          ///< sink plus the air's vertical velocity
   thermal_climb,  ///< circling in a thermal: see ClimbModel
+  held_climb,     ///< circling in a thermal below another UAV: as thermal_climb, but
+                  ///< no higher (the pilot widens the circle out of the core)
   frozen,         ///< out of the mission (failed or finished): the glider does not move
 };
 

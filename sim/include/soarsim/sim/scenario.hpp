@@ -82,6 +82,12 @@ struct SeparationParams {
   double vertical_m = 25.0;
   double d_safety_m = 25.0;
   double t_visit_s = 5.0;
+  /// Ours: a climber is held level (VerticalMode::held_climb) while a UAV above
+  /// it within horizontal_m + this is less than max(vertical_m, d_safety_m) +
+  /// this higher and not climbing as fast as it would: the Thermal Manager's
+  /// slots assume every climber reaches its exit altitude, and one that stops
+  /// short (a lower top than believed, weaker lift) would be caught from below.
+  double climb_stack_margin_m = 15.0;
 };
 
 enum class PlannerKind : std::uint8_t {

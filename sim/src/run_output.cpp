@@ -26,6 +26,12 @@ void write_meta(h5::Group& root, const Scenario& scenario) {
   meta.attribute("dt_s", scenario.simulation.dt_s);
   meta.attribute("log_period_s", scenario.output.log_period_s);
   meta.attribute("frame", std::string("x east, y north, z up (m); heading from x, counter-clockwise (rad)"));
+  if (scenario.environment.origin) {
+    // Where (0, 0, 0) of the local frame is on the WGS-84 ellipsoid, for exports.
+    meta.attribute("origin_latitude_deg", scenario.environment.origin->latitude_deg);
+    meta.attribute("origin_longitude_deg", scenario.environment.origin->longitude_deg);
+    meta.attribute("origin_altitude_m", scenario.environment.origin->altitude_m);
+  }
 }
 
 void write_tracks(h5::Group& root, const RunLog& log) {
@@ -195,6 +201,36 @@ std::mutex& hdf5_mutex() {
   return m;
 }
 
+namespace {
+
+std::optional<std::string> read_string_attribute(hid_t file, const char* object, const char* name) {
+  const hid_t a = H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) return std::nullopt;
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  char* text = nullptr;
+  std::optional<std::string> out;
+  if (H5Aread(a, type, &text) >= 0 && text != nullptr) {
+    out = std::string(text);
+    H5free_memory(text);
+  }
+  H5Tclose(type);
+  H5Aclose(a);
+  return out;
+}
+
+std::optional<std::uint64_t> read_u64_attribute(hid_t file, const char* object, const char* name) {
+  const hid_t a = H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) return std::nullopt;
+  std::uint64_t v = 0;
+  const bool ok = H5Aread(a, H5T_NATIVE_UINT64, &v) >= 0;
+  H5Aclose(a);
+  return ok ? std::optional<std::uint64_t>(v) : std::nullopt;
+}
+
+}  // namespace
+
 std::optional<RunSummary> read_run_summary(const std::string& path) {
   std::lock_guard<std::mutex> lock(hdf5_mutex());
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
@@ -222,7 +258,11 @@ std::optional<RunSummary> read_run_summary(const std::string& path) {
   number("pois_visited", s.pois_visited);
   number("min_altitude_m", s.min_altitude_m);
   number("wall_s", s.wall_s);
-  number("seed", s.seed);
+  if (const auto seed = read_u64_attribute(f, "/summary", "seed")) {
+    s.seed = *seed;  // all 64 bits: a double would round it
+  } else {
+    ok = false;
+  }
   number("uavs", s.uavs);
   number("uavs_failed", s.uavs_failed);
   number("sim_time_s", s.sim_time_s);
@@ -239,6 +279,21 @@ std::optional<RunSummary> read_run_summary(const std::string& path) {
   H5Fclose(f);
   if (!ok) return std::nullopt;
   return s;
+}
+
+bool run_file_matches(const std::string& path, const RunIdentity& identity) {
+  std::lock_guard<std::mutex> lock(hdf5_mutex());
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (!fs::exists(path)) return false;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return false;
+  const std::optional<std::string> file_version = read_string_attribute(f, "/meta", "soarsim_version");
+  const std::optional<std::string> yaml = read_string_attribute(f, "/meta", "scenario_yaml");
+  const std::optional<std::uint64_t> seed = read_u64_attribute(f, "/meta", "seed");
+  const std::optional<std::uint64_t> uavs = read_u64_attribute(f, "/summary", "uavs");
+  H5Fclose(f);
+  return file_version == std::string(version()) && yaml == identity.scenario_yaml &&
+         seed == identity.seed && uavs == static_cast<std::uint64_t>(identity.uavs);
 }
 
 void write_atomically(const std::string& path,

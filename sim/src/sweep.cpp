@@ -60,8 +60,12 @@ std::vector<SweepRecord> execute_sweep(
     for (std::size_t k = next++; k < mine.size(); k = next++) {
       try {
         const SweepRun& run = *mine[k];
-        // A complete file from an earlier sweep stands; anything else is run again.
-        std::optional<RunSummary> summary = read_run_summary(run.file);
+        // A complete file from an earlier sweep of this same scenario text, seed,
+        // UAV count and soarsim version stands; anything else is run again.
+        std::optional<RunSummary> summary;
+        if (run_file_matches(run.file, {run.seed, run.uavs, parsed.source_text})) {
+          summary = read_run_summary(run.file);
+        }
         if (!summary) summary = run_sweep_run(parsed, run);
         records[k] = SweepRecord{run, *summary};
         std::lock_guard<std::mutex> lock(report);

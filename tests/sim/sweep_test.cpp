@@ -116,6 +116,31 @@ TEST(Sweep, ARerunSkipsFinishedRunsAndRedoesPartialOnes) {
   EXPECT_EQ(again[1].summary.elapsed_s, read_run_summary(plan[1].file)->elapsed_s);
 }
 
+TEST(Sweep, ARerunRedoesFilesFromAnotherScenarioOrSeed) {
+  test::TempDir dir;
+  const Scenario s = parsed();
+  const auto plan = plan_sweep(s, {1}, 2, dir.path().string());
+  execute_sweep(s, plan, 1, 0, 1, nullptr);
+  EXPECT_TRUE(run_file_matches(plan[0].file, {plan[0].seed, 1, s.source_text}));
+  EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed + 1, 1, s.source_text}));
+  EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed, 2, s.source_text}));
+  EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed, 1, s.source_text + "#"}));
+  EXPECT_FALSE(run_file_matches(dir.file("none.h5"), {plan[0].seed, 1, s.source_text}));
+  // The full 64-bit seed survives the file (a double would round most of them).
+  EXPECT_EQ(read_run_summary(plan[0].file)->seed, plan[0].seed);
+
+  // The same folder swept with an edited scenario: every run is redone.
+  std::string text = kSweep;
+  text.replace(text.find("count: 12"), 9, "count: 10");
+  const Scenario edited = parse_scenario_text("sweep_test.yaml", text);
+  const auto redo = plan_sweep(edited, {1}, 2, dir.path().string());
+  const auto records = execute_sweep(edited, redo, 1, 0, 1, nullptr);
+  for (const SweepRecord& r : records) {
+    EXPECT_EQ(r.summary.pois_total, 10);
+    EXPECT_TRUE(run_file_matches(r.run.file, {r.run.seed, 1, edited.source_text}));
+  }
+}
+
 TEST(Sweep, SummaryRefusesAMissingRun) {
   test::TempDir dir;
   const auto plan = plan_sweep(parsed(), {1}, 2, dir.path().string());

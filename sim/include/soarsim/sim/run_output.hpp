@@ -4,6 +4,7 @@
 /// always atomically: a temporary file next to the target, renamed onto it only
 /// once complete, so a failed run never leaves a partial file behind.
 
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -23,6 +24,18 @@ std::mutex& hdf5_mutex();
 /// The /summary of a complete run file, or none if the file is missing, partial
 /// or not a run file (a sweep does not trust it then).
 std::optional<RunSummary> read_run_summary(const std::string& path);
+
+/// What a run file must have been made from for a sweep to reuse it.
+struct RunIdentity {
+  std::uint64_t seed = 0;
+  int uavs = 0;
+  std::string scenario_yaml;  ///< the scenario file's text
+};
+
+/// True if the file at path is a run file written by this soarsim version from
+/// exactly this identity (seed, UAV count, scenario text); false otherwise,
+/// including when it is missing or unreadable.
+bool run_file_matches(const std::string& path, const RunIdentity& identity);
 
 /// Calls write(temporary_path), then renames the temporary file onto path.
 /// Creates path's parent folders. If write throws, the temporary file is removed

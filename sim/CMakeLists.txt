@@ -9,6 +9,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/glider_integrator.cpp
     src/hdf5_file.cpp
     src/run_log.cpp
+    src/run_digest.cpp
     src/run_output.cpp
     src/scenario.cpp
     src/scenario_error.cpp
@@ -22,6 +23,7 @@ add_executable(soarsim
   app/main.cpp
   app/bench_detect_command.cpp
   app/bench_rrt_command.cpp
+  app/digest_command.cpp
   app/field_command.cpp
   app/resolve_command.cpp
   app/run_command.cpp

@@ -54,6 +54,7 @@ soarsim_add_test(NAME sim_tests
     sim/engine_test.cpp
     sim/run_output_test.cpp
     sim/sweep_test.cpp
+    sim/golden_test.cpp
     sim/cli_test.cpp
     support/temp_dir.cpp
   LIBS soarsim::sim hdf5::hdf5)

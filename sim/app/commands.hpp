@@ -18,6 +18,7 @@ Command add_bench_detect_command(CLI::App& app);
 Command add_resolve_command(CLI::App& app);
 Command add_bench_rrt_command(CLI::App& app);
 Command add_make_rrt_cases_command(CLI::App& app);
+Command add_digest_command(CLI::App& app);
 
 /// Exit statuses.
 inline constexpr int kExitOk = 0;

@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   add(&app::add_bench_detect_command);
   add(&app::add_bench_rrt_command);
   add(&app::add_make_rrt_cases_command);
+  add(&app::add_digest_command);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,227 @@
+#include "soarsim/sim/run_digest.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "hdf5_file.hpp"
+#include "soarsim/sim/run_output.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+using h5::Handle;
+
+/// FNV-1a, 64 bits: small, portable and stable across platforms and versions.
+class Fnv1a {
+ public:
+  void bytes(const void* data, std::size_t size) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) {
+      hash_ ^= p[i];
+      hash_ *= 0x100000001b3ULL;
+    }
+  }
+  void text(const std::string& s) {
+    const std::uint64_t n = s.size();
+    bytes(&n, sizeof n);
+    bytes(s.data(), s.size());
+  }
+  void number(std::uint64_t v) { bytes(&v, sizeof v); }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+};
+
+bool excluded_attribute(const std::string& object, const std::string& name) {
+  if (object == "/meta" && name == "scenario_file") return true;  // where it was, not what it did
+  if (object != "/summary") return false;
+  const auto& keys = wall_clock_summary_keys();
+  return std::find(keys.begin(), keys.end(), name) != keys.end();
+}
+
+std::string member_name(hid_t type, unsigned i) {
+  char* raw = H5Tget_member_name(type, i);
+  std::string name = raw != nullptr ? raw : "";
+  H5free_memory(raw);
+  return name;
+}
+
+/// Values of a dataset or attribute of `file_type`, read through `reader`
+/// (H5Dread or H5Aread bound to the object), into the hash.
+template <typename Read>
+void hash_values(Fnv1a& h, hid_t file_type, hsize_t points, const Read& read) {
+  const H5T_class_t cls = H5Tget_class(file_type);
+  h.number(static_cast<std::uint64_t>(cls));
+  if (cls == H5T_STRING && H5Tis_variable_str(file_type) > 0) {
+    const Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
+    H5Tset_size(type.id(), H5T_VARIABLE);
+    H5Tset_cset(type.id(), H5Tget_cset(file_type));
+    std::vector<char*> text(points, nullptr);
+    if (read(type.id(), text.data()) < 0) throw std::runtime_error("HDF5: reading a string failed");
+    for (char* t : text) {
+      h.text(t != nullptr ? t : "");
+      H5free_memory(t);
+    }
+    return;
+  }
+  if (cls == H5T_COMPOUND) {
+    // Member by member, by name, so wall-clock columns can be left out.
+    const int members = H5Tget_nmembers(file_type);
+    for (int i = 0; i < members; ++i) {
+      const std::string name = member_name(file_type, static_cast<unsigned>(i));
+      if (name == "wall_us") continue;
+      const Handle member(H5Tget_member_type(file_type, static_cast<unsigned>(i)), H5Tclose,
+                          "H5Tget_member_type");
+      const Handle native(H5Tget_native_type(member.id(), H5T_DIR_ASCEND), H5Tclose,
+                          "H5Tget_native_type");
+      const std::size_t size = H5Tget_size(native.id());
+      const Handle one(H5Tcreate(H5T_COMPOUND, size), H5Tclose, "H5Tcreate");
+      if (H5Tinsert(one.id(), name.c_str(), 0, native.id()) < 0) {
+        throw std::runtime_error("HDF5: H5Tinsert failed");
+      }
+      std::vector<unsigned char> buffer(points * size);
+      if (points > 0 && read(one.id(), buffer.data()) < 0) {
+        throw std::runtime_error("HDF5: reading column " + name + " failed");
+      }
+      h.text(name);
+      h.bytes(buffer.data(), buffer.size());
+    }
+    return;
+  }
+  const Handle native(H5Tget_native_type(file_type, H5T_DIR_ASCEND), H5Tclose, "H5Tget_native_type");
+  std::vector<unsigned char> buffer(points * H5Tget_size(native.id()));
+  if (points > 0 && read(native.id(), buffer.data()) < 0) {
+    throw std::runtime_error("HDF5: reading values failed");
+  }
+  h.bytes(buffer.data(), buffer.size());
+}
+
+hsize_t hash_shape(Fnv1a& h, hid_t space) {
+  const int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  h.number(static_cast<std::uint64_t>(rank));
+  hsize_t points = 1;
+  for (const hsize_t d : dims) {
+    h.number(d);
+    points *= d;
+  }
+  return points;
+}
+
+struct Visit {
+  std::string object;
+  std::vector<DigestEntry>* out;
+};
+
+herr_t hash_attribute(hid_t location, const char* name, const H5A_info_t*, void* data) {
+  auto& visit = *static_cast<Visit*>(data);
+  if (excluded_attribute(visit.object, name)) return 0;
+  const Handle a(H5Aopen(location, name, H5P_DEFAULT), H5Aclose, "H5Aopen");
+  const Handle type(H5Aget_type(a.id()), H5Tclose, "H5Aget_type");
+  const Handle space(H5Aget_space(a.id()), H5Sclose, "H5Aget_space");
+  const std::string path = visit.object + "@" + name;
+  Fnv1a h;
+  h.text(path);
+  const hsize_t points = hash_shape(h, space.id());
+  hash_values(h, type.id(), points, [&](hid_t mem, void* buf) { return H5Aread(a.id(), mem, buf); });
+  visit.out->push_back({path, h.value()});
+  return 0;
+}
+
+void hash_attributes(hid_t object, const std::string& path, std::vector<DigestEntry>& out) {
+  Visit visit{path, &out};
+  hsize_t index = 0;
+  if (H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &index, hash_attribute, &visit) < 0) {
+    throw std::runtime_error("HDF5: reading the attributes of " + path + " failed");
+  }
+}
+
+void hash_dataset(hid_t set, const std::string& path, std::vector<DigestEntry>& out) {
+  const Handle type(H5Dget_type(set), H5Tclose, "H5Dget_type");
+  const Handle space(H5Dget_space(set), H5Sclose, "H5Dget_space");
+  Fnv1a h;
+  h.text(path);
+  const hsize_t points = hash_shape(h, space.id());
+  hash_values(h, type.id(), points,
+              [&](hid_t mem, void* buf) { return H5Dread(set, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); });
+  out.push_back({path, h.value()});
+  hash_attributes(set, path, out);
+}
+
+void visit_group(hid_t group, const std::string& path, std::vector<DigestEntry>& out) {
+  hash_attributes(group, path.empty() ? "/" : path, out);
+  H5G_info_t info;
+  if (H5Gget_info(group, &info) < 0) throw std::runtime_error("HDF5: H5Gget_info failed");
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    const ssize_t length =
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (length < 0) throw std::runtime_error("HDF5: H5Lget_name_by_idx failed");
+    std::string name(static_cast<std::size_t>(length) + 1, '\0');
+    H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(),
+                       H5P_DEFAULT);
+    name.resize(static_cast<std::size_t>(length));
+    const std::string child = path + "/" + name;
+    if (child == "/profile") continue;  // wall-clock stage times
+    const Handle object(H5Oopen(group, name.c_str(), H5P_DEFAULT), H5Oclose, "H5Oopen");
+    switch (H5Iget_type(object.id())) {
+      case H5I_GROUP: visit_group(object.id(), child, out); break;
+      case H5I_DATASET: hash_dataset(object.id(), child, out); break;
+      default: break;  // named datatypes: none in our files
+    }
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& wall_clock_summary_keys() {
+  static const std::vector<std::string> keys = {"wall_s", "planner_median_us", "planner_p99_us"};
+  return keys;
+}
+
+std::vector<DigestEntry> digest_run_file(const std::string& path) {
+  std::lock_guard<std::mutex> lock(hdf5_mutex());
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t raw = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (raw < 0) throw std::runtime_error(path + ": not a readable HDF5 file");
+  const Handle file(raw, H5Fclose, "H5Fopen");
+  const Handle root(H5Gopen2(file.id(), "/", H5P_DEFAULT), H5Gclose, "H5Gopen2");
+  std::vector<DigestEntry> out;
+  visit_group(root.id(), "", out);
+  return out;
+}
+
+std::string to_text(const std::vector<DigestEntry>& digest) {
+  std::string text;
+  for (const DigestEntry& e : digest) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(e.hash));
+    text += e.path + " " + hex + "\n";
+  }
+  return text;
+}
+
+std::vector<DigestEntry> parse_digest(const std::string& text) {
+  std::vector<DigestEntry> out;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::size_t space = line.rfind(' ');
+    if (space == std::string::npos || line.size() - space - 1 != 16) {
+      throw std::runtime_error("digest line " + std::to_string(number) + ": expected PATH HASH");
+    }
+    out.push_back({line.substr(0, space), std::stoull(line.substr(space + 1), nullptr, 16)});
+  }
+  return out;
+}
+
+}  // namespace soarsim::sim

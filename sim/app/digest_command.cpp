@@ -23,7 +23,13 @@ int digest(const DigestOptions& o) {
     print_error(o.file + ": no such file");
     return kExitBadInput;
   }
-  const std::vector<sim::DigestEntry> mine = sim::digest_run_file(o.file);
+  std::vector<sim::DigestEntry> mine;
+  try {
+    mine = sim::digest_run_file(o.file);
+  } catch (const std::exception& e) {
+    print_error(e.what());  // not an HDF5 file, or not a readable one: bad input
+    return kExitBadInput;
+  }
   if (o.against.empty()) {
     std::cout << sim::to_text(mine);
     return kExitOk;

@@ -186,6 +186,34 @@ TEST(Cli, ResolveBadCaseExitsTwoNamingTheKey) {
   EXPECT_NE(s.err.find("planner.strategy: unknown value"), std::string::npos) << s.err;
 }
 
+TEST(Cli, DigestComparesARunWithASavedDigest) {
+  TempDir dir;
+  dir.write("s.yaml", "simulation: {duration_limit_s: 120}\nuavs: {count: 2}\npois: {count: 3}\n");
+  ASSERT_EQ(run_command(exe() + " run s.yaml --out a.h5", dir.path()).status, 0);
+  ASSERT_EQ(run_command(exe() + " run s.yaml --out b.h5", dir.path()).status, 0);
+  ASSERT_EQ(run_command(exe() + " run s.yaml --seed 2 --out c.h5", dir.path()).status, 0);
+  const auto d = run_command(exe() + " digest a.h5", dir.path());
+  ASSERT_EQ(d.status, 0);
+  EXPECT_TRUE(std::regex_search(d.out, std::regex("^/uavs/0/z_m [0-9a-f]{16}$", std::regex::multiline)))
+      << d.out;
+  dir.write("a.digest", d.out);
+  // The same scenario and seed again: the same digest, though wall times differ.
+  const auto same = run_command(exe() + " digest b.h5 --against a.digest", dir.path());
+  EXPECT_EQ(same.status, 0) << same.out;
+  // Another seed: exit 1, naming what changed.
+  const auto other = run_command(exe() + " digest c.h5 --against a.digest", dir.path());
+  EXPECT_EQ(other.status, 1);
+  EXPECT_NE(other.out.find("changed  /uavs/0/x_m"), std::string::npos) << other.out;
+  // Bad input: exit 2 with one error line.
+  const auto missing = run_command(exe() + " digest nothing.h5", dir.path());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err.rfind("soarsim: error: nothing.h5", 0), 0u) << missing.err;
+  dir.write("text.h5", "not HDF5\n");
+  EXPECT_EQ(run_command(exe() + " digest text.h5", dir.path()).status, 2);
+  dir.write("bad.digest", "not a digest\n");
+  EXPECT_EQ(run_command(exe() + " digest a.h5 --against bad.digest", dir.path()).status, 2);
+}
+
 TEST(Cli, ARuntimeFailureExitsOneAndWritesNothing) {
   TempDir dir;
   dir.write("s.yaml", "uavs: {count: 1, z_m: 900}\npois: {count: 2}\n");

@@ -11,8 +11,8 @@ environment:
   cell_size_m: 10        # Table I
 uavs:
   count: 1
-  z_m: 1000              # not given: the tour needs about 900 m of height; a climb or
-                         # two make up the rest, as in the paper's Fig. 7
+  z_m: 1000              # not given: the 50-PoI tour (about 12 km) needs more than the
+                         # 920 m above the floor, so the UAV must climb, as in Fig. 7
   airspeed_mps: 13.89    # Table I
   descent_angle_rad: 0.08
   climb_rate_mps: 1.9

@@ -3,16 +3,21 @@
 # apt-get), or prints the one apt-get line to run; then configures build/ if it
 # is not configured yet and builds it.
 #
-#   scripts/setup.sh [--build-dir DIR] [--cmake-option -DX=Y ...]
+#   scripts/setup.sh [--build-dir DIR] [--cmake-option -DX=Y ...] [--results]
+#
+# --results also installs what scripts/results.py needs (Debian's Python 3 with
+# h5py, NumPy and Matplotlib).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="$root/build"
 cmake_options=()
+want_results=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --build-dir) build_dir="$2"; shift 2 ;;
     --cmake-option) cmake_options+=("$2"); shift 2 ;;
+    --results) want_results=1; shift ;;
     *) echo "setup.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -24,7 +29,11 @@ packages=(
   libeigen3-dev libsundials-dev libhdf5-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libopenmpi-dev openmpi-bin hdf5-tools
 )
+if [[ $want_results -eq 1 ]]; then
+  packages+=(python3 python3-h5py python3-numpy python3-matplotlib)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

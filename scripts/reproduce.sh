@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Reproduces everything checked in under results/ from the paper's scenarios
+# (paper section VI): Tables II and III, Figures 6 to 8 and the La Cartuja KML.
+#
+#   scripts/reproduce.sh [--jobs J]
+#
+# Runs and sweep files go under results/runs/ and results/sweeps/ (not checked
+# in); the tables, figures and KML are written into results/ and
+# results/REPRODUCE.md records the command and how long it took.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=$(nproc)
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --jobs) jobs="$2"; shift 2 ;;
+    *) echo "reproduce.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+"$root/scripts/setup.sh" --results
+cd "$root"
+start=$(date +%s.%N)
+soarsim=./build/soarsim
+py=(/usr/bin/python3 scripts/results.py)
+runs=results/runs
+sweep=results/sweeps/table3
+mkdir -p "$runs"
+
+step() { echo "== $*" >&2; }
+
+step "single UAV (Table II, Figs. 6 and 7)"
+"$soarsim" run scenarios/paper_single_uav.yaml --out "$runs/paper_single_uav.h5"
+"$soarsim" field scenarios/paper_single_uav.yaml --time 600 --out "$runs/paper_single_uav_field_t600.h5"
+"${py[@]}" table2 "$runs/paper_single_uav.h5" results/table2.md
+"${py[@]}" trajectory "$runs/paper_single_uav.h5" "$runs/paper_single_uav_field_t600.h5" \
+  results/fig6_single_uav.png --title "One UAV, wind map at t = 600 s (cf. Fig. 6)"
+"${py[@]}" profile "$runs/paper_single_uav.h5" results/fig7_vertical_profile.png
+
+step "Table III sweep (1 to 5 UAVs, ten runs each; Fig. 8)"
+rm -rf "$sweep"  # a clean sweep, so the measured wall time is the whole sweep's
+sweep_start=$(date +%s.%N)
+"$soarsim" sweep scenarios/paper_table3.yaml --jobs "$jobs" --out "$sweep"
+sweep_s=$(awk -v a="$sweep_start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
+"${py[@]}" table3 "$sweep" results/table3.md
+cp "$sweep/summary.csv" results/table3_runs.csv.tmp && mv results/table3_runs.csv.tmp results/table3_runs.csv
+"$soarsim" field scenarios/paper_table3.yaml --time 450 --out "$runs/paper_table3_field_t450.h5"
+"${py[@]}" trajectory "$sweep/uavs3_run0000.h5" "$runs/paper_table3_field_t450.h5" \
+  results/fig8_three_uavs.png --title "Three UAVs (run 0), wind map at t = 450 s (cf. Fig. 8)"
+
+step "La Cartuja (two UAVs; KML)"
+"$soarsim" run scenarios/la_cartuja.yaml --out "$runs/la_cartuja.h5"
+"${py[@]}" kml "$runs/la_cartuja.h5" results/la_cartuja.kml
+
+total_s=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
+cat > results/REPRODUCE.md.tmp <<MD
+# How results/ was made
+
+    scripts/reproduce.sh
+
+Last run $(date -u +%Y-%m-%d) at commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+on $(nproc) cores: $(printf '%.1f' "$total_s") s in all (build excluded), of which the
+Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s wall.
+
+| file | what | from |
+|---|---|---|
+| table2.md | detection and identification times (paper Table II) | results/runs/paper_single_uav.h5 |
+| fig6_single_uav.png | single-UAV trajectory over the wind map at t = 600 s (Fig. 6) | same run, \`soarsim field --time 600\` |
+| fig7_vertical_profile.png | altitude over time, detections and identifications (Fig. 7) | same run |
+| table3.md | mission time and thermals detected per UAV count (Table III) | results/sweeps/table3/ |
+| table3_runs.csv | every run of that sweep (its summary.csv) | same sweep |
+| fig8_three_uavs.png | three-UAV trajectories, run 0 (Fig. 8) | results/sweeps/table3/uavs3_run0000.h5 |
+| la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
+
+Every number comes from seeded runs: the same commit gives the same tables and
+figures, byte for byte except the wall_s column of table3_runs.csv.
+MD
+mv results/REPRODUCE.md.tmp results/REPRODUCE.md
+step "done in $(printf '%.1f' "$total_s") s"

@@ -71,7 +71,8 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
 
 Every number comes from seeded runs: the same commit gives the same tables and
-figures, byte for byte except the wall_s column of table3_runs.csv.
+figures, byte for byte, except the wall_s column of table3_runs.csv and the
+times above.
 MD
 mv results/REPRODUCE.md.tmp results/REPRODUCE.md
 step "done in $(printf '%.1f' "$total_s") s"

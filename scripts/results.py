@@ -159,7 +159,6 @@ def read_sweep(folder):
 def table3(folder, out_path):
     rows = read_sweep(folder)
     counts = sorted({int(r["uavs"]) for r in rows})
-    wall = sum(float(r["wall_s"]) for r in rows)
     lines = [
         "# Table III: missions with 1 to %d cooperative UAVs" % counts[-1],
         "",
@@ -202,9 +201,10 @@ def table3(folder, out_path):
         "",
         "Across all %d runs: %d losses of separation, %d missions not complete (a UAV "
         "below its minimum altitude fails its mission), lowest altitude reached %.1f m. "
-        "More UAVs, shorter missions: %s. The runs' own wall times add up to %.1f s." % (
+        "More UAVs, shorter missions: %s. (Wall times are in the sweep's summary.csv; "
+        "this table holds only seeded results, so it is the same on every rerun.)" % (
             len(rows), total_losses, incomplete, lowest,
-            "yes, at every step" if trend else "NO", wall),
+            "yes, at every step" if trend else "NO"),
     ]
     if ratios:
         team = [ratios[n] for n in counts if n > 1 and n in ratios]

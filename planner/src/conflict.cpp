@@ -117,8 +117,26 @@ PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
 std::vector<Conflict> find_conflicts(std::span<const PredictedPath> paths,
                                      const SeparationMinima& minima, double thermal_vertical_m) {
   std::vector<Conflict> out;
+  // Each path's bounding box: two paths whose boxes are further apart than the
+  // minima cannot conflict (exact, and most pairs of a large team are).
+  struct Box {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  };
+  std::vector<Box> boxes(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (const TimedState& s : paths[i].samples) {
+      boxes[i].lo = boxes[i].lo.cwiseMin(s.position_m);
+      boxes[i].hi = boxes[i].hi.cwiseMax(s.position_m);
+    }
+  }
+  const Vec3 reach(minima.horizontal_m, minima.horizontal_m, std::max(minima.vertical_m, thermal_vertical_m));
+  const auto apart = [&](const Box& a, const Box& b) {
+    return ((a.lo - b.hi).array() >= reach.array()).any() || ((b.lo - a.hi).array() >= reach.array()).any();
+  };
   for (std::size_t i = 0; i < paths.size(); ++i) {
     for (std::size_t j = i + 1; j < paths.size(); ++j) {
+      if (apart(boxes[i], boxes[j])) continue;
       const Trajectory& a = paths[i].samples;
       const Trajectory& b = paths[j].samples;
       const std::size_t n = std::min(a.size(), b.size());

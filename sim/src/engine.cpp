@@ -437,7 +437,7 @@ planner::PredictedPath Engine::predicted_path(std::size_t uav, double horizon_s)
 // Conflicts ahead: groups of UAVs in conflict get maneuvers (paper §V).
 void Engine::resolve_conflicts() {
   const DeconflictionConfig& cfg = scenario_.deconfliction;
-  if (!cfg.enabled) return;
+  if (!cfg.enabled || std::count(failed_.begin(), failed_.end(), false) < 2) return;  // nobody to meet
   const double t = time_s();
   std::vector<planner::PredictedPath> paths;
   std::vector<std::size_t> index;  // paths[k] is UAV index[k]

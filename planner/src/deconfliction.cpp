@@ -675,12 +675,20 @@ DeconflictionResult deconflict(const DeconflictionProblem& p, const Deconflictio
                            ManeuverSegment{std::max(0.0, hold_s - turn_s), 0.0}},
                           true});
   }
-  const auto rate_at = [](const std::vector<ManeuverSegment>& segments, double t) {
-    for (const ManeuverSegment& m : segments) {
-      if (t < m.duration_s - 1e-9) return m.turn_rate_radps;
-      t -= m.duration_s;
+  // Flies segments from t for dt, splitting the step where a segment ends, so the
+  // path checked is the one the autopilot will fly.
+  const auto fly = [&](TimedState s, const std::vector<ManeuverSegment>& segments, double t, double dt) {
+    while (dt > 1e-12) {
+      double start = 0.0;
+      std::size_t k = 0;
+      while (k < segments.size() && t >= start + segments[k].duration_s - 1e-9) start += segments[k++].duration_s;
+      const double rate = k < segments.size() ? segments[k].turn_rate_radps : segments.back().turn_rate_radps;
+      const double h = k < segments.size() ? std::min(dt, start + segments[k].duration_s - t) : dt;
+      s = advance(s, rate, h, p);
+      t += h;
+      dt -= h;
     }
-    return segments.back().turn_rate_radps;
+    return s;
   };
   for (std::size_t h = n; h-- > 0;) {
     for (const Candidate& c : candidates) {
@@ -696,13 +704,14 @@ DeconflictionResult deconflict(const DeconflictionProblem& p, const Deconflictio
             agents[a].t_s += params.check_step_s;
             continue;
           }
-          double rate = rate_at(c.segments, t);
-          if (a != h) {
+          if (a == h) {
+            agents[a] = fly(agents[a], c.segments, t, params.check_step_s);
+          } else {
             const Vec2 to = p.uavs[a].goal_m - horizontal(agents[a].position_m);
-            rate = std::clamp(wrap_pi(std::atan2(to.y(), to.x()) - agents[a].heading_rad) / 0.5,
-                              -p.max_turn_rate_radps, p.max_turn_rate_radps);
+            const double rate = std::clamp(wrap_pi(std::atan2(to.y(), to.x()) - agents[a].heading_rad) / 0.5,
+                                           -p.max_turn_rate_radps, p.max_turn_rate_radps);
+            agents[a] = advance(agents[a], rate, params.check_step_s, p);
           }
-          agents[a] = advance(agents[a], rate, params.check_step_s, p);
           tr[a].push_back(agents[a]);
           if (a != h &&
               (horizontal(agents[a].position_m) - p.uavs[a].goal_m).norm() <= p.goal_radius_m) {

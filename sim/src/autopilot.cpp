@@ -127,6 +127,7 @@ bool Autopilot::maneuvering(double t_s) const { return t_s < maneuver_end_s_ - 1
 
 void Autopilot::start_climb(const GliderState& state, double t_s) {
   mode_ = FlightMode::climb;
+  held_ = false;
   orbit_direction_ = 1.0;
   climb_entry_s_ = t_s;
   climb_entry_z_m_ = state.z_m;
@@ -325,6 +326,27 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
           mode_ = FlightMode::glide;
           ++active_;
           continue;
+        }
+        if (held_) {
+          // Held level below another UAV (Engine::stack_climbers): circle on where
+          // we were, and learn nothing about the lift from a climb we are not making.
+          stall_window_start_s_ = t_s;
+          stall_window_start_z_m_ = state.z_m;
+          if (searching_) {
+            search_start_s_ += step_s;  // the search's clock stops while held
+            lift_since_s_ = -1.0;
+          } else {
+            centring_offset_ += step_s * centring_drift_mps_;
+          }
+          const double radius =
+              searching_ ? std::min(params_.search_radius_m,
+                                    params_.orbit_radius_m +
+                                        params_.search_growth_mps * (t_s - search_start_s_))
+                         : params_.orbit_radius_m;
+          out.command.bank_rad =
+              bank_for_turn_rate(orbit_turn_rate(state, target + centring_offset_, radius));
+          out.command.vertical = VerticalMode::thermal_climb;
+          return out;
         }
         // Search until lift is felt; then circle where it was felt, and centre.
         if (searching_) {

@@ -745,6 +745,7 @@ void Engine::stack_climbers() {
   for (std::size_t lower = 0; lower < gliders_.size(); ++lower) {
     if (failed_[lower] || commands_[lower].vertical != VerticalMode::thermal_climb) {
       held_[lower] = false;
+      autopilots_[lower].hold_climb(false);
       continue;
     }
     const GliderState& me = gliders_[lower];
@@ -752,7 +753,8 @@ void Engine::stack_climbers() {
       if (upper == lower || failed_[upper]) continue;
       const GliderState& other = gliders_[upper];
       const double above_m = other.z_m - me.z_m;
-      if (above_m < 0.0 || above_m >= gap_m) continue;
+      // At one altitude exactly, the higher index counts as above (one of two is held).
+      if (above_m < 0.0 || (above_m == 0.0 && upper < lower) || above_m >= gap_m) continue;
       // Two circling in one thermal come close every orbit: no horizontal test.
       const std::optional<ClimbState> mine = autopilots_[lower].climb_state();
       const std::optional<ClimbState> theirs = autopilots_[upper].climb_state();
@@ -760,7 +762,6 @@ void Engine::stack_climbers() {
       if (!same_thermal && std::hypot(other.x_m - me.x_m, other.y_m - me.y_m) >= reach_m) continue;
       if (smoothed_climb_rate_mps_[upper] >= nominal_mps - 0.3) continue;  // it keeps ahead
       commands_[lower].vertical = VerticalMode::held_climb;
-      autopilots_[lower].climb_held(time_s(), me.z_m);
       if (!held_[lower]) {
         log_.table("climb_held").append({time_s(), static_cast<double>(lower),
                                          static_cast<double>(upper), me.z_m, above_m});
@@ -768,6 +769,7 @@ void Engine::stack_climbers() {
       break;
     }
     held_[lower] = commands_[lower].vertical == VerticalMode::held_climb;
+    autopilots_[lower].hold_climb(held_[lower]);
   }
 }
 

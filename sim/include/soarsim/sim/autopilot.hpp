@@ -117,13 +117,10 @@ class Autopilot {
   /// A maneuver is being flown at t_s.
   bool maneuvering(double t_s) const;
 
-  /// The engine held this climb level at t_s (a UAV close above: see
-  /// Engine::stack_climbers): the stall window starts again, since not gaining
-  /// height here says nothing about the thermal.
-  void climb_held(double t_s, double z_m) {
-    stall_window_start_s_ = t_s;
-    stall_window_start_z_m_ = z_m;
-  }
+  /// The engine holds this climb level (a UAV close above: Engine::stack_climbers)
+  /// or releases it. While held the autopilot circles on and learns nothing from
+  /// its altitude: the stall window and any search for lift wait.
+  void hold_climb(bool held) { held_ = held && climb_state().has_value(); }
 
   /// The UAV is out of the mission: the command is frozen from now on.
   void fail() { mode_ = FlightMode::failed; }
@@ -181,6 +178,7 @@ class Autopilot {
   double climb_entry_s_ = 0.0;
   double climb_entry_z_m_ = 0.0;
   double stall_window_start_s_ = 0.0;
+  bool held_ = false;  ///< hold_climb(true): see there
   double stall_window_start_z_m_ = 0.0;
 };
 

@@ -19,8 +19,8 @@ struct DigestOptions {
 };
 
 int digest(const DigestOptions& o) {
-  if (!std::filesystem::exists(o.file)) {
-    print_error(o.file + ": no such file");
+  if (!std::filesystem::is_regular_file(o.file)) {
+    print_error(o.file + ": no such file (or not a file)");
     return kExitBadInput;
   }
   std::vector<sim::DigestEntry> mine;
@@ -35,7 +35,7 @@ int digest(const DigestOptions& o) {
     return kExitOk;
   }
   std::ifstream in(o.against);
-  if (!in) {
+  if (!std::filesystem::is_regular_file(o.against) || !in) {
     print_error(o.against + ": cannot read");
     return kExitBadInput;
   }

@@ -3,6 +3,8 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cctype>
+#include <exception>
 #include <cstdio>
 #include <mutex>
 #include <sstream>
@@ -39,7 +41,8 @@ class Fnv1a {
 };
 
 bool excluded_attribute(const std::string& object, const std::string& name) {
-  if (object == "/meta" && name == "scenario_file") return true;  // where it was, not what it did
+  // Where the scenario was read from and which build ran it, not what it did.
+  if (object == "/meta" && (name == "scenario_file" || name == "soarsim_build")) return true;
   if (object != "/summary") return false;
   const auto& keys = wall_clock_summary_keys();
   return std::find(keys.begin(), keys.end(), name) != keys.end();
@@ -118,11 +121,24 @@ hsize_t hash_shape(Fnv1a& h, hid_t space) {
 struct Visit {
   std::string object;
   std::vector<DigestEntry>* out;
+  std::exception_ptr error;  ///< thrown in the callback: never through HDF5's C frames
 };
 
-herr_t hash_attribute(hid_t location, const char* name, const H5A_info_t*, void* data) {
+void hash_attribute(Visit& visit, hid_t location, const char* name);
+
+herr_t on_attribute(hid_t location, const char* name, const H5A_info_t*, void* data) {
   auto& visit = *static_cast<Visit*>(data);
-  if (excluded_attribute(visit.object, name)) return 0;
+  try {
+    hash_attribute(visit, location, name);
+    return 0;
+  } catch (...) {
+    visit.error = std::current_exception();
+    return -1;  // stops the iteration
+  }
+}
+
+void hash_attribute(Visit& visit, hid_t location, const char* name) {
+  if (excluded_attribute(visit.object, name)) return;
   const Handle a(H5Aopen(location, name, H5P_DEFAULT), H5Aclose, "H5Aopen");
   const Handle type(H5Aget_type(a.id()), H5Tclose, "H5Aget_type");
   const Handle space(H5Aget_space(a.id()), H5Sclose, "H5Aget_space");
@@ -132,15 +148,14 @@ herr_t hash_attribute(hid_t location, const char* name, const H5A_info_t*, void*
   const hsize_t points = hash_shape(h, space.id());
   hash_values(h, type.id(), points, [&](hid_t mem, void* buf) { return H5Aread(a.id(), mem, buf); });
   visit.out->push_back({path, h.value()});
-  return 0;
 }
 
 void hash_attributes(hid_t object, const std::string& path, std::vector<DigestEntry>& out) {
-  Visit visit{path, &out};
+  Visit visit{path, &out, nullptr};
   hsize_t index = 0;
-  if (H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &index, hash_attribute, &visit) < 0) {
-    throw std::runtime_error("HDF5: reading the attributes of " + path + " failed");
-  }
+  const herr_t status = H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &index, on_attribute, &visit);
+  if (visit.error) std::rethrow_exception(visit.error);
+  if (status < 0) throw std::runtime_error("HDF5: reading the attributes of " + path + " failed");
 }
 
 void hash_dataset(hid_t set, const std::string& path, std::vector<DigestEntry>& out) {
@@ -216,10 +231,13 @@ std::vector<DigestEntry> parse_digest(const std::string& text) {
     ++number;
     if (line.empty()) continue;
     const std::size_t space = line.rfind(' ');
-    if (space == std::string::npos || line.size() - space - 1 != 16) {
-      throw std::runtime_error("digest line " + std::to_string(number) + ": expected PATH HASH");
+    const std::string hex = space == std::string::npos ? std::string() : line.substr(space + 1);
+    if (space == 0 || hex.size() != 16 ||
+        !std::all_of(hex.begin(), hex.end(), [](unsigned char c) { return std::isxdigit(c) != 0; })) {
+      throw std::runtime_error("digest line " + std::to_string(number) +
+                               ": expected PATH and a hash of 16 hex digits");
     }
-    out.push_back({line.substr(0, space), std::stoull(line.substr(space + 1), nullptr, 16)});
+    out.push_back({line.substr(0, space), std::stoull(hex, nullptr, 16)});
   }
   return out;
 }

@@ -59,7 +59,8 @@ TEST(Golden, ShortMissionMatchesItsGoldenFiles) {
   const Output out = run(kGolden + "short_mission.yaml");
   const std::string summary_path = kGolden + "short_mission.summary.json";
   const std::string digest_path = kGolden + "short_mission.digest";
-  if (std::getenv("SOARSIM_UPDATE_GOLDEN") != nullptr) {
+  const char* update = std::getenv("SOARSIM_UPDATE_GOLDEN");
+  if (update != nullptr && std::string(update) == "1") {
     write(summary_path, deterministic(out.summary).dump(2) + "\n");
     write(digest_path, to_text(out.digest));
     std::cout << "golden files written: " << summary_path << ", " << digest_path << "\n";
@@ -131,6 +132,9 @@ TEST(RunDigest, RoundTripsThroughText) {
   const std::vector<DigestEntry> d = {{"/a", 0x0123456789abcdefULL}, {"/b c@d", 42}};
   EXPECT_EQ(parse_digest(to_text(d)), d);
   EXPECT_THROW(parse_digest("/a 12\n"), std::runtime_error);
+  EXPECT_THROW(parse_digest("/a 00000000000000zz\n"), std::runtime_error);
+  EXPECT_THROW(parse_digest("/a -000000000000001\n"), std::runtime_error);
+  EXPECT_THROW(parse_digest(" 0123456789abcdef\n"), std::runtime_error);
 }
 
 }  // namespace

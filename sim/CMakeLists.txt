@@ -19,6 +19,18 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
   PUBLIC_DEPS soarsim::planner soarsim::thermals_truth soarsim::common nlohmann_json::nlohmann_json
   PRIVATE_DEPS SUNDIALS::arkode SUNDIALS::nvecserial yaml-cpp hdf5::hdf5 Threads::Threads)
 
+# The build's identity (git commit, and a hash of uncommitted changes) for run
+# files' /meta soarsim_build, refreshed at every build.
+set(SOARSIM_BUILD_ID_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/soarsim_build_id.hpp)
+add_custom_target(soarsim_build_id
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${SOARSIM_BUILD_ID_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/SoarsimBuildId.cmake
+  BYPRODUCTS ${SOARSIM_BUILD_ID_HEADER}
+  COMMENT "soarsim build id"
+  VERBATIM)
+add_dependencies(soarsim_sim soarsim_build_id)
+target_include_directories(soarsim_sim PRIVATE $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+
 add_executable(soarsim
   app/main.cpp
   app/bench_detect_command.cpp

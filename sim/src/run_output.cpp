@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "hdf5_file.hpp"
+#include "soarsim_build_id.hpp"
 #include "soarsim/planner/flight_plan.hpp"
 
 namespace soarsim::sim {
@@ -20,6 +21,7 @@ namespace fs = std::filesystem;
 void write_meta(h5::Group& root, const Scenario& scenario) {
   const h5::Group meta = root.group("meta");
   meta.attribute("soarsim_version", std::string(version()));
+  meta.attribute("soarsim_build", std::string(build_id()));
   meta.attribute("seed", static_cast<std::uint64_t>(scenario.simulation.seed));
   meta.attribute("scenario_file", scenario.file);
   meta.attribute("scenario_yaml", scenario.source_text);
@@ -196,6 +198,8 @@ void write_profile(h5::Group& root, const StageProfile& profile) {
 
 const char* version() { return "0.1.0"; }
 
+const char* build_id() { return SOARSIM_BUILD_ID; }
+
 std::mutex& hdf5_mutex() {
   static std::mutex m;
   return m;
@@ -288,11 +292,13 @@ bool run_file_matches(const std::string& path, const RunIdentity& identity) {
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) return false;
   const std::optional<std::string> file_version = read_string_attribute(f, "/meta", "soarsim_version");
+  const std::optional<std::string> file_build = read_string_attribute(f, "/meta", "soarsim_build");
   const std::optional<std::string> yaml = read_string_attribute(f, "/meta", "scenario_yaml");
   const std::optional<std::uint64_t> seed = read_u64_attribute(f, "/meta", "seed");
   const std::optional<std::uint64_t> uavs = read_u64_attribute(f, "/summary", "uavs");
   H5Fclose(f);
-  return file_version == std::string(version()) && yaml == identity.scenario_yaml &&
+  return file_version == std::string(version()) && file_build == std::string(build_id()) &&
+         yaml == identity.scenario_yaml &&
          seed == identity.seed && uavs == static_cast<std::uint64_t>(identity.uavs);
 }
 

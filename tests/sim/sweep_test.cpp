@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include <hdf5.h>
+
 #include "soarsim/sim/run_output.hpp"
 #include "support/temp_dir.hpp"
 
@@ -126,6 +128,27 @@ TEST(Sweep, ARerunRedoesFilesFromAnotherScenarioOrSeed) {
   EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed, 2, s.source_text}));
   EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed, 1, s.source_text + "#"}));
   EXPECT_FALSE(run_file_matches(dir.file("none.h5"), {plan[0].seed, 1, s.source_text}));
+  // A file from another build of soarsim is not reused either.
+  {
+    std::lock_guard<std::mutex> lock(hdf5_mutex());
+    const hid_t f = H5Fopen(plan[1].file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t meta = H5Gopen2(f, "/meta", H5P_DEFAULT);
+    H5Adelete(meta, "soarsim_build");
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(meta, "soarsim_build", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const char* other = "another-build";
+    H5Awrite(a, type, &other);
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Gclose(meta);
+    H5Fclose(f);
+  }
+  EXPECT_FALSE(run_file_matches(plan[1].file, {plan[1].seed, 1, s.source_text}));
+  EXPECT_TRUE(read_run_summary(plan[1].file).has_value());  // complete, but not ours
   // The full 64-bit seed survives the file (a double would round most of them).
   EXPECT_EQ(read_run_summary(plan[0].file)->seed, plan[0].seed);
 

@@ -4,9 +4,10 @@
 /// 64-bit FNV-1a hash per dataset and per attribute, over its path, type class,
 /// shape and values. Wall-clock measurements are left out (the /profile group,
 /// the /summary keys wall_s, planner_median_us and planner_p99_us, and event
-/// columns named wall_us), and so is /meta scenario_file (the path the scenario
-/// was read from; its text, scenario_yaml, is kept), so two runs of one scenario
-/// and seed have the same digest wherever they run, and a change in behaviour
+/// columns named wall_us), and so are /meta scenario_file (the path the
+/// scenario was read from; its text, scenario_yaml, is kept) and soarsim_build
+/// (the commit that ran it), so two runs of one scenario and seed have the same
+/// digest wherever and whichever build runs them, and a change in behaviour
 /// changes it.
 
 #include <cstdint>

@@ -18,6 +18,11 @@ namespace soarsim::sim {
 /// The soarsim version string written into every file.
 const char* version();
 
+/// This build's identity: its git commit, with a hash of uncommitted changes
+/// ("<commit>-dirty-<hash>"), or "unknown" outside a git checkout. Written into
+/// every run file (/meta soarsim_build).
+const char* build_id();
+
 /// Debian's serial HDF5 library is not thread-safe: every use of it holds this.
 std::mutex& hdf5_mutex();
 
@@ -32,9 +37,9 @@ struct RunIdentity {
   std::string scenario_yaml;  ///< the scenario file's text
 };
 
-/// True if the file at path is a run file written by this soarsim version from
-/// exactly this identity (seed, UAV count, scenario text); false otherwise,
-/// including when it is missing or unreadable.
+/// True if the file at path is a run file written by this soarsim version and
+/// build from exactly this identity (seed, UAV count, scenario text); false
+/// otherwise, including when it is missing or unreadable.
 bool run_file_matches(const std::string& path, const RunIdentity& identity);
 
 /// Calls write(temporary_path), then renames the temporary file onto path.

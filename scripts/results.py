@@ -156,14 +156,22 @@ def read_sweep(folder):
         return list(csv.DictReader(f))
 
 
+def sweep_scenario(folder, rows):
+    """The scenario file a sweep ran, from its first run file's /meta."""
+    with h5py.File(os.path.join(folder, rows[0]["file"]), "r") as run:
+        return str(run["meta"].attrs.get("scenario_file", ""))
+
+
 def table3(folder, out_path):
     rows = read_sweep(folder)
     counts = sorted({int(r["uavs"]) for r in rows})
+    scenario = sweep_scenario(folder, rows)
     lines = [
-        "# Table III: missions with 1 to %d cooperative UAVs" % counts[-1],
+        "# Table III: missions with %s cooperative UAVs" % (
+            "%d to %d" % (counts[0], counts[-1]) if len(counts) > 1 else "%d" % counts[0]),
         "",
-        "Ours: `soarsim sweep` of `%s`, %d runs per UAV count that vary the UAVs'" % (
-            os.path.relpath(folder), len(rows) // len(counts)),
+        "Ours: `soarsim sweep %s` into `%s`, %d runs per UAV count that vary the UAVs'" % (
+            scenario, os.path.relpath(folder), len(rows) // len(counts)),
         "initial positions over one wind map (mean +- std over the runs). Paper: its Table III.",
         "",
         "| UAVs | complete | mission time (s) | paper (s) | ours / paper | thermals detected | paper | "
@@ -206,29 +214,37 @@ def table3(folder, out_path):
             len(rows), total_losses, incomplete, lowest,
             "yes, at every step" if trend else "NO"),
     ]
-    if ratios:
-        team = [ratios[n] for n in counts if n > 1 and n in ratios]
-        lines += [
-            "",
-            "## Where ours differs from the paper, and why",
-            "",
-            "- Mission time: one UAV takes %.0f %% of the paper's time; teams of 2 to 5 take "
-            "%.0f-%.0f %%. Our single UAV starts at 1000 m, which the 50-PoI tour "
-            "(about 12 km, 1.11 m/s of sink) does not cover, so it must climb, and climbs are "
-            "slow (1.9 m/s) and vary between runs, hence also our larger spread. A team shares "
-            "the tour and glides it without climbing, so its missions are shorter than the "
-            "paper's, whose starting altitudes, area and PoI layout are not given; we chose "
-            "2 km x 2 km (`scenarios/paper_table3.yaml`)." % (
-                100 * ratios.get(1, float("nan")), 100 * min(team), 100 * max(team)),
-            "- Thermals detected: ours are %.0f-%.0f %% of the paper's. Detection needs a gain of "
-            "H_threshold = 2 m over a pass, which a 3 m/s, 80 m thermal gives only within about "
-            "40 m of its centre (measured in `results/detection_quality.md`), and our tours fly "
-            "about 12 km; the paper's counts imply a wider swath or longer paths. The paper's "
-            "means (4.63, 4.81, ...) are not multiples of 1/10, so they are not plain means of "
-            "ten integer counts; how they were counted is not stated." % (
-                100 * min(detection_ratios.values()), 100 * max(detection_ratios.values())),
-            "- The trend holds: more UAVs, shorter missions, and more of the field seen.",
-        ]
+    # The reasons below are about the paper's scenario; for another, only the numbers.
+    if (ratios or detection_ratios) and os.path.basename(scenario) == "paper_table3.yaml":
+        lines += ["", "## Where ours differs from the paper, and why", ""]
+        team = sorted(n for n in counts if n > 1 and n in ratios)
+        if 1 in ratios:
+            lines.append(
+                "- One UAV: %.0f %% of the paper's mission time. Our single UAV starts at "
+                "1000 m, which the 50-PoI tour (about 12 km, 1.11 m/s of sink) does not cover, "
+                "so it must climb; climbs are slow (1.9 m/s) and how soon it finds a thermal "
+                "varies between runs, hence also our larger spread." % (100 * ratios[1]))
+        if team:
+            lines.append(
+                "- Teams of %d to %d UAVs: %.0f-%.0f %% of the paper's mission time. A team "
+                "shares the tour and glides most of it without climbing, so its missions are "
+                "shorter than the paper's, whose starting altitudes, area and PoI layout are not "
+                "given; we chose 2 km x 2 km (`scenarios/paper_table3.yaml`)." % (
+                    team[0], team[-1], 100 * min(ratios[n] for n in team),
+                    100 * max(ratios[n] for n in team)))
+        if detection_ratios:
+            lines.append(
+                "- Thermals detected: ours are %.0f-%.0f %% of the paper's. Detection needs a "
+                "gain of H_threshold = 2 m over a pass, which a 3 m/s, 80 m thermal gives only "
+                "within about 40 m of its centre (measured in `results/detection_quality.md`), "
+                "and our tours fly about 12 km; the paper's counts imply a wider swath or longer "
+                "paths. The paper's means (4.63, 4.81, ...) are not multiples of 1/10, so they "
+                "are not plain means of ten integer counts; how they were counted is not "
+                "stated." % (100 * min(detection_ratios.values()),
+                             100 * max(detection_ratios.values())))
+        if len(counts) > 1:
+            lines.append("- The paper's trend, more UAVs and shorter missions, %s." % (
+                "holds at every step" if trend else "does NOT hold at every step here"))
     lines.append("")
     write_text(out_path, "\n".join(lines))
 

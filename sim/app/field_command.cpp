@@ -24,6 +24,7 @@ struct FieldOptions {
 
 int field(const FieldOptions& o) {
   const sim::Scenario scenario = sim::load_scenario(o.scenario, {o.seed, std::nullopt});
+  if (!output_file_usable(o.out)) return kExitBadInput;
   thermals::truth::ThermalField field(scenario.thermals.field, scenario.initial_thermals,
                                       scenario.field_seed());
   field.advance_to(o.time_s);

@@ -15,6 +15,12 @@ namespace soarsim::app {
 
 void print_error(const std::string& message) { std::cerr << "soarsim: error: " << message << "\n"; }
 
+bool output_file_usable(const std::string& path) {
+  if (!std::filesystem::is_directory(path)) return true;
+  print_error("--out: " + path + " is a folder, not a file");
+  return false;
+}
+
 namespace {
 
 struct RunOptions {
@@ -33,6 +39,7 @@ std::string default_output_path(const std::string& scenario) {
 
 int run(const RunOptions& o) {
   const sim::Scenario scenario = sim::load_scenario(o.scenario, {o.seed, o.uavs});
+  if (!output_file_usable(o.out)) return kExitBadInput;
   sim::Engine engine(scenario);
   const sim::RunResult result = engine.run();
   const std::string out = o.out.empty() ? default_output_path(o.scenario) : o.out;

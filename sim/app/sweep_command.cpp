@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -52,6 +53,10 @@ struct Mpi {
 
 int sweep(const SweepOptions& o) {
   const sim::Scenario parsed = sim::parse_scenario_file(o.scenario);
+  if (std::filesystem::exists(o.out) && !std::filesystem::is_directory(o.out)) {
+    print_error("--out: " + o.out + " exists and is not a folder");
+    return kExitBadInput;
+  }
   const std::vector<int> counts = o.uavs.empty() ? parsed.sweep.uav_counts : o.uavs;
   const int runs = o.runs.value_or(parsed.sweep.runs);
   const std::vector<sim::SweepRun> plan = sim::plan_sweep(parsed, counts, runs, o.out);

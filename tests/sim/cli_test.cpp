@@ -124,6 +124,18 @@ TEST(Cli, FieldWritesTheWindMapAndTheTruth) {
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "f.h5"));
 }
 
+TEST(Cli, AnOutputPathThatIsAFolderIsBadInput) {
+  TempDir dir;
+  dir.write("s.yaml", "simulation: {duration_limit_s: 60}\nuavs: {count: 1}\n");
+  std::filesystem::create_directory(dir.path() / "folder");
+  for (const std::string cmd : {" run s.yaml --out folder", " field s.yaml --time 10 --out folder"}) {
+    const auto r = run_command(exe() + cmd, dir.path());
+    EXPECT_EQ(r.status, 2) << cmd;
+    EXPECT_EQ(r.err, "soarsim: error: --out: folder is a folder, not a file\n") << cmd;
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path() / "folder"));
+}
+
 TEST(Cli, FieldBadInputExitsTwo) {
   TempDir dir;
   dir.write("s.yaml", "thermals: {birth_probability: 2}\n");
@@ -261,6 +273,10 @@ TEST(Cli, SweepBadInputExitsTwo) {
   EXPECT_EQ(run_command(exe() + " sweep s.yaml", dir.path()).status, 2);  // --out is required
   dir.write("ok.yaml", "uavs: {count: 1}\n");
   EXPECT_EQ(run_command(exe() + " sweep ok.yaml --runs 0 --out sw", dir.path()).status, 2);
+  dir.write("taken", "a file where the folder would go\n");
+  const auto taken = run_command(exe() + " sweep ok.yaml --runs 1 --out taken", dir.path());
+  EXPECT_EQ(taken.status, 2);
+  EXPECT_EQ(taken.err.rfind("soarsim: error: --out: taken exists and is not a folder", 0), 0u) << taken.err;
 }
 
 }  // namespace

@@ -4,9 +4,10 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     src/baseline_rrtstar.cpp
     src/conflict.cpp
+    src/conflict_resolver.cpp
+    src/flight_plan.cpp
     src/cooperative_planner.cpp
     src/deconfliction.cpp
-    src/flight_plan.cpp
     src/local_path_planner.cpp
     src/point_assigner.cpp
     src/thermal_access.cpp

@@ -3,18 +3,24 @@
 soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
     src/autopilot.cpp
+    src/belief_scoring.cpp
     src/conflict_case.cpp
     src/engine.cpp
     src/glider.cpp
     src/glider_integrator.cpp
     src/hdf5_file.cpp
+    src/mission_account.cpp
+    src/record.cpp
     src/run_log.cpp
+    src/run_recorder.cpp
     src/run_digest.cpp
     src/run_output.cpp
     src/scenario.cpp
     src/scenario_error.cpp
+    src/schema.cpp
     src/summary.cpp
     src/sweep.cpp
+    src/uav.cpp
     src/yaml_reader.cpp
   PUBLIC_DEPS soarsim::planner soarsim::thermals_truth soarsim::common nlohmann_json::nlohmann_json
   PRIVATE_DEPS SUNDIALS::arkode SUNDIALS::nvecserial yaml-cpp hdf5::hdf5 Threads::Threads)
@@ -39,6 +45,7 @@ add_executable(soarsim
   app/field_command.cpp
   app/resolve_command.cpp
   app/run_command.cpp
+  app/schema_command.cpp
   app/sweep_command.cpp)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)

@@ -93,4 +93,39 @@ std::vector<ClimbSlot> ThermalAccess::others_in(ThermalId thermal, UavId uav) co
   return out;
 }
 
+namespace {
+
+/// upper holds lower's climb level under rule.
+bool holds_below(const StackedUav& lower, std::size_t lower_index, const StackedUav& upper,
+                 std::size_t upper_index, const ClimbStackRule& rule) {
+  const double above_m = upper.position_m.z() - lower.position_m.z();
+  if (above_m < 0.0 || (above_m == 0.0 && upper_index < lower_index) || above_m >= rule.vertical_gap_m) {
+    return false;
+  }
+  // Two circling in one thermal come close every orbit: no horizontal test.
+  const bool same_thermal = lower.circling_in.valid() && lower.circling_in == upper.circling_in;
+  const double dx = upper.position_m.x() - lower.position_m.x();
+  const double dy = upper.position_m.y() - lower.position_m.y();
+  if (!same_thermal && std::hypot(dx, dy) >= rule.horizontal_reach_m) return false;
+  return upper.climb_rate_mps < rule.nominal_climb_rate_mps - rule.keep_ahead_margin_mps;
+}
+
+}  // namespace
+
+std::vector<std::optional<HeldClimb>> held_climbs(std::span<const StackedUav> uavs,
+                                                  const ClimbStackRule& rule) {
+  std::vector<std::optional<HeldClimb>> held(uavs.size());
+  for (std::size_t lower = 0; lower < uavs.size(); ++lower) {
+    if (!uavs[lower].active || !uavs[lower].climbing) continue;
+    for (std::size_t upper = 0; upper < uavs.size(); ++upper) {
+      if (upper == lower || !uavs[upper].active) continue;
+      if (holds_below(uavs[lower], lower, uavs[upper], upper, rule)) {
+        held[lower] = HeldClimb{uavs[upper].uav, uavs[upper].position_m.z() - uavs[lower].position_m.z()};
+        break;
+      }
+    }
+  }
+  return held;
+}
+
 }  // namespace soarsim::planner

@@ -86,21 +86,19 @@ Trial run_trial(const std::string& yaml, double offset) {
   const sim::RunResult r = sim::Engine(s).run();
   Trial t;
   t.offset_m = offset;
-  const sim::EventTable& d = r.log.table("thermal_detected");
-  for (std::size_t i = 0; i < d.rows(); ++i) {
-    if (d.at(i, d.column("kind")) != 0.0 || d.at(i, d.column("truth_id")) != 0.0) continue;
+  for (const sim::ThermalDetectedEvent& d : r.log.events.of<sim::ThermalDetectedEvent>()) {
+    if (d.kind != planner::ThermalUpdate::Kind::first_detection || d.truth_id.value() != 0) continue;
     t.detected = true;
-    t.centre_error_m = d.at(i, d.column("centre_error_m"));
-    t.strength_error_mps = std::abs(d.at(i, d.column("strength_error_mps")));
-    t.radius_error_m = std::abs(d.at(i, d.column("radius_error_m")));
+    t.centre_error_m = d.centre_error_m;
+    t.strength_error_mps = std::abs(d.strength_error_mps);
+    t.radius_error_m = std::abs(d.radius_error_m);
     break;
   }
-  const sim::EventTable& id = r.log.table("thermal_identified");
-  for (std::size_t i = 0; i < id.rows(); ++i) {
-    if (id.at(i, id.column("truth_id")) != 0.0) continue;
+  for (const sim::ThermalIdentifiedEvent& id : r.log.events.of<sim::ThermalIdentifiedEvent>()) {
+    if (id.truth_id.value() != 0) continue;
     t.identified = true;
-    t.id_centre_error_m = id.at(i, id.column("centre_error_m"));
-    t.drift_error_mps = id.at(i, id.column("drift_error_mps"));
+    t.id_centre_error_m = id.centre_error_m;
+    t.drift_error_mps = id.drift_error_mps;
     break;
   }
   return t;

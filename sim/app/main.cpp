@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   add(&app::add_bench_rrt_command);
   add(&app::add_make_rrt_cases_command);
   add(&app::add_digest_command);
+  add(&app::add_schema_command);
 
   try {
     app.parse(argc, argv);

@@ -138,12 +138,26 @@ void Group::attribute(const std::string& name, std::uint64_t value) const {
   write_scalar_attribute(id(), name, H5T_NATIVE_UINT64, &value);
 }
 
-void Group::attribute(const std::string& name, const std::string& value) const {
+namespace {
+
+void write_string_attribute(hid_t object, const std::string& name, const std::string& value) {
   const Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
   check(H5Tset_size(type.id(), H5T_VARIABLE), "H5Tset_size");
   check(H5Tset_cset(type.id(), H5T_CSET_UTF8), "H5Tset_cset");
   const char* text = value.c_str();
-  write_scalar_attribute(id(), name, type.id(), &text);
+  write_scalar_attribute(object, name, type.id(), &text);
+}
+
+}  // namespace
+
+void Group::attribute(const std::string& name, const std::string& value) const {
+  write_string_attribute(id(), name, value);
+}
+
+void Group::dataset_attribute(const std::string& dataset, const std::string& name,
+                              const std::string& value) const {
+  const Handle set(H5Dopen2(id(), dataset.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2");
+  write_string_attribute(set.id(), name, value);
 }
 
 File::File(const std::string& path)

@@ -55,6 +55,9 @@ class Group {
   void attribute(const std::string& name, std::int64_t value) const;
   void attribute(const std::string& name, std::uint64_t value) const;
   void attribute(const std::string& name, const std::string& value) const;
+  /// A string attribute on the dataset `dataset` of this group.
+  void dataset_attribute(const std::string& dataset, const std::string& name,
+                         const std::string& value) const;
 
  private:
   Handle handle_;

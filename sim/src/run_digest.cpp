@@ -12,6 +12,8 @@
 
 #include "hdf5_file.hpp"
 #include "soarsim/sim/run_output.hpp"
+#include "soarsim/sim/schema.hpp"
+#include "soarsim/sim/summary.hpp"
 
 namespace soarsim::sim {
 namespace {
@@ -40,12 +42,11 @@ class Fnv1a {
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
 };
 
-bool excluded_attribute(const std::string& object, const std::string& name) {
-  // Where the scenario was read from and which build ran it, not what it did.
-  if (object == "/meta" && (name == "scenario_file" || name == "soarsim_build")) return true;
-  if (object != "/summary") return false;
-  const auto& keys = wall_clock_summary_keys();
-  return std::find(keys.begin(), keys.end(), name) != keys.end();
+/// Left out of a digest: wall-clock values, and where or by which build a run
+/// was made (the schema's provenance fields), not what it did.
+bool excluded(const std::string& object, const std::string& name) {
+  const FieldInfo* f = find_field(run_file_schema(), object, name);
+  return f != nullptr && (f->wall_clock || f->provenance);
 }
 
 std::string member_name(hid_t type, unsigned i) {
@@ -58,7 +59,8 @@ std::string member_name(hid_t type, unsigned i) {
 /// Values of a dataset or attribute of `file_type`, read through `reader`
 /// (H5Dread or H5Aread bound to the object), into the hash.
 template <typename Read>
-void hash_values(Fnv1a& h, hid_t file_type, hsize_t points, const Read& read) {
+void hash_values(Fnv1a& h, const std::string& path, hid_t file_type, hsize_t points,
+                 const Read& read) {
   const H5T_class_t cls = H5Tget_class(file_type);
   h.number(static_cast<std::uint64_t>(cls));
   if (cls == H5T_STRING && H5Tis_variable_str(file_type) > 0) {
@@ -78,7 +80,7 @@ void hash_values(Fnv1a& h, hid_t file_type, hsize_t points, const Read& read) {
     const int members = H5Tget_nmembers(file_type);
     for (int i = 0; i < members; ++i) {
       const std::string name = member_name(file_type, static_cast<unsigned>(i));
-      if (name == "wall_us") continue;
+      if (excluded(path, name)) continue;
       const Handle member(H5Tget_member_type(file_type, static_cast<unsigned>(i)), H5Tclose,
                           "H5Tget_member_type");
       const Handle native(H5Tget_native_type(member.id(), H5T_DIR_ASCEND), H5Tclose,
@@ -138,7 +140,7 @@ herr_t on_attribute(hid_t location, const char* name, const H5A_info_t*, void* d
 }
 
 void hash_attribute(Visit& visit, hid_t location, const char* name) {
-  if (excluded_attribute(visit.object, name)) return;
+  if (excluded(visit.object, name)) return;
   const Handle a(H5Aopen(location, name, H5P_DEFAULT), H5Aclose, "H5Aopen");
   const Handle type(H5Aget_type(a.id()), H5Tclose, "H5Aget_type");
   const Handle space(H5Aget_space(a.id()), H5Sclose, "H5Aget_space");
@@ -146,7 +148,8 @@ void hash_attribute(Visit& visit, hid_t location, const char* name) {
   Fnv1a h;
   h.text(path);
   const hsize_t points = hash_shape(h, space.id());
-  hash_values(h, type.id(), points, [&](hid_t mem, void* buf) { return H5Aread(a.id(), mem, buf); });
+  hash_values(h, path, type.id(), points,
+              [&](hid_t mem, void* buf) { return H5Aread(a.id(), mem, buf); });
   visit.out->push_back({path, h.value()});
 }
 
@@ -164,7 +167,7 @@ void hash_dataset(hid_t set, const std::string& path, std::vector<DigestEntry>& 
   Fnv1a h;
   h.text(path);
   const hsize_t points = hash_shape(h, space.id());
-  hash_values(h, type.id(), points,
+  hash_values(h, path, type.id(), points,
               [&](hid_t mem, void* buf) { return H5Dread(set, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); });
   out.push_back({path, h.value()});
   hash_attributes(set, path, out);
@@ -183,7 +186,6 @@ void visit_group(hid_t group, const std::string& path, std::vector<DigestEntry>&
                        H5P_DEFAULT);
     name.resize(static_cast<std::size_t>(length));
     const std::string child = path + "/" + name;
-    if (child == "/profile") continue;  // wall-clock stage times
     const Handle object(H5Oopen(group, name.c_str(), H5P_DEFAULT), H5Oclose, "H5Oopen");
     switch (H5Iget_type(object.id())) {
       case H5I_GROUP: visit_group(object.id(), child, out); break;
@@ -195,8 +197,11 @@ void visit_group(hid_t group, const std::string& path, std::vector<DigestEntry>&
 
 }  // namespace
 
-const std::vector<std::string>& wall_clock_summary_keys() {
-  static const std::vector<std::string> keys = {"wall_s", "planner_median_us", "planner_p99_us"};
+std::vector<std::string> wall_clock_summary_keys() {
+  std::vector<std::string> keys;
+  for_each_field<RunSummary>([&](const auto& f) {
+    if (f.info.wall_clock) keys.emplace_back(f.info.name);
+  });
   return keys;
 }
 

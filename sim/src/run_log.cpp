@@ -1,36 +1,25 @@
 #include "soarsim/sim/run_log.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 namespace soarsim::sim {
 
-EventTable::EventTable(std::string name, std::vector<Column> columns)
-    : name_(std::move(name)), columns_(std::move(columns)) {}
-
-void EventTable::append(std::initializer_list<double> row) {
-  if (row.size() != columns_.size()) {
-    throw std::invalid_argument("EventTable " + name_ + ": row of " + std::to_string(row.size()) +
-                                " values for " + std::to_string(columns_.size()) + " columns");
-  }
-  values_.insert(values_.end(), row.begin(), row.end());
-}
-
-std::size_t EventTable::column(const std::string& name) const {
+std::size_t EventTable::column(std::string_view name) const {
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     if (columns_[i].name == name) return i;
   }
-  throw std::out_of_range("EventTable " + name_ + " has no column " + name);
+  throw std::out_of_range("EventTable " + name_ + ": no column " + std::string(name));
 }
 
-EventTable& RunLog::table(const std::string& name) {
-  for (EventTable& t : events) {
-    if (t.name() == name) return t;
-  }
-  throw std::out_of_range("no event table " + name);
-}
-
-const EventTable& RunLog::table(const std::string& name) const {
-  return const_cast<RunLog&>(*this).table(name);
+EventTable RunLog::table(std::string_view name) const {
+  std::optional<EventTable> found;
+  events.for_each([&](const auto& records) {
+    using R = typename std::decay_t<decltype(records)>::value_type;
+    if (R::info.name == name) found = EventTable::of(records);
+  });
+  if (!found) throw std::out_of_range("RunLog: no event table " + std::string(name));
+  return *found;
 }
 
 }  // namespace soarsim::sim

@@ -80,7 +80,7 @@ void read_uavs(Map m, const EnvironmentParams& env, UavSpec& spec, GliderParams&
   const bool has_list = m.sequence("list", [&](const YAML::Node& node, const std::string& path,
                                                SourceMark where) {
     Map item(m.document(), node, path, where);
-    UavStart s;
+    GliderState s;
     s.z_m = default_z;
     item.require("x_m", s.x_m);
     item.require("y_m", s.y_m);
@@ -157,6 +157,7 @@ void read_separation(Map m, SeparationParams& p) {
   m.read("d_safety_m", p.d_safety_m, Bounds::closed(0.0, 1e5));
   m.read("t_visit_s", p.t_visit_s, Bounds::closed(0.0, 1e5));
   m.read("climb_stack_margin_m", p.climb_stack_margin_m, Bounds::closed(0.0, 1e4));
+  m.read("climb_stack_rate_margin_mps", p.climb_stack_rate_margin_mps, Bounds::closed(0.0, 20.0));
   m.finish();
 }
 
@@ -335,21 +336,21 @@ void check_defaults_fit_dt(const Scenario& s, Map& root) {
   }
 }
 
-std::vector<UavStart> place_uavs(const Scenario& s) {
+std::vector<GliderState> place_uavs(const Scenario& s) {
   const UavSpec& spec = s.uavs;
   const EnvironmentParams& env = s.environment;
   RandomStream rng(s.simulation.seed, "uavs.placement");
-  std::vector<UavStart> placed;
+  std::vector<GliderState> placed;
   for (int i = 0; i < spec.count; ++i) {
     bool ok = false;
     for (int attempt = 0; attempt < kPlacementAttempts && !ok; ++attempt) {
-      UavStart u;
+      GliderState u;
       u.x_m = rng.uniform(spec.margin_m, env.width_m - spec.margin_m);
       u.y_m = rng.uniform(spec.margin_m, env.height_m - spec.margin_m);
       u.z_m = spec.z_m;
       u.heading_rad = rng.uniform(-kPi, kPi);
       ok = true;
-      for (const UavStart& other : placed) {
+      for (const GliderState& other : placed) {
         ok = ok && std::hypot(u.x_m - other.x_m, u.y_m - other.y_m) >= spec.min_spacing_m;
       }
       if (ok) placed.push_back(u);

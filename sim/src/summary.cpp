@@ -3,54 +3,47 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <type_traits>
+
+#include "soarsim/common/enum_names.hpp"
 
 namespace soarsim::sim {
 
+namespace {
+
+/// A record's fields as JSON members (enums by name, ids by value).
+template <class R>
+nlohmann::json record_json(const R& record) {
+  nlohmann::json out = nlohmann::json::object();
+  for_each_value(record, [&](const FieldInfo& f, const auto& value) {
+    using M = std::decay_t<decltype(value)>;
+    if constexpr (std::is_enum_v<M>) {
+      out[std::string(f.name)] = std::string(name_of(value));
+    } else if constexpr (StrongId<M>) {
+      out[std::string(f.name)] = value.value();
+    } else {
+      out[std::string(f.name)] = value;
+    }
+  });
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json to_json(const RunSummary& s) {
+  nlohmann::json out = record_json(s);
   nlohmann::json per_uav = nlohmann::json::array();
-  for (const UavSummary& u : s.per_uav) {
-    per_uav.push_back({{"id", u.id},
-                       {"distance_m", u.distance_m},
-                       {"time_climbing_s", u.time_climbing_s},
-                       {"altitude_gained_m", u.altitude_gained_m},
-                       {"pois_visited", u.pois_visited},
-                       {"failed", u.failed},
-                       {"final_z_m", u.final_z_m}});
-  }
-  return nlohmann::json{{"mission_complete", s.mission_complete},
-                        {"elapsed_s", s.elapsed_s},
-                        {"pois_total", s.pois_total},
-                        {"pois_visited", s.pois_visited},
-                        {"min_altitude_m", s.min_altitude_m},
-                        {"wall_s", s.wall_s},
-                        {"seed", s.seed},
-                        {"uavs", s.uavs},
-                        {"uavs_failed", s.uavs_failed},
-                        {"sim_time_s", s.sim_time_s},
-                        {"steps", s.steps},
-                        {"end_reason", s.end_reason},
-                        {"detections", s.detections},
-                        {"thermals_detected", s.thermals_detected},
-                        {"thermals_identified", s.thermals_identified},
-                        {"false_detections", s.false_detections},
-                        {"thermal_beliefs", s.thermal_beliefs},
-                        {"planner_calls", s.planner_calls},
-                        {"planner_median_us", s.planner_median_us},
-                        {"planner_p99_us", s.planner_p99_us},
-                        {"reassignments", s.reassignments},
-                        {"thermal_climbs", s.thermal_climbs},
-                        {"conflicts_detected", s.conflicts_detected},
-                        {"rrt_calls", s.rrt_calls},
-                        {"rrt_failures", s.rrt_failures},
-                        {"separation_losses", s.separation_losses},
-                        {"per_uav", per_uav}};
+  for (const UavSummary& u : s.per_uav) per_uav.push_back(record_json(u));
+  out["per_uav"] = per_uav;
+  return out;
 }
 
 std::string to_text(const RunSummary& s) {
   std::ostringstream out;
   char line[256];
   std::snprintf(line, sizeof line, "mission     %s (%s)\n",
-                s.mission_complete ? "complete" : "NOT complete", s.end_reason.c_str());
+                s.mission_complete ? "complete" : "NOT complete",
+                std::string(name_of(s.end_reason)).c_str());
   out << line;
   std::snprintf(line, sizeof line, "elapsed     %.1f s (%.1f min); simulated %.1f s in %lld steps\n",
                 s.elapsed_s, s.elapsed_s / 60.0, s.sim_time_s, static_cast<long long>(s.steps));

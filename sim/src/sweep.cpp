@@ -8,8 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 
 #include "hdf5_file.hpp"
+#include "soarsim/common/enum_names.hpp"
+#include "soarsim/sim/record.hpp"
 #include "soarsim/common/random.hpp"
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/run_output.hpp"
@@ -86,6 +89,75 @@ std::vector<SweepRecord> execute_sweep(
   return records;
 }
 
+namespace {
+
+/// A summary value as CSV text: enums by name, numbers at full precision.
+template <class M>
+std::string csv_cell(const M& v) {
+  if constexpr (std::is_enum_v<M>) {
+    return std::string(name_of(v));
+  } else if constexpr (std::is_same_v<M, std::string>) {
+    return v;
+  } else if constexpr (std::is_same_v<M, double>) {
+    std::ostringstream s;
+    s.precision(10);
+    s << v;
+    return s.str();
+  } else {
+    return std::to_string(v);
+  }
+}
+
+}  // namespace
+
+std::string summary_csv(const std::vector<SweepRecord>& records) {
+  std::ostringstream csv;
+  csv << "run";
+  for_each_field<RunSummary>([&](const auto& f) { csv << ',' << f.info.name; });
+  csv << ",file\n";
+  for (const SweepRecord& r : records) {
+    csv << r.run.index;
+    for_each_value(r.summary, [&](const FieldInfo&, const auto& v) { csv << ',' << csv_cell(v); });
+    csv << ',' << std::filesystem::path(r.run.file).filename().string() << '\n';
+  }
+  return csv.str();
+}
+
+namespace {
+
+// /runs: run, then every numeric summary key (enums as integers, with their
+// names in "<key>_values"); /seed: the seeds, all 64 bits.
+void write_summary_table(const h5::Group& root, const std::vector<SweepRecord>& records) {
+  std::vector<h5::Group::Field> columns{{"run", true}};
+  for_each_field<RunSummary>([&](const auto& f) {
+    if (f.info.storage == Storage::f64 || f.info.storage == Storage::i64) {
+      columns.push_back({std::string(f.info.name), f.info.storage == Storage::i64});
+    }
+  });
+  std::vector<double> rows;
+  std::vector<std::int64_t> seeds;
+  for (const SweepRecord& r : records) {
+    rows.push_back(static_cast<double>(r.run.index));
+    for_each_value(r.summary, [&](const FieldInfo& f, const auto& v) {
+      using M = std::decay_t<decltype(v)>;
+      if constexpr (!std::is_same_v<M, std::string> && !std::is_same_v<M, std::uint64_t>) {
+        if (f.storage == Storage::f64 || f.storage == Storage::i64) rows.push_back(cell_value(v));
+      }
+    });
+    seeds.push_back(static_cast<std::int64_t>(r.run.seed));
+  }
+  root.write_table("runs", columns, rows);
+  for_each_field<RunSummary>([&](const auto& f) {
+    if (!f.info.enum_names.empty()) {
+      root.dataset_attribute("runs", std::string(f.info.name) + "_values", enum_values_text(f.info.enum_names));
+    }
+  });
+  root.write("seed", seeds);
+  root.attribute("columns", std::string("as summary.csv; seed as int64 bits"));
+}
+
+}  // namespace
+
 std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs,
                                              const std::string& folder) {
   std::vector<SweepRecord> records;
@@ -94,46 +166,15 @@ std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs,
     if (!s) throw std::runtime_error("sweep: " + run.file + " is missing or incomplete");
     records.push_back({run, *s});
   }
-  std::ostringstream csv;
-  csv << "run,uavs,seed,mission_complete,elapsed_s,thermals_detected,thermals_identified,"
-         "separation_losses,min_altitude_m,wall_s,pois_visited,pois_total,uavs_failed,detections,"
-         "false_detections,thermal_climbs,conflicts_detected,rrt_calls,rrt_failures,file\n";
-  csv.precision(10);
-  std::vector<double> rows;
-  for (const SweepRecord& r : records) {
-    const RunSummary& s = r.summary;
-    csv << r.run.index << ',' << r.run.uavs << ',' << r.run.seed << ',' << (s.mission_complete ? 1 : 0)
-        << ',' << s.elapsed_s << ',' << s.thermals_detected << ',' << s.thermals_identified << ','
-        << s.separation_losses << ',' << s.min_altitude_m << ',' << s.wall_s << ',' << s.pois_visited
-        << ',' << s.pois_total << ',' << s.uavs_failed << ',' << s.detections << ','
-        << s.false_detections << ',' << s.thermal_climbs << ',' << s.conflicts_detected << ','
-        << s.rrt_calls << ',' << s.rrt_failures << ','
-        << std::filesystem::path(r.run.file).filename().string() << '\n';
-    rows.insert(rows.end(), {static_cast<double>(r.run.index), static_cast<double>(r.run.uavs),
-                             static_cast<double>(s.mission_complete), s.elapsed_s,
-                             static_cast<double>(s.thermals_detected),
-                             static_cast<double>(s.thermals_identified),
-                             static_cast<double>(s.separation_losses), s.min_altitude_m, s.wall_s});
-  }
   write_atomically((std::filesystem::path(folder) / "summary.csv").string(), [&](const std::string& tmp) {
     std::ofstream out(tmp);
-    out << csv.str();
+    out << summary_csv(records);
     if (!out) throw std::runtime_error("cannot write " + tmp);
   });
   std::lock_guard<std::mutex> lock(hdf5_mutex());
   write_atomically((std::filesystem::path(folder) / "summary.h5").string(), [&](const std::string& tmp) {
     h5::File file(tmp);
-    std::vector<std::uint64_t> seeds;
-    for (const SweepRecord& r : records) seeds.push_back(r.run.seed);
-    file.root().write_table("runs",
-                            {{"run", true}, {"uavs", true}, {"mission_complete", true},
-                             {"elapsed_s", false}, {"thermals_detected", true},
-                             {"thermals_identified", true}, {"separation_losses", true},
-                             {"min_altitude_m", false}, {"wall_s", false}},
-                            rows);
-    std::vector<std::int64_t> seed_column(seeds.begin(), seeds.end());
-    file.root().write("seed", seed_column);
-    file.root().attribute("columns", std::string("see summary.csv; seed as int64 bits"));
+    write_summary_table(file.root(), records);
     file.close();
   });
   return records;

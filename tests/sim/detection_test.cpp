@@ -15,7 +15,7 @@ Scenario scenario(const std::string& text) {
   return resolve_scenario(parse_scenario_text("detection_test.yaml", text), {});
 }
 
-const EventTable& table(const RunResult& r, const char* name) { return r.log.table(name); }
+EventTable table(const RunResult& r, const char* name) { return r.log.table(name); }
 double at(const EventTable& t, std::size_t row, const char* column) {
   return t.at(row, t.column(column));
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <set>
 
 namespace soarsim::sim {
@@ -17,32 +19,36 @@ uavs: {count: 3, z_m: 900}
 pois: {count: 15}
 )";
 
+/// Two record lists hold the same values, bit for bit.
+template <class R>
+bool same_records(const std::vector<R>& a, const std::vector<R>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    bool same = true;
+    for_each_field<R>([&](const auto& f) {
+      const double x = cell_value(f.of(a[i])), y = cell_value(f.of(b[i]));
+      same = same && std::memcmp(&x, &y, sizeof x) == 0;
+    });
+    if (!same) return false;
+  }
+  return true;
+}
+
 bool same_tracks(const RunLog& a, const RunLog& b) {
   if (a.tracks.size() != b.tracks.size()) return false;
   for (std::size_t i = 0; i < a.tracks.size(); ++i) {
-    const UavTrack& x = a.tracks[i];
-    const UavTrack& y = b.tracks[i];
-    if (x.t_s != y.t_s || x.x_m != y.x_m || x.y_m != y.y_m || x.z_m != y.z_m ||
-        x.heading_rad != y.heading_rad || x.mode != y.mode || x.bank_rad != y.bank_rad) {
-      return false;
-    }
+    if (!same_records(a.tracks[i], b.tracks[i])) return false;
   }
   return true;
 }
 
 bool same_events(const RunLog& a, const RunLog& b) {
-  if (a.events.size() != b.events.size()) return false;
-  for (std::size_t t = 0; t < a.events.size(); ++t) {
-    const EventTable& x = a.events[t];
-    const EventTable& y = b.events[t];
-    if (x.name() != y.name() || x.rows() != y.rows()) return false;
-    for (std::size_t r = 0; r < x.rows(); ++r) {
-      for (std::size_t c = 0; c < x.columns().size(); ++c) {
-        if (x.at(r, c) != y.at(r, c)) return false;
-      }
-    }
-  }
-  return true;
+  bool same = true;
+  a.events.for_each([&](const auto& mine) {
+    using R = typename std::decay_t<decltype(mine)>::value_type;
+    same = same && same_records(mine, b.events.of<R>());
+  });
+  return same;
 }
 
 TEST(Engine, SameScenarioAndSeedGiveIdenticalLogs) {
@@ -64,7 +70,7 @@ TEST(Engine, AnotherSeedWithRandomPoisDiffers) {
 TEST(Engine, MissionEndsAtTheLastVisitWithEveryPoiVisitedOnce) {
   const RunResult r = Engine(scenario(kThreeUavs)).run();
   ASSERT_TRUE(r.summary.mission_complete);
-  EXPECT_EQ(r.summary.end_reason, "all_pois_visited");
+  EXPECT_EQ(r.summary.end_reason, EndReason::all_pois_visited);
   EXPECT_EQ(r.summary.pois_visited, 15);
   const EventTable& visits = r.log.table("poi_visited");
   ASSERT_EQ(visits.rows(), 15u);
@@ -90,14 +96,14 @@ pois: {list: [{x_m: 1900, y_m: 1900}]}
 )")).run();
   EXPECT_FALSE(r.summary.mission_complete);
   EXPECT_EQ(r.summary.uavs_failed, 1);
-  EXPECT_EQ(r.summary.end_reason, "all_uavs_failed");
+  EXPECT_EQ(r.summary.end_reason, EndReason::all_uavs_failed);
   const EventTable& failed = r.log.table("uav_failed");
   ASSERT_EQ(failed.rows(), 1u);
   EXPECT_LT(failed.at(0, failed.column("z_m")), 80.0);
   EXPECT_GT(failed.at(0, failed.column("z_m")), 79.0);
   // 20 m of height at sin(0.08) per metre flown is about 250 m, 18 s.
   EXPECT_NEAR(failed.at(0, failed.column("t_s")), 20.0 / 1.1102, 0.2);
-  EXPECT_EQ(r.log.tracks[0].mode.back(), static_cast<std::int8_t>(FlightMode::failed));
+  EXPECT_EQ(r.log.tracks[0].back().mode, FlightMode::failed);
   EXPECT_LT(r.summary.min_altitude_m, 80.0);
 }
 
@@ -109,7 +115,7 @@ pois: {list: [{x_m: 1500, y_m: 1000}, {x_m: 500, y_m: 1500}]}
   EXPECT_EQ(r.summary.uavs_failed, 1);
   EXPECT_EQ(r.summary.pois_visited, 2);
   EXPECT_FALSE(r.summary.mission_complete);
-  EXPECT_EQ(r.summary.end_reason, "all_pois_visited");
+  EXPECT_EQ(r.summary.end_reason, EndReason::all_pois_visited);
 }
 
 TEST(Engine, StopsAtTheDurationLimit) {
@@ -118,7 +124,7 @@ simulation: {duration_limit_s: 30}
 uavs: {list: [{x_m: 100, y_m: 100, z_m: 900}]}
 pois: {list: [{x_m: 1900, y_m: 1900}]}
 )")).run();
-  EXPECT_EQ(r.summary.end_reason, "duration_limit");
+  EXPECT_EQ(r.summary.end_reason, EndReason::duration_limit);
   EXPECT_EQ(r.summary.steps, 300);
   EXPECT_NEAR(r.summary.sim_time_s, 30.0, 1e-9);
 }
@@ -130,10 +136,10 @@ uavs: {list: [{x_m: 100, y_m: 100, z_m: 900}]}
 pois: {list: [{x_m: 1900, y_m: 1900}]}
 output: {log_period_s: 0.5}
 )")).run();
-  const UavTrack& t = r.log.tracks[0];
+  const std::vector<TrackSample>& t = r.log.tracks[0];
   ASSERT_EQ(t.size(), 22u);  // 0, 0.5, ..., 10.0, then the end at 10.3
-  EXPECT_DOUBLE_EQ(t.t_s[1], 0.5);
-  EXPECT_NEAR(t.t_s.back(), 10.3, 1e-9);
+  EXPECT_DOUBLE_EQ(t[1].t_s, 0.5);
+  EXPECT_NEAR(t.back().t_s, 10.3, 1e-9);
 }
 
 TEST(Engine, ProfileTimesEveryStageOfEveryTick) {
@@ -166,9 +172,8 @@ thermals:
   // Every thermal that lived: the explicit one, three generated, and the births.
   EXPECT_EQ(r.thermals.size(), 4u + born.rows());
   // Centre tracks at the log period: the explicit thermal until it died.
-  const EventTable& track = r.log.thermal_track;
   int rows_of_0 = 0;
-  for (std::size_t i = 0; i < track.rows(); ++i) rows_of_0 += track.at(i, 1) == 0.0;
+  for (const ThermalTrackSample& k : r.log.thermal_track) rows_of_0 += k.thermal == ThermalId{0};
   EXPECT_EQ(rows_of_0, 10);  // t = 0, 10, ..., 90
 }
 

@@ -31,7 +31,7 @@ pois:
 
 TEST(Planning, AMissionThatCannotBeFlownWithoutThermalsCompletesByUsingThem) {
   const RunResult r = Engine(scenario(kNeedsThermals)).run();
-  EXPECT_TRUE(r.summary.mission_complete) << r.summary.end_reason;
+  EXPECT_TRUE(r.summary.mission_complete) << name_of(r.summary.end_reason);
   EXPECT_EQ(r.summary.pois_visited, 4);
   EXPECT_GE(r.summary.thermal_climbs, 1);
   EXPECT_GT(r.summary.per_uav.at(0).altitude_gained_m, 200.0);
@@ -53,7 +53,7 @@ simulation: {seed: 3}
 uavs: {count: 3, z_m: 800}
 pois: {count: 30}
 )")).run();
-  ASSERT_TRUE(r.summary.mission_complete) << r.summary.end_reason;
+  ASSERT_TRUE(r.summary.mission_complete) << name_of(r.summary.end_reason);
   const EventTable& visits = r.log.table("poi_visited");
   std::set<double> points;
   for (std::size_t i = 0; i < visits.rows(); ++i) points.insert(visits.at(i, visits.column("point")));
@@ -70,8 +70,8 @@ TEST(Planning, DefaultScenarioWithThreeUavsFinishesWellUnderOne) {
   const std::string path = std::string(SOARSIM_SOURCE_DIR) + "/scenarios/default.yaml";
   const RunResult one = Engine(load_scenario(path, {.uav_count = 1})).run();
   const RunResult three = Engine(load_scenario(path, {.uav_count = 3})).run();
-  ASSERT_TRUE(one.summary.mission_complete) << one.summary.end_reason;
-  ASSERT_TRUE(three.summary.mission_complete) << three.summary.end_reason;
+  ASSERT_TRUE(one.summary.mission_complete) << name_of(one.summary.end_reason);
+  ASSERT_TRUE(three.summary.mission_complete) << name_of(three.summary.end_reason);
   EXPECT_LT(three.summary.elapsed_s, 0.5 * one.summary.elapsed_s);
 }
 
@@ -82,7 +82,7 @@ thermals: {still_air: true}
 uavs: {list: [{x_m: 100, y_m: 100, z_m: 120}]}
 pois: {list: [{x_m: 1900, y_m: 1900}]}
 )")).run();
-  EXPECT_EQ(r.summary.end_reason, "all_uavs_failed");
+  EXPECT_EQ(r.summary.end_reason, EndReason::all_uavs_failed);
   EXPECT_GE(r.log.table("no_feasible_plan").rows(), 1u);
   EXPECT_EQ(r.log.table("uav_failed").rows(), 1u);
   EXPECT_LT(r.summary.sim_time_s, 100.0);

@@ -9,6 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "soarsim/sim/schema.hpp"
 #include "support/temp_dir.hpp"
 
 namespace soarsim::sim {
@@ -37,24 +40,69 @@ double read_attribute(hid_t file, const char* object, const char* name) {
 
 bool exists(hid_t file, const char* path) { return H5Lexists(file, path, H5P_DEFAULT) > 0; }
 
+/// The schema's path for UAV 0 ("/uavs/<id>" -> "/uavs/0").
+std::string concrete(std::string path) {
+  const std::size_t at = path.find("<id>");
+  if (at != std::string::npos) path.replace(at, 4, "0");
+  return path;
+}
+
+std::vector<std::string> compound_members(hid_t file, const std::string& path) {
+  std::vector<std::string> names;
+  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  if (set < 0) return names;
+  const hid_t type = H5Dget_type(set);
+  for (int i = 0; i < H5Tget_nmembers(type); ++i) {
+    char* name = H5Tget_member_name(type, static_cast<unsigned>(i));
+    names.emplace_back(name);
+    H5free_memory(name);
+  }
+  H5Tclose(type);
+  H5Dclose(set);
+  return names;
+}
+
+// Every object and field of the schema is in the file, as its layout says.
+void expect_schema_layout(hid_t f) {
+  for (const ObjectSchema& o : run_file_schema()) {
+    const std::string path = concrete(o.path);
+    ASSERT_TRUE(exists(f, path.c_str())) << path;
+    std::vector<std::string> expected;
+    for (const FieldInfo& field : o.fields) expected.emplace_back(field.name);
+    if (o.layout == Layout::table) {
+      EXPECT_EQ(compound_members(f, path), expected) << path;
+      continue;
+    }
+    for (const std::string& name : expected) {
+      if (o.layout == Layout::arrays) {
+        EXPECT_TRUE(exists(f, (path + "/" + name).c_str())) << path << "/" << name;
+      } else {
+        EXPECT_GT(H5Aexists_by_name(f, path.c_str(), name.c_str(), H5P_DEFAULT), 0) << path << "@" << name;
+      }
+    }
+  }
+}
+
 TEST(RunOutput, WritesTheDocumentedLayout) {
   test::TempDir dir;
   const Scenario s = resolve_scenario(
-      parse_scenario_text("out.yaml", "uavs: {count: 2, z_m: 900}\npois: {count: 5}\n"), {});
+      parse_scenario_text("out.yaml",
+                          "environment: {origin: {latitude_deg: 37.4, longitude_deg: -6.0}}\n"
+                          "uavs: {count: 2, z_m: 900}\npois: {count: 5}\n"),
+      {});
   const RunResult r = Engine(s).run();
   const std::string path = dir.file("nested/run.h5");
   write_run_file(path, s, r);
 
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
-  for (const char* p : {"/meta", "/uavs/0/t_s", "/uavs/0/x_m", "/uavs/0/y_m", "/uavs/0/z_m",
-                        "/uavs/0/heading_rad", "/uavs/0/mode", "/uavs/1/z_m", "/pois/x_m",
-                        "/pois/y_m", "/pois/visit_t_s", "/pois/visitor", "/events/poi_visited",
-                        "/events/uav_failed", "/summary", "/summary/per_uav"}) {
-    EXPECT_TRUE(exists(f, p)) << p;
-  }
-  EXPECT_EQ(read_doubles(f, "/uavs/0/z_m"), r.log.tracks[0].z_m);
-  EXPECT_EQ(read_doubles(f, "/uavs/1/t_s"), r.log.tracks[1].t_s);
+  expect_schema_layout(f);
+  EXPECT_TRUE(exists(f, "/uavs/1/z_m"));
+  std::vector<double> z, t;
+  for (const TrackSample& k : r.log.tracks[0]) z.push_back(k.z_m);
+  for (const TrackSample& k : r.log.tracks[1]) t.push_back(k.t_s);
+  EXPECT_EQ(read_doubles(f, "/uavs/0/z_m"), z);
+  EXPECT_EQ(read_doubles(f, "/uavs/1/t_s"), t);
   EXPECT_EQ(read_attribute(f, "/summary", "mission_complete"), 1.0);
   EXPECT_EQ(read_attribute(f, "/summary", "elapsed_s"), r.summary.elapsed_s);
   EXPECT_EQ(read_attribute(f, "/summary", "pois_total"), 5.0);
@@ -62,8 +110,7 @@ TEST(RunOutput, WritesTheDocumentedLayout) {
   EXPECT_EQ(read_attribute(f, "/summary", "min_altitude_m"), r.summary.min_altitude_m);
   EXPECT_GE(read_attribute(f, "/summary", "wall_s"), 0.0);
   EXPECT_EQ(read_attribute(f, "/meta", "seed"), 1.0);
-  EXPECT_GT(H5Aexists_by_name(f, "/meta", "scenario_yaml", H5P_DEFAULT), 0);
-  EXPECT_GT(H5Aexists_by_name(f, "/meta", "soarsim_version", H5P_DEFAULT), 0);
+  EXPECT_DOUBLE_EQ(read_attribute(f, "/meta", "origin_latitude_deg"), 37.4);
   H5Fclose(f);
   // No temporary file is left next to it.
   int files = 0;
@@ -72,6 +119,20 @@ TEST(RunOutput, WritesTheDocumentedLayout) {
     EXPECT_EQ(e.path().filename(), "run.h5");
   }
   EXPECT_EQ(files, 1);
+}
+
+TEST(RunOutput, ASummaryReadsBackAsItWasWritten) {
+  test::TempDir dir;
+  const Scenario s = resolve_scenario(parse_scenario_text("out.yaml", "uavs: {count: 2, z_m: 900}\npois: {count: 5}\n"), {});
+  const RunResult r = Engine(s).run();
+  write_run_file(dir.file("run.h5"), s, r);
+  const std::optional<RunSummary> back = read_run_summary(dir.file("run.h5"));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(to_json(*back).dump(), [&] {
+    nlohmann::json j = to_json(r.summary);
+    j["per_uav"] = nlohmann::json::array();  // read_run_summary reads the scalar keys
+    return j.dump();
+  }());
 }
 
 TEST(RunOutput, AFailedWriteLeavesNothingBehind) {

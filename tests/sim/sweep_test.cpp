@@ -1,7 +1,9 @@
 #include "soarsim/sim/sweep.hpp"
+#include "soarsim/sim/run_digest.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -34,16 +36,24 @@ std::string read(const std::string& path) {
 }
 
 // The CSV without its wall_s column (the only one that may change between runs).
+/// The CSV without the columns the summary's field list marks as wall clock.
 std::string without_wall(const std::string& csv) {
+  const std::vector<std::string> wall = wall_clock_summary_keys();
   std::stringstream in(csv), out;
   std::string line;
+  std::vector<bool> keep;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream l(line);
     std::string cell;
     while (std::getline(l, cell, ',')) cells.push_back(cell);
+    if (keep.empty()) {
+      for (const std::string& name : cells) {
+        keep.push_back(std::find(wall.begin(), wall.end(), name) == wall.end());
+      }
+    }
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (c != 9) out << cells[c] << ',';
+      if (c >= keep.size() || keep[c]) out << cells[c] << ',';
     }
     out << '\n';
   }
@@ -92,9 +102,8 @@ TEST(Sweep, ResultsAreTheSameWhateverTheJobsAndRankSplit) {
   const std::string a = without_wall(read(one.file("summary.csv")));
   EXPECT_EQ(a, without_wall(read(two.file("summary.csv"))));
   EXPECT_EQ(a, without_wall(read(ranks.file("summary.csv"))));
-  EXPECT_NE(a.find("run,uavs,seed,mission_complete,elapsed_s,thermals_detected,thermals_identified,"
-                   "separation_losses,min_altitude_m,"),
-            std::string::npos);
+  EXPECT_EQ(a.rfind("run,mission_complete,elapsed_s,pois_total,pois_visited,min_altitude_m,seed,uavs,", 0), 0u)
+      << a.substr(0, 120);
   EXPECT_TRUE(std::filesystem::exists(one.file("summary.h5")));
 }
 

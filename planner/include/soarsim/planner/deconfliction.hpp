@@ -27,10 +27,14 @@
 /// a safe fallback: one UAV holds in a circle while the others fly on, if that is
 /// checked free of conflict; otherwise failure, and never a plan known to collide.
 
+#include <array>
+#include <span>
+#include <string_view>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "soarsim/common/enum_names.hpp"
 #include "soarsim/planner/conflict.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
@@ -62,6 +66,10 @@ struct DeconflictionProblem {
 };
 
 enum class DeconflictionStrategy : std::uint8_t { sequential, joint };
+inline constexpr std::array<std::string_view, 2> kDeconflictionStrategyNames = {"sequential", "joint"};
+constexpr std::span<const std::string_view> enum_names(DeconflictionStrategy) {
+  return kDeconflictionStrategyNames;
+}
 
 struct DeconflictionParams {
   DeconflictionStrategy strategy = DeconflictionStrategy::sequential;
@@ -84,6 +92,26 @@ struct DeconflictionParams {
 };
 
 enum class DeconflictionStatus : std::uint8_t { solved, fallback_hold, failed };
+inline constexpr std::array<std::string_view, 3> kDeconflictionStatusNames = {
+    "solved", "fallback_hold", "failed"};
+constexpr std::span<const std::string_view> enum_names(DeconflictionStatus) {
+  return kDeconflictionStatusNames;
+}
+
+/// How a conflict was resolved.
+enum class DeconflictionMethod : std::uint8_t {
+  sequential,           ///< one UAV after another in space-time, in ascending id
+  sequential_reversed,  ///< ... in descending id
+  joint,                ///< all UAVs of the group in one joint space
+  hold,                 ///< the fallback: one UAV holds (a circle, or straight on)
+  none,                 ///< nothing found: the UAVs fly on
+  escape,               ///< the fallback: a full-bank turn onto another heading, then straight
+};
+inline constexpr std::array<std::string_view, 6> kDeconflictionMethodNames = {
+    "sequential", "sequential_reversed", "joint", "hold", "none", "escape"};
+constexpr std::span<const std::string_view> enum_names(DeconflictionMethod) {
+  return kDeconflictionMethodNames;
+}
 
 struct DeconflictionResult {
   DeconflictionStatus status = DeconflictionStatus::failed;

@@ -5,9 +5,13 @@
 /// in order: 2 waypoints (current, PoI), 3 (current, thermal entry, exit) or
 /// 4 (current, entry, exit, PoI), or longer.
 
+#include <array>
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
+
+#include "soarsim/common/enum_names.hpp"
 
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/ids.hpp"
@@ -24,7 +28,10 @@ enum class WaypointKind : std::uint8_t {
   hold,           ///< circle at this point, without climbing, until hold_until_s
 };
 
-std::string_view to_string(WaypointKind kind);
+inline constexpr std::array<std::string_view, 6> kWaypointKindNames = {
+    "start", "poi", "thermal_point", "thermal_entry", "thermal_exit", "hold"};
+constexpr std::span<const std::string_view> enum_names(WaypointKind) { return kWaypointKindNames; }
+constexpr std::string_view to_string(WaypointKind kind) { return name_of(kind); }
 
 /// One waypoint. Points that move (a drifting thermal's centre) are at
 /// position_m at reference_time_s and move at drift_mps.
@@ -53,7 +60,10 @@ enum class PlanKind : std::uint8_t {
   hold,               ///< nothing to do or nothing reachable: circle where it is
 };
 
-std::string_view to_string(PlanKind kind);
+inline constexpr std::array<std::string_view, 5> kPlanKindNames = {
+    "to_point", "thermal", "thermal_to_point", "multi", "hold"};
+constexpr std::span<const std::string_view> enum_names(PlanKind) { return kPlanKindNames; }
+constexpr std::string_view to_string(PlanKind kind) { return name_of(kind); }
 
 struct FlightPlan {
   UavId uav;
@@ -61,5 +71,9 @@ struct FlightPlan {
   PlanKind kind = PlanKind::hold;
   std::vector<Waypoint> waypoints;  ///< waypoints[0] is the start
 };
+
+/// Two plans fly to the same targets (kind, point, thermal) in the same order;
+/// their starts and times may differ.
+bool same_targets(const FlightPlan& a, const FlightPlan& b);
 
 }  // namespace soarsim::planner

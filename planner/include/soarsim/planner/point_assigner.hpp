@@ -6,11 +6,14 @@
 /// more than t_visit_s; otherwise the point stays with its holder. Updated on
 /// every proposal, visit and detection.
 
+#include <array>
 #include <optional>
 #include <span>
 #include <unordered_map>
+#include <string_view>
 #include <vector>
 
+#include "soarsim/common/enum_names.hpp"
 #include "soarsim/common/ids.hpp"
 
 namespace soarsim::planner {
@@ -35,6 +38,12 @@ struct AssignmentDecision {
   UavId previous_holder;  ///< reassigned or rejected: who holds it (held)
   double previous_eta_s = 0.0;
 };
+
+inline constexpr std::array<std::string_view, 4> kAssignmentDecisionNames = {
+    "assigned", "kept", "reassigned", "rejected"};
+constexpr std::span<const std::string_view> enum_names(AssignmentDecision::Kind) {
+  return kAssignmentDecisionNames;
+}
 
 class PointAssigner {
  public:

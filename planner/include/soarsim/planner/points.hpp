@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "soarsim/common/enum_names.hpp"
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/ids.hpp"
 
@@ -20,7 +21,9 @@ enum class PointKind : std::uint8_t {
   thermal_point,  ///< TP1, TPc or TP2 of a detected thermal
 };
 
-std::string_view to_string(PointKind kind);
+inline constexpr std::array<std::string_view, 2> kPointKindNames = {"poi", "thermal_point"};
+constexpr std::span<const std::string_view> enum_names(PointKind) { return kPointKindNames; }
+constexpr std::string_view to_string(PointKind kind) { return name_of(kind); }
 
 struct MissionPoint {
   PointId id;

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "soarsim/common/geometry.hpp"
 #include "soarsim/common/ids.hpp"
 
 namespace soarsim::planner {
@@ -61,5 +62,40 @@ class ThermalAccess {
  private:
   std::vector<ClimbSlot> slots_;
 };
+
+/// The vertical rule in flight. Slots assume every climber reaches its exit
+/// altitude; one that stops short (a top lower than believed, weaker lift)
+/// would be caught by the climber below. So a climber is held level while a UAV
+/// above it (circling in the same thermal, or within horizontal_reach_m) is less
+/// than vertical_gap_m higher and not climbing nearly as fast; it climbs on once
+/// that UAV has gone or climbs again.
+struct ClimbStackRule {
+  double horizontal_reach_m = 65.0;  ///< the horizontal minimum plus the stacking margin
+  double vertical_gap_m = 40.0;      ///< max(vertical minimum, d_safety) plus the stacking margin
+  double nominal_climb_rate_mps = 1.9;
+  /// The UAV above keeps ahead while its recent climb rate is within this of the nominal.
+  double keep_ahead_margin_mps = 0.3;
+};
+
+/// One UAV as the stacking rule sees it.
+struct StackedUav {
+  UavId uav;
+  bool active = true;       ///< false once out of the mission
+  bool climbing = false;    ///< climbing in a thermal now (its autopilot commands a climb)
+  ThermalId circling_in;    ///< the thermal it circles in (climbing or held), or none
+  Vec3 position_m = Vec3::Zero();
+  double climb_rate_mps = 0.0;  ///< recent climb rate (low-passed over a few seconds)
+};
+
+/// Who holds a climber level: the UAV above and the gap to it.
+struct HeldClimb {
+  UavId above;
+  double gap_m = 0.0;
+};
+
+/// For each UAV (same order), the UAV above that holds its climb level, or none.
+/// Among UAVs at exactly one altitude the higher index counts as above.
+std::vector<std::optional<HeldClimb>> held_climbs(std::span<const StackedUav> uavs,
+                                                  const ClimbStackRule& rule);
 
 }  // namespace soarsim::planner

@@ -9,13 +9,16 @@
 /// are forgotten belief_lifetime_s after their first detection. Every UAV reads
 /// the same store: what one detects, all know at once.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/common/enum_names.hpp"
 #include "soarsim/common/ids.hpp"
 #include "soarsim/planner/thermal_access.hpp"
 #include "soarsim/thermals/centre_track.hpp"
@@ -74,6 +77,12 @@ struct ThermalUpdate {
   thermals::PassEstimate pass;  ///< the pass's own estimate
   BelievedThermal thermal;      ///< the believed thermal after the update
 };
+
+inline constexpr std::array<std::string_view, 3> kThermalUpdateKindNames = {
+    "first_detection", "identification", "refinement"};
+constexpr std::span<const std::string_view> enum_names(ThermalUpdate::Kind) {
+  return kThermalUpdateKindNames;
+}
 
 class ThermalManager {
  public:

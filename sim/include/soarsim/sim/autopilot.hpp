@@ -23,12 +23,15 @@
 ///    where it feels lift becomes the circle's centre. A search that finds
 ///    nothing in search_timeout_s ends the climb (stalled, lost).
 
+#include <array>
+#include <span>
 #include <cstdint>
 #include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "soarsim/common/enum_names.hpp"
 #include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/sim/glider.hpp"
@@ -65,6 +68,9 @@ enum class FlightMode : std::uint8_t {
 };
 
 inline constexpr int kFlightModeCount = 4;
+inline constexpr std::array<std::string_view, kFlightModeCount> kFlightModeNames = {
+    "glide", "climb", "hold", "failed"};
+constexpr std::span<const std::string_view> enum_names(FlightMode) { return kFlightModeNames; }
 std::string_view to_string(FlightMode mode);
 
 /// Something the autopilot reports while flying a plan.
@@ -73,6 +79,11 @@ enum class AutopilotEventKind : std::uint8_t {
   climb_started,     ///< reached a thermal entry: circling and climbing
   climb_stalled,     ///< left a thermal early: no height gained over the stall window
 };
+inline constexpr std::array<std::string_view, 3> kAutopilotEventKindNames = {
+    "waypoint_reached", "climb_started", "climb_stalled"};
+constexpr std::span<const std::string_view> enum_names(AutopilotEventKind) {
+  return kAutopilotEventKindNames;
+}
 
 struct AutopilotEvent {
   AutopilotEventKind kind = AutopilotEventKind::waypoint_reached;

@@ -41,20 +41,24 @@
 #include <memory>
 #include <vector>
 
-#include "soarsim/planner/cooperative_planner.hpp"
+#include "soarsim/planner/conflict_resolver.hpp"
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/planner/point_assigner.hpp"
 #include "soarsim/planner/points.hpp"
+#include "soarsim/planner/thermal_access.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
-#include "soarsim/thermals/detector.hpp"
 #include "soarsim/sim/autopilot.hpp"
+#include "soarsim/sim/belief_scoring.hpp"
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/glider_integrator.hpp"
+#include "soarsim/sim/mission_account.hpp"
 #include "soarsim/sim/profile.hpp"
 #include "soarsim/sim/run_log.hpp"
+#include "soarsim/sim/run_recorder.hpp"
 #include "soarsim/sim/scenario.hpp"
 #include "soarsim/sim/schedule.hpp"
 #include "soarsim/sim/summary.hpp"
+#include "soarsim/sim/uav.hpp"
 #include "soarsim/thermals/truth/field.hpp"
 
 namespace soarsim::sim {
@@ -70,6 +74,10 @@ struct RunResult {
   StageProfile profile;
 };
 
+/// The tick and its stages; each stage hands its work to one owner: the UAVs'
+/// own blocks (Uav), the shared belief (ThermalManager, MissionPoints,
+/// PointAssigner), conflict resolution (planner::ConflictResolver), the books
+/// (MissionAccount, SeparationMonitor, BeliefScorer) and the log (RunRecorder).
 class Engine {
  public:
   /// @pre scenario is resolved (resolve_scenario).
@@ -92,10 +100,10 @@ class Engine {
   const std::vector<GliderState>& gliders() const { return gliders_; }
   const planner::MissionPoints& points() const { return points_; }
   const planner::ThermalManager& thermal_manager() const { return thermal_manager_; }
-  const Autopilot& autopilot(std::size_t uav) const { return autopilots_[uav]; }
+  const Autopilot& autopilot(std::size_t uav) const { return uavs_[uav].autopilot; }
   /// Wall time per stage so far.
   StageProfile profile() const;
-  const RunLog& log() const { return log_; }
+  const RunLog& log() const { return recorder_.log(); }
   /// The true field (for tests and tools; nothing UAV-side reads it).
   const thermals::truth::ThermalField& field() const { return field_; }
 
@@ -105,31 +113,27 @@ class Engine {
   void learn();
   void plan();
   void control();
-  void stack_climbers();
   void integrate();
   void account();
   void log_tracks();
 
-  void record_track_sample(std::size_t uav);
-  void record_thermal_tracks();
-  void record_field_events(const std::vector<thermals::truth::FieldEvent>& events);
-  void record_thermal_update(const planner::ThermalUpdate& update);
-  /// The true thermal nearest a believed centre at t_s (within 1.5 R + 20 m), or none.
-  const thermals::truth::Thermal* truth_near(const Vec2& centre_m, double t_s) const;
-  void record_autopilot_events(std::size_t uav, const AutopilotOutput& out);
+  void share(const planner::ThermalUpdate& update);
+  void forget_points(const std::vector<PointId>& ids);
+  void expire_thermal_points(double t_s);
   void plan_nearest_first(const std::vector<std::size_t>& due);
   void plan_cooperatively(const std::vector<std::size_t>& due);
   planner::PlannerView view_of(std::size_t uav) const;
-  void record_plan(const planner::FlightPlan& plan);
-  void record_commitment(std::size_t uav, const planner::Commitment& c);
-  void forget_points(const std::vector<PointId>& ids);
-  void expire_thermal_points(double t_s);
+  void note_feasibility(std::size_t uav, bool feasible);
+  bool defer(std::size_t uav, const planner::FlightPlan& plan);
   void resolve_conflicts();
-  /// Its path over horizon_s (0: the deconfliction horizon).
-  planner::PredictedPath predicted_path(std::size_t uav, double horizon_s = 0.0) const;
-  bool plan_turns_into_traffic(std::size_t uav, const planner::FlightPlan& plan);
-  void count_separation_losses();
+  void apply(const planner::GroupResolution& r, double wall_us);
+  void hold_stacked_climbers();
+  void on_autopilot_events(std::size_t uav, const AutopilotOutput& out);
+  void visit_points();
+  void check_end();
   void fail_uav(std::size_t uav);
+  void record_track_sample(std::size_t uav);
+  std::size_t active_uavs() const;
   RunSummary summarize(double wall_s) const;
 
   Scenario scenario_;
@@ -140,59 +144,40 @@ class Engine {
 
   std::int64_t tick_ = 0;
   bool finished_ = false;
-  std::string end_reason_;
+  EndReason end_reason_ = EndReason::running;
 
-  // Truth: the gliders as they are.
+  // Truth, hot: every glider's state and this step's command, integrated together.
   std::vector<GliderState> gliders_;
   std::vector<GliderState> previous_;  ///< the gliders at t_k, during account
   std::vector<GliderCommand> commands_;
-  std::vector<bool> failed_;
 
-  // The UAVs' side: reports, autopilots, shared points.
-  std::vector<planner::UavReport> reports_;
-  std::vector<Autopilot> autopilots_;
-  std::vector<thermals::ThermalDetector> detectors_;
+  // The UAVs' side, one record each (ascending id).
+  std::vector<Uav> uavs_;
   std::vector<planner::DetectionReport> detections_;  ///< this tick's, until learnt
+
+  // Shared belief: thermals, points to visit and who visits them.
   planner::ThermalManager thermal_manager_;
   planner::MissionPoints points_;
   planner::PointAssigner assigner_;
-  std::vector<planner::CooperativePlanner> planners_;  ///< one per UAV (BRHS)
-  std::vector<double> planner_us_;                     ///< wall time of every planner call
-  std::vector<bool> infeasible_;                       ///< the UAV's last plan was infeasible
-  planner::GlidePerformance glide_;                    ///< the planners' view of the airframe
-  std::vector<planner::Trajectory> maneuver_paths_;    ///< per UAV, the maneuver it flies
-  std::vector<bool> held_;  ///< per UAV, its climb is held level below another (stack_climbers)
-  std::vector<bool> in_loss_;                          ///< per pair (i * n + j), losing separation
+  std::vector<std::size_t> open_points_;  ///< indices of open points, ascending
+  bool points_changed_ = true;
+  double next_tp_expiry_s_;               ///< of the open thermal points
+  planner::GlidePerformance glide_;       ///< the planners' view of the airframe
+  planner::ConflictResolver resolver_;
+  planner::ClimbStackRule stack_rule_;
+
+  // The books.
+  MissionAccount account_;
+  SeparationMonitor separation_;
+  BeliefScorer scorer_;
+  std::vector<double> planner_us_;  ///< wall time of every planner call
   std::int64_t conflicts_detected_ = 0;
   std::int64_t rrt_calls_ = 0;
   std::int64_t rrt_failures_ = 0;
-  std::int64_t separation_losses_ = 0;
-
-  std::vector<Schedule> planner_schedules_;  ///< one per UAV
-  Schedule log_schedule_;
-
-  // Accounting.
-  std::vector<double> distance_m_;
-  std::vector<double> climbing_s_;
-  std::vector<double> gained_m_;
-  std::vector<double> climb_rate_mps_;
-  std::vector<double> smoothed_climb_rate_mps_;  ///< climb rate low-passed over about 5 s
-  std::vector<std::int64_t> pois_visited_;
-  std::vector<std::int64_t> last_logged_tick_;
-  double min_altitude_m_ = 0.0;
-  double last_visit_s_ = 0.0;
-  std::vector<std::size_t> open_points_;  ///< indices of open points, ascending
-  bool points_changed_ = true;
-  std::vector<double> deferred_since_s_;  ///< per UAV: a new plan waiting since, or < 0
-  double next_tp_expiry_s_ = std::numeric_limits<double>::infinity();  ///< of the open thermal points
-  std::vector<std::int64_t> detected_truth_;    ///< true thermals detected (distinct)
-  std::vector<std::int64_t> identified_truth_;  ///< true thermals identified (distinct)
-  std::int64_t detection_count_ = 0;
   std::int64_t thermal_climbs_ = 0;
-  std::vector<double> climb_entry_z_m_;  ///< per UAV, at its last climb start
-  std::int64_t false_detections_ = 0;
 
-  RunLog log_;
+  Schedule log_schedule_;
+  RunRecorder recorder_;
   std::array<std::uint64_t, kStageCount> stage_counts_{};
   std::int64_t ticks_ = 0;
 };

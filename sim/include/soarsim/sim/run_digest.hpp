@@ -2,13 +2,13 @@
 /// @file
 /// A run file's content as hashes, for regression tests on scenario outputs: one
 /// 64-bit FNV-1a hash per dataset and per attribute, over its path, type class,
-/// shape and values. Wall-clock measurements are left out (the /profile group,
-/// the /summary keys wall_s, planner_median_us and planner_p99_us, and event
-/// columns named wall_us), and so are /meta scenario_file (the path the
-/// scenario was read from; its text, scenario_yaml, is kept) and soarsim_build
-/// (the commit that ran it), so two runs of one scenario and seed have the same
-/// digest wherever and whichever build runs them, and a change in behaviour
-/// changes it.
+/// shape and values. The fields the run-file schema (schema.hpp) marks as wall
+/// clock (the /profile group, /summary wall_s and the planner timings, event
+/// columns such as rrt_resolution wall_us) or as provenance (/meta
+/// scenario_file, the path the scenario was read from, and soarsim_build, the
+/// commit that ran it) are left out, so two runs of one scenario and seed have
+/// the same digest wherever and whichever build runs them, and a change in
+/// behaviour changes it.
 
 #include <cstdint>
 #include <string>
@@ -32,7 +32,7 @@ std::string to_text(const std::vector<DigestEntry>& digest);
 /// Parses to_text's format. @throws std::runtime_error on a malformed line.
 std::vector<DigestEntry> parse_digest(const std::string& text);
 
-/// Wall-clock keys of a run summary's JSON (they differ between runs).
-const std::vector<std::string>& wall_clock_summary_keys();
+/// Wall-clock keys of a run summary's JSON (they differ between runs), from its field list.
+std::vector<std::string> wall_clock_summary_keys();
 
 }  // namespace soarsim::sim

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/planner/conflict_resolver.hpp"
 #include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
 #include "soarsim/planner/mission_planner.hpp"
@@ -50,17 +51,10 @@ struct EnvironmentParams {
   std::optional<GeodeticOrigin> origin;
 };
 
-struct UavStart {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double z_m = 0.0;
-  double heading_rad = 0.0;
-};
-
 /// UAVs: an explicit list, or a count placed at random (uniform in the area,
 /// away from its edges and from each other).
 struct UavSpec {
-  std::vector<UavStart> list;
+  std::vector<GliderState> list;  ///< each UAV's start (the glider's state at t = 0)
   int count = 1;
   double z_m = 500.0;
   double min_spacing_m = 200.0;
@@ -88,6 +82,9 @@ struct SeparationParams {
   /// slots assume every climber reaches its exit altitude, and one that stops
   /// short (a lower top than believed, weaker lift) would be caught from below.
   double climb_stack_margin_m = 15.0;
+  /// ... and the UAV above keeps ahead (holds nobody) while its recent climb
+  /// rate is within this of the nominal climb rate.
+  double climb_stack_rate_margin_mps = 0.3;
 };
 
 enum class PlannerKind : std::uint8_t {
@@ -125,28 +122,7 @@ struct DetectionConfig {
 };
 
 /// Conflict detection and resolution (paper §V).
-struct DeconflictionConfig {
-  bool enabled = true;
-  double horizon_s = 60.0;  ///< paths are predicted this far ahead
-  /// ... and conflicts resolved once this close (a UAV flying a maneuver does not
-  /// replan, so a conflict a minute ahead, which the plans would likely change,
-  /// is left to them until then)
-  double act_horizon_s = 30.0;
-  double min_goal_distance_m = 400.0;  ///< a resolution's goal is at least this far along
-  /// Conflicts are predicted, and resolved, with the separation minima grown by
-  /// these: the predicted paths and the flown ones differ by metres (turns begun
-  /// late, wind-up at waypoints), and a resolution that clears the minima by a few
-  /// metres would be lost in flight. Losses are still counted at the minima.
-  double horizontal_buffer_m = 15.0;
-  double vertical_buffer_m = 10.0;
-  /// A new plan that would lose the (buffered) separation within this many
-  /// seconds, where the plan being flown would not, waits: the UAV keeps its
-  /// plan until the turn is clear, for at most max_plan_deferral_s (0: off). Too
-  /// close ahead for any maneuver, such a conflict could not be resolved.
-  double plan_check_s = 10.0;
-  double max_plan_deferral_s = 20.0;
-  planner::DeconflictionParams planner;
-};
+using DeconflictionConfig = planner::ConflictResolutionParams;
 
 struct OutputParams {
   double log_period_s = 1.0;
@@ -190,7 +166,7 @@ struct Scenario {
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
   // Resolved: the actual starts and PoIs of this run (after overrides and draws).
-  std::vector<UavStart> uav_starts;
+  std::vector<GliderState> uav_starts;
   std::vector<Vec2> poi_positions;
   std::vector<thermals::truth::Thermal> initial_thermals;  ///< explicit and generated
 

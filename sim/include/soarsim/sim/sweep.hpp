@@ -47,6 +47,10 @@ std::vector<SweepRecord> execute_sweep(
     const Scenario& parsed, const std::vector<SweepRun>& runs, int jobs, int offset, int stride,
     const std::function<void(int done, int total, const SweepRecord& last)>& progress);
 
+/// summary.csv's text: a header (run, every summary key in the field list's
+/// order, file), then one row per record; enums by name.
+std::string summary_csv(const std::vector<SweepRecord>& records);
+
 /// Reads every run's file and writes folder/summary.csv and folder/summary.h5
 /// (atomically). @throws std::runtime_error if a run's file is missing or partial.
 std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs,

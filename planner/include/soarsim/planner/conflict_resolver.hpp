@@ -1,0 +1,121 @@
+#pragma once
+/// @file
+/// Conflict resolution in a planning round (paper §V): from every UAV's
+/// predicted path, the groups of UAVs in conflict, and for each group who is
+/// replanned, toward which goals, and the sequence of attempts on the
+/// deconfliction planner (deconfliction.hpp). Also the check that keeps a new
+/// plan from turning a UAV into traffic it could no longer avoid.
+///
+/// Conflicts are predicted, and resolved, with the separation minima grown by
+/// buffers: predicted and flown paths differ by metres (turns begun late,
+/// wind-up at waypoints), and a resolution that clears the minima by a few
+/// metres would be lost in flight. Losses are counted at the minima.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "soarsim/common/ids.hpp"
+#include "soarsim/planner/conflict.hpp"
+#include "soarsim/planner/deconfliction.hpp"
+#include "soarsim/planner/thermal_manager.hpp"
+
+namespace soarsim::planner {
+
+/// Conflict detection and resolution (scenario section `deconfliction`).
+struct ConflictResolutionParams {
+  bool enabled = true;
+  double horizon_s = 60.0;  ///< paths are predicted this far ahead
+  /// ... and conflicts resolved once this close: a UAV flying a maneuver does not
+  /// replan, so a conflict a minute ahead, which the plans would likely change,
+  /// is left to them until then.
+  double act_horizon_s = 30.0;
+  double min_goal_distance_m = 400.0;  ///< a resolution's goal is at least this far along
+  double horizontal_buffer_m = 15.0;   ///< added to the horizontal minimum for prediction
+  double vertical_buffer_m = 10.0;     ///< added to the vertical minimum for prediction
+  /// A new plan that would lose the (buffered) separation within this many
+  /// seconds, where the plan being flown would not, waits: the UAV keeps its plan
+  /// until the turn is clear, for at most max_plan_deferral_s (0: off).
+  double plan_check_s = 10.0;
+  double max_plan_deferral_s = 20.0;
+  DeconflictionParams planner;
+};
+
+/// What a UAV is doing, as far as conflict resolution cares.
+enum class TrafficActivity : std::uint8_t {
+  transit,      ///< gliding along its plan: replanned first
+  maneuvering,  ///< flying a deconfliction maneuver: replanned only if transit UAVs cannot be
+  holding,      ///< circling without climbing: likewise
+  climbing,     ///< circling in a thermal: the Thermal Manager's, never replanned here
+};
+
+/// One UAV in flight: where it is and where it is predicted to go.
+struct TrafficUav {
+  UavId id;
+  TimedState now;
+  PredictedPath path;  ///< over the horizon, on a 1 s grid from now
+  TrafficActivity activity = TrafficActivity::transit;
+};
+
+/// UAVs linked by conflicts, and the conflicts among them.
+struct ConflictGroup {
+  std::vector<UavId> uavs;  ///< ascending
+  std::int64_t conflicts = 0;
+};
+
+/// The outcome for one group.
+struct GroupResolution {
+  ConflictGroup group;
+  std::vector<UavId> replanned;   ///< the UAVs of the last attempt (empty: none could be)
+  DeconflictionResult result;     ///< per replanned UAV, in that order
+  int planner_calls = 0;          ///< deconfliction planner calls (attempts made)
+  /// The maneuver of replanned[k] is to be flown: solved, or the one that holds.
+  bool flies(std::size_t k) const;
+};
+
+class ConflictResolver {
+ public:
+  /// @param minima the separation minima (unbuffered); d_safety_m the Thermal
+  /// Manager's vertical minimum in a shared thermal; goal_radius_m how close to
+  /// its goal a maneuver ends (the autopilot's waypoint radius).
+  ConflictResolver(const ConflictResolutionParams& params, const SeparationMinima& minima,
+                   double d_safety_m, const GlidePerformance& glider, double max_turn_rate_radps,
+                   double goal_radius_m);
+
+  const ConflictResolutionParams& params() const { return params_; }
+  /// The minima grown by the buffers: what prediction and resolution use.
+  SeparationMinima buffered_minima() const;
+
+  /// The groups in conflict within the act horizon, by their first UAV.
+  std::vector<ConflictGroup> groups(double now_s, std::span<const TrafficUav> traffic) const;
+
+  /// Resolves one group. Attempts, in order until one is not a failure: the
+  /// UAVs in transit; those holding or maneuvering too; then both again with the
+  /// bare minima (when UAVs are already inside the buffer no start is valid).
+  /// round_seed: the planning round's seed; each attempt's is mixed with its first UAV.
+  GroupResolution resolve(double now_s, const ConflictGroup& group,
+                          std::span<const TrafficUav> traffic,
+                          std::span<const BelievedThermal> thermals,
+                          std::uint64_t round_seed) const;
+
+  /// A new plan (next, over plan_check_s) loses the buffered separation against
+  /// others where the plan flown (current) would not.
+  bool turns_into_traffic(const PredictedPath& next, const PredictedPath& current,
+                          std::vector<PredictedPath> others) const;
+
+ private:
+  DeconflictionProblem problem_for(double now_s, std::span<const UavId> members,
+                                   std::span<const TrafficUav> traffic,
+                                   std::span<const BelievedThermal> thermals,
+                                   const SeparationMinima& separation) const;
+  Vec2 goal_along(const TrafficUav& uav, double now_s) const;
+
+  ConflictResolutionParams params_;
+  SeparationMinima minima_;
+  double d_safety_m_;
+  GlidePerformance glider_;
+  double max_turn_rate_radps_;
+  double goal_radius_m_;
+};
+
+}  // namespace soarsim::planner

@@ -1,0 +1,156 @@
+#include "soarsim/planner/conflict_resolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "soarsim/common/random.hpp"
+
+namespace soarsim::planner {
+namespace {
+
+bool contains(std::span<const UavId> ids, UavId id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+/// One attempt: who may be replanned, against which minima.
+struct Attempt {
+  bool everyone;  ///< holding and maneuvering UAVs too, not only those in transit
+  bool buffered;  ///< the buffered minima, or the bare ones
+};
+constexpr Attempt kAttempts[] = {{false, true}, {true, true}, {false, false}, {true, false}};
+
+/// The group's UAVs this attempt may replan, ascending.
+std::vector<UavId> replannable(const ConflictGroup& group, std::span<const TrafficUav> traffic,
+                               bool everyone) {
+  std::vector<UavId> chosen;
+  for (const UavId id : group.uavs) {
+    const auto it = std::find_if(traffic.begin(), traffic.end(),
+                                 [&](const TrafficUav& u) { return u.id == id; });
+    if (it == traffic.end()) continue;
+    const bool transit = it->activity == TrafficActivity::transit;
+    if (transit || (everyone && it->activity != TrafficActivity::climbing)) chosen.push_back(id);
+  }
+  return chosen;
+}
+
+}  // namespace
+
+bool GroupResolution::flies(std::size_t k) const {
+  if (result.status == DeconflictionStatus::solved) return true;
+  return result.status == DeconflictionStatus::fallback_hold && k < replanned.size() &&
+         replanned[k] == result.holding;
+}
+
+ConflictResolver::ConflictResolver(const ConflictResolutionParams& params,
+                                   const SeparationMinima& minima, double d_safety_m,
+                                   const GlidePerformance& glider, double max_turn_rate_radps,
+                                   double goal_radius_m)
+    : params_(params),
+      minima_(minima),
+      d_safety_m_(d_safety_m),
+      glider_(glider),
+      max_turn_rate_radps_(max_turn_rate_radps),
+      goal_radius_m_(goal_radius_m) {}
+
+SeparationMinima ConflictResolver::buffered_minima() const {
+  return {minima_.horizontal_m + params_.horizontal_buffer_m,
+          minima_.vertical_m + params_.vertical_buffer_m};
+}
+
+std::vector<ConflictGroup> ConflictResolver::groups(double now_s,
+                                                    std::span<const TrafficUav> traffic) const {
+  std::vector<PredictedPath> paths;
+  for (const TrafficUav& u : traffic) paths.push_back(u.path);
+  std::vector<Conflict> conflicts = find_conflicts(paths, buffered_minima(), d_safety_m_);
+  // Conflicts further ahead than the act horizon are watched, not yet resolved.
+  std::erase_if(conflicts, [&](const Conflict& c) { return c.t_s - now_s > params_.act_horizon_s; });
+  std::vector<ConflictGroup> out;
+  for (std::vector<UavId>& uavs : conflict_groups(conflicts)) {
+    ConflictGroup g{std::move(uavs), 0};
+    for (const Conflict& c : conflicts) g.conflicts += contains(g.uavs, c.a);
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+// A goal at least min_goal_distance_m along the predicted path (the furthest
+// such point within half the horizon), or that far straight ahead.
+Vec2 ConflictResolver::goal_along(const TrafficUav& uav, double now_s) const {
+  const Vec2 start = horizontal(uav.now.position_m);
+  Vec2 goal = horizontal(uav.path.samples.back().position_m);
+  for (const TimedState& p : uav.path.samples) {
+    if (horizontal(p.position_m - uav.now.position_m).norm() >= params_.min_goal_distance_m) {
+      goal = horizontal(p.position_m);
+      if (p.t_s >= now_s + 0.5 * params_.horizon_s) break;
+    }
+  }
+  if ((goal - start).norm() < params_.min_goal_distance_m) {
+    const double h = uav.now.heading_rad;
+    goal = start + params_.min_goal_distance_m * Vec2(std::cos(h), std::sin(h));
+  }
+  return goal;
+}
+
+DeconflictionProblem ConflictResolver::problem_for(double now_s, std::span<const UavId> members,
+                                                   std::span<const TrafficUav> traffic,
+                                                   std::span<const BelievedThermal> thermals,
+                                                   const SeparationMinima& separation) const {
+  DeconflictionProblem problem;
+  problem.glider = glider_;
+  problem.max_turn_rate_radps = max_turn_rate_radps_;
+  problem.separation = separation;
+  problem.goal_radius_m = goal_radius_m_;
+  problem.thermals.assign(thermals.begin(), thermals.end());
+  for (const TrafficUav& u : traffic) {
+    if (!contains(members, u.id)) {
+      problem.others.push_back(u.path);
+      continue;
+    }
+    DeconflictionUav d;
+    d.id = u.id;
+    d.start = TimedState{now_s, u.now.position_m, u.now.heading_rad, ThermalId::none()};
+    d.goal_m = goal_along(u, now_s);
+    problem.uavs.push_back(d);
+  }
+  return problem;
+}
+
+GroupResolution ConflictResolver::resolve(double now_s, const ConflictGroup& group,
+                                          std::span<const TrafficUav> traffic,
+                                          std::span<const BelievedThermal> thermals,
+                                          std::uint64_t round_seed) const {
+  GroupResolution out;
+  out.group = group;
+  std::vector<UavId> tried;  // the members of the last attempt with these minima
+  for (std::size_t a = 0; a < std::size(kAttempts); ++a) {
+    if (a == 2) tried.clear();
+    std::vector<UavId> chosen = replannable(group, traffic, kAttempts[a].everyone);
+    if (chosen.empty() || chosen == tried) continue;  // nobody new to replan
+    tried = chosen;
+    out.replanned = std::move(chosen);
+    const SeparationMinima separation = kAttempts[a].buffered ? buffered_minima() : minima_;
+    const DeconflictionProblem problem = problem_for(now_s, out.replanned, traffic, thermals, separation);
+    const std::uint64_t seed = mix64(round_seed ^ static_cast<std::uint64_t>(out.replanned.front().value()));
+    out.result = deconflict(problem, params_.planner, seed);
+    ++out.planner_calls;
+    if (out.result.status != DeconflictionStatus::failed) break;
+  }
+  return out;
+}
+
+bool ConflictResolver::turns_into_traffic(const PredictedPath& next, const PredictedPath& current,
+                                          std::vector<PredictedPath> others) const {
+  // Only conflicts this UAV is part of count: the others' among themselves are in both.
+  const auto conflicts_with = [&](const PredictedPath& mine) {
+    others.push_back(mine);
+    bool any = false;
+    for (const Conflict& c : find_conflicts(others, buffered_minima(), d_safety_m_)) {
+      any = any || c.a == mine.uav || c.b == mine.uav;
+    }
+    others.pop_back();
+    return any;
+  };
+  return conflicts_with(next) && !conflicts_with(current);
+}
+
+}  // namespace soarsim::planner

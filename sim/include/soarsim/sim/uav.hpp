@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// One UAV's side of the simulation, in one record: what it reports, detects
+/// and flies, and the bookkeeping its blocks keep between ticks. Its true state
+/// (GliderState) and this step's command are not here: the engine keeps every
+/// UAV's in two arrays (hot state), which the integrator steps together.
+
+#include <cstdint>
+#include <optional>
+
+#include "soarsim/common/ids.hpp"
+#include "soarsim/planner/conflict.hpp"
+#include "soarsim/planner/conflict_resolver.hpp"
+#include "soarsim/planner/cooperative_planner.hpp"
+#include "soarsim/planner/local_path_planner.hpp"
+#include "soarsim/planner/points.hpp"
+#include "soarsim/sim/autopilot.hpp"
+#include "soarsim/sim/schedule.hpp"
+#include "soarsim/thermals/detector.hpp"
+
+namespace soarsim::sim {
+
+struct Uav {
+  Uav(UavId id, const Autopilot& autopilot, const thermals::ThermalDetector& detector,
+      const Schedule& planner_schedule)
+      : id(id), autopilot(autopilot), detector(detector), planner_schedule(planner_schedule) {}
+
+  UavId id;
+  bool failed = false;            ///< below its minimum altitude: out of the mission
+  planner::UavReport report;      ///< its state as sensed this tick
+  Autopilot autopilot;
+  thermals::ThermalDetector detector;
+  std::optional<planner::CooperativePlanner> planner;  ///< BRHS; none with the nearest-first baseline
+  Schedule planner_schedule;
+  bool infeasible = false;        ///< its last plan was infeasible (logged once per episode)
+  planner::Trajectory maneuver_path;  ///< the deconfliction maneuver it flies, if any
+  bool climb_held = false;        ///< its climb is held level below another UAV
+  double deferred_since_s = -1.0; ///< a new plan waiting since (turns_into_traffic), or < 0
+  double climb_entry_z_m = 0.0;   ///< altitude at its last climb start
+  std::int64_t last_logged_tick = -1;
+
+  /// What conflict resolution needs to know of it.
+  planner::TrafficActivity activity(double t_s) const;
+};
+
+/// The UAV's path over horizon_s on a 1 s grid from its report: the rest of its
+/// maneuver (if it flies one), then its plan from where the maneuver ends.
+planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerformance& glide,
+                                      double horizon_s);
+
+}  // namespace soarsim::sim

@@ -1,0 +1,43 @@
+#include "soarsim/sim/uav.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace soarsim::sim {
+
+planner::TrafficActivity Uav::activity(double t_s) const {
+  if (autopilot.mode() == FlightMode::climb) return planner::TrafficActivity::climbing;
+  if (autopilot.maneuvering(t_s)) return planner::TrafficActivity::maneuvering;
+  if (autopilot.mode() == FlightMode::glide) return planner::TrafficActivity::transit;
+  return planner::TrafficActivity::holding;
+}
+
+planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerformance& glide,
+                                      double horizon_s) {
+  const double t = uav.report.t_s;
+  const Autopilot& ap = uav.autopilot;
+  const planner::Trajectory& m = uav.maneuver_path;
+  if (!ap.maneuvering(t) || m.empty()) {
+    return planner::predict_path(uav.report, ap.plan(), glide, horizon_s, 1.0, ap.active_index(),
+                                 ap.circling(t));
+  }
+  // The rest of the maneuver, then the plan from where it ends, on the same 1 s
+  // grid as every other prediction (conflicts compare paths sample by sample).
+  const planner::TimedState& end = m.back();
+  planner::Trajectory rest;
+  if (t + horizon_s > end.t_s) {
+    const planner::UavReport from{uav.report.id, end.t_s, end.position_m, end.heading_rad, true};
+    rest = planner::predict_path(from, ap.plan(), glide, t + horizon_s - end.t_s, 1.0, ap.active_index())
+               .samples;
+  }
+  planner::PredictedPath p;
+  p.uav = uav.report.id;
+  const auto steps = static_cast<std::int64_t>(std::ceil(horizon_s - 1e-9));
+  for (std::int64_t k = 0; k <= steps; ++k) {
+    const double tk = std::min(t + static_cast<double>(k), t + horizon_s);
+    p.samples.push_back(tk <= end.t_s || rest.empty() ? planner::state_at(m, tk) : planner::state_at(rest, tk));
+  }
+  return p;
+}
+
+}  // namespace soarsim::sim

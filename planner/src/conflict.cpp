@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/common/arc.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
 
 namespace soarsim::planner {
@@ -31,86 +32,141 @@ TimedState state_at(const Trajectory& trajectory, double t_s) {
   return s;
 }
 
-PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
-                           const GlidePerformance& g, double horizon_s, double step_s,
-                           std::size_t first, const std::optional<Circling>& circling) {
-  PredictedPath path;
-  path.uav = uav.id;
-  TimedState s{uav.t_s, uav.position_m, uav.heading_rad, ThermalId::none()};
-  path.samples.push_back(s);
-  const double v = g.airspeed_mps;
-  const double max_rate = v / std::max(g.orbit_radius_m, 1.0);  // no tighter than the orbit
-  std::size_t active = std::max<std::size_t>(first, 1);
-  double hold_until = 0.0;
-  const double end = uav.t_s + horizon_s;
-  // The circle flown now, while the first circling phase lasts.
-  bool on_circle = circling.has_value();
-  double angle = 0.0;
-  if (circling) {
-    const Vec2 off = horizontal(s.position_m) - circling->centre_m;
-    angle = std::atan2(off.y(), off.x());
+namespace {
+
+/// What to fly over one prediction step.
+struct StepCommand {
+  double turn_rate_radps = 0.0;
+  double vertical_mps = 0.0;
+};
+
+/// One UAV's path along its plan, step by step: the autopilot's behaviour at each
+/// kind of waypoint (GuidanceParams), flown as exact arcs or along the circle the
+/// autopilot is flying now.
+class PathPrediction {
+ public:
+  PathPrediction(const UavReport& uav, const FlightPlan& plan, const GlidePerformance& glider,
+                 const GuidanceParams& guidance, std::size_t first,
+                 const std::optional<Circling>& circling)
+      : plan_(plan), glider_(glider), guidance_(guidance), circling_(circling),
+        state_{uav.t_s, uav.position_m, uav.heading_rad, ThermalId::none()},
+        // No tighter than the orbit: the rate the autopilot circles at.
+        max_rate_radps_(glider.airspeed_mps / std::max(guidance.orbit_radius_m, 1.0)),
+        active_(std::max<std::size_t>(first, 1)),
+        on_circle_(circling.has_value()) {
+    if (circling_) {
+      const Vec2 off = horizontal(state_.position_m) - circling_->centre_m;
+      angle_rad_ = std::atan2(off.y(), off.x());
+    }
   }
-  while (s.t_s < end - 1e-9) {
-    const double dt = std::min(step_s, end - s.t_s);
-    const Waypoint* w = active < plan.waypoints.size() ? &plan.waypoints[active] : nullptr;
+
+  Trajectory run(double horizon_s, double step_s) {
+    Trajectory samples{state_};
+    const double end = state_.t_s + horizon_s;
+    while (state_.t_s < end - 1e-9) {
+      const double dt = std::min(step_s, end - state_.t_s);
+      const std::optional<StepCommand> c = command(dt);
+      if (!c) continue;  // a waypoint reached: the next one decides this step
+      if (on_circle_) {
+        fly_autopilot_circle(c->vertical_mps, dt);
+      } else {
+        fly_arc(*c, dt);
+      }
+      samples.push_back(state_);
+    }
+    return samples;
+  }
+
+ private:
+  const Waypoint* active_waypoint() const {
+    return active_ < plan_.waypoints.size() ? &plan_.waypoints[active_] : nullptr;
+  }
+
+  /// This step's command at the active waypoint; nullopt when it is reached first.
+  std::optional<StepCommand> command(double dt) {
+    const Waypoint* w = active_waypoint();
     const bool circling_now =
         w == nullptr || w->kind == WaypointKind::hold || w->kind == WaypointKind::thermal_exit;
-    if (on_circle && !circling_now) on_circle = false;
-    double rate = 0.0;
-    double vertical = -g.sink_rate_mps;
-    s.climbing_in = ThermalId::none();
-    if (w == nullptr || w->kind == WaypointKind::hold || w->kind == WaypointKind::thermal_exit) {
-      // Circling: a hold, the end of the plan, or a climb.
-      rate = max_rate;
-      if (w != nullptr && w->kind == WaypointKind::thermal_exit) {
-        s.climbing_in = w->thermal;
-        vertical = g.climb_rate_mps;
-        if (s.position_m.z() >= w->position_m.z()) ++active;
-      } else if (w != nullptr && w->kind == WaypointKind::hold) {
-        hold_until = w->hold_until_s;
-        if (s.t_s >= hold_until) ++active;
-      }
-    } else {
-      const Vec2 target = w->horizontal_at(s.t_s);
-      const Vec2 to = target - horizontal(s.position_m);
-      const double reach = w->kind == WaypointKind::thermal_entry ? g.orbit_radius_m : 30.0;
-      if (to.norm() <= reach || w->kind == WaypointKind::start) {
-        ++active;
-        continue;
-      }
-      const double error = wrap_pi(std::atan2(to.y(), to.x()) - s.heading_rad);
-      rate = std::clamp(error / dt, -max_rate, max_rate);
-    }
-    if (on_circle) {
-      // Along the autopilot's circle: its centre drifts and a search's radius grows.
-      const Circling& c = *circling;
-      const double t1 = s.t_s + dt;
-      const double r = std::min(c.max_radius_m > 0.0 ? c.max_radius_m : std::numeric_limits<double>::infinity(),
-                                c.radius_m + c.growth_mps * (t1 - c.t_s));
-      angle += c.direction * v * dt / std::max(r, 1.0);
-      const Vec2 centre = c.centre_m + c.drift_mps * (t1 - c.t_s);
-      s.position_m.x() = centre.x() + r * std::cos(angle);
-      s.position_m.y() = centre.y() + r * std::sin(angle);
-      s.heading_rad = wrap_pi(angle + c.direction * 0.5 * kPi);
-      s.position_m.z() += vertical * dt;
-      s.t_s = t1;
-      path.samples.push_back(s);
-      continue;
-    }
-    // Exact constant-turn-rate arc over dt.
-    const double h0 = s.heading_rad, h1 = h0 + rate * dt;
-    if (std::abs(rate) < 1e-9) {
-      s.position_m.x() += v * dt * std::cos(h0);
-      s.position_m.y() += v * dt * std::sin(h0);
-    } else {
-      s.position_m.x() += v / rate * (std::sin(h1) - std::sin(h0));
-      s.position_m.y() -= v / rate * (std::cos(h1) - std::cos(h0));
-    }
-    s.heading_rad = wrap_pi(h1);
-    s.position_m.z() += vertical * dt;
-    s.t_s += dt;
-    path.samples.push_back(s);
+    // The circle flown now lasts while the first circling phase does.
+    if (on_circle_ && !circling_now) on_circle_ = false;
+    state_.climbing_in = ThermalId::none();
+    if (circling_now) return circle_command(w);
+    return leg_command(*w, dt);
   }
+
+  /// Circling: a hold, the end of the plan, or a climb.
+  StepCommand circle_command(const Waypoint* w) {
+    StepCommand c{max_rate_radps_, -glider_.sink_rate_mps};
+    if (w != nullptr && w->kind == WaypointKind::thermal_exit) {
+      state_.climbing_in = w->thermal;
+      c.vertical_mps = glider_.climb_rate_mps;
+      if (state_.position_m.z() >= w->position_m.z()) ++active_;
+    } else if (w != nullptr && w->kind == WaypointKind::hold) {
+      if (state_.t_s >= w->hold_until_s) ++active_;
+    }
+    return c;
+  }
+
+  /// Toward a point: reached within the autopilot's radius (a thermal's entry
+  /// within its orbit), else a turn toward it as fast as the orbit's rate.
+  std::optional<StepCommand> leg_command(const Waypoint& w, double dt) {
+    const Vec2 to = w.horizontal_at(state_.t_s) - horizontal(state_.position_m);
+    const double reach_m = w.kind == WaypointKind::thermal_entry ? guidance_.orbit_radius_m
+                                                                 : guidance_.waypoint_radius_m;
+    if (to.norm() <= reach_m || w.kind == WaypointKind::start) {
+      ++active_;
+      return std::nullopt;
+    }
+    const double error = wrap_pi(std::atan2(to.y(), to.x()) - state_.heading_rad);
+    return StepCommand{std::clamp(error / dt, -max_rate_radps_, max_rate_radps_),
+                       -glider_.sink_rate_mps};
+  }
+
+  /// Along the autopilot's circle: its centre drifts and a search's radius grows.
+  void fly_autopilot_circle(double vertical_mps, double dt) {
+    const Circling& c = *circling_;
+    const double t1 = state_.t_s + dt;
+    const double r = std::min(c.max_radius_m > 0.0 ? c.max_radius_m : std::numeric_limits<double>::infinity(),
+                              c.radius_m + c.growth_mps * (t1 - c.t_s));
+    angle_rad_ += c.direction * glider_.airspeed_mps * dt / std::max(r, 1.0);
+    const Vec2 centre = c.centre_m + c.drift_mps * (t1 - c.t_s);
+    state_.position_m.x() = centre.x() + r * std::cos(angle_rad_);
+    state_.position_m.y() = centre.y() + r * std::sin(angle_rad_);
+    state_.heading_rad = wrap_pi(angle_rad_ + c.direction * 0.5 * kPi);
+    state_.position_m.z() += vertical_mps * dt;
+    state_.t_s = t1;
+  }
+
+  void fly_arc(const StepCommand& c, double dt) {
+    const ArcStep arc = arc_step(state_.heading_rad, c.turn_rate_radps, glider_.airspeed_mps, dt);
+    state_.position_m.x() += arc.displacement_m.x();
+    state_.position_m.y() += arc.displacement_m.y();
+    state_.heading_rad = wrap_pi(arc.heading_rad);
+    state_.position_m.z() += c.vertical_mps * dt;
+    state_.t_s += dt;
+  }
+
+  const FlightPlan& plan_;
+  const GlidePerformance& glider_;
+  const GuidanceParams& guidance_;
+  const std::optional<Circling>& circling_;
+  TimedState state_;
+  double max_rate_radps_;
+  std::size_t active_;
+  bool on_circle_;
+  double angle_rad_ = 0.0;  ///< on the autopilot's circle, from its centre
+};
+
+}  // namespace
+
+PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
+                           const GlidePerformance& glider, const GuidanceParams& guidance,
+                           double horizon_s, double step_s, std::size_t first,
+                           const std::optional<Circling>& circling) {
+  PredictedPath path;
+  path.uav = uav.id;
+  path.samples =
+      PathPrediction(uav, plan, glider, guidance, first, circling).run(horizon_s, step_s);
   return path;
 }
 

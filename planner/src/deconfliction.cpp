@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/common/arc.hpp"
 #include "soarsim/common/random.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
@@ -40,20 +41,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// One constant-turn-rate step of the glider model (exact arcs; the vertical wind
 /// at the step's midpoint).
 TimedState advance(const TimedState& s, double rate, double dt, const DeconflictionProblem& p) {
-  const double v = p.glider.airspeed_mps;
   TimedState n = s;
-  const double h0 = s.heading_rad, h1 = h0 + rate * dt;
-  if (std::abs(rate) < 1e-9) {
-    n.position_m.x() += v * dt * std::cos(h0);
-    n.position_m.y() += v * dt * std::sin(h0);
-  } else {
-    n.position_m.x() += v / rate * (std::sin(h1) - std::sin(h0));
-    n.position_m.y() -= v / rate * (std::cos(h1) - std::cos(h0));
-  }
+  const ArcStep arc = arc_step(s.heading_rad, rate, p.glider.airspeed_mps, dt);
+  n.position_m.x() += arc.displacement_m.x();
+  n.position_m.y() += arc.displacement_m.y();
   const Vec2 mid = 0.5 * (horizontal(s.position_m) + horizontal(n.position_m));
   const double w = believed_vertical_wind(p.thermals, mid, s.t_s + 0.5 * dt);
   n.position_m.z() += (w - p.glider.sink_rate_mps) * dt;
-  n.heading_rad = wrap_pi(h1);
+  n.heading_rad = wrap_pi(arc.heading_rad);
   n.t_s = s.t_s + dt;
   return n;
 }

@@ -133,7 +133,7 @@ int make_cases(const MakeCasesOptions& o) {
       plan.waypoints[0].kind = planner::WaypointKind::start;
       direct.push_back(planner::predict_path(
           planner::UavReport{u.id, u.start.t_s, u.start.position_m, u.start.heading_rad, true}, plan,
-          generated.problem.glider, 200.0, 0.25));
+          generated.problem.glider, planner::GuidanceParams{}, 200.0, 0.25));
     }
     if (planner::find_conflicts(direct, generated.problem.separation).empty()) {
       --i;  // no conflict: draw this case again

@@ -411,8 +411,9 @@ planner::PredictedPath Engine::predicted_path(std::size_t uav, double horizon_s)
   const double horizon = horizon_s > 0.0 ? horizon_s : scenario_.deconfliction.horizon_s;
   const planner::Trajectory& m = maneuver_paths_[uav];
   if (!autopilots_[uav].maneuvering(t) || m.empty()) {
-    return planner::predict_path(reports_[uav], autopilots_[uav].plan(), glide_, horizon, 1.0,
-                                 autopilots_[uav].active_index(), autopilots_[uav].circling(t));
+    return planner::predict_path(reports_[uav], autopilots_[uav].plan(), glide_, scenario_.autopilot,
+                                 horizon, 1.0, autopilots_[uav].active_index(),
+                                 autopilots_[uav].circling(t));
   }
   // The rest of the maneuver, then the plan from where it ends, on the same 1 s
   // grid as every other prediction (conflicts compare paths sample by sample).
@@ -420,7 +421,8 @@ planner::PredictedPath Engine::predicted_path(std::size_t uav, double horizon_s)
   planner::Trajectory rest;
   if (t + horizon > end.t_s) {
     const planner::UavReport from{reports_[uav].id, end.t_s, end.position_m, end.heading_rad, true};
-    rest = planner::predict_path(from, autopilots_[uav].plan(), glide_, t + horizon - end.t_s, 1.0,
+    rest = planner::predict_path(from, autopilots_[uav].plan(), glide_, scenario_.autopilot,
+                                 t + horizon - end.t_s, 1.0,
                                  autopilots_[uav].active_index())
                .samples;
   }
@@ -645,7 +647,7 @@ bool Engine::plan_turns_into_traffic(std::size_t uav, const planner::FlightPlan&
     return any;
   };
   const planner::PredictedPath next =
-      planner::predict_path(reports_[uav], plan, glide_, cfg.plan_check_s, 1.0);
+      planner::predict_path(reports_[uav], plan, glide_, scenario_.autopilot, cfg.plan_check_s, 1.0);
   if (!own(next) || own(predicted_path(uav, cfg.plan_check_s))) {
     deferred_since_s_[uav] = -1.0;
     return false;

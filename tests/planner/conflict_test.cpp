@@ -36,9 +36,9 @@ TEST(Conflict, PredictedHeadOnPathsConflictAndParallelOnesDoNot) {
   const UavReport a{UavId{0}, 0.0, Vec3(0, 0, 300), 0.0, true};
   const UavReport b{UavId{1}, 0.0, Vec3(2000, 10, 305), kPi, true};
   const UavReport c{UavId{2}, 0.0, Vec3(0, 200, 300), 0.0, true};
-  const std::vector<PredictedPath> paths = {predict_path(a, straight_to({2000, 0}), g, 100, 1),
-                                            predict_path(b, straight_to({0, 10}), g, 100, 1),
-                                            predict_path(c, straight_to({2000, 200}), g, 100, 1)};
+  const std::vector<PredictedPath> paths = {predict_path(a, straight_to({2000, 0}), g, GuidanceParams{}, 100, 1),
+                                            predict_path(b, straight_to({0, 10}), g, GuidanceParams{}, 100, 1),
+                                            predict_path(c, straight_to({2000, 200}), g, GuidanceParams{}, 100, 1)};
   const std::vector<Conflict> conflicts = find_conflicts(paths, SeparationMinima{});
   ASSERT_EQ(conflicts.size(), 1u);
   EXPECT_EQ(conflicts[0].a, UavId{0});
@@ -68,7 +68,7 @@ TEST(Conflict, APredictionFollowsTheCircleBeingFlownAndStartsAtTheActiveWaypoint
   exit.position_m = Vec3(0, 0, 1000);
   p.waypoints = {start, entry, exit};
   const UavReport u{UavId{0}, 0.0, Vec3(100, 0, 300), 0.5 * kPi, true};
-  const PredictedPath path = predict_path(u, p, g, 40.0, 1.0, 2, c);
+  const PredictedPath path = predict_path(u, p, g, GuidanceParams{}, 40.0, 1.0, 2, c);
   ASSERT_EQ(path.samples.size(), 41u);
   for (const TimedState& s : path.samples) {
     const Vec2 centre = Vec2(0.5 * s.t_s, 0.0);
@@ -77,7 +77,7 @@ TEST(Conflict, APredictionFollowsTheCircleBeingFlownAndStartsAtTheActiveWaypoint
     EXPECT_NEAR(s.position_m.z(), 300.0 + g.climb_rate_mps * s.t_s, 1e-9);
   }
   // Without the circle, it would first fly to the entry it has passed.
-  const PredictedPath from_start = predict_path(u, p, g, 40.0, 1.0);
+  const PredictedPath from_start = predict_path(u, p, g, GuidanceParams{}, 40.0, 1.0);
   EXPECT_GT(horizontal(from_start.samples.back().position_m).norm(), 300.0);
 }
 
@@ -100,6 +100,43 @@ TEST(Conflict, GroupsMergePairsThatShareAUav) {
   ASSERT_EQ(groups.size(), 2u);
   EXPECT_EQ(groups[0], (std::vector<UavId>{UavId{0}, UavId{1}, UavId{2}, UavId{3}}));
   EXPECT_EQ(groups[1], (std::vector<UavId>{UavId{5}, UavId{6}}));
+}
+
+TEST(Conflict, APredictionReachesWaypointsWithinTheAutopilotsRadius) {
+  // East to (200, 0), then north: a larger waypoint radius turns north sooner.
+  const GlidePerformance g;
+  FlightPlan p = straight_to({200, 0});
+  Waypoint north = p.waypoints[1];
+  north.position_m = Vec3(200, 500, 0);
+  p.waypoints.push_back(north);
+  const UavReport u{UavId{0}, 0.0, Vec3(0, 0, 300), 0.0, true};
+  GuidanceParams wide;
+  wide.waypoint_radius_m = 100.0;
+  const PredictedPath tight_path = predict_path(u, p, g, GuidanceParams{}, 10.0, 1.0);
+  const PredictedPath wide_path = predict_path(u, p, g, wide, 10.0, 1.0);
+  // 30 m: still flying east at 10 s (139 m flown); 100 m: turning north since 8 s.
+  EXPECT_NEAR(tight_path.samples.back().position_m.y(), 0.0, 1e-9);
+  EXPECT_GT(wide_path.samples.back().position_m.y(), 5.0);
+}
+
+TEST(Conflict, APredictionCirclesAtTheAutopilotsOrbitRadius) {
+  // No waypoint left: the UAV circles at airspeed / orbit_radius_m and is back
+  // where it began after one orbit.
+  const GlidePerformance g;
+  GuidanceParams guidance;
+  guidance.orbit_radius_m = 60.0;
+  FlightPlan p;
+  p.waypoints = {Waypoint{}};
+  p.waypoints[0].kind = WaypointKind::start;
+  const UavReport u{UavId{0}, 0.0, Vec3(10, 20, 300), 0.3, true};
+  const double orbit_s = kTwoPi * guidance.orbit_radius_m / g.airspeed_mps;
+  const PredictedPath path = predict_path(u, p, g, guidance, orbit_s, orbit_s / 100.0);
+  double farthest_m = 0.0;
+  for (const TimedState& s : path.samples) {
+    farthest_m = std::max(farthest_m, horizontal(s.position_m - u.position_m).norm());
+  }
+  EXPECT_NEAR(farthest_m, 2.0 * guidance.orbit_radius_m, 0.1);  // the diameter
+  EXPECT_NEAR(horizontal(path.samples.back().position_m - u.position_m).norm(), 0.0, 1e-6);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "soarsim/common/arc.hpp"
+
 namespace soarsim::sim {
 namespace {
 
@@ -13,15 +15,10 @@ GliderState exact_arc(const GliderParams& p, GliderState s, double bank_rad, dou
   const double v = p.airspeed_mps;
   const double rate = kGravity_mps2 * std::tan(bank_rad) / v;
   GliderState e = s;
-  if (std::abs(rate) < 1e-12) {
-    e.x_m += v * t * std::cos(s.heading_rad);
-    e.y_m += v * t * std::sin(s.heading_rad);
-  } else {
-    const double h1 = s.heading_rad + rate * t;
-    e.x_m += v / rate * (std::sin(h1) - std::sin(s.heading_rad));
-    e.y_m += -v / rate * (std::cos(h1) - std::cos(s.heading_rad));
-    e.heading_rad = h1;
-  }
+  const ArcStep arc = arc_step(s.heading_rad, rate, v, t);
+  e.x_m += arc.displacement_m.x();
+  e.y_m += arc.displacement_m.y();
+  e.heading_rad = arc.heading_rad;
   e.z_m -= p.sink_rate_mps() * t;
   return e;
 }

@@ -14,6 +14,7 @@
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/ids.hpp"
 #include "soarsim/planner/flight_plan.hpp"
+#include "soarsim/planner/guidance.hpp"
 #include "soarsim/planner/points.hpp"
 
 namespace soarsim::planner {
@@ -60,14 +61,18 @@ struct Circling {
   double direction = 1.0;          ///< +1 anticlockwise, -1 clockwise
 };
 
-/// The path a UAV flies along its plan over horizon_s, every step_s: turns at
-/// full bank toward each waypoint, glides at the glide slope, circles and climbs
-/// in thermals, holds. It starts at waypoint `first` (the autopilot's active one;
-/// 1 skips the start). With `circling`, the circle being flown now is followed
-/// (until the climb or hold ends) instead of one through the UAV's position.
+/// The path a UAV flies along its plan over horizon_s, every step_s, as its
+/// autopilot flies it (`guidance`: the autopilot's own parameters): turns toward
+/// each waypoint at up to the orbit's turn rate (airspeed / orbit_radius_m),
+/// reaches a waypoint within waypoint_radius_m and a thermal's entry within
+/// orbit_radius_m, glides at the glide slope, circles and climbs in thermals,
+/// holds. Every step is an exact constant-turn-rate arc (arc.hpp). It starts at
+/// waypoint `first` (the autopilot's active one; 1 skips the start). With
+/// `circling`, the circle being flown now is followed (until the climb or hold
+/// ends) instead of one through the UAV's position.
 PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
-                           const GlidePerformance& glider, double horizon_s, double step_s,
-                           std::size_t first = 1,
+                           const GlidePerformance& glider, const GuidanceParams& guidance,
+                           double horizon_s, double step_s, std::size_t first = 1,
                            const std::optional<Circling>& circling = std::nullopt);
 
 struct Conflict {

@@ -554,19 +554,201 @@ bool plan_group(const DeconflictionProblem& p, const DeconflictionParams& params
 
 PredictedPath as_obstacle(UavId id, const Trajectory& t) { return PredictedPath{id, t}; }
 
+/// One step of dt steered straight for goal: the heading error taken out in
+/// half a second, within the turn-rate limit.
+TimedState steer_for(const TimedState& s, const Vec2& goal, double dt, const DeconflictionProblem& p) {
+  const Vec2 to = goal - horizontal(s.position_m);
+  const double error = wrap_pi(std::atan2(to.y(), to.x()) - s.heading_rad);
+  return advance(s, std::clamp(error / 0.5, -p.max_turn_rate_radps, p.max_turn_rate_radps), dt, p);
+}
+
 double direct_length(const DeconflictionProblem& p, std::size_t a) {
   // The steered direct path, ignoring everyone else.
   TimedState s = p.uavs[a].start;
   double length = 0.0;
   for (int i = 0; i < 2000; ++i) {
-    const Vec2 to = p.uavs[a].goal_m - horizontal(s.position_m);
-    if (to.norm() <= p.goal_radius_m) break;
-    const double error = wrap_pi(std::atan2(to.y(), to.x()) - s.heading_rad);
-    s = advance(s, std::clamp(error / 0.5, -p.max_turn_rate_radps, p.max_turn_rate_radps), 0.5, p);
+    if ((p.uavs[a].goal_m - horizontal(s.position_m)).norm() <= p.goal_radius_m) break;
+    s = steer_for(s, p.uavs[a].goal_m, 0.5, p);
     length += p.glider.airspeed_mps * 0.5;
   }
   return length;
 }
+
+/// A result with room for every UAV of the problem and their direct lengths.
+DeconflictionResult empty_result(const DeconflictionProblem& p) {
+  DeconflictionResult out;
+  const std::size_t n = p.uavs.size();
+  out.trajectories.resize(n);
+  out.maneuvers.resize(n);
+  out.path_length_m.assign(n, 0.0);
+  out.direct_length_m.resize(n);
+  for (std::size_t a = 0; a < n; ++a) out.direct_length_m[a] = direct_length(p, a);
+  return out;
+}
+
+/// The UAVs in `order`, each planned alone against the others and those before it.
+bool plan_one_after_another(const DeconflictionProblem& p, const DeconflictionParams& params,
+                            const std::vector<std::size_t>& order, std::uint64_t seed,
+                            DeconflictionResult& out) {
+  std::vector<PredictedPath> obstacles = p.others;
+  for (const std::size_t a : order) {
+    if (!plan_group(p, params, {a}, obstacles, seed, out)) return false;
+    obstacles.push_back(as_obstacle(p.uavs[a].id, out.trajectories[a]));
+  }
+  return true;
+}
+
+/// The strategy's attempts in turn (sequential: in order, reversed, then jointly;
+/// joint: jointly, then in order); the first that plans sets out.method.
+bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& params,
+                      std::uint64_t seed, DeconflictionResult& out) {
+  const std::size_t n = p.uavs.size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t a = 0; a < n; ++a) order[a] = a;
+  const std::vector<std::size_t> reversed(order.rbegin(), order.rend());
+  const auto attempt = [&](bool planned, const char* method) {
+    if (planned) out.method = method;
+    return planned;
+  };
+  if (params.strategy == DeconflictionStrategy::sequential) {
+    return attempt(plan_one_after_another(p, params, order, seed, out), "sequential") ||
+           (n > 1 && attempt(plan_one_after_another(p, params, reversed, seed, out),
+                             "sequential-reversed")) ||
+           (n > 1 && attempt(plan_group(p, params, order, p.others, seed, out), "joint"));
+  }
+  return attempt(plan_group(p, params, order, p.others, seed, out), "joint") ||
+         attempt(plan_one_after_another(p, params, order, seed, out), "sequential");
+}
+
+/// The safe fallback (deconfliction.hpp): one UAV holds (a circle either way, or
+/// straight on) or escapes (turns onto another heading at full bank, then flies
+/// straight) while the others steer for their goals, if that is checked to keep
+/// separation. Candidates in a fixed order; the first that is valid is taken.
+class Fallback {
+ public:
+  Fallback(const DeconflictionProblem& p, const DeconflictionParams& params)
+      : p_(p), params_(params), check_(p, params, p.others), hold_s_(hold_duration_s()),
+        candidates_(make_candidates()) {}
+
+  /// Tries every holder (the last UAV first) with every candidate; fills out with
+  /// the first that keeps separation.
+  bool resolve(DeconflictionResult& out) const {
+    for (std::size_t h = p_.uavs.size(); h-- > 0;) {
+      for (const Candidate& c : candidates_) {
+        std::vector<Trajectory> tr;
+        if (!fly(h, c, tr)) continue;
+        take(h, c, std::move(tr), out);
+        return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Candidate {
+    std::vector<ManeuverSegment> segments;
+    bool escape = false;
+  };
+
+  /// As long as the lowest UAV can glide above the minimum altitude (at least 10 s):
+  /// a low UAV's fallback is checked for what it can fly, and replanned after.
+  double hold_duration_s() const {
+    double lowest_z_m = kInf;
+    for (const DeconflictionUav& u : p_.uavs) lowest_z_m = std::min(lowest_z_m, u.start.position_m.z());
+    const double glide_s =
+        std::floor((lowest_z_m - p_.glider.min_altitude_m) / std::max(p_.glider.sink_rate_mps, 1e-3)) - 1.0;
+    return std::min(params_.fallback_hold_s, std::max(10.0, glide_s));
+  }
+
+  /// Holds (left, right, straight), then escapes: the reverse course first.
+  std::vector<Candidate> make_candidates() const {
+    std::vector<Candidate> candidates;
+    const double max_rate = p_.max_turn_rate_radps;
+    for (const double hold_rate : {max_rate, -max_rate, 0.0}) {
+      candidates.push_back({{ManeuverSegment{hold_s_, hold_rate}}, false});
+    }
+    for (const int eighths : {4, 3, -3, 2, -2, 1, -1}) {
+      const double turn_rad = eighths * kPi / 4.0;
+      const double rate = std::copysign(max_rate, turn_rad);
+      double turn_s = std::abs(turn_rad) / max_rate;
+      if (params_.time_quantum_s > 0.0) {
+        turn_s = std::max(1.0, std::round(turn_s / params_.time_quantum_s)) * params_.time_quantum_s;
+      }
+      candidates.push_back({{ManeuverSegment{turn_s, rate},
+                             ManeuverSegment{std::max(0.0, hold_s_ - turn_s), 0.0}},
+                            true});
+    }
+    return candidates;
+  }
+
+  /// Flies segments from t for dt, splitting the step where a segment ends, so the
+  /// path checked is the one the autopilot will fly.
+  TimedState fly_segments(TimedState s, const std::vector<ManeuverSegment>& segments, double t,
+                          double dt) const {
+    while (dt > 1e-12) {
+      double start = 0.0;
+      std::size_t k = 0;
+      while (k < segments.size() && t >= start + segments[k].duration_s - 1e-9) start += segments[k++].duration_s;
+      const double rate = k < segments.size() ? segments[k].turn_rate_radps : segments.back().turn_rate_radps;
+      const double h = k < segments.size() ? std::min(dt, start + segments[k].duration_s - t) : dt;
+      s = advance(s, rate, h, p_);
+      t += h;
+      dt -= h;
+    }
+    return s;
+  }
+
+  /// UAV h flies candidate c, the others steer for their goals, for the hold;
+  /// false as soon as separation is lost. tr: every UAV's path, every check step.
+  bool fly(std::size_t h, const Candidate& c, std::vector<Trajectory>& tr) const {
+    const std::size_t n = p_.uavs.size();
+    const double dt = params_.check_step_s;
+    std::vector<TimedState> agents;
+    std::vector<bool> done(n, false);
+    for (const DeconflictionUav& u : p_.uavs) agents.push_back(u.start);
+    tr.assign(n, {});
+    for (std::size_t a = 0; a < n; ++a) tr[a] = {agents[a]};
+    bool ok = true;
+    for (double t = 0.0; t < hold_s_ && ok; t += dt) {
+      for (std::size_t a = 0; a < n; ++a) {
+        if (done[a]) {
+          agents[a].t_s += dt;
+          continue;
+        }
+        agents[a] = a == h ? fly_segments(agents[a], c.segments, t, dt)
+                           : steer_for(agents[a], p_.uavs[a].goal_m, dt, p_);
+        tr[a].push_back(agents[a]);
+        if (a != h && (horizontal(agents[a].position_m) - p_.uavs[a].goal_m).norm() <= p_.goal_radius_m) {
+          done[a] = true;
+        }
+      }
+      ok = check_.valid(agents, done);
+    }
+    return ok;
+  }
+
+  /// The others fly their plans on: only the holder has a maneuver.
+  void take(std::size_t h, const Candidate& c, std::vector<Trajectory> tr,
+            DeconflictionResult& out) const {
+    out.status = DeconflictionStatus::fallback_hold;
+    out.method = c.escape ? "escape" : "hold";
+    out.holding = p_.uavs[h].id;
+    out.trajectories = std::move(tr);
+    for (std::size_t a = 0; a < p_.uavs.size(); ++a) {
+      out.maneuvers[a] = {};
+      out.path_length_m[a] = p_.glider.airspeed_mps *
+                             (static_cast<double>(out.trajectories[a].size()) - 1.0) * params_.check_step_s;
+    }
+    out.maneuvers[h] = c.segments;
+    out.min_separation_m = min_separation(out.trajectories, p_.others, p_.separation);
+  }
+
+  const DeconflictionProblem& p_;
+  const DeconflictionParams& params_;
+  const Separation check_;
+  double hold_s_;
+  std::vector<Candidate> candidates_;
+};
 
 }  // namespace
 
@@ -604,132 +786,15 @@ double min_separation(const std::vector<Trajectory>& trajectories,
 
 DeconflictionResult deconflict(const DeconflictionProblem& p, const DeconflictionParams& params,
                                std::uint64_t seed) {
-  DeconflictionResult out;
-  const std::size_t n = p.uavs.size();
-  out.trajectories.resize(n);
-  out.maneuvers.resize(n);
-  out.path_length_m.assign(n, 0.0);
-  out.direct_length_m.resize(n);
-  for (std::size_t a = 0; a < n; ++a) out.direct_length_m[a] = direct_length(p, a);
-
-  const auto sequential = [&](std::vector<std::size_t> order) {
-    std::vector<PredictedPath> obstacles = p.others;
-    for (const std::size_t a : order) {
-      if (!plan_group(p, params, {a}, obstacles, seed, out)) return false;
-      obstacles.push_back(as_obstacle(p.uavs[a].id, out.trajectories[a]));
-    }
-    return true;
-  };
-  std::vector<std::size_t> order(n);
-  for (std::size_t a = 0; a < n; ++a) order[a] = a;
-  std::vector<std::size_t> reversed(order.rbegin(), order.rend());
-
-  bool solved = false;
-  if (params.strategy == DeconflictionStrategy::sequential) {
-    if ((solved = sequential(order))) out.method = "sequential";
-    if (!solved && n > 1 && (solved = sequential(reversed))) out.method = "sequential-reversed";
-    if (!solved && n > 1 && (solved = plan_group(p, params, order, p.others, seed, out))) out.method = "joint";
-  } else {
-    if ((solved = plan_group(p, params, order, p.others, seed, out))) out.method = "joint";
-    if (!solved && (solved = sequential(order))) out.method = "sequential";
-  }
-  if (solved) {
+  DeconflictionResult out = empty_result(p);
+  // Plan the UAVs as the strategy says.
+  if (plan_by_strategy(p, params, seed, out)) {
     out.status = DeconflictionStatus::solved;
     out.min_separation_m = min_separation(out.trajectories, p.others, p.separation);
     return out;
   }
-
-  // Fallback: one UAV holds (a circle either way, or straight on) or escapes (turns
-  // onto another heading at full bank, then flies straight) while the others steer
-  // for their goals, if that is checked to keep separation. Candidates in a fixed
-  // order; the first that is valid is taken.
-  const Separation check(p, params, p.others);
-  // As long as the lowest UAV can glide above the minimum altitude (at least 10 s):
-  // a low UAV's fallback is checked for what it can fly, and replanned after.
-  double lowest_z_m = kInf;
-  for (const DeconflictionUav& u : p.uavs) lowest_z_m = std::min(lowest_z_m, u.start.position_m.z());
-  const double glide_s =
-      std::floor((lowest_z_m - p.glider.min_altitude_m) / std::max(p.glider.sink_rate_mps, 1e-3)) - 1.0;
-  const double hold_s = std::min(params.fallback_hold_s, std::max(10.0, glide_s));
-  struct Candidate {
-    std::vector<ManeuverSegment> segments;
-    bool escape = false;
-  };
-  std::vector<Candidate> candidates;
-  for (const double hold_rate : {p.max_turn_rate_radps, -p.max_turn_rate_radps, 0.0}) {
-    candidates.push_back({{ManeuverSegment{hold_s, hold_rate}}, false});
-  }
-  for (const int eighths : {4, 3, -3, 2, -2, 1, -1}) {  // the reverse course first
-    const double turn_rad = eighths * kPi / 4.0;
-    const double rate = std::copysign(p.max_turn_rate_radps, turn_rad);
-    double turn_s = std::abs(turn_rad) / p.max_turn_rate_radps;
-    if (params.time_quantum_s > 0.0) {
-      turn_s = std::max(1.0, std::round(turn_s / params.time_quantum_s)) * params.time_quantum_s;
-    }
-    candidates.push_back({{ManeuverSegment{turn_s, rate},
-                           ManeuverSegment{std::max(0.0, hold_s - turn_s), 0.0}},
-                          true});
-  }
-  // Flies segments from t for dt, splitting the step where a segment ends, so the
-  // path checked is the one the autopilot will fly.
-  const auto fly = [&](TimedState s, const std::vector<ManeuverSegment>& segments, double t, double dt) {
-    while (dt > 1e-12) {
-      double start = 0.0;
-      std::size_t k = 0;
-      while (k < segments.size() && t >= start + segments[k].duration_s - 1e-9) start += segments[k++].duration_s;
-      const double rate = k < segments.size() ? segments[k].turn_rate_radps : segments.back().turn_rate_radps;
-      const double h = k < segments.size() ? std::min(dt, start + segments[k].duration_s - t) : dt;
-      s = advance(s, rate, h, p);
-      t += h;
-      dt -= h;
-    }
-    return s;
-  };
-  for (std::size_t h = n; h-- > 0;) {
-    for (const Candidate& c : candidates) {
-      std::vector<TimedState> agents;
-      std::vector<bool> done(n, false);
-      for (const DeconflictionUav& u : p.uavs) agents.push_back(u.start);
-      std::vector<Trajectory> tr(n);
-      for (std::size_t a = 0; a < n; ++a) tr[a] = {agents[a]};
-      bool ok = true;
-      for (double t = 0.0; t < hold_s && ok; t += params.check_step_s) {
-        for (std::size_t a = 0; a < n; ++a) {
-          if (done[a]) {
-            agents[a].t_s += params.check_step_s;
-            continue;
-          }
-          if (a == h) {
-            agents[a] = fly(agents[a], c.segments, t, params.check_step_s);
-          } else {
-            const Vec2 to = p.uavs[a].goal_m - horizontal(agents[a].position_m);
-            const double rate = std::clamp(wrap_pi(std::atan2(to.y(), to.x()) - agents[a].heading_rad) / 0.5,
-                                           -p.max_turn_rate_radps, p.max_turn_rate_radps);
-            agents[a] = advance(agents[a], rate, params.check_step_s, p);
-          }
-          tr[a].push_back(agents[a]);
-          if (a != h &&
-              (horizontal(agents[a].position_m) - p.uavs[a].goal_m).norm() <= p.goal_radius_m) {
-            done[a] = true;
-          }
-        }
-        ok = check.valid(agents, done);
-      }
-      if (!ok) continue;
-      out.status = DeconflictionStatus::fallback_hold;
-      out.method = c.escape ? "escape" : "hold";
-      out.holding = p.uavs[h].id;
-      out.trajectories = tr;
-      for (std::size_t a = 0; a < n; ++a) {
-        out.maneuvers[a] = {};  // the others fly their plans on: only the holder has a maneuver
-        out.path_length_m[a] = p.glider.airspeed_mps * (static_cast<double>(tr[a].size()) - 1.0) *
-                               params.check_step_s;
-      }
-      out.maneuvers[h] = c.segments;
-      out.min_separation_m = min_separation(out.trajectories, p.others, p.separation);
-      return out;
-    }
-  }
+  // Nothing found within the budget: one UAV holds or escapes, if that is safe.
+  if (Fallback(p, params).resolve(out)) return out;
   out.status = DeconflictionStatus::failed;
   out.method = "none";
   return out;

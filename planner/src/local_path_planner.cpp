@@ -235,34 +235,54 @@ Waypoint make_waypoint(WaypointKind kind, const Vec2& p, double z, double eta) {
   return w;
 }
 
-}  // namespace
+/// A PoI as a task of one point.
+Task poi_task(const MissionPoint& p, std::size_t index) {
+  Task t;
+  t.points[0] = index;
+  t.count = 1;
+  t.entry = p.position_m;
+  t.key = p.id;
+  t.last = p.position_m;
+  return t;
+}
 
-LocalPathPlanner::LocalPathPlanner(const LocalPlannerParams& params, const GlidePerformance& glider)
-    : params_(params), glider_(glider) {}
+/// A thermal's open points as one line, in sequence; a group not started may be
+/// flown from either end: the nearer.
+Task thermal_points_task(const PlannerView& view, std::vector<std::size_t> group, const Vec2& here) {
+  std::sort(group.begin(), group.end(), [&](std::size_t a, std::size_t b) {
+    return view.points[a].sequence < view.points[b].sequence;
+  });
+  const bool started = group.size() < 3;
+  if (!started && (view.points[group.back()].position_m - here).squaredNorm() <
+                      (view.points[group.front()].position_m - here).squaredNorm()) {
+    std::reverse(group.begin(), group.end());
+  }
+  Task t;
+  t.count = static_cast<int>(group.size());
+  for (int k = 0; k < t.count; ++k) t.points[static_cast<std::size_t>(k)] = group[static_cast<std::size_t>(k)];
+  t.entry = view.points[group.front()].position_m;
+  for (std::size_t k = 1; k < group.size(); ++k) {
+    t.line_m += (view.points[group[k]].position_m - view.points[group[k - 1]].position_m).norm();
+  }
+  t.key = view.points[group.front()].id;
+  t.last = view.points[group.back()].position_m;
+  t.thermal_points = true;
+  return t;
+}
 
-LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointId> excluded) const {
-  const UavId me = view.self.id;
-  const Vec2 here = view.self.position_m.head<2>();
-  const double now = view.now_s;
-
+/// Tasks: every open PoI; every believed thermal's open thermal points as one line.
+std::vector<Task> open_tasks(const PlannerView& view, std::span<const PointId> excluded,
+                             const Vec2& here) {
   const auto is_excluded = [&](PointId id) {
     return std::find(excluded.begin(), excluded.end(), id) != excluded.end();
   };
-
-  // Tasks: every open PoI; every believed thermal's open thermal points as one line.
   std::vector<Task> tasks;
   std::vector<std::pair<ThermalId, std::vector<std::size_t>>> groups;
   for (std::size_t i = 0; i < view.points.size(); ++i) {
     const MissionPoint& p = view.points[i];
     if (!p.open() || is_excluded(p.id)) continue;
     if (p.kind == PointKind::poi) {
-      Task t;
-      t.points[0] = i;
-      t.count = 1;
-      t.entry = p.position_m;
-      t.key = p.id;
-      t.last = p.position_m;
-      tasks.push_back(t);
+      tasks.push_back(poi_task(p, i));
       continue;
     }
     auto g = std::find_if(groups.begin(), groups.end(),
@@ -270,84 +290,186 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
     if (g == groups.end()) g = groups.insert(groups.end(), {p.thermal, {}});
     g->second.push_back(i);
   }
-  for (auto& [thermal, group] : groups) {
-    std::sort(group.begin(), group.end(), [&](std::size_t a, std::size_t b) {
-      return view.points[a].sequence < view.points[b].sequence;
-    });
-    // A group not started may be flown from either end: the nearer.
-    const bool started = group.size() < 3;
-    if (!started && (view.points[group.back()].position_m - here).squaredNorm() <
-                        (view.points[group.front()].position_m - here).squaredNorm()) {
-      std::reverse(group.begin(), group.end());
-    }
-    Task t;
-    t.count = static_cast<int>(group.size());
-    for (int k = 0; k < t.count; ++k) t.points[static_cast<std::size_t>(k)] = group[static_cast<std::size_t>(k)];
-    t.entry = view.points[group.front()].position_m;
-    for (std::size_t k = 1; k < group.size(); ++k) {
-      t.line_m += (view.points[group[k]].position_m - view.points[group[k - 1]].position_m).norm();
-    }
-    t.key = view.points[group.front()].id;
-    t.last = view.points[group.back()].position_m;
-    t.thermal_points = true;
-    tasks.push_back(t);
-  }
+  for (auto& [thermal, group] : groups) tasks.push_back(thermal_points_task(view, std::move(group), here));
+  return tasks;
+}
 
-  // The glide the remaining PoIs need, shared among the team: the tour through
-  // them as the UAV flies them, nearest first. Beardwood-Halton-Hammersley gives
-  // an optimal tour of n points spread over A as about 0.7124 sqrt(n A), and
-  // nearest-first tours run about 25 % longer (Johnson and McGeoch).
-  double need_m = 0.0;
-  {
-    int n = 0;
-    double lines_m = 0.0;
-    Vec2 lo = here, hi = here;
-    for (const Task& t : tasks) {
-      ++n;
-      lines_m += t.line_m;
-      lo = lo.cwiseMin(t.entry);
-      hi = hi.cwiseMax(t.entry);
-    }
-    const Vec2 span = hi - lo;
-    const double tour_m =
-        (1.25 * 0.7124 * std::sqrt(n * span.x() * span.y()) + lines_m) / std::max(1, view.team_size);
-    need_m = params_.safety_coefficient * glider_.glide_slope() * tour_m;
+/// The glide the remaining PoIs need, shared among the team: the tour through
+/// them as the UAV flies them, nearest first. Beardwood-Halton-Hammersley gives
+/// an optimal tour of n points spread over A as about 0.7124 sqrt(n A), and
+/// nearest-first tours run about 25 % longer (Johnson and McGeoch).
+double team_share_of_tour_glide_m(const std::vector<Task>& tasks, const Vec2& here, int team_size,
+                                  const LocalPlannerParams& params, const GlidePerformance& glider) {
+  int n = 0;
+  double lines_m = 0.0;
+  Vec2 lo = here, hi = here;
+  for (const Task& t : tasks) {
+    ++n;
+    lines_m += t.line_m;
+    lo = lo.cwiseMin(t.entry);
+    hi = hi.cwiseMax(t.entry);
   }
+  const Vec2 span = hi - lo;
+  const double tour_m =
+      (1.25 * 0.7124 * std::sqrt(n * span.x() * span.y()) + lines_m) / std::max(1, team_size);
+  return params.safety_coefficient * glider.glide_slope() * tour_m;
+}
 
-  // The thermals it may climb in, and how.
+/// A thermal it could fly to now: alive, identified (unless unidentified ones are
+/// allowed) and not so old a belief that it may be anywhere by its arrival. The
+/// thermal of a climb in progress always is: the climb carries on.
+bool reachable_belief(const BelievedThermal& t, const PlannerView& view, const Vec2& here,
+                      const LocalPlannerParams& params, const GlidePerformance& glider) {
+  if (t.id == view.climbing_in) return true;
+  const double now = view.now_s;
+  if (!t.usable_at(now) || (!t.identified && !params.climb_in_unidentified)) return false;
+  const double arrival = now + (t.centre_at(now) - here).norm() / glider.airspeed_mps;
+  if (params.drift_sigma_mps * (arrival - t.last_observed_s) > params.max_centre_uncertainty_m) {
+    return false;  // it may be anywhere by now
+  }
+  return true;
+}
+
+/// The thermals it may climb in, and how: nearest first, so that good climbs are
+/// found early and bound the rest.
+std::vector<Usable> usable_thermals(const PlannerView& view, const Vec2& here, double need_m,
+                                    const LocalPlannerParams& params, const GlidePerformance& glider) {
+  const double now = view.now_s;
   std::vector<Usable> usable;
   for (const BelievedThermal& t : view.thermals) {
-    const bool climbing_here = t.id == view.climbing_in;  // a climb in progress carries on
-    if (!climbing_here) {
-      if (!t.usable_at(now) || (!t.identified && !params_.climb_in_unidentified)) continue;
-      const double arrival = now + (t.centre_at(now) - here).norm() / glider_.airspeed_mps;
-      if (params_.drift_sigma_mps * (arrival - t.last_observed_s) >
-          params_.max_centre_uncertainty_m) {
-        continue;  // it may be anywhere by now
-      }
-    }
+    if (!reachable_belief(t, view, here, params, glider)) continue;
     const double rate =
-        glider_.physical_climb
-            ? thermals::paper_updraft(t.strength_mps, t.radius_m, glider_.orbit_radius_m) -
-                  glider_.sink_rate_mps
-            : glider_.climb_rate_mps;
-    if (rate < params_.min_climb_rate_mps) continue;
+        glider.physical_climb
+            ? thermals::paper_updraft(t.strength_mps, t.radius_m, glider.orbit_radius_m) -
+                  glider.sink_rate_mps
+            : glider.climb_rate_mps;
+    if (rate < params.min_climb_rate_mps) continue;
     // Climb to what the rest of the mission needs (with the reserve), at most to
     // the ceiling or below the believed top.
-    const double needed = params_.climb_need_factor > 0.0
-                              ? glider_.min_altitude_m + params_.thermal_reserve_m +
-                                    params_.climb_need_factor * need_m + params_.exit_tolerance_m
+    const double needed = params.climb_need_factor > 0.0
+                              ? glider.min_altitude_m + params.thermal_reserve_m +
+                                    params.climb_need_factor * need_m + params.exit_tolerance_m
                               : kInf;
     const double exit =
-        std::min({params_.climb_ceiling_m, t.believed_top_m - params_.top_margin_m, needed});
+        std::min({params.climb_ceiling_m, t.believed_top_m - params.top_margin_m, needed});
     usable.push_back({&t, rate, exit});
   }
-  // Nearest thermals first: good climbs are found early and bound the rest.
   std::sort(usable.begin(), usable.end(), [&](const Usable& a, const Usable& b) {
     const double da = (a.thermal->centre_at(now) - here).squaredNorm();
     const double db = (b.thermal->centre_at(now) - here).squaredNorm();
     return da != db ? da < db : a.thermal->id < b.thermal->id;
   });
+  return usable;
+}
+
+/// The climb in progress, as a slot through where the UAV is now, if its thermal
+/// is usable; root moves to the top of that climb.
+std::optional<Climb> climb_in_progress(const PlannerView& view, const std::vector<Usable>& usable,
+                                       State& root) {
+  if (!view.climbing_in.valid()) return std::nullopt;
+  for (std::size_t j = 0; j < usable.size(); ++j) {
+    if (usable[j].thermal->id != view.climbing_in) continue;
+    ClimbSlot slot;
+    slot.uav = view.self.id;
+    slot.thermal = view.climbing_in;
+    slot.entry_s = view.now_s;
+    slot.entry_z_m = root.z_m;
+    slot.climb_rate_mps = usable[j].climb_rate_mps;
+    slot.top_m = std::max(view.climbing_exit_m, root.z_m);
+    const double exit_s = slot.exit_s();
+    const Climb climb{static_cast<int>(j), view.now_s, root.z_m, slot};
+    root = State{usable[j].thermal->centre_at(exit_s), slot.top_m, exit_s};
+    return climb;
+  }
+  return std::nullopt;
+}
+
+/// Nothing reachable within the margins: the nearest task anyway.
+void head_for_nearest_task(const std::vector<Task>& tasks, const PlannerView& view,
+                           const GlidePerformance& glider, Candidate& chosen) {
+  const Vec2 here = view.self.position_m.head<2>();
+  double nearest = kInf;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const double d = (tasks[i].entry - here).norm();
+    if (d < nearest) {
+      nearest = d;
+      chosen.task = static_cast<int>(i);
+      chosen.eta_s = view.now_s + d / glider.airspeed_mps;
+      chosen.arrival_z_m = view.self.position_m.z() - glider.glide_slope() * d;
+    }
+  }
+}
+
+/// A climb's waypoints: a hold outside the thermal if its slot opens later than
+/// the arrival, then the entry and the exit.
+void append_climb(const Climb& c, const BelievedThermal& t, const LocalPlannerParams& params,
+                  LocalPlan& out) {
+  if (c.slot.entry_s > c.arrival_s + 1.0) {
+    const Vec2 centre = t.centre_at(c.arrival_s);
+    const Vec2 from = out.plan.waypoints.back().position_m.head<2>();
+    Vec2 away = from - centre;
+    away = away.norm() > 1.0 ? Vec2(away.normalized()) : Vec2(1.0, 0.0);
+    Waypoint hold = make_waypoint(WaypointKind::hold, centre + (t.radius_m + params.hold_offset_m) * away,
+                                  c.arrival_z_m, c.arrival_s);
+    hold.drift_mps = t.drift_mps;
+    hold.hold_until_s = c.slot.entry_s;
+    out.plan.waypoints.push_back(hold);
+  }
+  Waypoint entry = make_waypoint(WaypointKind::thermal_entry, t.centre_at(c.slot.entry_s),
+                                 c.slot.entry_z_m, c.slot.entry_s);
+  entry.thermal = t.id;
+  entry.drift_mps = t.drift_mps;
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = c.slot.top_m;
+  exit.eta_s = c.slot.exit_s();
+  out.plan.waypoints.push_back(entry);
+  out.plan.waypoints.push_back(exit);
+  out.slots.push_back(c.slot);
+}
+
+/// A task's points in flying order, each with its ETA and altitude along the
+/// glide, and the proposals for the assigner.
+void append_task(const Task& task, const Candidate& chosen, const PlannerView& view,
+                 const GlidePerformance& glider, LocalPlan& out) {
+  double eta = chosen.eta_s;
+  double z = chosen.arrival_z_m;
+  Vec2 previous = task.entry;
+  for (int k = 0; k < task.count; ++k) {
+    const MissionPoint& p = view.points[task.points[static_cast<std::size_t>(k)]];
+    const double d = (p.position_m - previous).norm();
+    eta += d / glider.airspeed_mps;
+    z -= glider.glide_slope() * d;
+    previous = p.position_m;
+    Waypoint w = make_waypoint(p.kind == PointKind::poi ? WaypointKind::poi : WaypointKind::thermal_point,
+                               p.position_m, z, eta);
+    w.point = p.id;
+    w.thermal = p.thermal;
+    out.plan.waypoints.push_back(w);
+    out.proposals.push_back(Proposal{view.self.id, p.id, eta});
+  }
+}
+
+PlanKind plan_kind(const Candidate& chosen) {
+  const std::size_t climbs = chosen.climbs.size();
+  const bool task = chosen.task >= 0;
+  return climbs == 0             ? PlanKind::to_point
+         : !task && climbs == 1  ? PlanKind::thermal
+         : task && climbs == 1   ? PlanKind::thermal_to_point
+                                 : PlanKind::multi;
+}
+
+}  // namespace
+
+LocalPathPlanner::LocalPathPlanner(const LocalPlannerParams& params, const GlidePerformance& glider)
+    : params_(params), glider_(glider) {}
+
+LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointId> excluded) const {
+  const Vec2 here = view.self.position_m.head<2>();
+  const double now = view.now_s;
+  std::vector<Task> tasks = open_tasks(view, excluded, here);
+  const double need_m = team_share_of_tour_glide_m(tasks, here, view.team_size, params_, glider_);
+  std::vector<Usable> usable = usable_thermals(view, here, need_m, params_, glider_);
 
   // Altitude is scarce when the rest of the mission needs more than the UAV has:
   // then height gained is worth time, and so is identifying a thermal.
@@ -357,119 +479,47 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
   const double thermal_point_bonus_s = scarce ? params_.scarce_thermal_point_bonus_s : 0.0;
   Search search(params_, glider_, view, std::move(tasks), std::move(usable), altitude_value,
                 thermal_point_bonus_s);
+
+  // A climb in progress carries on first; the search plans from its top.
   State root{here, view.self.position_m.z(), now};
-  std::vector<Climb> forced;  // a climb in progress carries on first
-  if (view.climbing_in.valid()) {
-    const auto& u = search.usable();
-    for (std::size_t j = 0; j < u.size(); ++j) {
-      if (u[j].thermal->id != view.climbing_in) continue;
-      // The climb in progress, as a slot through where the UAV is now.
-      ClimbSlot slot;
-      slot.uav = me;
-      slot.thermal = view.climbing_in;
-      slot.entry_s = now;
-      slot.entry_z_m = root.z_m;
-      slot.climb_rate_mps = u[j].climb_rate_mps;
-      slot.top_m = std::max(view.climbing_exit_m, root.z_m);
-      const double exit_s = slot.exit_s();
-      forced.push_back(Climb{static_cast<int>(j), now, root.z_m, slot});
-      root = State{u[j].thermal->centre_at(exit_s), slot.top_m, exit_s};
-      break;
-    }
-  }
-  search.run(root, params_.depth - static_cast<int>(forced.size()), forced.empty() ? -1 : forced.front().thermal);
+  const std::optional<Climb> forced = climb_in_progress(view, search.usable(), root);
+  search.run(root, params_.depth - (forced ? 1 : 0), forced ? forced->thermal : -1);
 
   LocalPlan out;
   out.nodes = search.nodes();
-  out.plan.uav = me;
+  out.plan.uav = view.self.id;
   out.plan.created_s = now;
-  Waypoint start = make_waypoint(WaypointKind::start, here, view.self.position_m.z(), now);
+  const Waypoint start = make_waypoint(WaypointKind::start, here, view.self.position_m.z(), now);
   out.plan.waypoints.push_back(start);
 
+  // The best plan to a task; else the best climb alone; else the nearest task anyway.
   Candidate chosen = search.best();
   out.feasible = chosen.task >= 0;
   if (!out.feasible && !search.climb_only().climbs.empty()) {
     chosen = search.climb_only();
     out.feasible = true;
   }
-  if (!forced.empty()) chosen.climbs.insert(chosen.climbs.begin(), forced.front());
-
-  const auto& tasks_ref = search.tasks();
-  if (!out.feasible && chosen.climbs.empty()) {
-    // Nothing reachable within the margins: head for the nearest task anyway.
-    double nearest = kInf;
-    for (std::size_t i = 0; i < tasks_ref.size(); ++i) {
-      const double d = (tasks_ref[i].entry - here).norm();
-      if (d < nearest) {
-        nearest = d;
-        chosen.task = static_cast<int>(i);
-        chosen.eta_s = now + d / glider_.airspeed_mps;
-        chosen.arrival_z_m = view.self.position_m.z() - glider_.glide_slope() * d;
-      }
-    }
-  }
+  if (forced) chosen.climbs.insert(chosen.climbs.begin(), *forced);
+  if (!out.feasible && chosen.climbs.empty()) head_for_nearest_task(search.tasks(), view, glider_, chosen);
 
   // Waypoints: for each climb an optional hold, the entry and the exit; then the task.
-  const auto& u = search.usable();
   for (const Climb& c : chosen.climbs) {
-    const BelievedThermal& t = *u[static_cast<std::size_t>(c.thermal)].thermal;
-    if (c.slot.entry_s > c.arrival_s + 1.0) {
-      const Vec2 centre = t.centre_at(c.arrival_s);
-      const Vec2 from = out.plan.waypoints.back().position_m.head<2>();
-      Vec2 away = from - centre;
-      away = away.norm() > 1.0 ? Vec2(away.normalized()) : Vec2(1.0, 0.0);
-      Waypoint hold = make_waypoint(WaypointKind::hold, centre + (t.radius_m + params_.hold_offset_m) * away,
-                                    c.arrival_z_m, c.arrival_s);
-      hold.drift_mps = t.drift_mps;
-      hold.hold_until_s = c.slot.entry_s;
-      out.plan.waypoints.push_back(hold);
-    }
-    Waypoint entry = make_waypoint(WaypointKind::thermal_entry, t.centre_at(c.slot.entry_s),
-                                   c.slot.entry_z_m, c.slot.entry_s);
-    entry.thermal = t.id;
-    entry.drift_mps = t.drift_mps;
-    Waypoint exit = entry;
-    exit.kind = WaypointKind::thermal_exit;
-    exit.position_m.z() = c.slot.top_m;
-    exit.eta_s = c.slot.exit_s();
-    out.plan.waypoints.push_back(entry);
-    out.plan.waypoints.push_back(exit);
-    out.slots.push_back(c.slot);
+    append_climb(c, *search.usable()[static_cast<std::size_t>(c.thermal)].thermal, params_, out);
   }
   if (chosen.task >= 0) {
-    const Task& task = tasks_ref[static_cast<std::size_t>(chosen.task)];
-    double eta = chosen.eta_s;
-    double z = chosen.arrival_z_m;
-    Vec2 previous = task.entry;
-    for (int k = 0; k < task.count; ++k) {
-      const MissionPoint& p = view.points[task.points[static_cast<std::size_t>(k)]];
-      const double d = (p.position_m - previous).norm();
-      eta += d / glider_.airspeed_mps;
-      z -= glider_.glide_slope() * d;
-      previous = p.position_m;
-      Waypoint w = make_waypoint(p.kind == PointKind::poi ? WaypointKind::poi : WaypointKind::thermal_point,
-                                 p.position_m, z, eta);
-      w.point = p.id;
-      w.thermal = p.thermal;
-      out.plan.waypoints.push_back(w);
-      out.proposals.push_back(Proposal{me, p.id, eta});
-    }
+    append_task(search.tasks()[static_cast<std::size_t>(chosen.task)], chosen, view, glider_, out);
   }
+  // Nothing to fly to: hold where it is.
   if (out.plan.waypoints.size() == 1) {
     Waypoint hold = start;
     hold.kind = WaypointKind::hold;
     hold.hold_until_s = kInf;
     out.plan.waypoints.push_back(hold);
     out.plan.kind = PlanKind::hold;
-    out.feasible = out.feasible || tasks_ref.empty();
+    out.feasible = out.feasible || search.tasks().empty();
     return out;
   }
-  const std::size_t climbs = chosen.climbs.size();
-  const bool task = chosen.task >= 0;
-  out.plan.kind = climbs == 0   ? PlanKind::to_point
-                  : !task && climbs == 1 ? PlanKind::thermal
-                  : task && climbs == 1  ? PlanKind::thermal_to_point
-                                         : PlanKind::multi;
+  out.plan.kind = plan_kind(chosen);
   return out;
 }
 

@@ -87,23 +87,23 @@ class BaselineGoal : public ob::GoalRegion {
   Layout layout_;
 };
 
-}  // namespace
 
-BaselineResult baseline_rrtstar(const DeconflictionProblem& p, int iterations,
-                                double time_bound_factor) {
-  const std::size_t n = p.uavs.size();
+/// The paper's joint space: (x, y, z) and heading per UAV, plus time, all of
+/// weight 1; horizontal bounds the start-goal box grown by 300 m, altitude from
+/// the minimum to 50 m above the highest start, time up to time_bound_factor
+/// times the longest direct flight.
+ob::StateSpacePtr baseline_space(const DeconflictionProblem& p, double time_bound_factor) {
   Vec2 lo = horizontal(p.uavs[0].start.position_m), hi = lo;
-  double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo, direct_time = 0.0;
+  double z_hi = -std::numeric_limits<double>::infinity(), direct_time = 0.0;
   for (const DeconflictionUav& u : p.uavs) {
     lo = lo.cwiseMin(horizontal(u.start.position_m)).cwiseMin(u.goal_m);
     hi = hi.cwiseMax(horizontal(u.start.position_m)).cwiseMax(u.goal_m);
-    z_lo = std::min(z_lo, u.start.position_m.z());
     z_hi = std::max(z_hi, u.start.position_m.z());
     direct_time = std::max(direct_time,
                            (horizontal(u.start.position_m) - u.goal_m).norm() / p.glider.airspeed_mps);
   }
   auto space = std::make_shared<ob::CompoundStateSpace>();
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < p.uavs.size(); ++k) {
     auto xyz = std::make_shared<ob::RealVectorStateSpace>(3);
     ob::RealVectorBounds b(3);
     b.setLow(0, lo.x() - 300.0);
@@ -120,12 +120,12 @@ BaselineResult baseline_rrtstar(const DeconflictionProblem& p, int iterations,
   const double t0 = p.uavs[0].start.t_s;
   time->setBounds(t0, t0 + time_bound_factor * direct_time);
   space->addSubspace(time, 1.0);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<BaselineValidity>(si, p));
-  si->setStateValidityCheckingResolution(0.005);
-  si->setup();
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> start(si);
+  return space;
+}
+
+/// The UAVs' start states as one joint state.
+void write_start(const DeconflictionProblem& p, ob::ScopedState<>& start) {
+  const std::size_t n = p.uavs.size();
   auto* c = start->as<ob::CompoundState>();
   for (std::size_t k = 0; k < n; ++k) {
     auto* v = c->as<ob::RealVectorStateSpace::StateType>(static_cast<unsigned>(2 * k));
@@ -134,12 +134,39 @@ BaselineResult baseline_rrtstar(const DeconflictionProblem& p, int iterations,
     v->values[2] = p.uavs[k].start.position_m.z();
     c->as<ob::SO2StateSpace::StateType>(static_cast<unsigned>(2 * k + 1))->value = p.uavs[k].start.heading_rad;
   }
-  c->as<ob::RealVectorStateSpace::StateType>(static_cast<unsigned>(2 * n))->values[0] = t0;
+  c->as<ob::RealVectorStateSpace::StateType>(static_cast<unsigned>(2 * n))->values[0] = p.uavs[0].start.t_s;
+}
+
+/// Each UAV's part of the solution path's states, in order.
+std::vector<Trajectory> trajectories_of(ompl::geometric::PathGeometric& path, std::size_t n) {
+  std::vector<Trajectory> out(n);
+  const Layout layout{n};
+  for (const ob::State* s : path.getStates()) {
+    for (std::size_t k = 0; k < n; ++k) {
+      out[k].push_back(TimedState{layout.t_of(s), layout.xyz(s, k), layout.heading(s, k), ThermalId::none()});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+BaselineResult baseline_rrtstar(const DeconflictionProblem& p, int iterations,
+                                double time_bound_factor) {
+  const std::size_t n = p.uavs.size();
+  auto si = std::make_shared<ob::SpaceInformation>(baseline_space(p, time_bound_factor));
+  si->setStateValidityChecker(std::make_shared<BaselineValidity>(si, p));
+  si->setStateValidityCheckingResolution(0.005);
+  si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(si);
+  write_start(p, start);
   pdef->addStartState(start);
   pdef->setGoal(std::make_shared<BaselineGoal>(si, p));
   auto planner = std::make_shared<ompl::geometric::RRTstar>(si);
   planner->setProblemDefinition(pdef);
   planner->setup();
+  // Stopped by iteration count, never by wall time.
   auto count = std::make_shared<std::int64_t>(0);
   const ob::PlannerStatus status =
       planner->solve(ob::PlannerTerminationCondition([count, iterations] { return ++*count > iterations; }));
@@ -148,14 +175,8 @@ BaselineResult baseline_rrtstar(const DeconflictionProblem& p, int iterations,
   out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
   out.trajectories.resize(n);
   if (!out.solved) return out;
-  const Layout layout{n};
-  auto path = std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
-  for (const ob::State* s : path->getStates()) {
-    for (std::size_t k = 0; k < n; ++k) {
-      out.trajectories[k].push_back(
-          TimedState{layout.t_of(s), layout.xyz(s, k), layout.heading(s, k), ThermalId::none()});
-    }
-  }
+  out.trajectories =
+      trajectories_of(*std::static_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath()), n);
   return out;
 }
 

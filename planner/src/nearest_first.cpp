@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 namespace soarsim::planner {
 namespace {
@@ -20,6 +21,58 @@ FlightPlan hold_plan(double now_s, const UavReport& uav) {
   hold.kind = WaypointKind::hold;
   hold.hold_until_s = std::numeric_limits<double>::infinity();
   return FlightPlan{uav.id, now_s, PlanKind::hold, {start_waypoint(uav), hold}};
+}
+
+/// The thermal points assigned to this UAV, in their sequence, as its plan; none
+/// if it has none.
+std::optional<FlightPlan> own_thermal_points_plan(double now_s, const UavReport& uav,
+                                                  std::span<const MissionPoint> points) {
+  std::vector<const MissionPoint*> own;
+  for (const MissionPoint& p : points) {
+    if (p.kind == PointKind::thermal_point && p.open() && p.assigned_to == uav.id) own.push_back(&p);
+  }
+  if (own.empty()) return std::nullopt;
+  std::stable_sort(own.begin(), own.end(), [](const MissionPoint* a, const MissionPoint* b) {
+    return a->thermal != b->thermal ? a->thermal < b->thermal : a->sequence < b->sequence;
+  });
+  FlightPlan plan{uav.id, now_s, own.size() == 1 ? PlanKind::to_point : PlanKind::multi,
+                  {start_waypoint(uav)}};
+  for (const MissionPoint* p : own) {
+    Waypoint w;
+    w.kind = WaypointKind::thermal_point;
+    w.point = p->id;
+    w.thermal = p->thermal;
+    w.position_m = Vec3(p->position_m.x(), p->position_m.y(), uav.position_m.z());
+    w.reference_time_s = now_s;
+    plan.waypoints.push_back(w);
+  }
+  return plan;
+}
+
+/// The nearest open PoI not taken; points.size() if none.
+std::size_t nearest_free_poi(const Vec2& here, std::span<const MissionPoint> points,
+                             const std::vector<bool>& taken) {
+  std::size_t best = points.size();
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].open() || taken[i] || points[i].kind != PointKind::poi) continue;
+    const double d = (points[i].position_m - here).norm();
+    // Strictly nearer wins; equal distances keep the lower index.
+    if (d < best_distance) {
+      best_distance = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+FlightPlan poi_plan(double now_s, const UavReport& uav, const MissionPoint& poi) {
+  Waypoint target;
+  target.kind = WaypointKind::poi;
+  target.point = poi.id;
+  target.position_m = Vec3(poi.position_m.x(), poi.position_m.y(), uav.position_m.z());
+  target.reference_time_s = now_s;
+  return FlightPlan{uav.id, now_s, PlanKind::to_point, {start_waypoint(uav), target}};
 }
 
 }  // namespace
@@ -41,55 +94,19 @@ std::vector<FlightPlan> plan_nearest_first(double now_s, std::span<const UavRepo
   std::vector<FlightPlan> plans;
   plans.reserve(order.size());
   for (const UavReport* uav : order) {
-    // Thermal points assigned to this UAV come first, in their sequence.
-    std::vector<const MissionPoint*> own;
-    for (const MissionPoint& p : points) {
-      if (p.kind == PointKind::thermal_point && p.open() && p.assigned_to == uav->id) {
-        own.push_back(&p);
-      }
-    }
-    if (!own.empty()) {
-      std::stable_sort(own.begin(), own.end(), [](const MissionPoint* a, const MissionPoint* b) {
-        return a->thermal != b->thermal ? a->thermal < b->thermal : a->sequence < b->sequence;
-      });
-      FlightPlan plan{uav->id, now_s, own.size() == 1 ? PlanKind::to_point : PlanKind::multi,
-                      {start_waypoint(*uav)}};
-      for (const MissionPoint* p : own) {
-        Waypoint w;
-        w.kind = WaypointKind::thermal_point;
-        w.point = p->id;
-        w.thermal = p->thermal;
-        w.position_m = Vec3(p->position_m.x(), p->position_m.y(), uav->position_m.z());
-        w.reference_time_s = now_s;
-        plan.waypoints.push_back(w);
-      }
-      plans.push_back(std::move(plan));
+    // Thermal points assigned to this UAV come first; else the nearest free PoI;
+    // else hold.
+    if (std::optional<FlightPlan> own = own_thermal_points_plan(now_s, *uav, points)) {
+      plans.push_back(std::move(*own));
       continue;
     }
-    const Vec2 here = uav->position_m.head<2>();
-    std::size_t best = points.size();
-    double best_distance = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (!points[i].open() || taken[i] || points[i].kind != PointKind::poi) continue;
-      const double d = (points[i].position_m - here).norm();
-      // Strictly nearer wins; equal distances keep the lower index.
-      if (d < best_distance) {
-        best_distance = d;
-        best = i;
-      }
-    }
+    const std::size_t best = nearest_free_poi(uav->position_m.head<2>(), points, taken);
     if (best == points.size()) {
       plans.push_back(hold_plan(now_s, *uav));
       continue;
     }
     taken[best] = true;
-    Waypoint target;
-    target.kind = WaypointKind::poi;
-    target.point = points[best].id;
-    target.position_m = Vec3(points[best].position_m.x(), points[best].position_m.y(),
-                             uav->position_m.z());
-    target.reference_time_s = now_s;
-    plans.push_back(FlightPlan{uav->id, now_s, PlanKind::to_point, {start_waypoint(*uav), target}});
+    plans.push_back(poi_plan(now_s, *uav, points[best]));
   }
   return plans;
 }

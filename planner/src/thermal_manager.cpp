@@ -29,21 +29,67 @@ PassEstimate ThermalManager::estimate(const DetectionReport& report, const Track
   return thermals::estimate_by_ekf(report.pass, report.sink_rate_mps, params_.ekf, initial);
 }
 
+std::size_t ThermalManager::associate(const PassEstimate& centroid) const {
+  std::size_t nearest = thermals_.size();
+  double nearest_d = params_.association_distance_m;
+  for (std::size_t i = 0; i < thermals_.size(); ++i) {
+    const double d = (thermals_[i].centre_at(centroid.t_s) - centroid.centre_m).norm();
+    if (d < nearest_d) {
+      nearest_d = d;
+      nearest = i;
+    }
+  }
+  return nearest;
+}
+
+BelievedThermal& ThermalManager::believe_new(const DetectionReport& report, const PassEstimate& pass,
+                                             double t_s) {
+  BelievedThermal t;
+  t.id = ids_.next();
+  t.passes = 1;
+  t.detected_by = report.uav;
+  t.first_detected_s = t.last_pass_s = t.last_observed_s = t_s;
+  t.expires_s = t_s + params_.belief_lifetime_s;
+  t.strength_mps = pass.strength_mps;
+  t.radius_m = pass.radius_m;
+  Track track{thermals::CentreTrack(params_.drift_sigma_mps), {}};
+  track.centre.add(pass);
+  track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m), pass.centre_m};
+  t.reference_time_s = track.centre.reference_time_s();
+  t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
+  thermals_.push_back(t);
+  tracks_.push_back(track);
+  return thermals_.back();
+}
+
+ThermalUpdate::Kind ThermalManager::pass_again(std::size_t index, const PassEstimate& pass, double t_s) {
+  BelievedThermal& t = thermals_[index];
+  Track& track = tracks_[index];
+  track.centre.add(pass);
+  track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m), pass.centre_m};
+  ++t.passes;
+  t.last_pass_s = t.last_observed_s = t_s;
+  t.lost = false;  // seen again
+  // Passes off the centre see less than the peak and a shorter chord: keep the most.
+  const bool ekf = params_.estimator == thermals::EstimatorKind::ekf;
+  t.strength_mps = ekf ? pass.strength_mps : std::max(t.strength_mps, pass.strength_mps);
+  t.radius_m = ekf ? pass.radius_m : std::max(t.radius_m, pass.radius_m);
+  t.reference_time_s = track.centre.reference_time_s();
+  t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
+  t.drift_mps = track.centre.drift_mps();
+  const ThermalUpdate::Kind kind =
+      t.identified ? ThermalUpdate::Kind::refinement : ThermalUpdate::Kind::identification;
+  t.identified = true;
+  return kind;
+}
+
 std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport> reports) {
   std::vector<ThermalUpdate> updates;
   for (const DetectionReport& report : reports) {
     const PassEstimate centroid =
         thermals::estimate_by_centroid(report.pass, report.sink_rate_mps, params_.centroid);
     // The believed thermal nearest the pass, if near enough: a pass through it again.
-    std::size_t nearest = thermals_.size();
-    double nearest_d = params_.association_distance_m;
-    for (std::size_t i = 0; i < thermals_.size(); ++i) {
-      const double d = (thermals_[i].centre_at(centroid.t_s) - centroid.centre_m).norm();
-      if (d < nearest_d) {
-        nearest_d = d;
-        nearest = i;
-      }
-    }
+    const std::size_t nearest = associate(centroid);
     const bool known = nearest < thermals_.size();
     const PassEstimate pass = estimate(report, known ? &tracks_[nearest] : nullptr, centroid);
 
@@ -52,47 +98,11 @@ std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport
     update.t_s = report.pass.detected_s;
     update.pass = pass;
     if (!known) {
-      BelievedThermal t;
-      t.id = ids_.next();
-      t.passes = 1;
-      t.detected_by = report.uav;
-      t.first_detected_s = t.last_pass_s = t.last_observed_s = update.t_s;
-      t.expires_s = update.t_s + params_.belief_lifetime_s;
-      t.strength_mps = pass.strength_mps;
-      t.radius_m = pass.radius_m;
-      Track track{thermals::CentreTrack(params_.drift_sigma_mps), {}};
-      track.centre.add(pass);
-      track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m),
-                   pass.centre_m};
-      t.reference_time_s = track.centre.reference_time_s();
-      t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
-      thermals_.push_back(t);
-      tracks_.push_back(track);
       update.kind = ThermalUpdate::Kind::first_detection;
-      update.thermal = t;
+      update.thermal = believe_new(report, pass, update.t_s);
     } else {
-      BelievedThermal& t = thermals_[nearest];
-      Track& track = tracks_[nearest];
-      track.centre.add(pass);
-      track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m),
-                   pass.centre_m};
-      ++t.passes;
-      t.last_pass_s = t.last_observed_s = update.t_s;
-      t.lost = false;  // seen again
-      // Passes off the centre see less than the peak and a shorter chord: keep the most.
-      t.strength_mps = params_.estimator == thermals::EstimatorKind::ekf
-                           ? pass.strength_mps
-                           : std::max(t.strength_mps, pass.strength_mps);
-      t.radius_m = params_.estimator == thermals::EstimatorKind::ekf
-                       ? pass.radius_m
-                       : std::max(t.radius_m, pass.radius_m);
-      t.reference_time_s = track.centre.reference_time_s();
-      t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
-      t.drift_mps = track.centre.drift_mps();
-      update.kind = t.identified ? ThermalUpdate::Kind::refinement
-                                 : ThermalUpdate::Kind::identification;
-      t.identified = true;
-      update.thermal = t;
+      update.kind = pass_again(nearest, pass, update.t_s);
+      update.thermal = thermals_[nearest];
     }
     updates.push_back(update);
   }

@@ -188,9 +188,31 @@ double ThermalField::influence_radius_m(const Thermal& t) const {
 void ThermalField::rebuild_index() {
   index_built_s_ = now_s_;
   index_valid_until_s_ = now_s_ + kIndexWindow_s;
+  const std::vector<double> reach = index_live_thermals();
+  double widest = 0.0;
+  for (const double r : reach) widest = std::max(widest, r);
+  // A grid over the box that every thermal's reach (swept over the window) lies
+  // in: a point outside it is reached by none.
+  std::vector<Extent> extents;
+  Extent all{0.0, 0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < living_.size(); ++i) {
+    const Vec2 a = living_[i].centre_at(index_built_s_);
+    const Vec2 b = living_[i].centre_at(index_valid_until_s_);
+    const Extent e{std::min(a.x(), b.x()) - reach[i], std::max(a.x(), b.x()) + reach[i],
+                   std::min(a.y(), b.y()) - reach[i], std::max(a.y(), b.y()) + reach[i]};
+    all.x0 = i == 0 ? e.x0 : std::min(all.x0, e.x0);
+    all.x1 = i == 0 ? e.x1 : std::max(all.x1, e.x1);
+    all.y0 = i == 0 ? e.y0 : std::min(all.y0, e.y0);
+    all.y1 = i == 0 ? e.y1 : std::max(all.y1, e.y1);
+    extents.push_back(e);
+  }
+  lay_out_grid(all, widest);
+  fill_buckets(extents);
+}
+
+std::vector<double> ThermalField::index_live_thermals() {
   live_.clear();
   std::vector<double> reach;
-  double widest = 0.0;
   for (const Thermal& t : living_) {
     const double r = influence_radius_m(t) + t.drift_mps.norm() * kIndexWindow_s;
     const double ratio = inner_radius_ratio(t.radius_m);
@@ -200,37 +222,25 @@ void ThermalField::rebuild_index() {
                          r * r, t.radius_m,
                          ratio * t.radius_m, &shape_table(ratio), t.id});
     reach.push_back(r);
-    widest = std::max(widest, r);
   }
-  // A grid over the box that every thermal's reach (swept over the window) lies
-  // in: a point outside it is reached by none.
-  struct Extent {
-    double x0, x1, y0, y1;
-  };
-  std::vector<Extent> extents;
-  double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
-  for (std::size_t i = 0; i < living_.size(); ++i) {
-    const Vec2 a = living_[i].centre_at(index_built_s_);
-    const Vec2 b = living_[i].centre_at(index_valid_until_s_);
-    const Extent e{std::min(a.x(), b.x()) - reach[i], std::max(a.x(), b.x()) + reach[i],
-                   std::min(a.y(), b.y()) - reach[i], std::max(a.y(), b.y()) + reach[i]};
-    x_min = i == 0 ? e.x0 : std::min(x_min, e.x0);
-    x_max = i == 0 ? e.x1 : std::max(x_max, e.x1);
-    y_min = i == 0 ? e.y0 : std::min(y_min, e.y0);
-    y_max = i == 0 ? e.y1 : std::max(y_max, e.y1);
-    extents.push_back(e);
-  }
+  return reach;
+}
+
+void ThermalField::lay_out_grid(const Extent& all, double widest_m) {
   // Buckets about as wide as a thermal's reach, but no more than about 64 a
   // thermal, so that a rebuild costs in proportion to the thermals, not the area.
-  const double box_area = (x_max - x_min) * (y_max - y_min);
+  const double box_area = (all.x1 - all.x0) * (all.y1 - all.y0);
   const double sparse =
       std::sqrt(box_area / (64.0 * std::max(1.0, static_cast<double>(living_.size()))));
-  bucket_m_ = std::max(std::clamp(widest, 50.0, 500.0), sparse);
+  bucket_m_ = std::max(std::clamp(widest_m, 50.0, 500.0), sparse);
   inv_bucket_m_ = 1.0 / bucket_m_;
-  grid_x0_ = x_min;
-  grid_y0_ = y_min;
-  grid_nx_ = living_.empty() ? 0 : static_cast<std::int64_t>((x_max - x_min) * inv_bucket_m_) + 1;
-  grid_ny_ = living_.empty() ? 0 : static_cast<std::int64_t>((y_max - y_min) * inv_bucket_m_) + 1;
+  grid_x0_ = all.x0;
+  grid_y0_ = all.y0;
+  grid_nx_ = living_.empty() ? 0 : static_cast<std::int64_t>((all.x1 - all.x0) * inv_bucket_m_) + 1;
+  grid_ny_ = living_.empty() ? 0 : static_cast<std::int64_t>((all.y1 - all.y0) * inv_bucket_m_) + 1;
+}
+
+void ThermalField::fill_buckets(const std::vector<Extent>& extents) {
   const auto buckets = static_cast<std::size_t>(grid_nx_ * grid_ny_);
   // Two passes (count, then fill) into one flat array: no allocation per bucket.
   struct Box {

@@ -112,6 +112,15 @@ class ThermalManager {
   };
   thermals::PassEstimate estimate(const DetectionReport& report, const Track* track,
                                   const thermals::PassEstimate& centroid) const;
+  /// The believed thermal nearest a pass's centroid within association_distance_m
+  /// (its index), or thermals_.size().
+  std::size_t associate(const thermals::PassEstimate& centroid) const;
+  /// A pass through no believed thermal: a new belief.
+  BelievedThermal& believe_new(const DetectionReport& report, const thermals::PassEstimate& pass,
+                               double t_s);
+  /// Another pass through thermals_[index]: it is identified, and its estimate and
+  /// drift refined. Returns what update.kind says of it.
+  ThermalUpdate::Kind pass_again(std::size_t index, const thermals::PassEstimate& pass, double t_s);
 
   ThermalManagerParams params_;
   IdSource<ThermalId> ids_;

@@ -154,7 +154,19 @@ class ThermalField {
   double decayed_peak(const Live& t, double t_s) const;
   double noise_at(double x_m, double y_m, double t_s) const;
   double influence_radius_m(const Thermal& thermal) const;
+  /// An axis-aligned box in the world frame (m).
+  struct Extent {
+    double x0, x1, y0, y1;
+  };
   void rebuild_index();
+  /// live_ from living_; returns each thermal's reach (m) over the index window.
+  std::vector<double> index_live_thermals();
+  /// The grid over `all` (every thermal's swept reach), in buckets about as wide
+  /// as the widest reach.
+  void lay_out_grid(const Extent& all, double widest_m);
+  /// Each thermal (its swept reach: extents, parallel to living_) in every bucket
+  /// its extent touches.
+  void fill_buckets(const std::vector<Extent>& extents);
   void update_sink();
   std::optional<Thermal> draw_birth(double t_s);
 

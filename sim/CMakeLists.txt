@@ -15,6 +15,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/scenario_error.cpp
     src/summary.cpp
     src/sweep.cpp
+    src/thermal_centring.cpp
     src/yaml_reader.cpp
   PUBLIC_DEPS soarsim::planner soarsim::thermals_truth soarsim::common nlohmann_json::nlohmann_json
   PRIVATE_DEPS SUNDIALS::arkode SUNDIALS::nvecserial yaml-cpp hdf5::hdf5 Threads::Threads)

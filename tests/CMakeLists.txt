@@ -50,6 +50,7 @@ soarsim_add_test(NAME sim_tests
     sim/planning_test.cpp
     sim/deconfliction_flight_test.cpp
     sim/autopilot_test.cpp
+    sim/thermal_centring_test.cpp
     sim/scenario_test.cpp
     sim/engine_test.cpp
     sim/run_output_test.cpp

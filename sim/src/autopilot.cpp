@@ -42,7 +42,7 @@ Vec2 position_of(const GliderState& s) { return {s.x_m, s.y_m}; }
 }  // namespace
 
 Autopilot::Autopilot(const AutopilotParams& params, const GliderParams& glider)
-    : params_(params), glider_(glider) {}
+    : params_(params), glider_(glider), centring_(params, glider.airspeed_mps) {}
 
 const Waypoint* Autopilot::active_waypoint() const {
   return active_ < plan_.waypoints.size() ? &plan_.waypoints[active_] : nullptr;
@@ -63,11 +63,10 @@ std::optional<planner::Circling> Autopilot::circling(double t_s) const {
   c.radius_m = params_.orbit_radius_m;
   const Waypoint* w = active_waypoint();
   if (mode_ == FlightMode::climb && w != nullptr && w->kind == WaypointKind::thermal_exit) {
-    c.centre_m = w->horizontal_at(t_s) + centring_offset_;
-    c.drift_mps = w->drift_mps + centring_drift_mps_;
-    if (searching_) {
-      c.radius_m = std::min(params_.search_radius_m,
-                            params_.orbit_radius_m + params_.search_growth_mps * (t_s - search_start_s_));
+    c.centre_m = w->horizontal_at(t_s) + centring_.offset_m();
+    c.drift_mps = w->drift_mps + centring_.drift_mps();
+    if (centring_.searching()) {
+      c.radius_m = centring_.radius_m(t_s);
       c.growth_mps = params_.search_growth_mps;
       c.max_radius_m = params_.search_radius_m;
     }
@@ -133,66 +132,7 @@ void Autopilot::start_climb(const GliderState& state, double t_s) {
   climb_entry_z_m_ = state.z_m;
   stall_window_start_s_ = t_s;
   stall_window_start_z_m_ = state.z_m;
-  centring_offset_ = Vec2::Zero();
-  centring_drift_mps_ = Vec2::Zero();
-  centred_ = false;
-  last_lift_offset_ = 1.0;  // nothing felt yet: as good as lost
-  searching_ = false;  // the first orbit is flown where the thermal is believed
-  lift_since_s_ = -1.0;
-  orbit_start_s_ = t_s;
-  orbit_samples_.clear();
-}
-
-// Around an orbit, climb rates within this of each other are even lift.
-constexpr double kEvenLiftMps = 0.2;
-
-void Autopilot::centre_on_lift(const GliderState& state, double t_s) {
-  orbit_samples_.emplace_back(position_of(state), climb_rate_mps_);
-  const double orbit_s = kTwoPi * params_.orbit_radius_m / glider_.airspeed_mps;
-  if (params_.centring_gain <= 0.0 || t_s - orbit_start_s_ < orbit_s) return;
-  double lowest = std::numeric_limits<double>::infinity();
-  double highest = -lowest;
-  Vec2 centre = Vec2::Zero();
-  for (const auto& [p, rate] : orbit_samples_) {
-    lowest = std::min(lowest, rate);
-    highest = std::max(highest, rate);
-    centre += p;
-  }
-  centre /= static_cast<double>(orbit_samples_.size());
-  double weight = 0.0;
-  Vec2 weighted = Vec2::Zero();
-  for (const auto& [p, rate] : orbit_samples_) {
-    weight += rate - lowest;
-    weighted += (rate - lowest) * p;
-  }
-  // The lift-weighted centroid lies toward the thermal's core; even lift all
-  // round puts it on the circle's centre.
-  const bool felt_lift =
-      std::any_of(orbit_samples_.begin(), orbit_samples_.end(),
-                  [](const auto& sample) { return sample.second > 0.0; });
-  if (!felt_lift && !centred_) {
-    // Nothing all round where it was believed: search outward.
-    searching_ = true;
-    search_start_s_ = t_s;
-  } else if (highest - lowest > kEvenLiftMps) {  // lift even all round: centred already
-    const Vec2 shift = weighted / weight - centre;
-    last_lift_offset_ = shift.norm() / params_.orbit_radius_m;
-    centring_offset_ += params_.centring_gain * shift;
-    centring_drift_mps_ += params_.centring_drift_gain * shift / (t_s - orbit_start_s_);
-    centred_ = true;
-    if (params_.centring_gain * shift.norm() > 10.0) {
-      // Still moving toward the core: not a stall.
-      stall_window_start_s_ = t_s;
-      stall_window_start_z_m_ = state.z_m;
-    }
-  }
-  orbit_start_s_ = t_s;
-  orbit_samples_.clear();
-}
-
-std::optional<Vec2> Autopilot::centred_at(const Waypoint& exit, double t_s) const {
-  if (!centred_) return std::nullopt;
-  return Vec2(exit.horizontal_at(t_s) + centring_offset_);
+  centring_.start(t_s);
 }
 
 double Autopilot::course_along_leg(const GliderState& state, const Vec2& target) const {
@@ -249,170 +189,189 @@ double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre,
   return feed_forward + params_.heading_gain_per_s * wrap_pi(course - state.heading_rad);
 }
 
-AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
-  AutopilotOutput out;
-  // The climb rate over the last step, for centring.
+double Autopilot::measure_climb_rate(double t_s, const GliderState& state) {
   const double step_s = last_t_s_ >= 0.0 && t_s > last_t_s_ ? t_s - last_t_s_ : 0.0;
   climb_rate_mps_ = step_s > 0.0 ? (state.z_m - last_z_m_) / step_s : 0.0;
   last_z_m_ = state.z_m;
   last_t_s_ = t_s;
+  return step_s;
+}
+
+AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
+  AutopilotOutput out;
+  // The climb rate over the last step, for centring.
+  const Tick tick{t_s, measure_climb_rate(t_s, state), state, position_of(state)};
   if (mode_ == FlightMode::failed) {
     out.command.vertical = VerticalMode::frozen;
     return out;
   }
-  const Vec2 here = position_of(state);
-
   // A deconfliction maneuver overrides the plan while it lasts.
   if (maneuvering(t_s)) {
-    double t = maneuver_start_s_;
-    for (const auto& seg : maneuver_) {
-      if (t_s < t + seg.duration_s - 1e-9) {
-        out.command.bank_rad = bank_for_turn_rate(seg.turn_rate_radps);
-        break;
-      }
-      t += seg.duration_s;
-    }
-    start_leg(here);
+    fly_maneuver(tick, out);
     return out;
   }
-
   // Walk through every waypoint already satisfied, then steer toward the next.
   for (;;) {
     const Waypoint* wp = active_waypoint();
     if (wp == nullptr) {
-      if (mode_ != FlightMode::hold) begin_orbit(state, here, t_s);
-      out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(state, hold_centre_));
+      circle_at_end_of_plan(tick, out);
       return out;
     }
-    const Vec2 target = wp->horizontal_at(t_s);
-    const double distance = (target - here).norm();
+    bool flying = false;
     switch (wp->kind) {
-      case WaypointKind::start:
-        ++active_;
-        continue;
+      case WaypointKind::start: ++active_; break;
       case WaypointKind::poi:
-      case WaypointKind::thermal_point:
-        if (distance <= params_.waypoint_radius_m) {
-          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
-          start_leg(target);  // the next leg starts at this waypoint
-          ++active_;
-          continue;
-        }
-        mode_ = FlightMode::glide;
-        out.command.bank_rad = bank_for_turn_rate(turn_rate_to(state, target));
-        return out;
-      case WaypointKind::thermal_entry:
-        start_leg(target);  // a drifting centre: pursue it
-        if (distance <= params_.orbit_radius_m) {
-          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp, std::nullopt});
-          out.events.push_back({AutopilotEventKind::climb_started, active_, *wp, std::nullopt});
-          start_climb(state, t_s);
-          ++active_;
-          continue;
-        }
-        mode_ = FlightMode::glide;
-        out.command.bank_rad = bank_for_turn_rate(turn_rate_to(state, target));
-        return out;
-      case WaypointKind::thermal_exit: {
-        if (mode_ != FlightMode::climb) {
-          // An exit without a climb in progress: it is where the climb would end.
-          ++active_;
-          continue;
-        }
-        if (state.z_m >= wp->position_m.z() - params_.exit_altitude_tolerance_m) {
-          out.events.push_back(
-              {AutopilotEventKind::waypoint_reached, active_, *wp, centred_at(*wp, t_s)});
-          start_leg(here);
-          mode_ = FlightMode::glide;
-          ++active_;
-          continue;
-        }
-        if (held_) {
-          // Held level below another UAV (Engine::stack_climbers): circle on where
-          // we were, and learn nothing about the lift from a climb we are not making.
-          stall_window_start_s_ = t_s;
-          stall_window_start_z_m_ = state.z_m;
-          if (searching_) {
-            search_start_s_ += step_s;  // the search's clock stops while held
-            lift_since_s_ = -1.0;
-          } else {
-            centring_offset_ += step_s * centring_drift_mps_;
-          }
-          const double radius =
-              searching_ ? std::min(params_.search_radius_m,
-                                    params_.orbit_radius_m +
-                                        params_.search_growth_mps * (t_s - search_start_s_))
-                         : params_.orbit_radius_m;
-          out.command.bank_rad =
-              bank_for_turn_rate(orbit_turn_rate(state, target + centring_offset_, radius));
-          out.command.vertical = VerticalMode::thermal_climb;
-          return out;
-        }
-        // Search until lift is felt; then circle where it was felt, and centre.
-        if (searching_) {
-          lift_since_s_ = climb_rate_mps_ > 0.0 ? (lift_since_s_ < 0.0 ? t_s : lift_since_s_) : -1.0;
-          if (lift_since_s_ >= 0.0 && t_s - lift_since_s_ >= params_.search_lift_s) {
-            searching_ = false;
-            centring_offset_ = here - target;  // circle where the lift is
-            stall_window_start_s_ = t_s;
-            stall_window_start_z_m_ = state.z_m;
-            orbit_start_s_ = t_s;
-            orbit_samples_.clear();
-          } else if (t_s - search_start_s_ >= params_.search_timeout_s) {
-            AutopilotEvent stalled{AutopilotEventKind::climb_stalled, active_, *wp, std::nullopt};
-            stalled.lost = true;
-            out.events.push_back(stalled);
-            start_leg(here);
-            mode_ = FlightMode::glide;
-            ++active_;
-            continue;
-          } else {
-            const double radius =
-                std::min(params_.search_radius_m,
-                         params_.orbit_radius_m + params_.search_growth_mps * (t_s - search_start_s_));
-            out.command.bank_rad =
-                bank_for_turn_rate(orbit_turn_rate(state, target + centring_offset_, radius));
-            out.command.vertical = VerticalMode::thermal_climb;
-            return out;
-          }
-        }
-        if (t_s - stall_window_start_s_ >= params_.stall_window_s) {
-          if (state.z_m - stall_window_start_z_m_ < params_.stall_min_gain_m) {
-            AutopilotEvent stalled{AutopilotEventKind::climb_stalled, active_, *wp,
-                                   centred_at(*wp, t_s)};
-            stalled.lost = last_lift_offset_ > 0.3;
-            out.events.push_back(stalled);
-            start_leg(here);
-            mode_ = FlightMode::glide;
-            ++active_;
-            continue;
-          }
-          stall_window_start_s_ = t_s;
-          stall_window_start_z_m_ = state.z_m;
-        }
-        centring_offset_ += step_s * centring_drift_mps_;
-        centre_on_lift(state, t_s);
-        out.command.bank_rad =
-            bank_for_turn_rate(orbit_turn_rate(state, target + centring_offset_));
-        out.command.vertical = VerticalMode::thermal_climb;
-        return out;
+      case WaypointKind::thermal_point: flying = fly_to_point(tick, *wp, out); break;
+      case WaypointKind::thermal_entry: flying = fly_to_entry(tick, *wp, out); break;
+      case WaypointKind::thermal_exit: flying = climb_to_exit(tick, *wp, out); break;
+      case WaypointKind::hold: flying = hold_at(tick, *wp, out); break;
+    }
+    if (flying) return out;
+  }
+}
+
+void Autopilot::fly_maneuver(const Tick& tick, AutopilotOutput& out) {
+  double t = maneuver_start_s_;
+  for (const auto& seg : maneuver_) {
+    if (tick.t_s < t + seg.duration_s - 1e-9) {
+      out.command.bank_rad = bank_for_turn_rate(seg.turn_rate_radps);
+      break;
+    }
+    t += seg.duration_s;
+  }
+  start_leg(tick.here_m);
+}
+
+void Autopilot::circle_at_end_of_plan(const Tick& tick, AutopilotOutput& out) {
+  if (mode_ != FlightMode::hold) begin_orbit(tick.state, tick.here_m, tick.t_s);
+  out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(tick.state, hold_centre_));
+}
+
+bool Autopilot::fly_to_point(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {
+  const Vec2 target = wp.horizontal_at(tick.t_s);
+  if ((target - tick.here_m).norm() <= params_.waypoint_radius_m) {
+    out.events.push_back({AutopilotEventKind::waypoint_reached, active_, wp});
+    start_leg(target);  // the next leg starts at this waypoint
+    ++active_;
+    return false;
+  }
+  glide_toward(tick, target, out);
+  return true;
+}
+
+void Autopilot::glide_toward(const Tick& tick, const Vec2& target, AutopilotOutput& out) {
+  mode_ = FlightMode::glide;
+  out.command.bank_rad = bank_for_turn_rate(turn_rate_to(tick.state, target));
+}
+
+bool Autopilot::fly_to_entry(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {
+  const Vec2 target = wp.horizontal_at(tick.t_s);
+  start_leg(target);  // a drifting centre: pursue it
+  if ((target - tick.here_m).norm() <= params_.orbit_radius_m) {
+    out.events.push_back({AutopilotEventKind::waypoint_reached, active_, wp, std::nullopt});
+    out.events.push_back({AutopilotEventKind::climb_started, active_, wp, std::nullopt});
+    start_climb(tick.state, tick.t_s);
+    ++active_;
+    return false;
+  }
+  glide_toward(tick, target, out);
+  return true;
+}
+
+bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {
+  // An exit without a climb in progress: it is where the climb would end.
+  if (mode_ != FlightMode::climb) {
+    ++active_;
+    return false;
+  }
+  const Vec2 believed = wp.horizontal_at(tick.t_s);
+  if (tick.state.z_m >= wp.position_m.z() - params_.exit_altitude_tolerance_m) {
+    end_climb({AutopilotEventKind::waypoint_reached, active_, wp, centring_.centred_at(believed)},
+              tick, out);
+    return false;
+  }
+  if (held_) {
+    circle_held(tick, believed, out);
+    return true;
+  }
+  // Search until lift is felt; then circle where it was felt, and centre.
+  if (centring_.searching()) {
+    switch (centring_.search(tick.t_s, tick.here_m, believed, climb_rate_mps_)) {
+      case SearchStep::found: restart_stall_window(tick); break;
+      case SearchStep::timed_out: {
+        AutopilotEvent lost{AutopilotEventKind::climb_stalled, active_, wp, std::nullopt};
+        lost.lost = true;
+        end_climb(lost, tick, out);
+        return false;
       }
-      case WaypointKind::hold:
-        if (t_s >= wp->hold_until_s) {
-          out.events.push_back({AutopilotEventKind::waypoint_reached, active_, *wp});
-          start_leg(here);
-          ++active_;
-          continue;
-        }
-        if (mode_ != FlightMode::hold) {
-          mode_ = FlightMode::hold;
-          orbit_direction_ = 1.0;
-        }
-        hold_centre_ = target;
-        out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(state, hold_centre_));
-        return out;
+      case SearchStep::searching:
+        command_climbing_circle(tick, believed + centring_.offset_m(),
+                                centring_.radius_m(tick.t_s), out);
+        return true;
     }
   }
+  if (stalled(tick)) {
+    AutopilotEvent stall{AutopilotEventKind::climb_stalled, active_, wp,
+                         centring_.centred_at(believed)};
+    stall.lost = centring_.last_lift_offset() > 0.3;
+    end_climb(stall, tick, out);
+    return false;
+  }
+  if (centring_.circle(tick.t_s, tick.step_s, tick.here_m, climb_rate_mps_)) {
+    restart_stall_window(tick);  // still moving toward the core: not a stall
+  }
+  command_climbing_circle(tick, believed + centring_.offset_m(), params_.orbit_radius_m, out);
+  return true;
+}
+
+void Autopilot::circle_held(const Tick& tick, const Vec2& believed, AutopilotOutput& out) {
+  // Held level below another UAV (Engine::stack_climbers): circle on where we
+  // were, and learn nothing about the lift from a climb we are not making.
+  restart_stall_window(tick);
+  centring_.hold(tick.step_s);
+  command_climbing_circle(tick, believed + centring_.offset_m(), centring_.radius_m(tick.t_s), out);
+}
+
+bool Autopilot::stalled(const Tick& tick) {
+  // Each full stall window: a climb that gained too little in it has stalled.
+  if (tick.t_s - stall_window_start_s_ < params_.stall_window_s) return false;
+  if (tick.state.z_m - stall_window_start_z_m_ < params_.stall_min_gain_m) return true;
+  restart_stall_window(tick);
+  return false;
+}
+
+void Autopilot::end_climb(AutopilotEvent event, const Tick& tick, AutopilotOutput& out) {
+  out.events.push_back(std::move(event));
+  start_leg(tick.here_m);
+  mode_ = FlightMode::glide;
+  ++active_;
+}
+
+void Autopilot::restart_stall_window(const Tick& tick) {
+  stall_window_start_s_ = tick.t_s;
+  stall_window_start_z_m_ = tick.state.z_m;
+}
+
+void Autopilot::command_climbing_circle(const Tick& tick, const Vec2& centre, double radius_m,
+                                        AutopilotOutput& out) const {
+  out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(tick.state, centre, radius_m));
+  out.command.vertical = VerticalMode::thermal_climb;
+}
+
+bool Autopilot::hold_at(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {
+  if (tick.t_s >= wp.hold_until_s) {
+    out.events.push_back({AutopilotEventKind::waypoint_reached, active_, wp});
+    start_leg(tick.here_m);
+    ++active_;
+    return false;
+  }
+  if (mode_ != FlightMode::hold) {
+    mode_ = FlightMode::hold;
+    orbit_direction_ = 1.0;
+  }
+  hold_centre_ = wp.horizontal_at(tick.t_s);
+  out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(tick.state, hold_centre_));
+  return true;
 }
 
 }  // namespace soarsim::sim

@@ -13,15 +13,11 @@
 ///    reach it by turning), it flies wings level first.
 ///  - orbit: the vector field of Nelson et al. (2007) around a centre that may
 ///    move (a drifting thermal), with the circle's turn rate as feed-forward.
-///  - centring, while climbing: after each full orbit the circle moves a part of
-///    the way toward the lift-weighted centroid of the orbit (weights: climb rate
-///    above the orbit's lowest), as soaring pilots centre a thermal; where the
-///    circle ended up is reported when the climb ends.
-///  - search: a thermal believed minutes ago can be far from where it is
-///    believed. Until it feels lift (a climb for search_lift_s), a climbing UAV
-///    circles at a radius growing by search_growth_mps, up to search_radius_m;
-///    where it feels lift becomes the circle's centre. A search that finds
-///    nothing in search_timeout_s ends the climb (stalled, lost).
+///  - centring and search, while climbing: ThermalCentring (thermal_centring.hpp)
+///    moves the circle toward the lift after each orbit, or searches for lift
+///    on a growing circle; where the circle ended up is reported when the climb
+///    ends. A climb that gains less than stall_min_gain_m in stall_window_s
+///    (while still centring, the window restarts) ends (stalled).
 
 #include <cstdint>
 #include <optional>
@@ -33,6 +29,7 @@
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/planner/guidance.hpp"
 #include "soarsim/sim/glider.hpp"
+#include "soarsim/sim/thermal_centring.hpp"
 
 namespace soarsim::sim {
 
@@ -121,6 +118,34 @@ class Autopilot {
   std::optional<planner::Circling> circling(double t_s) const;
 
  private:
+  /// This step's time, state and climb rate, as the handlers read them.
+  struct Tick {
+    double t_s = 0.0;
+    double step_s = 0.0;  ///< since the previous update (0 at the first)
+    const GliderState& state;
+    Vec2 here_m;
+  };
+
+  // One handler per flight-plan item: each sets out.command and returns true, or
+  // returns false when its waypoint is done and the next one decides.
+  void fly_maneuver(const Tick& tick, AutopilotOutput& out);
+  void circle_at_end_of_plan(const Tick& tick, AutopilotOutput& out);
+  bool fly_to_point(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
+  bool fly_to_entry(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
+  bool climb_to_exit(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
+  bool hold_at(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
+
+  void glide_toward(const Tick& tick, const Vec2& target, AutopilotOutput& out);
+
+  // The climb's parts.
+  void circle_held(const Tick& tick, const Vec2& centre, AutopilotOutput& out);
+  bool stalled(const Tick& tick);
+  void end_climb(AutopilotEvent event, const Tick& tick, AutopilotOutput& out);
+  void restart_stall_window(const Tick& tick);
+  void command_climbing_circle(const Tick& tick, const Vec2& centre, double radius_m,
+                               AutopilotOutput& out) const;
+
+  double measure_climb_rate(double t_s, const GliderState& state);
   double turn_rate_to(const GliderState& state, const Vec2& target) const;
   double course_along_leg(const GliderState& state, const Vec2& target) const;
   void start_leg(const Vec2& from);
@@ -132,8 +157,6 @@ class Autopilot {
   double bank_for_turn_rate(double turn_rate_radps) const;
   void begin_orbit(const GliderState& state, const Vec2& centre, double t_s);
   void start_climb(const GliderState& state, double t_s);
-  void centre_on_lift(const GliderState& state, double t_s);
-  std::optional<Vec2> centred_at(const planner::Waypoint& exit, double t_s) const;
 
   AutopilotParams params_;
   GliderParams glider_;
@@ -146,16 +169,7 @@ class Autopilot {
   double maneuver_start_s_ = 0.0;
   double maneuver_end_s_ = -1.0;
   double orbit_direction_ = 1.0;  ///< +1 counter-clockwise, -1 clockwise
-  // Centring: the circle's offset from the believed centre, and this orbit's samples.
-  Vec2 centring_offset_ = Vec2::Zero();
-  Vec2 centring_drift_mps_ = Vec2::Zero();  ///< what centring adds to the believed drift
-  bool centred_ = false;
-  bool searching_ = false;
-  double search_start_s_ = 0.0;
-  double lift_since_s_ = -1.0;  ///< when the current run of climbing began
-  double last_lift_offset_ = 0.0;  ///< last orbit: lift centroid's offset, in orbit radii
-  double orbit_start_s_ = 0.0;
-  std::vector<std::pair<Vec2, double>> orbit_samples_;  ///< position, climb rate
+  ThermalCentring centring_;      ///< the climbing circle's offset, and the search
   double last_z_m_ = 0.0;
   double last_t_s_ = -1.0;
   double climb_rate_mps_ = 0.0;

@@ -20,6 +20,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/schema.cpp
     src/summary.cpp
     src/sweep.cpp
+    src/thermal_centring.cpp
     src/uav.cpp
     src/yaml_reader.cpp
   PUBLIC_DEPS soarsim::planner soarsim::thermals_truth soarsim::common nlohmann_json::nlohmann_json

@@ -16,7 +16,7 @@ function(soarsim_add_test)
 endfunction()
 
 soarsim_add_test(NAME common_tests
-  SOURCES common/random_test.cpp common/angles_test.cpp
+  SOURCES common/random_test.cpp common/angles_test.cpp common/arc_test.cpp
   LIBS soarsim::common)
 
 soarsim_add_test(NAME thermals_tests
@@ -50,6 +50,7 @@ soarsim_add_test(NAME sim_tests
     sim/planning_test.cpp
     sim/deconfliction_flight_test.cpp
     sim/autopilot_test.cpp
+    sim/thermal_centring_test.cpp
     sim/scenario_test.cpp
     sim/engine_test.cpp
     sim/run_output_test.cpp

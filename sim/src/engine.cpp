@@ -351,7 +351,8 @@ bool Engine::defer(std::size_t uav, const planner::FlightPlan& plan) {
   for (const Uav& o : uavs_) {
     if (o.id != u.id && !o.failed) others.push_back(predicted_path(o, glide_, cfg.plan_check_s));
   }
-  const planner::PredictedPath next = planner::predict_path(u.report, plan, glide_, cfg.plan_check_s, 1.0);
+  const planner::PredictedPath next = planner::predict_path(u.report, plan, glide_, u.autopilot.params(),
+                                                                  cfg.plan_check_s, 1.0);
   if (!resolver_.turns_into_traffic(next, predicted_path(u, glide_, cfg.plan_check_s), std::move(others))) {
     u.deferred_since_s = -1.0;
     return false;

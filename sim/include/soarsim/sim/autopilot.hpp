@@ -13,15 +13,11 @@
 ///    reach it by turning), it flies wings level first.
 ///  - orbit: the vector field of Nelson et al. (2007) around a centre that may
 ///    move (a drifting thermal), with the circle's turn rate as feed-forward.
-///  - centring, while climbing: after each full orbit the circle moves a part of
-///    the way toward the lift-weighted centroid of the orbit (weights: climb rate
-///    above the orbit's lowest), as soaring pilots centre a thermal; where the
-///    circle ended up is reported when the climb ends.
-///  - search: a thermal believed minutes ago can be far from where it is
-///    believed. Until it feels lift (a climb for search_lift_s), a climbing UAV
-///    circles at a radius growing by search_growth_mps, up to search_radius_m;
-///    where it feels lift becomes the circle's centre. A search that finds
-///    nothing in search_timeout_s ends the climb (stalled, lost).
+///  - centring and search, while climbing: ThermalCentring (thermal_centring.hpp)
+///    moves the circle toward the lift after each orbit, or searches for lift
+///    on a growing circle; where the circle ended up is reported when the climb
+///    ends. A climb that gains less than stall_min_gain_m in stall_window_s
+///    (while still centring, the window restarts) ends (stalled).
 
 #include <array>
 #include <span>
@@ -34,30 +30,15 @@
 #include "soarsim/common/enum_names.hpp"
 #include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/flight_plan.hpp"
+#include "soarsim/planner/guidance.hpp"
 #include "soarsim/sim/glider.hpp"
+#include "soarsim/sim/thermal_centring.hpp"
 
 namespace soarsim::sim {
 
-struct AutopilotParams {
-  double waypoint_radius_m = 30.0;          ///< a waypoint is reached this close (horizontal)
-  double orbit_radius_m = 40.0;             ///< circling radius in thermals and holds
-  double exit_altitude_tolerance_m = 10.0;  ///< a thermal exit is reached this far below its altitude
-  double heading_gain_per_s = 1.0;          ///< turn-rate command per radian of heading error
-  double line_gain_per_m = 0.05;            ///< straight-line vector field: convergence gain
-  double line_approach_rad = 1.0472;        ///< ... and the course far from the line (60 deg)
-  double orbit_gain = 2.0;                  ///< vector-field convergence gain
-  double stall_window_s = 40.0;             ///< a climb that gains less than stall_min_gain_m ...
-  double stall_min_gain_m = 5.0;            ///< ... in stall_window_s is abandoned
-  double centring_gain = 0.5;               ///< part of the way moved each orbit (0: none)
-  /// Each orbit's shift, divided by the orbit's duration, also adds this part to a
-  /// drift the circle follows: an error in the believed drift would otherwise
-  /// keep the circle off the core (0: none).
-  double centring_drift_gain = 0.25;
-  double search_growth_mps = 1.5;           ///< search circle radius growth
-  double search_radius_m = 300.0;           ///< largest search circle
-  double search_lift_s = 1.0;               ///< climbing this long is lift found
-  double search_timeout_s = 150.0;          ///< give up a search after this
-};
+/// The autopilot's parameters: planner::GuidanceParams, which the prediction of
+/// its flight (planner::predict_path) reads too.
+using AutopilotParams = planner::GuidanceParams;
 
 /// The autopilot's mode, as logged in /uavs/<id>/mode.
 enum class FlightMode : std::uint8_t {
@@ -71,7 +52,7 @@ inline constexpr int kFlightModeCount = 4;
 inline constexpr std::array<std::string_view, kFlightModeCount> kFlightModeNames = {
     "glide", "climb", "hold", "failed"};
 constexpr std::span<const std::string_view> enum_names(FlightMode) { return kFlightModeNames; }
-std::string_view to_string(FlightMode mode);
+constexpr std::string_view to_string(FlightMode mode) { return name_of(mode); }
 
 /// Something the autopilot reports while flying a plan.
 enum class AutopilotEventKind : std::uint8_t {
@@ -136,6 +117,8 @@ class Autopilot {
   /// The UAV is out of the mission: the command is frozen from now on.
   void fail() { mode_ = FlightMode::failed; }
 
+  /// The guidance it flies with (what predictions of its path read).
+  const AutopilotParams& params() const { return params_; }
   FlightMode mode() const { return mode_; }
   const planner::FlightPlan& plan() const { return plan_; }
   /// Index of the waypoint being flown to (plan().waypoints.size() once all are done).
@@ -148,6 +131,34 @@ class Autopilot {
   std::optional<planner::Circling> circling(double t_s) const;
 
  private:
+  /// This step's time, state and climb rate, as the handlers read them.
+  struct Tick {
+    double t_s = 0.0;
+    double step_s = 0.0;  ///< since the previous update (0 at the first)
+    const GliderState& state;
+    Vec2 here_m;
+  };
+
+  // One handler per flight-plan item: each sets out.command and returns true, or
+  // returns false when its waypoint is done and the next one decides.
+  void fly_maneuver(const Tick& tick, AutopilotOutput& out);
+  void circle_at_end_of_plan(const Tick& tick, AutopilotOutput& out);
+  bool fly_to_point(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
+  bool fly_to_entry(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
+  bool climb_to_exit(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
+  bool hold_at(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
+
+  void glide_toward(const Tick& tick, const Vec2& target, AutopilotOutput& out);
+
+  // The climb's parts.
+  void circle_held(const Tick& tick, const Vec2& centre, AutopilotOutput& out);
+  bool stalled(const Tick& tick);
+  void end_climb(AutopilotEvent event, const Tick& tick, AutopilotOutput& out);
+  void restart_stall_window(const Tick& tick);
+  void command_climbing_circle(const Tick& tick, const Vec2& centre, double radius_m,
+                               AutopilotOutput& out) const;
+
+  double measure_climb_rate(double t_s, const GliderState& state);
   double turn_rate_to(const GliderState& state, const Vec2& target) const;
   double course_along_leg(const GliderState& state, const Vec2& target) const;
   void start_leg(const Vec2& from);
@@ -159,8 +170,6 @@ class Autopilot {
   double bank_for_turn_rate(double turn_rate_radps) const;
   void begin_orbit(const GliderState& state, const Vec2& centre, double t_s);
   void start_climb(const GliderState& state, double t_s);
-  void centre_on_lift(const GliderState& state, double t_s);
-  std::optional<Vec2> centred_at(const planner::Waypoint& exit, double t_s) const;
 
   AutopilotParams params_;
   GliderParams glider_;
@@ -173,16 +182,7 @@ class Autopilot {
   double maneuver_start_s_ = 0.0;
   double maneuver_end_s_ = -1.0;
   double orbit_direction_ = 1.0;  ///< +1 counter-clockwise, -1 clockwise
-  // Centring: the circle's offset from the believed centre, and this orbit's samples.
-  Vec2 centring_offset_ = Vec2::Zero();
-  Vec2 centring_drift_mps_ = Vec2::Zero();  ///< what centring adds to the believed drift
-  bool centred_ = false;
-  bool searching_ = false;
-  double search_start_s_ = 0.0;
-  double lift_since_s_ = -1.0;  ///< when the current run of climbing began
-  double last_lift_offset_ = 0.0;  ///< last orbit: lift centroid's offset, in orbit radii
-  double orbit_start_s_ = 0.0;
-  std::vector<std::pair<Vec2, double>> orbit_samples_;  ///< position, climb rate
+  ThermalCentring centring_;      ///< the climbing circle's offset, and the search
   double last_z_m_ = 0.0;
   double last_t_s_ = -1.0;
   double climb_rate_mps_ = 0.0;

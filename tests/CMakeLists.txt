@@ -16,7 +16,7 @@ function(soarsim_add_test)
 endfunction()
 
 soarsim_add_test(NAME common_tests
-  SOURCES common/random_test.cpp common/angles_test.cpp
+  SOURCES common/random_test.cpp common/angles_test.cpp common/statistics_test.cpp
   LIBS soarsim::common)
 
 soarsim_add_test(NAME thermals_tests

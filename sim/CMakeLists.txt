@@ -5,6 +5,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/autopilot.cpp
     src/conflict_case.cpp
     src/engine.cpp
+    src/experiments/deconfliction_benchmark.cpp
     src/experiments/detection_quality.cpp
     src/glider.cpp
     src/glider_integrator.cpp

@@ -56,6 +56,7 @@ soarsim_add_test(NAME sim_tests
     sim/sweep_test.cpp
     sim/golden_test.cpp
     sim/cli_test.cpp
+    sim/experiments/deconfliction_benchmark_test.cpp
     sim/experiments/detection_quality_test.cpp
     support/temp_dir.cpp
   LIBS soarsim::sim hdf5::hdf5)

@@ -7,11 +7,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <chrono>
 #include <vector>
 
 #include "soarsim/common/random.hpp"
+#include "soarsim/common/statistics.hpp"
 #include "soarsim/planner/cooperative_planner.hpp"
 
 namespace {
@@ -87,9 +87,9 @@ void BM_LocalPathPlanner(benchmark::State& state) {
     benchmark::DoNotOptimize(c.plan.plan.waypoints.data());
     us.push_back(std::chrono::duration<double, std::micro>(end - start).count());
   }
-  std::sort(us.begin(), us.end());
-  state.counters["median_us"] = us[us.size() / 2];
-  state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+  // Wall-clock microseconds per call; quantiles as everywhere (common/statistics.hpp).
+  state.counters["median_us"] = median(us);
+  state.counters["p99_us"] = quantile(us, 0.99);
   state.counters["nodes_per_call"] = static_cast<double>(nodes) / static_cast<double>(us.size());
 }
 BENCHMARK(BM_LocalPathPlanner)->Iterations(20000);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces everything checked in under results/ from the paper's scenarios
-# (paper section VI): Tables II and III, Figures 6 to 8 and the La Cartuja KML.
+# (paper section VI): Tables II and III, Figures 6 to 8, the La Cartuja KML, and
+# the detection quality table (soarsim bench-detect).
 #
 #   scripts/reproduce.sh [--jobs J]
 #
@@ -50,6 +51,9 @@ step "La Cartuja (two UAVs; KML)"
 "$soarsim" run scenarios/la_cartuja.yaml --out "$runs/la_cartuja.h5"
 "${py[@]}" kml "$runs/la_cartuja.h5" results/la_cartuja.kml
 
+step "detection quality (200 seeded passes, both estimators)"
+"$soarsim" bench-detect --passes 200 --seed 1 --out results/detection_quality.md >/dev/null
+
 total_s=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 cat > results/REPRODUCE.md.tmp <<MD
 # How results/ was made
@@ -69,6 +73,7 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | table3_runs.csv | every run of that sweep (its summary.csv) | same sweep |
 | fig8_three_uavs.png | three-UAV trajectories, run 0 (Fig. 8) | results/sweeps/table3/uavs3_run0000.h5 |
 | la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
+| detection_quality.md | detection rate and estimate errors over seeded passes, both estimators | \`soarsim bench-detect --passes 200 --seed 1\` |
 
 Every number comes from seeded runs: the same commit gives the same tables and
 figures, byte for byte, except the wall_s column of table3_runs.csv and the

@@ -56,11 +56,11 @@ CaseUav leg(const CommonDraws& d, double heading_rad, double z_m) {
 
 CaseGeometry head_on(const CommonDraws& d, RandomStream& rng) {
   const double offset_m = rng.uniform(-15.0, 15.0);
+  const double z2 = d.z_m + rng.uniform(-5.0, 5.0);
   const Vec2 n(-std::sin(d.heading_rad), std::cos(d.heading_rad));
-  CaseUav second = leg(d.design.conflict_point_m + offset_m * n, d.heading_rad + kPi, 0.0,
-                       d.design.leg_m, d.design.leg_m);
-  second.z_m = d.z_m + rng.uniform(-5.0, 5.0);
-  return {{leg(d, d.heading_rad, d.z_m), second}, {}};
+  const CaseUav opposite = leg(d.design.conflict_point_m + offset_m * n, d.heading_rad + kPi, z2,
+                               d.design.leg_m, d.design.leg_m);
+  return {{leg(d, d.heading_rad, d.z_m), opposite}, {}};
 }
 
 CaseGeometry crossing(const CommonDraws& d, RandomStream& rng) {

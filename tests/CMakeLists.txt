@@ -16,7 +16,7 @@ function(soarsim_add_test)
 endfunction()
 
 soarsim_add_test(NAME common_tests
-  SOURCES common/random_test.cpp common/angles_test.cpp common/arc_test.cpp
+  SOURCES common/random_test.cpp common/angles_test.cpp common/arc_test.cpp common/statistics_test.cpp
   LIBS soarsim::common)
 
 soarsim_add_test(NAME thermals_tests
@@ -57,6 +57,8 @@ soarsim_add_test(NAME sim_tests
     sim/sweep_test.cpp
     sim/golden_test.cpp
     sim/cli_test.cpp
+    sim/experiments/deconfliction_benchmark_test.cpp
+    sim/experiments/detection_quality_test.cpp
     support/temp_dir.cpp
   LIBS soarsim::sim hdf5::hdf5)
 add_dependencies(sim_tests soarsim)

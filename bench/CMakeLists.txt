@@ -3,8 +3,9 @@
 find_package(benchmark REQUIRED)
 
 add_executable(soarsim_bench
+  bench_main.cpp
   engine_bench.cpp
   field_bench.cpp
   planner_bench.cpp)
 target_link_libraries(soarsim_bench PRIVATE soarsim::sim soarsim::thermals_truth soarsim::options
-  benchmark::benchmark_main)
+  benchmark::benchmark)

@@ -11,6 +11,7 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/point_assigner.cpp
     src/thermal_access.cpp
     src/mission_planner.cpp
+    src/ompl_seed.cpp
     src/nearest_first.cpp
     src/points.cpp
     src/thermal_manager.cpp

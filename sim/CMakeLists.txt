@@ -42,7 +42,7 @@ add_executable(soarsim
   app/sweep_command.cpp)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
-target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::ompl soarsim::options CLI11::CLI11 MPI::MPI_C Threads::Threads)
+target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::options CLI11::CLI11 MPI::MPI_C Threads::Threads)
 # We use the C API only; keep OpenMPI's deprecated C++ bindings out of mpi.h.
 target_compile_definitions(soarsim PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 # The executable is build/soarsim.

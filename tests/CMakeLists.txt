@@ -2,11 +2,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Our main for every test executable: OMPL seeded (and silenced) before any test.
+add_library(soarsim_test_main OBJECT support/test_main.cpp)
+target_link_libraries(soarsim_test_main PUBLIC GTest::gtest soarsim::planner soarsim::options)
+target_include_directories(soarsim_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 # soarsim_add_test(NAME name SOURCES ... LIBS ...)
 function(soarsim_add_test)
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
-  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} soarsim::options GTest::gtest_main)
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} soarsim::options soarsim_test_main)
   target_include_directories(${ARG_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${ARG_NAME} PRIVATE
     SOARSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -39,7 +44,14 @@ soarsim_add_test(NAME planner_tests
     planner/local_path_planner_test.cpp
     planner/conflict_test.cpp
     planner/deconfliction_test.cpp
-  LIBS soarsim::planner)
+    planner/ompl_seed_test.cpp
+  LIBS soarsim::planner soarsim::ompl)
+
+# OMPL seeded too late (after one of its generators exists) is an error: this
+# needs a process of its own, with no test main seeding OMPL first.
+add_executable(ompl_seed_too_late planner/ompl_seed_too_late.cpp)
+target_link_libraries(ompl_seed_too_late PRIVATE soarsim::planner soarsim::ompl soarsim::options)
+add_test(NAME OmplSeed.TooLateIsAnError COMMAND ompl_seed_too_late)
 
 soarsim_add_test(NAME sim_tests
   SOURCES

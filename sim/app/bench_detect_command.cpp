@@ -21,6 +21,7 @@
 #include "commands.hpp"
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/random.hpp"
+#include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/run_output.hpp"
 
@@ -205,6 +206,7 @@ std::string markdown(const BenchDetectOptions& o, const nlohmann::json& c, const
 }
 
 int bench_detect(const BenchDetectOptions& o) {
+  planner::seed_ompl(o.seed);  // the trials' engines may resolve conflicts
   std::vector<Trial> centroid, ekf;
   for (int i = 0; i < o.passes; ++i) {
     double offset = 0.0;

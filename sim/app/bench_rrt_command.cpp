@@ -8,9 +8,6 @@
 // (vanilla OMPL RRTstar on the joint space), every output checked the same way:
 // flyable (speed, turn rate, sink), separation kept (re-simulated every 0.25 s).
 
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +23,7 @@
 #include "commands.hpp"
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/random.hpp"
+#include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/conflict_case.hpp"
 #include "soarsim/sim/run_output.hpp"
 
@@ -46,6 +44,9 @@ struct BenchRrtOptions {
   bool json = false;
   int baseline_iterations = 3000;
 };
+
+/// OMPL's seed for bench-rrt: the baseline's samples.
+constexpr std::uint64_t kBenchRrtOmplSeed = 1;
 
 struct Start {
   Vec2 p;
@@ -194,7 +195,9 @@ void score(const planner::DeconflictionProblem& p, const std::vector<planner::Tr
 }
 
 int bench_rrt(const BenchRrtOptions& o) {
-  ompl::RNG::setSeed(1);  // before any OMPL object: the baseline's draws
+  // Every case has its own planner seed; OMPL's, which the baseline draws from, is
+  // the benchmark's (as before seed_ompl existed: 1).
+  planner::seed_ompl(kBenchRrtOmplSeed);
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(o.dir)) {
     if (e.path().extension() == ".yaml") files.push_back(e.path());
@@ -258,7 +261,10 @@ Command add_make_rrt_cases_command(CLI::App& app) {
   cmd->add_option("--out", options->out, "Folder (default scenarios/rrt_cases)");
   cmd->add_option("--count", options->count, "Number of cases (default 120)")->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", options->seed, "Seed (default 1)");
-  return [options] { return make_cases(*options); };
+  return [options] {
+    planner::seed_ompl(options->seed);  // conflict prediction only today; seeded like every command that plans
+    return make_cases(*options);
+  };
 }
 
 Command add_bench_rrt_command(CLI::App& app) {

@@ -1,19 +1,18 @@
 // soarsim: cooperative soaring simulator. See README.md.
 
 #include <CLI/CLI.hpp>
-#include <ompl/util/Console.h>
-
 #include <exception>
 #include <iostream>
 #include <map>
 
 #include "commands.hpp"
+#include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/run_output.hpp"
 #include "soarsim/sim/scenario_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace soarsim;
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // OMPL would print on stdout
+  planner::silence_ompl_log();  // OMPL would print on stdout
   CLI::App app{
       "soarsim: a deterministic simulator of cooperative soaring gliders (thermal detection,\n"
       "cooperative mission planning and RRT* deconfliction). Exit status: 0 success,\n"

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/conflict_case.hpp"
 
 namespace soarsim::app {
@@ -38,6 +39,7 @@ int resolve(const ResolveOptions& o) {
   if (o.strategy == "joint") c.params.strategy = planner::DeconflictionStrategy::joint;
   if (o.strategy == "sequential") c.params.strategy = planner::DeconflictionStrategy::sequential;
   if (o.seed) c.seed = *o.seed;
+  planner::seed_ompl(c.seed);
   const auto start = std::chrono::steady_clock::now();
   const planner::DeconflictionResult r = planner::deconflict(c.problem, c.params, c.seed);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

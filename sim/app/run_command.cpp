@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/run_output.hpp"
 #include "soarsim/sim/scenario.hpp"
@@ -40,6 +41,7 @@ std::string default_output_path(const std::string& scenario) {
 int run(const RunOptions& o) {
   const sim::Scenario scenario = sim::load_scenario(o.scenario, {o.seed, o.uavs});
   if (!output_file_usable(o.out)) return kExitBadInput;
+  planner::seed_ompl(scenario.simulation.seed);  // before the engine makes any OMPL object
   sim::Engine engine(scenario);
   const sim::RunResult result = engine.run();
   const std::string out = o.out.empty() ? default_output_path(o.scenario) : o.out;

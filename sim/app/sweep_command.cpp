@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/sweep.hpp"
 
 namespace soarsim::app {
@@ -61,6 +62,8 @@ int sweep(const SweepOptions& o) {
   const int runs = o.runs.value_or(parsed.sweep.runs);
   const std::vector<sim::SweepRun> plan = sim::plan_sweep(parsed, counts, runs, o.out);
   const Mpi mpi;
+  // One OMPL seed for the process, the sweep's; no result depends on it (README, Determinism).
+  planner::seed_ompl(parsed.simulation.seed);
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();

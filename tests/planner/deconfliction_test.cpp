@@ -1,8 +1,10 @@
 #include "soarsim/planner/deconfliction.hpp"
 
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <vector>
 
 #include "soarsim/common/angles.hpp"
 
@@ -72,6 +74,31 @@ TEST(Deconfliction, SameCaseAndSeedSameTrajectoriesAnotherSeedAnother) {
     }
   }
   EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(Deconfliction, TrajectoriesDoNotDependOnOmplsRandomDraws) {
+  // Each GNAT the planner makes takes the next seed of OMPL's process-wide
+  // generator for its pivot selector. Generators made in between (as another
+  // thread of a sweep would make them) change those seeds: the result must not
+  // change, since GNAT's nearest neighbour is exact and the planner draws from
+  // its own stream. Five UAVs and a few hundred iterations: trees large enough
+  // for GNAT to split its leaves (more than 50 nodes), so its pivots are drawn.
+  const DeconflictionProblem p = converging(5);
+  DeconflictionParams params;
+  params.strategy = DeconflictionStrategy::joint;
+  const DeconflictionResult a = deconflict(p, params, 3);
+  const std::vector<ompl::RNG> interleaved(7);
+  const DeconflictionResult b = deconflict(p, params, 3);
+  ASSERT_EQ(a.status, DeconflictionStatus::solved);
+  ASSERT_GT(a.iterations, 200);
+  EXPECT_EQ(a.iterations, b.iterations);
+  ASSERT_EQ(a.trajectories.size(), b.trajectories.size());
+  for (std::size_t k = 0; k < a.trajectories.size(); ++k) {
+    ASSERT_EQ(a.trajectories[k].size(), b.trajectories[k].size());
+    for (std::size_t i = 0; i < a.trajectories[k].size(); ++i) {
+      ASSERT_EQ(a.trajectories[k][i].position_m, b.trajectories[k][i].position_m) << k << " " << i;
+    }
+  }
 }
 
 TEST(Deconfliction, ManeuversAreQuantisedToTheEngineStep) {

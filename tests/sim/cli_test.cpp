@@ -226,6 +226,26 @@ TEST(Cli, DigestComparesARunWithASavedDigest) {
   EXPECT_EQ(run_command(exe() + " digest a.h5 --against bad.digest", dir.path()).status, 2);
 }
 
+TEST(Cli, ACrowdedRunWithConflictsHasOneDigestInTwoProcesses) {
+  // Eight UAVs on the golden mission's small field: conflicts the RRT resolves.
+  // Each process seeds OMPL afresh; their run files must not differ.
+  TempDir dir;
+  const std::string scenario = std::string(SOARSIM_SOURCE_DIR) + "/tests/golden/short_mission.yaml";
+  std::string digests[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = k == 0 ? "a.h5" : "b.h5";
+    const auto r = run_command(exe() + " run " + scenario + " --uavs 8 --json --out " + out, dir.path());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_GT(j["rrt_calls"].get<int>(), 0) << "the scenario must exercise the deconfliction";
+    const auto d = run_command(exe() + " digest " + out, dir.path());
+    ASSERT_EQ(d.status, 0) << d.err;
+    digests[k] = d.out;
+  }
+  EXPECT_GT(test::line_count(digests[0]), 10);
+  EXPECT_EQ(digests[0], digests[1]);
+}
+
 TEST(Cli, ARuntimeFailureExitsOneAndWritesNothing) {
   TempDir dir;
   dir.write("s.yaml", "uavs: {count: 1, z_m: 900}\npois: {count: 2}\n");

@@ -758,9 +758,17 @@ Flyability check_flyable(const Trajectory& tr, const DeconflictionProblem& p, do
     f.worst_speed_error = std::max(f.worst_speed_error, std::abs(speed - v) / v);
     f.worst_turn_rate_radps = std::max(f.worst_turn_rate_radps, rate);
     f.worst_sink_error_mps = std::max(f.worst_sink_error_mps, std::abs(climb - expected));
+    // The glider moves where it points (no motion at all fails the speed test).
+    const Vec2 moved = horizontal(b.position_m - a.position_m);
+    if (moved.norm() > 1e-9) {
+      const double heading = state_at(tr, t + 0.5 * resample_s).heading_rad;
+      const double track_error = std::abs(wrap_pi(std::atan2(moved.y(), moved.x()) - heading));
+      f.worst_track_error_rad = std::max(f.worst_track_error_rad, track_error);
+    }
   }
   f.flyable = f.worst_speed_error <= 0.02 && f.worst_turn_rate_radps <= 1.05 * p.max_turn_rate_radps &&
-              f.worst_sink_error_mps <= 0.25;
+              f.worst_sink_error_mps <= 0.25 &&
+              f.worst_track_error_rad <= p.max_turn_rate_radps * resample_s;
   return f;
 }
 

@@ -124,28 +124,37 @@ TEST(Deconfliction, AnUnsolvableConflictGetsASafeFallbackOrNothingThatCollides) 
   const DeconflictionResult r = deconflict(p, params, 1);
   EXPECT_EQ(r.status, DeconflictionStatus::failed);
   EXPECT_EQ(r.method, "none");
-  // A conflict ahead that the planner cannot solve in a tiny budget: a checked hold.
+  // Head-on, 700 m apart and closing at 28 m/s, with no budget to plan: the
+  // fallback. UAV 1 circling where it is would be met within the minute, so it
+  // escapes: a full-bank reverse turn (7.7 s), then straight, away from UAV 0.
   params.max_iterations = 1;
   params.improve_iterations = 0;
   DeconflictionProblem q = head_on();
-  q.uavs[1].start.position_m.x() = 700.0;  // 700 m apart, closing at 28 m/s
+  q.uavs[1].start.position_m.x() = 700.0;
   const DeconflictionResult h = deconflict(q, params, 1);
-  // Whatever it answers, it is never a plan known to lose separation.
-  if (h.status == DeconflictionStatus::fallback_hold) {
-    EXPECT_GE(h.min_separation_m, q.separation.horizontal_m);
-    EXPECT_TRUE(h.holding.valid());
-  } else if (h.status == DeconflictionStatus::solved) {
-    EXPECT_GE(h.min_separation_m, q.separation.horizontal_m);
-  } else {
-    EXPECT_EQ(h.method, "none");
-  }
-  // Abreast, 200 m apart, with crossing goals and one UAV free to circle away: a hold.
+  ASSERT_EQ(h.status, DeconflictionStatus::fallback_hold) << h.method;
+  EXPECT_EQ(h.method, "escape");
+  EXPECT_EQ(h.holding, UavId{1});
+  ASSERT_EQ(h.maneuvers[1].size(), 2u);
+  EXPECT_NEAR(h.maneuvers[1][0].turn_rate_radps * h.maneuvers[1][0].duration_s, kPi, 1e-9);
+  EXPECT_TRUE(h.maneuvers[0].empty());  // UAV 0 flies its plan on
+  EXPECT_GE(h.min_separation_m, q.separation.horizontal_m);
+  EXPECT_GE(min_separation(h.trajectories, q.others, q.separation), q.separation.horizontal_m);
+  EXPECT_TRUE(check_flyable(h.trajectories[1], q).flyable);
+  // Abreast, 200 m apart, with crossing goals: UAV 1 holds in a full-bank circle
+  // for the 60 s hold while UAV 0 flies on, never closer than at the start.
   DeconflictionProblem abreast;
   abreast.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()}, Vec2(900, 200)},
                   {UavId{1}, TimedState{0.0, Vec3(0, 200, 300), 0.0, ThermalId::none()}, Vec2(900, 0)}};
   const DeconflictionResult a = deconflict(abreast, params, 1);
-  ASSERT_NE(a.status, DeconflictionStatus::failed);
-  EXPECT_GE(a.min_separation_m, abreast.separation.horizontal_m);
+  ASSERT_EQ(a.status, DeconflictionStatus::fallback_hold) << a.method;
+  EXPECT_EQ(a.method, "hold");
+  EXPECT_EQ(a.holding, UavId{1});
+  ASSERT_EQ(a.maneuvers[1].size(), 1u);
+  EXPECT_EQ(a.maneuvers[1][0].duration_s, params.fallback_hold_s);
+  EXPECT_EQ(a.maneuvers[1][0].turn_rate_radps, abreast.max_turn_rate_radps);
+  EXPECT_NEAR(a.min_separation_m, 200.0, 1e-9);
+  EXPECT_TRUE(check_flyable(a.trajectories[1], abreast).flyable);
 }
 
 TEST(Deconfliction, WhenNoHoldIsClearTheFallbackEscapesOntoAnotherHeading) {
@@ -195,19 +204,84 @@ TEST(Deconfliction, ALowUavsFallbackIsCheckedForWhatItCanGlide) {
   }
 }
 
-TEST(Deconfliction, TheBaselinesStraightLinesAreNotFlyable) {
-  // A crossing the baseline can solve: its output still teleports headings.
+/// A crossing: UAV 0 flies east through (300, 0), UAV 1 north through it, both
+/// arriving there at 21.6 s.
+DeconflictionProblem crossing() {
   DeconflictionProblem p;
   p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()}, Vec2(600, 0)},
             {UavId{1}, TimedState{0.0, Vec3(300, -300, 300), kPi / 2, ThermalId::none()},
              Vec2(300, 300)}};
-  const BaselineResult b = baseline_rrtstar(p, 3000, 4.0);
-  if (b.solved) {
-    bool all_flyable = true;
-    for (const auto& t : b.trajectories) all_flyable = all_flyable && check_flyable(t, p).flyable;
-    EXPECT_FALSE(all_flyable);
+  return p;
+}
+
+/// A straight leg from s to `to` at the airspeed and the glide slope, arriving
+/// with heading_rad (the baseline's states carry a heading of their own).
+TimedState straight_to(const DeconflictionProblem& p, const TimedState& s, Vec2 to, double heading_rad) {
+  const double length_m = (to - horizontal(s.position_m)).norm();
+  const double dt_s = length_m / p.glider.airspeed_mps;
+  return TimedState{s.t_s + dt_s, Vec3(to.x(), to.y(), s.position_m.z() - p.glider.sink_rate_mps * dt_s),
+                    heading_rad, ThermalId::none()};
+}
+
+/// The glider model flown exactly: each segment a turn rate held, sampled every 0.25 s.
+Trajectory fly_segments(const DeconflictionProblem& p, TimedState s,
+                        const std::vector<ManeuverSegment>& segments) {
+  const double v = p.glider.airspeed_mps;
+  Trajectory out = {s};
+  for (const ManeuverSegment& m : segments) {
+    for (double t = 0.0; t < m.duration_s - 1e-9; t += 0.25) {
+      const double dt = std::min(0.25, m.duration_s - t);
+      const double h0 = s.heading_rad, h1 = h0 + m.turn_rate_radps * dt;
+      const Vec2 step = m.turn_rate_radps == 0.0
+                            ? Vec2(v * dt * std::cos(h0), v * dt * std::sin(h0))
+                            : Vec2(v / m.turn_rate_radps * (std::sin(h1) - std::sin(h0)),
+                                   -v / m.turn_rate_radps * (std::cos(h1) - std::cos(h0)));
+      s = TimedState{s.t_s + dt, s.position_m + Vec3(step.x(), step.y(), -p.glider.sink_rate_mps * dt),
+                     wrap_pi(h1), ThermalId::none()};
+      out.push_back(s);
+    }
   }
-  EXPECT_GT(b.iterations, 0);
+  return out;
+}
+
+TEST(Deconfliction, TheBaselinesStraightLinesAreNotFlyable) {
+  // The baseline's (the paper's) formulation joins joint states (x, y, z, heading,
+  // t per UAV) by straight lines. Its solution of the crossing: UAV 0 straight on,
+  // UAV 1 dog-legs west behind it through a corner at (150, -150), each state
+  // keeping a heading of its own (here: the next leg's direction).
+  const DeconflictionProblem p = crossing();
+  const Vec2 corner(150.0, -150.0), goal1 = p.uavs[1].goal_m;
+  const double leg2_rad = std::atan2(goal1.y() - corner.y(), goal1.x() - corner.x());
+  Trajectory uav1 = {p.uavs[1].start};
+  uav1.push_back(straight_to(p, uav1.back(), corner, leg2_rad));
+  uav1.push_back(straight_to(p, uav1.back(), goal1, leg2_rad));
+  Trajectory uav0 = {p.uavs[0].start};
+  uav0.push_back(straight_to(p, uav0.back(), p.uavs[0].goal_m, 0.0));
+  // A valid solution in the baseline's terms: separated, at the airspeed and glide slope,
+  // headings that turn slowly (0.02 rad/s)...
+  EXPECT_GE(min_separation({uav0, uav1}, {}, p.separation), 100.0);
+  EXPECT_TRUE(check_flyable(uav0, p).flyable);  // a straight line without corners is flyable
+  const Flyability f = check_flyable(uav1, p);
+  EXPECT_LT(f.worst_speed_error, 0.05);  // only the chord across the corner is short
+  EXPECT_LE(f.worst_sink_error_mps, 1e-9);
+  EXPECT_LE(f.worst_turn_rate_radps, 0.1 * p.max_turn_rate_radps);
+  // ... but not flyable: the first leg points 3 pi / 4 while the headings say
+  // pi / 2 to 1.25 rad, and the track turns 1.1 rad at the corner at once.
+  EXPECT_FALSE(f.flyable);
+  EXPECT_GT(f.worst_track_error_rad, 0.75);
+
+  // The same dog-leg flown by the glider model (turns at 90 % of the limit): flyable.
+  const double rate = 0.9 * p.max_turn_rate_radps;
+  const double first_turn_rad = kPi / 4, second_turn_rad = 3 * kPi / 4 - leg2_rad;
+  const Trajectory flown = fly_segments(
+      p, p.uavs[1].start,
+      {{first_turn_rad / rate, rate}, {14.0, 0.0}, {second_turn_rad / rate, -rate}, {30.0, 0.0}});
+  const Flyability g = check_flyable(flown, p);
+  EXPECT_TRUE(g.flyable) << "speed " << g.worst_speed_error << " turn " << g.worst_turn_rate_radps
+                         << " sink " << g.worst_sink_error_mps << " track " << g.worst_track_error_rad;
+  EXPECT_NEAR(g.worst_turn_rate_radps, rate, 1e-9);
+  EXPECT_GE(min_separation({uav0, flown}, {}, p.separation), p.separation.horizontal_m);
+  EXPECT_LE((horizontal(flown.back().position_m) - goal1).norm(), 40.0);
 }
 
 TEST(Deconfliction, FlyabilityCheckRejectsTeleportsAndBackwardTime) {

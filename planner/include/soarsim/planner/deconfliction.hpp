@@ -114,14 +114,22 @@ struct BaselineResult {
 BaselineResult baseline_rrtstar(const DeconflictionProblem& problem, int iterations,
                                 double time_bound_factor);
 
-/// Can the glider fly it? Resampled every resample_s: speed within 2 % of the
-/// airspeed, turn rate within 5 % of the limit, sink within 0.25 m/s of the glide
-/// slope plus the believed wind, time running forward.
+/// Can the glider fly it? Resampled every resample_s (states joined by straight
+/// lines, headings by the shorter arc): speed within 2 % of the airspeed, turn
+/// rate within 5 % of the limit, sink within 0.25 m/s of the glide slope plus the
+/// believed wind, time running forward, and the track (the direction of the
+/// horizontal motion over each interval) within one interval's turn at the limit
+/// (max_turn_rate_radps * resample_s) of the heading at the interval's middle.
+/// The last is what a path of straight lines fails at its corners, whatever
+/// headings its states carry: the track turns at once there. (Exact arcs at the
+/// limit, sampled every 0.25 s and resampled off their samples, show at most half
+/// that.)
 struct Flyability {
   bool flyable = false;
   double worst_speed_error = 0.0;   ///< relative
   double worst_turn_rate_radps = 0.0;
   double worst_sink_error_mps = 0.0;
+  double worst_track_error_rad = 0.0;  ///< track against heading
 };
 Flyability check_flyable(const Trajectory& trajectory, const DeconflictionProblem& problem,
                          double resample_s = 0.25);

@@ -89,18 +89,60 @@ pois: {list: [{x_m: 1900, y_m: 1900}]}
 }
 
 TEST(Planning, ThermalPointsOfOneUavsDetectionMayBeTakenByAnother) {
-  // UAV 0 detects the thermal; UAV 1, nearer its thermal points, may fly them.
+  // UAV 0 crosses the thermal eastbound and detects it (t = 40 s); its thermal
+  // points lie on the north-south line through the estimate, TP1 150 m north.
+  // UAV 1 flies east 150 m north of UAV 0's track, 200 m lower, and is 40 m short
+  // of TP1 then: its ETA beats that of UAV 0 (which would have to turn back), so
+  // the assigner gives it the points, it flies them, and its pass identifies the
+  // thermal UAV 0 found.
   const RunResult r = Engine(scenario(R"(
 simulation: {duration_limit_s: 400}
 thermals:
   still_air: true
   list: [{x_m: 1000, y_m: 1000, peak_mps: 3, radius_m: 80, max_altitude_m: 1500, lifetime_s: 5000}]
 uavs: {list: [{x_m: 500, y_m: 1000, z_m: 900, heading_rad: 0},
-              {x_m: 1000, y_m: 1500, z_m: 700, heading_rad: -1.5708}]}
-pois: {list: [{x_m: 1900, y_m: 1000}, {x_m: 1000, y_m: 1900}]}
+              {x_m: 404, y_m: 1150, z_m: 700, heading_rad: 0}]}
+pois: {list: [{x_m: 1900, y_m: 1000}, {x_m: 1900, y_m: 1320}]}
 )")).run();
-  const EventTable& tp = r.log.table("thermal_point_visited");
-  ASSERT_GE(tp.rows(), 1u);
+  const EventTable& detected = r.log.table("thermal_detected");
+  const EventTable& visited = r.log.table("thermal_point_visited");
+  const EventTable& assigned = r.log.table("assignment");
+  const auto at = [](const EventTable& t, std::size_t row, const char* column) {
+    return t.at(row, t.column(column));
+  };
+  // The first detection, by UAV 0.
+  ASSERT_GE(detected.rows(), 1u);
+  ASSERT_EQ(at(detected, 0, "kind"), 0.0);  // first_detection
+  const double finder = at(detected, 0, "uav"), thermal = at(detected, 0, "thermal");
+  EXPECT_EQ(finder, 0.0);
+  // Its thermal points, visited: every one by UAV 1, TP1 then TPc.
+  std::size_t by_other = 0;
+  for (std::size_t k = 0; k < visited.rows(); ++k) {
+    if (at(visited, k, "thermal") != thermal) continue;
+    EXPECT_EQ(at(visited, k, "uav"), 1.0) << "point " << at(visited, k, "point");
+    EXPECT_GT(at(visited, k, "t_s"), at(detected, 0, "t_s"));
+    // The last assignment of that point before its visit was to the visitor,
+    // taken over from the finder.
+    const double point = at(visited, k, "point");
+    std::size_t last = assigned.rows();
+    for (std::size_t a = 0; a < assigned.rows(); ++a) {
+      if (at(assigned, a, "point") == point && at(assigned, a, "t_s") <= at(visited, k, "t_s") &&
+          at(assigned, a, "decision") != 3.0) {  // not a rejected proposal
+        last = a;
+      }
+    }
+    ASSERT_LT(last, assigned.rows()) << "point " << point << " was never assigned";
+    EXPECT_EQ(at(assigned, last, "uav"), 1.0);
+    EXPECT_EQ(at(assigned, last, "decision"), 2.0);  // reassigned
+    EXPECT_EQ(at(assigned, last, "previous_uav"), finder);
+    ++by_other;
+  }
+  EXPECT_GE(by_other, 2u);
+  // UAV 1's pass along them identifies the thermal.
+  const EventTable& identified = r.log.table("thermal_identified");
+  ASSERT_EQ(identified.rows(), 1u);
+  EXPECT_EQ(at(identified, 0, "uav"), 1.0);
+  EXPECT_EQ(at(identified, 0, "thermal"), thermal);
   EXPECT_EQ(r.summary.thermals_identified, 1);
 }
 

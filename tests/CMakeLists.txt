@@ -29,6 +29,7 @@ soarsim_add_test(NAME thermals_tests
     thermals/updraft_test.cpp
     thermals/detector_test.cpp
     thermals/pass_estimate_test.cpp
+    thermals/ekf_test.cpp
     thermals/centre_track_test.cpp
     thermals/truth/field_test.cpp
     thermals/truth/generator_test.cpp

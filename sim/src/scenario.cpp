@@ -271,9 +271,9 @@ void read_detection(Map m, double lifetime_s, DetectionConfig& d) {
   m.read("centring_sigma_m", d.centring_sigma_m, Bounds::open_closed(0.0, 1e4));
   Map ekf = m.map("ekf");
   thermals::EkfParams& e = d.manager.ekf;
-  ekf.read("process_strength", e.process_strength, Bounds::non_negative());
-  ekf.read("process_radius", e.process_radius, Bounds::non_negative());
-  ekf.read("process_position", e.process_position, Bounds::non_negative());
+  ekf.read("strength_process_sigma_mps", e.strength_process_sigma_mps, Bounds::non_negative());
+  ekf.read("radius_process_sigma_m", e.radius_process_sigma_m, Bounds::non_negative());
+  ekf.read("position_process_sigma_m", e.position_process_sigma_m, Bounds::non_negative());
   ekf.read("measurement_sigma_mps", e.measurement_sigma_mps, Bounds::positive());
   ekf.read("min_radius_m", e.min_radius_m, Bounds::positive());
   ekf.finish();

@@ -88,6 +88,24 @@ output: {log_period_s: 0.25}
   EXPECT_EQ(s.source_text, text);
 }
 
+TEST(Scenario, EkfNoisesAreStandardDeviations) {
+  const Scenario s = resolve_scenario(parse_scenario_text("ekf.yaml", R"(
+detection:
+  estimator: ekf
+  ekf: {strength_process_sigma_mps: 0.002, radius_process_sigma_m: 0.05, position_process_sigma_m: 0.04,
+        measurement_sigma_mps: 0.5, min_radius_m: 30}
+)"), {});
+  const thermals::EkfParams& e = s.detection.manager.ekf;
+  EXPECT_DOUBLE_EQ(e.strength_process_sigma_mps, 0.002);
+  EXPECT_DOUBLE_EQ(e.radius_process_sigma_m, 0.05);
+  EXPECT_DOUBLE_EQ(e.position_process_sigma_m, 0.04);
+  EXPECT_DOUBLE_EQ(e.measurement_sigma_mps, 0.5);
+  EXPECT_DOUBLE_EQ(e.min_radius_m, 30.0);
+  // The names before they were sigmas (and squared) are no longer read.
+  expect_error("detection:\n  ekf: {process_strength: 0.001}\n", "detection.ekf.process_strength", 2, 9,
+               "unknown key");
+}
+
 TEST(Scenario, RandomPlacementFollowsTheSeed) {
   const Scenario parsed = parse_scenario_text("r.yaml", "uavs: {count: 4}\npois: {count: 30}\n");
   const Scenario a = resolve_scenario(parsed, {});

@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "soarsim/thermals/ekf.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
 namespace soarsim::thermals {
@@ -69,42 +68,6 @@ TEST(CentroidEstimate, RejectsAPassWithoutClimb) {
   Pass empty;
   empty.samples.resize(3);
   EXPECT_THROW(estimate_by_centroid(empty, kSink), std::invalid_argument);
-}
-
-TEST(Ekf, ConvergesOnACirclingFlight) {
-  // Circling 40 m around the EKF's own estimate (re-centred once an orbit, as
-  // ArduPilot flies it), starting 35 m off a Gaussian thermal's centre. A circle
-  // about a fixed point would not do: it shows amplitude, modulation and phase,
-  // three numbers for four unknowns, and the EKF settles on another exact fit.
-  const Vec2 centre(120.0, -60.0);
-  const double strength = 3.0, radius = 55.0;
-  EkfState start;
-  start.centre_m = centre + Vec2(35.0, 0.0);
-  start.strength_mps = 2.0;
-  start.gaussian_radius_m = 70.0;
-  ThermalEkf ekf(EkfParams{}, start);
-  Vec2 orbit = start.centre_m;
-  for (int k = 0; k < 1500; ++k) {
-    if (k % 180 == 0) orbit = ekf.state().centre_m;
-    const double a = 13.89 / 40.0 * 0.1 * k;
-    const Vec2 p = orbit + 40.0 * Vec2(std::cos(a), std::sin(a));
-    ekf.update(p, strength * std::exp(-(p - centre).squaredNorm() / (radius * radius)));
-  }
-  EXPECT_LT((ekf.state().centre_m - centre).norm(), 1.0);
-  EXPECT_NEAR(ekf.state().strength_mps, strength, 0.1);
-  EXPECT_NEAR(ekf.state().gaussian_radius_m, radius, 2.0);
-}
-
-TEST(Ekf, RadiusIsFlooredAt40Metres) {
-  EkfState start;
-  start.gaussian_radius_m = 10.0;
-  EXPECT_DOUBLE_EQ(ThermalEkf(EkfParams{}, start).state().gaussian_radius_m, 40.0);
-}
-
-TEST(Ekf, GaussianAndAllenRadiiShareTheirOneOverEWidth) {
-  const double r2 = allen_radius_from_gaussian(52.0);
-  EXPECT_NEAR(paper_updraft(1.0, r2, 52.0), std::exp(-1.0), 0.01);
-  EXPECT_NEAR(gaussian_radius_from_allen(r2), 52.0, 1e-9);
 }
 
 }  // namespace

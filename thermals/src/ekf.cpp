@@ -24,9 +24,13 @@ double ThermalEkf::predicted(const Vec2& position_m) const {
 }
 
 void ThermalEkf::update(const Vec2& position_m, double netto_mps) {
-  // Predict: the state is constant; uncertainty grows.
-  p_ += Eigen::Vector4d(params_.process_strength, params_.process_radius,
-                        params_.process_position, params_.process_position)
+  // Predict: the state is constant; uncertainty grows by the process variances
+  // (ArduPilot squares its sigmas the same way).
+  const auto variance = [](double sigma) { return sigma * sigma; };
+  p_ += Eigen::Vector4d(variance(params_.strength_process_sigma_mps),
+                        variance(params_.radius_process_sigma_m),
+                        variance(params_.position_process_sigma_m),
+                        variance(params_.position_process_sigma_m))
             .asDiagonal();
   // Update with the measurement's Jacobian.
   const double w = state_.strength_mps;
@@ -36,8 +40,7 @@ void ThermalEkf::update(const Vec2& position_m, double netto_mps) {
   const double e = std::exp(-d2 / (r * r));
   const Eigen::RowVector4d h(e, 2.0 * w * e * d2 / (r * r * r), 2.0 * w * e * d.x() / (r * r),
                              2.0 * w * e * d.y() / (r * r));
-  const double s = (h * p_ * h.transpose())(0, 0) +
-                   params_.measurement_sigma_mps * params_.measurement_sigma_mps;
+  const double s = (h * p_ * h.transpose())(0, 0) + variance(params_.measurement_sigma_mps);
   const Eigen::Vector4d k = p_ * h.transpose() / s;
   const double innovation = netto_mps - w * e;
   state_.strength_mps += k(0) * innovation;

@@ -5,6 +5,10 @@
 /// update per sample of the UAV's netto climb rate (climb rate plus own sink),
 /// process noise on every state, the radius floored at 40 m. The well-known
 /// alternative to the paper's centroid estimates, to compare on the same flights.
+///
+/// Noise parameters are standard deviations, as ArduPilot's SOAR_Q1, SOAR_Q2 and
+/// SOAR_R are (its SoaringController squares them into the covariances Q and R;
+/// models.md §7), with ArduPilot's defaults.
 
 #include <Eigen/Core>
 
@@ -14,11 +18,12 @@
 
 namespace soarsim::thermals {
 
+/// The EKF's parameters: every noise a standard deviation (1 sigma).
 struct EkfParams {
-  double process_strength = 0.001;   ///< per sample, (m/s)^2
-  double process_radius = 0.03;      ///< per sample, m^2
-  double process_position = 0.03;    ///< per sample, m^2
-  double measurement_sigma_mps = 0.45;
+  double strength_process_sigma_mps = 0.001;  ///< strength's random walk per update (SOAR_Q1)
+  double radius_process_sigma_m = 0.03;       ///< radius's random walk per update (SOAR_Q2)
+  double position_process_sigma_m = 0.03;     ///< the centre's, per axis, per update (SOAR_Q2)
+  double measurement_sigma_mps = 0.45;        ///< of a netto climb-rate sample (SOAR_R)
   double min_radius_m = 40.0;
   double initial_strength_sigma_mps = 1.0;
   double initial_radius_sigma_m = 20.0;
@@ -36,7 +41,10 @@ class ThermalEkf {
  public:
   ThermalEkf(const EkfParams& params, const EkfState& initial);
 
-  /// One predict-and-update with the netto climb rate measured at position.
+  /// One predict-and-update with the netto climb rate measured at position:
+  /// predict P += Q (the state is constant; Q the process sigmas squared), then
+  /// the EKF update with the Jacobian of w = W exp(-d^2 / R^2) and the
+  /// measurement sigma squared; the radius floored at min_radius_m.
   void update(const Vec2& position_m, double netto_mps);
 
   const EkfState& state() const { return state_; }

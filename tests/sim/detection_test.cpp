@@ -115,19 +115,51 @@ pois: {list: [{x_m: 1900, y_m: 1000}]}
 }
 
 TEST(Detection, EstimatorsCompareOnTheSameThermal) {
-  for (const char* estimator : {"centroid", "ekf"}) {
-    const RunResult r = Engine(scenario(std::string(R"(
+  // One noise-free thermal at (1000, 1000), crossed eastbound 10 m north of its
+  // centre, then along each estimator's thermal points (north to south): the
+  // same first pass for both estimators, a second pass each.
+  RunResult runs[2];
+  const char* estimators[2] = {"centroid", "ekf"};
+  for (int k = 0; k < 2; ++k) {
+    runs[k] = Engine(scenario(std::string(R"(
 simulation: {duration_limit_s: 200}
-detection: {estimator: )") + estimator + R"(}
+detection: {estimator: )") + estimators[k] + R"(}
 thermals: {still_air: true, list: [{x_m: 1000, y_m: 1000, peak_mps: 3, radius_m: 80, max_altitude_m: 1500, lifetime_s: 3000}]}
 uavs: {list: [{x_m: 500, y_m: 1010, z_m: 600, heading_rad: 0}]}
 pois: {list: [{x_m: 1900, y_m: 1000}]}
 )")).run();
-    const EventTable& d = table(r, "thermal_detected");
-    ASSERT_GE(d.rows(), 1u) << estimator;
-    EXPECT_LT(at(d, 0, "centre_error_m"), 20.0) << estimator;
-    EXPECT_EQ(r.summary.thermals_identified, 1) << estimator;
   }
+  const EventTable& dc = table(runs[0], "thermal_detected");
+  const EventTable& de = table(runs[1], "thermal_detected");
+  ASSERT_GE(dc.rows(), 1u);
+  ASSERT_GE(de.rows(), 1u);
+  // The first pass is one flight: detected at the same time, on the same heading.
+  EXPECT_EQ(at(dc, 0, "t_s"), at(de, 0, "t_s"));
+  EXPECT_EQ(at(dc, 0, "pass_heading_rad"), at(de, 0, "pass_heading_rad"));
+  for (int k = 0; k < 2; ++k) {
+    const EventTable& d = table(runs[k], "thermal_detected");
+    const char* name = estimators[k];
+    // A straight pass fixes the centre along its track; across it, both estimates
+    // keep most of the 10 m offset (centre_track.hpp).
+    EXPECT_LT(std::abs(at(d, 0, "x_m") - 1000.0), 1.5) << name;
+    EXPECT_GT(std::abs(at(d, 0, "y_m") - 1000.0), 5.0) << name;
+    EXPECT_LT(at(d, 0, "centre_error_m"), 8.0) << name;
+    EXPECT_LT(std::abs(at(d, 0, "strength_error_mps")), 0.05) << name;
+    EXPECT_LT(std::abs(at(d, 0, "radius_error_m")), 3.0) << name;
+    // The second, perpendicular pass identifies it to about a metre, a fifth of
+    // the first pass's error, and finds it still (it does not drift).
+    const EventTable& id = table(runs[k], "thermal_identified");
+    ASSERT_EQ(id.rows(), 1u) << name;
+    EXPECT_EQ(at(id, 0, "passes"), 2.0) << name;
+    EXPECT_LT(at(id, 0, "centre_error_m"), 1.5) << name;
+    EXPECT_LT(at(id, 0, "centre_error_m"), 0.2 * at(d, 0, "centre_error_m")) << name;
+    EXPECT_LT(std::abs(at(id, 0, "strength_error_mps")), 0.05) << name;
+    EXPECT_LT(std::abs(at(id, 0, "radius_error_m")), 2.5) << name;
+    EXPECT_LT(at(id, 0, "drift_error_mps"), 0.1) << name;
+  }
+  // Along the first track the EKF, fitting every sample to the Gaussian, places the
+  // centre closer than the centroid of the climb does (0.1 m against 0.7 m).
+  EXPECT_LT(std::abs(at(de, 0, "x_m") - 1000.0), std::abs(at(dc, 0, "x_m") - 1000.0));
 }
 
 TEST(Detection, DefaultMissionDetectsAndIdentifiesThermals) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/experiments/detection_quality.hpp"
 #include "soarsim/sim/run_output.hpp"
 
@@ -33,6 +34,7 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 int bench_detect(const BenchDetectOptions& o) {
+  planner::seed_ompl(o.design.seed);  // the passes' engines may resolve conflicts
   if (!o.out.empty() && !output_file_usable(o.out)) return kExitBadInput;
   const ex::DetectionQualityRecords records = ex::run_detection_quality(o.design);
   const ex::DetectionStatistics centroid = ex::detection_statistics(records.centroid, o.design);

@@ -4,13 +4,13 @@
 // The deconfliction benchmark (sim/experiments/deconfliction_benchmark.hpp):
 // parse the options, make the cases or run the benchmark, print.
 
-#include <ompl/util/RandomNumbers.h>
 
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
+#include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/experiments/deconfliction_benchmark.hpp"
 
 namespace soarsim::app {
@@ -24,6 +24,7 @@ struct MakeCasesOptions {
 };
 
 int make_cases(const MakeCasesOptions& o) {
+  planner::seed_ompl(o.design.seed);  // seeded like every command that plans
   if (std::filesystem::exists(o.out) && !std::filesystem::is_directory(o.out)) {
     print_error("--out: " + o.out + " exists and is not a folder");
     return kExitBadInput;
@@ -39,6 +40,9 @@ struct BenchRrtOptions {
   bool json = false;
 };
 
+/// OMPL's seed for bench-rrt: the baseline's samples.
+constexpr std::uint64_t kBenchRrtOmplSeed = 1;
+
 int bench_rrt(const BenchRrtOptions& options) {
   const ex::DeconflictionBenchmarkParams& o = options.design;
   if (!std::filesystem::is_directory(o.dir)) {
@@ -50,7 +54,9 @@ int bench_rrt(const BenchRrtOptions& options) {
     print_error("--dir: " + o.dir + " has no conflict cases (*.yaml)");
     return kExitBadInput;
   }
-  ompl::RNG::setSeed(1);  // once per process, before any OMPL object: the baseline's draws
+  // Every case has its own planner seed; OMPL's, which the baseline draws from, is
+  // the benchmark's.
+  planner::seed_ompl(kBenchRrtOmplSeed);
   const std::vector<ex::CaseRecord> records = ex::run_deconfliction_benchmark(o);
   const ex::DeconflictionStatistics statistics = ex::deconfliction_statistics(records);
   if (options.json) {

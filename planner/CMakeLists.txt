@@ -15,6 +15,7 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/ompl_seed.cpp
     src/nearest_first.cpp
     src/points.cpp
+    src/shared_belief.cpp
     src/thermal_manager.cpp
   PUBLIC_DEPS soarsim::thermals soarsim::common
   PRIVATE_DEPS soarsim::ompl)

@@ -12,6 +12,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/glider_integrator.cpp
     src/hdf5_file.cpp
     src/mission_account.cpp
+    src/planning_round.cpp
     src/record.cpp
     src/run_log.cpp
     src/run_recorder.cpp

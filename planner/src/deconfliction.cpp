@@ -606,18 +606,18 @@ bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& 
   std::vector<std::size_t> order(n);
   for (std::size_t a = 0; a < n; ++a) order[a] = a;
   const std::vector<std::size_t> reversed(order.rbegin(), order.rend());
-  const auto attempt = [&](bool planned, const char* method) {
+  const auto attempt = [&](bool planned, DeconflictionMethod method) {
     if (planned) out.method = method;
     return planned;
   };
   if (params.strategy == DeconflictionStrategy::sequential) {
-    return attempt(plan_one_after_another(p, params, order, seed, out), "sequential") ||
+    return attempt(plan_one_after_another(p, params, order, seed, out), DeconflictionMethod::sequential) ||
            (n > 1 && attempt(plan_one_after_another(p, params, reversed, seed, out),
-                             "sequential-reversed")) ||
-           (n > 1 && attempt(plan_group(p, params, order, p.others, seed, out), "joint"));
+                             DeconflictionMethod::sequential_reversed)) ||
+           (n > 1 && attempt(plan_group(p, params, order, p.others, seed, out), DeconflictionMethod::joint));
   }
-  return attempt(plan_group(p, params, order, p.others, seed, out), "joint") ||
-         attempt(plan_one_after_another(p, params, order, seed, out), "sequential");
+  return attempt(plan_group(p, params, order, p.others, seed, out), DeconflictionMethod::joint) ||
+         attempt(plan_one_after_another(p, params, order, seed, out), DeconflictionMethod::sequential);
 }
 
 /// The safe fallback (deconfliction.hpp): one UAV holds (a circle either way, or
@@ -731,7 +731,7 @@ class Fallback {
   void take(std::size_t h, const Candidate& c, std::vector<Trajectory> tr,
             DeconflictionResult& out) const {
     out.status = DeconflictionStatus::fallback_hold;
-    out.method = c.escape ? "escape" : "hold";
+    out.method = c.escape ? DeconflictionMethod::escape : DeconflictionMethod::hold;
     out.holding = p_.uavs[h].id;
     out.trajectories = std::move(tr);
     for (std::size_t a = 0; a < p_.uavs.size(); ++a) {
@@ -796,7 +796,7 @@ DeconflictionResult deconflict(const DeconflictionProblem& p, const Deconflictio
   // Nothing found within the budget: one UAV holds or escapes, if that is safe.
   if (Fallback(p, params).resolve(out)) return out;
   out.status = DeconflictionStatus::failed;
-  out.method = "none";
+  out.method = DeconflictionMethod::none;
   return out;
 }
 

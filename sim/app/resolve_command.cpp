@@ -61,7 +61,7 @@ int resolve(const ResolveOptions& o) {
   if (o.json) {
     std::cout << nlohmann::json{{"solved", solved},
                                 {"status", status},
-                                {"method", r.method},
+                                {"method", std::string(name_of(r.method))},
                                 {"solve_time_s", seconds},
                                 {"iterations", r.iterations},
                                 {"trajectories", trajectories},
@@ -72,7 +72,7 @@ int resolve(const ResolveOptions& o) {
               << "\n";
   } else {
     std::cout << "soarsim resolve " << o.file << "\n"
-              << "status      " << status << " (" << r.method << "), " << r.iterations
+              << "status      " << status << " (" << name_of(r.method) << "), " << r.iterations
               << " iterations, " << seconds * 1e3 << " ms\n";
     for (std::size_t k = 0; k < c.problem.uavs.size(); ++k) {
       std::cout << "  uav " << c.problem.uavs[k].id.value() << ": " << r.path_length_m[k]

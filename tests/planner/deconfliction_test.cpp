@@ -33,7 +33,7 @@ DeconflictionProblem converging(int n) {
 }
 
 void expect_good(const DeconflictionProblem& p, const DeconflictionResult& r) {
-  ASSERT_EQ(r.status, DeconflictionStatus::solved) << r.method;
+  ASSERT_EQ(r.status, DeconflictionStatus::solved) << name_of(r.method);
   for (std::size_t k = 0; k < p.uavs.size(); ++k) {
     const Trajectory& t = r.trajectories[k];
     ASSERT_GE(t.size(), 2u);
@@ -123,7 +123,7 @@ TEST(Deconfliction, AnUnsolvableConflictGetsASafeFallbackOrNothingThatCollides) 
   params.max_iterations = 3000;
   const DeconflictionResult r = deconflict(p, params, 1);
   EXPECT_EQ(r.status, DeconflictionStatus::failed);
-  EXPECT_EQ(r.method, "none");
+  EXPECT_EQ(r.method, DeconflictionMethod::none);
   // Head-on, 700 m apart and closing at 28 m/s, with no budget to plan: the
   // fallback. UAV 1 circling where it is would be met within the minute, so it
   // escapes: a full-bank reverse turn (7.7 s), then straight, away from UAV 0.
@@ -132,8 +132,8 @@ TEST(Deconfliction, AnUnsolvableConflictGetsASafeFallbackOrNothingThatCollides) 
   DeconflictionProblem q = head_on();
   q.uavs[1].start.position_m.x() = 700.0;
   const DeconflictionResult h = deconflict(q, params, 1);
-  ASSERT_EQ(h.status, DeconflictionStatus::fallback_hold) << h.method;
-  EXPECT_EQ(h.method, "escape");
+  ASSERT_EQ(h.status, DeconflictionStatus::fallback_hold) << name_of(h.method);
+  EXPECT_EQ(h.method, DeconflictionMethod::escape);
   EXPECT_EQ(h.holding, UavId{1});
   ASSERT_EQ(h.maneuvers[1].size(), 2u);
   EXPECT_NEAR(h.maneuvers[1][0].turn_rate_radps * h.maneuvers[1][0].duration_s, kPi, 1e-9);
@@ -147,8 +147,8 @@ TEST(Deconfliction, AnUnsolvableConflictGetsASafeFallbackOrNothingThatCollides) 
   abreast.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()}, Vec2(900, 200)},
                   {UavId{1}, TimedState{0.0, Vec3(0, 200, 300), 0.0, ThermalId::none()}, Vec2(900, 0)}};
   const DeconflictionResult a = deconflict(abreast, params, 1);
-  ASSERT_EQ(a.status, DeconflictionStatus::fallback_hold) << a.method;
-  EXPECT_EQ(a.method, "hold");
+  ASSERT_EQ(a.status, DeconflictionStatus::fallback_hold) << name_of(a.method);
+  EXPECT_EQ(a.method, DeconflictionMethod::hold);
   EXPECT_EQ(a.holding, UavId{1});
   ASSERT_EQ(a.maneuvers[1].size(), 1u);
   EXPECT_EQ(a.maneuvers[1][0].duration_s, params.fallback_hold_s);
@@ -173,8 +173,8 @@ TEST(Deconfliction, WhenNoHoldIsClearTheFallbackEscapesOntoAnotherHeading) {
   params.max_iterations = 1;
   params.improve_iterations = 0;
   const DeconflictionResult r = deconflict(p, params, 1);
-  ASSERT_EQ(r.status, DeconflictionStatus::fallback_hold) << r.method;
-  EXPECT_EQ(r.method, "escape");
+  ASSERT_EQ(r.status, DeconflictionStatus::fallback_hold) << name_of(r.method);
+  EXPECT_EQ(r.method, DeconflictionMethod::escape);
   EXPECT_EQ(r.holding, UavId{0});
   ASSERT_EQ(r.maneuvers[0].size(), 2u);
   EXPECT_NEAR(std::abs(r.maneuvers[0][0].turn_rate_radps) * r.maneuvers[0][0].duration_s, kPi, 1e-9);
@@ -194,7 +194,7 @@ TEST(Deconfliction, ALowUavsFallbackIsCheckedForWhatItCanGlide) {
   params.max_iterations = 1;
   params.improve_iterations = 0;
   const DeconflictionResult r = deconflict(p, params, 1);
-  ASSERT_EQ(r.status, DeconflictionStatus::fallback_hold) << r.method;
+  ASSERT_EQ(r.status, DeconflictionStatus::fallback_hold) << name_of(r.method);
   double total_s = 0.0;
   for (const ManeuverSegment& m : r.maneuvers[static_cast<std::size_t>(r.holding.value())]) total_s += m.duration_s;
   EXPECT_LT(total_s, 40.0 / p.glider.sink_rate_mps);

@@ -115,7 +115,7 @@ constexpr std::span<const std::string_view> enum_names(DeconflictionMethod) {
 
 struct DeconflictionResult {
   DeconflictionStatus status = DeconflictionStatus::failed;
-  std::string method;                       ///< sequential, sequential-reversed, joint, hold
+  DeconflictionMethod method = DeconflictionMethod::none;  ///< which attempt, or fallback, gave it
   std::vector<Trajectory> trajectories;     ///< per problem UAV, every check step
   std::vector<std::vector<ManeuverSegment>> maneuvers;
   std::vector<double> path_length_m;

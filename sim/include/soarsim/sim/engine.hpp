@@ -41,7 +41,7 @@
 #include <memory>
 #include <vector>
 
-#include "soarsim/planner/conflict_resolver.hpp"
+#include "soarsim/planner/shared_belief.hpp"
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/planner/point_assigner.hpp"
 #include "soarsim/planner/points.hpp"
@@ -52,6 +52,7 @@
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/glider_integrator.hpp"
 #include "soarsim/sim/mission_account.hpp"
+#include "soarsim/sim/planning_round.hpp"
 #include "soarsim/sim/profile.hpp"
 #include "soarsim/sim/run_log.hpp"
 #include "soarsim/sim/run_recorder.hpp"
@@ -98,8 +99,8 @@ class Engine {
   double time_s() const { return static_cast<double>(tick_) * scenario_.simulation.dt_s; }
   const Scenario& scenario() const { return scenario_; }
   const std::vector<GliderState>& gliders() const { return gliders_; }
-  const planner::MissionPoints& points() const { return points_; }
-  const planner::ThermalManager& thermal_manager() const { return thermal_manager_; }
+  const planner::MissionPoints& points() const { return belief_.points(); }
+  const planner::ThermalManager& thermal_manager() const { return belief_.thermal_manager(); }
   const Autopilot& autopilot(std::size_t uav) const { return uavs_[uav].autopilot; }
   /// Wall time per stage so far.
   StageProfile profile() const;
@@ -117,16 +118,6 @@ class Engine {
   void account();
   void log_tracks();
 
-  void share(const planner::ThermalUpdate& update);
-  void forget_points(const std::vector<PointId>& ids);
-  void expire_thermal_points(double t_s);
-  void plan_nearest_first(const std::vector<std::size_t>& due);
-  void plan_cooperatively(const std::vector<std::size_t>& due);
-  planner::PlannerView view_of(std::size_t uav) const;
-  void note_feasibility(std::size_t uav, bool feasible);
-  bool defer(std::size_t uav, const planner::FlightPlan& plan);
-  void resolve_conflicts();
-  void apply(const planner::GroupResolution& r, double wall_us);
   void hold_stacked_climbers();
   void on_autopilot_events(std::size_t uav, const AutopilotOutput& out);
   void visit_points();
@@ -155,29 +146,19 @@ class Engine {
   std::vector<Uav> uavs_;
   std::vector<planner::DetectionReport> detections_;  ///< this tick's, until learnt
 
-  // Shared belief: thermals, points to visit and who visits them.
-  planner::ThermalManager thermal_manager_;
-  planner::MissionPoints points_;
-  planner::PointAssigner assigner_;
-  std::vector<std::size_t> open_points_;  ///< indices of open points, ascending
-  bool points_changed_ = true;
-  double next_tp_expiry_s_;               ///< of the open thermal points
-  planner::GlidePerformance glide_;       ///< the planners' view of the airframe
-  planner::ConflictResolver resolver_;
-  planner::ClimbStackRule stack_rule_;
+  planner::SharedBelief belief_;       ///< thermals, points to visit and who visits them
+  planner::GlidePerformance glide_;    ///< the planners' view of the airframe
+  planner::ClimbStackRule stack_rule_;  ///< the Thermal Manager's vertical rule in flight
 
   // The books.
   MissionAccount account_;
   SeparationMonitor separation_;
   BeliefScorer scorer_;
-  std::vector<double> planner_us_;  ///< wall time of every planner call
-  std::int64_t conflicts_detected_ = 0;
-  std::int64_t rrt_calls_ = 0;
-  std::int64_t rrt_failures_ = 0;
   std::int64_t thermal_climbs_ = 0;
 
   Schedule log_schedule_;
   RunRecorder recorder_;
+  PlanningRound planning_;  ///< the plan stage's work
   std::array<std::uint64_t, kStageCount> stage_counts_{};
   std::int64_t ticks_ = 0;
 };

@@ -29,7 +29,7 @@ packages=(
   libeigen3-dev libsundials-dev libhdf5-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libopenmpi-dev openmpi-bin hdf5-tools
+  libopenmpi-dev openmpi-bin hdf5-tools python3
 )
 if [[ $want_results -eq 1 ]]; then
   packages+=(python3 python3-h5py python3-numpy python3-matplotlib)

@@ -67,6 +67,7 @@ soarsim_add_test(NAME sim_tests
     sim/scenario_test.cpp
     sim/engine_test.cpp
     sim/run_output_test.cpp
+    sim/schema_test.cpp
     sim/sweep_test.cpp
     sim/golden_test.cpp
     sim/cli_test.cpp

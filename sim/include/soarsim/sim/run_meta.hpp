@@ -26,7 +26,7 @@ struct RunMeta {
     return std::tuple{
         field("soarsim_version", &R::soarsim_version, "", ""),
         field("soarsim_build", &R::soarsim_build, "",
-              "the git commit built, with -dirty-<hash of the diff> for uncommitted changes, or unknown")
+              "the git commit built, with -dirty-HASH (a hash of the diff) for uncommitted changes, or unknown")
             .as_provenance(),
         field("seed", &R::seed, "", "the run's seed"),
         field("scenario_file", &R::scenario_file, "", "the path it was read from").as_provenance(),

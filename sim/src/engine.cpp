@@ -202,6 +202,16 @@ void Engine::control() {
 }
 
 void Engine::hold_stacked_climbers() {
+  const bool anyone_climbing = std::any_of(commands_.begin(), commands_.end(), [](const GliderCommand& c) {
+    return c.vertical == VerticalMode::thermal_climb;
+  });
+  if (!anyone_climbing) {  // nobody to hold (most ticks): only release those held
+    for (Uav& u : uavs_) {
+      u.climb_held = false;
+      u.autopilot.hold_climb(false);
+    }
+    return;
+  }
   std::vector<planner::StackedUav> stack;
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
     const std::optional<ClimbState> climb = uavs_[i].autopilot.climb_state();

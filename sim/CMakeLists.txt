@@ -19,6 +19,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/run_output.cpp
     src/scenario.cpp
     src/scenario_error.cpp
+    src/scenario_schema.cpp
     src/schema.cpp
     src/summary.cpp
     src/sweep.cpp

@@ -6,6 +6,7 @@
 
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/random.hpp"
+#include "param_checks.hpp"
 #include "yaml_reader.hpp"
 
 namespace soarsim::sim {
@@ -35,16 +36,15 @@ void require_multiple_of_dt(Map& map, std::string_view key, double value_s, doub
 }
 
 void read_simulation(Map m, SimulationParams& p) {
-  m.read("dt_s", p.dt_s, Bounds::open_closed(0.0, 1.0));
-  m.read("duration_limit_s", p.duration_limit_s, Bounds::open_closed(0.0, 1e7));
-  m.read("seed", p.seed);
+  yaml::read_params(m, p);
   m.finish();
 }
 
 void read_environment(Map m, EnvironmentParams& p) {
-  m.read("width_m", p.width_m, Bounds::open_closed(0.0, 1e6));
-  m.read("height_m", p.height_m, Bounds::open_closed(0.0, 1e6));
-  m.read("cell_size_m", p.cell_size_m, Bounds::open_closed(0.0, std::min(p.width_m, p.height_m)));
+  yaml::read_params(m, p);
+  if (m.has("cell_size_m")) {
+    m.check("cell_size_m", p.cell_size_m, Bounds::open_closed(0.0, std::min(p.width_m, p.height_m)));
+  }
   Map origin = m.map("origin");
   if (m.has("origin")) {
     GeodeticOrigin o;
@@ -64,33 +64,36 @@ void require_inside(Map& m, std::string_view key, double v, double extent_m, con
   }
 }
 
+/// Above the minimum altitude (a bound that is another parameter).
+Bounds start_altitude(const GliderParams& glider) {
+  return Bounds::open_closed(glider.min_altitude_m, 20000.0);
+}
+
+GliderState read_uav_start(const Map& uavs, const YAML::Node& node, const std::string& path,
+                           SourceMark where, const EnvironmentParams& env, const GliderParams& glider,
+                           double default_z_m) {
+  Map item(uavs.document(), node, path, where);
+  GliderState s;
+  s.z_m = default_z_m;
+  item.require("x_m", s.x_m);
+  item.require("y_m", s.y_m);
+  item.read("z_m", s.z_m, start_altitude(glider));
+  item.read("heading_rad", s.heading_rad);
+  require_inside(item, "x_m", s.x_m, env.width_m, "x");
+  require_inside(item, "y_m", s.y_m, env.height_m, "y");
+  s.heading_rad = wrap_pi(s.heading_rad);
+  item.finish();
+  return s;
+}
+
 void read_uavs(Map m, const EnvironmentParams& env, UavSpec& spec, GliderParams& glider) {
-  m.read("airspeed_mps", glider.airspeed_mps, Bounds::open_closed(0.0, 100.0));
-  m.read("descent_angle_rad", glider.descent_angle_rad, Bounds::open_closed(0.0, 0.5));
-  m.read("climb_rate_mps", glider.climb_rate_mps, Bounds::open_closed(0.0, 20.0));
-  m.read("min_altitude_m", glider.min_altitude_m, Bounds::closed(0.0, 20000.0));
-  m.read("max_bank_rad", glider.max_bank_rad, Bounds::open_closed(0.0, deg_to_rad(80.0)));
-  m.read_enum("climb_model", glider.climb_model,
-              {{"fixed_rate", ClimbModel::fixed_rate}, {"physical", ClimbModel::physical}});
-  m.read("z_m", spec.z_m, Bounds::open_closed(glider.min_altitude_m, 20000.0));
-  m.read("min_spacing_m", spec.min_spacing_m, Bounds::closed(0.0, 1e6));
-  m.read("margin_m", spec.margin_m, Bounds::closed(0.0, 1e6));
-  const bool has_count = m.read("count", spec.count, Bounds::closed(1, kMaxUavs));
-  const double default_z = spec.z_m;
+  yaml::read_params(m, glider);
+  yaml::read_params(m, spec);
+  if (m.has("z_m")) m.check("z_m", spec.z_m, start_altitude(glider));
+  const bool has_count = m.has("count");
   const bool has_list = m.sequence("list", [&](const YAML::Node& node, const std::string& path,
                                                SourceMark where) {
-    Map item(m.document(), node, path, where);
-    GliderState s;
-    s.z_m = default_z;
-    item.require("x_m", s.x_m);
-    item.require("y_m", s.y_m);
-    item.read("z_m", s.z_m, Bounds::open_closed(glider.min_altitude_m, 20000.0));
-    item.read("heading_rad", s.heading_rad);
-    require_inside(item, "x_m", s.x_m, env.width_m, "x");
-    require_inside(item, "y_m", s.y_m, env.height_m, "y");
-    s.heading_rad = wrap_pi(s.heading_rad);
-    item.finish();
-    spec.list.push_back(s);
+    spec.list.push_back(read_uav_start(m, node, path, where, env, glider, spec.z_m));
   });
   if (has_count && has_list) m.fail("list", "give either uavs.count or uavs.list, not both");
   if (has_list && spec.list.empty()) m.fail("list", "the list is empty: give at least one UAV");
@@ -102,35 +105,23 @@ void read_uavs(Map m, const EnvironmentParams& env, UavSpec& spec, GliderParams&
 }
 
 void read_autopilot(Map m, const GliderParams& glider, AutopilotParams& p) {
-  m.read("waypoint_radius_m", p.waypoint_radius_m, Bounds::open_closed(0.0, 10000.0));
+  yaml::read_params(m, p);
+  // Bounds that are other parameters: the turn radius, the orbit.
   const double r_min = glider.min_turn_radius_m();
-  m.read("orbit_radius_m", p.orbit_radius_m, Bounds::closed(r_min, 10000.0));
+  if (m.has("orbit_radius_m")) m.check("orbit_radius_m", p.orbit_radius_m, Bounds::closed(r_min, 10000.0));
   if (p.orbit_radius_m < r_min) {
     m.fail("orbit_radius_m", "is tighter than the turn radius at max_bank_rad (" +
                                  std::to_string(r_min) + " m)");
   }
-  m.read("exit_altitude_tolerance_m", p.exit_altitude_tolerance_m, Bounds::closed(0.0, 1000.0));
-  m.read("heading_gain_per_s", p.heading_gain_per_s, Bounds::open_closed(0.0, 100.0));
-  m.read("orbit_gain", p.orbit_gain, Bounds::open_closed(0.0, 100.0));
-  m.read("line_gain_per_m", p.line_gain_per_m, Bounds::open_closed(0.0, 10.0));
-  m.read("line_approach_rad", p.line_approach_rad, Bounds::open_closed(0.0, 1.5707963));
-  m.read("stall_window_s", p.stall_window_s, Bounds::open_closed(0.0, 1e5));
-  m.read("stall_min_gain_m", p.stall_min_gain_m, Bounds::closed(0.0, 1e4));
-  m.read("centring_gain", p.centring_gain, Bounds::closed(0.0, 1.0));
-  m.read("centring_drift_gain", p.centring_drift_gain, Bounds::closed(0.0, 1.0));
-  m.read("search_growth_mps", p.search_growth_mps, Bounds::closed(0.0, 100.0));
-  m.read("search_radius_m", p.search_radius_m, Bounds::closed(p.orbit_radius_m, 1e4));
-  m.read("search_timeout_s", p.search_timeout_s, Bounds::closed(0.0, 1e4));
-  m.read("search_lift_s", p.search_lift_s, Bounds::closed(0.0, 600.0));
+  if (m.has("search_radius_m")) {
+    m.check("search_radius_m", p.search_radius_m, Bounds::closed(p.orbit_radius_m, 1e4));
+  }
   m.finish();
 }
 
 void read_pois(Map m, const EnvironmentParams& env, PoiSpec& p) {
-  std::uint64_t seed = 0;
-  if (m.read("seed", seed)) p.seed = seed;
-  m.read("margin_m", p.margin_m, Bounds::closed(0.0, 1e6));
-  m.read("visit_radius_m", p.visit_radius_m, Bounds::open_closed(0.0, 10000.0));
-  const bool has_count = m.read("count", p.count, Bounds::closed(1, kMaxPois));
+  yaml::read_params(m, p);
+  const bool has_count = m.has("count");
   const bool has_list = m.sequence("list", [&](const YAML::Node& node, const std::string& path,
                                                SourceMark where) {
     Map item(m.document(), node, path, where);
@@ -152,154 +143,79 @@ void read_pois(Map m, const EnvironmentParams& env, PoiSpec& p) {
 }
 
 void read_separation(Map m, SeparationParams& p) {
-  m.read("horizontal_m", p.horizontal_m, Bounds::closed(0.0, 1e5));
-  m.read("vertical_m", p.vertical_m, Bounds::closed(0.0, 1e5));
-  m.read("d_safety_m", p.d_safety_m, Bounds::closed(0.0, 1e5));
-  m.read("t_visit_s", p.t_visit_s, Bounds::closed(0.0, 1e5));
-  m.read("climb_stack_margin_m", p.climb_stack_margin_m, Bounds::closed(0.0, 1e4));
-  m.read("climb_stack_rate_margin_mps", p.climb_stack_rate_margin_mps, Bounds::closed(0.0, 20.0));
+  yaml::read_params(m, p);
   m.finish();
 }
 
 void read_planner(Map m, double dt_s, PlannerConfig& p) {
-  m.read_enum("kind", p.kind,
-              {{"brhs", PlannerKind::brhs}, {"nearest_first", PlannerKind::nearest_first}});
-  m.read("depth", p.local.depth, Bounds::closed(1, 8));
-  m.read("safety_coefficient", p.local.safety_coefficient, Bounds::closed(1.0, 10.0));
-  m.read("climb_ceiling_m", p.local.climb_ceiling_m, Bounds::open_closed(0.0, 20000.0));
-  m.read("climb_need_factor", p.local.climb_need_factor, Bounds::closed(0.0, 100.0));
-  m.read("top_margin_m", p.local.top_margin_m, Bounds::closed(0.0, 1000.0));
-  m.read("climb_in_unidentified", p.local.climb_in_unidentified);
-  m.read("hold_offset_m", p.local.hold_offset_m, Bounds::closed(0.0, 5000.0));
-  m.read("min_climb_rate_mps", p.local.min_climb_rate_mps, Bounds::closed(0.0, 20.0));
-  m.read("thermal_reserve_m", p.local.thermal_reserve_m, Bounds::closed(0.0, 10000.0));
-  m.read("max_centre_uncertainty_m", p.local.max_centre_uncertainty_m, Bounds::positive());
-  m.read("scarce_altitude_weight", p.local.scarce_altitude_weight, Bounds::closed(0.0, 10.0));
-  m.read("min_climb_gain_m", p.local.min_climb_gain_m, Bounds::closed(0.0, 1e4));
-  m.read("scarce_thermal_point_bonus_s", p.local.scarce_thermal_point_bonus_s, Bounds::closed(0.0, 1e5));
-  if (m.read("period_s", p.period_s, Bounds::open_closed(0.0, 3600.0))) {
-    require_multiple_of_dt(m, "period_s", p.period_s, dt_s, false);
-  }
-  if (m.read("offset_s", p.offset_s, Bounds::closed(0.0, 3600.0))) {
-    require_multiple_of_dt(m, "offset_s", p.offset_s, dt_s, true);
-  }
-  m.read("stagger", p.stagger);
+  yaml::read_params(m, p);
+  if (m.has("period_s")) require_multiple_of_dt(m, "period_s", p.period_s, dt_s, false);
+  if (m.has("offset_s")) require_multiple_of_dt(m, "offset_s", p.offset_s, dt_s, true);
   m.finish();
 }
 
+/// still_air: true turns generated thermals, noise and births off (keys may turn them back on).
+void apply_still_air(Map& m, ThermalsSpec& spec) {
+  bool still_air = false;
+  m.read("still_air", still_air);
+  if (still_air) {
+    spec.generator.count = 0;
+    spec.field.noise_std_mps = 0.0;
+    spec.field.birth_probability = 0.0;
+  }
+}
+
+thermals::truth::Thermal read_explicit_thermal(const Map& thermals, const YAML::Node& node,
+                                               const std::string& path, SourceMark where,
+                                               ThermalId id) {
+  Map item(thermals.document(), node, path, where);
+  thermals::truth::Thermal t;
+  t.id = id;
+  item.require("x_m", t.centre_at_birth_m.x());
+  item.require("y_m", t.centre_at_birth_m.y());
+  item.require("peak_mps", t.peak_mps, Bounds::closed(0.0, 50.0));
+  item.require("radius_m", t.radius_m, Bounds::open_closed(0.0, 1e4));
+  item.require("max_altitude_m", t.max_altitude_m, Bounds::open_closed(0.0, 2e4));
+  item.require("lifetime_s", t.lifetime_s, Bounds::open_closed(0.0, 1e7));
+  item.read("drift_x_mps", t.drift_mps.x(), Bounds::closed(-50.0, 50.0));
+  item.read("drift_y_mps", t.drift_mps.y(), Bounds::closed(-50.0, 50.0));
+  item.read("birth_s", t.birth_s, Bounds::closed(-1e7, 1e7));
+  if (t.death_s() <= 0.0) item.fail("lifetime_s", "the thermal is dead before the start");
+  item.finish();
+  return t;
+}
+
 void read_thermals(Map m, const EnvironmentParams& env, ThermalsSpec& spec) {
-  using namespace thermals::truth;
-  FieldParams& f = spec.field;
+  thermals::truth::FieldParams& f = spec.field;
   f.area.width_m = env.width_m;
   f.area.height_m = env.height_m;
   f.area.cell_size_m = env.cell_size_m;
-  bool still_air = false;
-  m.read("still_air", still_air);
-  std::uint64_t seed = 0;
-  if (m.read("seed", seed)) spec.seed = seed;
-  if (still_air) {
-    spec.generator.count = 0;
-    f.noise_std_mps = 0.0;
-    f.birth_probability = 0.0;
-  }
-  m.read_enum("model", f.model, {{"paper", UpdraftModel::paper}, {"allen", UpdraftModel::allen}});
-  m.read_enum("decay", f.decay,
-              {{"linear", thermals::DecayProfile::linear},
-               {"constant", thermals::DecayProfile::constant},
-               {"half_sine", thermals::DecayProfile::half_sine}});
-  m.read("count", spec.generator.count, Bounds::closed(0, 10000));
-  m.read("lifetime_s", f.draw.lifetime_s, Bounds::open_closed(0.0, 1e7));
-  m.read_range("initial_age_s", spec.generator.initial_age_s.min, spec.generator.initial_age_s.max,
-               Bounds::closed(0.0, 1e7));
+  apply_still_air(m, spec);
+  yaml::read_params(m, spec);
   if (spec.generator.initial_age_s.max >= f.draw.lifetime_s) {
     m.fail("initial_age_s", "must be below lifetime_s (" + std::to_string(f.draw.lifetime_s) +
                                 ") or the thermals are dead at the start");
   }
-  m.read_range("radius_m", f.draw.radius_m.min, f.draw.radius_m.max, Bounds::open_closed(0.0, 1e4));
-  m.read_range("peak_mps", f.draw.peak_mps.min, f.draw.peak_mps.max, Bounds::closed(0.0, 50.0));
-  m.read_range("max_altitude_m", f.draw.max_altitude_m.min, f.draw.max_altitude_m.max,
-               Bounds::open_closed(0.0, 2e4));
-  m.read("drift_speed_mps", f.draw.drift_speed_mps, Bounds::closed(0.0, 50.0));
-  double heading = 0.0;
-  if (m.read("drift_heading_rad", heading)) f.draw.drift_heading_rad = heading;
-  m.read("noise_std_mps", f.noise_std_mps, Bounds::closed(0.0, 50.0));
-  m.read("noise_period_s", f.noise_period_s, Bounds::closed(0.0, 1e7));
-  m.read("birth_probability", f.birth_probability, Bounds::closed(0.0, 1.0));
-  m.read("birth_period_s", f.birth_period_s, Bounds::open_closed(0.0, 1e5));
-  m.read("min_separation_m", f.min_separation_m, Bounds::closed(0.0, 1e6));
-  m.read("margin_m", f.area.margin_m, Bounds::closed(0.0, 1e6));
   if (2.0 * f.area.margin_m >= std::min(env.width_m, env.height_m)) {
     m.fail("margin_m", "leaves no room in the environment for the thermals");
   }
-  m.read_enum("environmental_sink", f.sink,
-              {{"none", EnvironmentalSink::none},
-               {"mass_balance", EnvironmentalSink::mass_balance},
-               {"constant", EnvironmentalSink::constant}});
-  m.read("environmental_sink_mps", f.sink_mps, Bounds::closed(-20.0, 0.0));
   m.sequence("list", [&](const YAML::Node& node, const std::string& path, SourceMark where) {
-    Map item(m.document(), node, path, where);
-    Thermal t;
-    t.id = ThermalId{static_cast<std::int64_t>(spec.list.size())};
-    item.require("x_m", t.centre_at_birth_m.x());
-    item.require("y_m", t.centre_at_birth_m.y());
-    item.require("peak_mps", t.peak_mps, Bounds::closed(0.0, 50.0));
-    item.require("radius_m", t.radius_m, Bounds::open_closed(0.0, 1e4));
-    item.require("max_altitude_m", t.max_altitude_m, Bounds::open_closed(0.0, 2e4));
-    item.require("lifetime_s", t.lifetime_s, Bounds::open_closed(0.0, 1e7));
-    item.read("drift_x_mps", t.drift_mps.x(), Bounds::closed(-50.0, 50.0));
-    item.read("drift_y_mps", t.drift_mps.y(), Bounds::closed(-50.0, 50.0));
-    item.read("birth_s", t.birth_s, Bounds::closed(-1e7, 1e7));
-    if (t.death_s() <= 0.0) item.fail("lifetime_s", "the thermal is dead before the start");
-    item.finish();
-    spec.list.push_back(t);
+    const ThermalId id{static_cast<std::int64_t>(spec.list.size())};
+    spec.list.push_back(read_explicit_thermal(m, node, path, where, id));
   });
   m.finish();
 }
 
 void read_detection(Map m, double lifetime_s, DetectionConfig& d) {
   d.manager.belief_lifetime_s = lifetime_s;  // belief ages like the thermals do
-  m.read("h_threshold_m", d.detector.h_threshold_m, Bounds::open_closed(0.0, 1000.0));
-  m.read("context_s", d.detector.context_s, Bounds::closed(0.0, 600.0));
-  m.read_enum("estimator", d.manager.estimator,
-              {{"centroid", thermals::EstimatorKind::centroid}, {"ekf", thermals::EstimatorKind::ekf}});
-  m.read("association_distance_m", d.manager.association_distance_m, Bounds::open_closed(0.0, 1e5));
-  m.read("belief_lifetime_s", d.manager.belief_lifetime_s, Bounds::open_closed(0.0, 1e7));
-  m.read("drift_sigma_mps", d.manager.drift_sigma_mps, Bounds::open_closed(0.0, 100.0));
-  m.read("along_track_sigma_m", d.manager.centroid.along_track_sigma_m, Bounds::open_closed(0.0, 1e4));
-  m.read("cross_track_sigma_m", d.manager.centroid.cross_track_sigma_m, Bounds::open_closed(0.0, 1e4));
-  m.read("tp_distance_m", d.mission.tp_distance_m, Bounds::open_closed(0.0, 1e4));
-  m.read("tp_max_age_s", d.mission.tp_max_age_s, Bounds::open_closed(0.0, 1e7));
-  m.read("centring_sigma_m", d.centring_sigma_m, Bounds::open_closed(0.0, 1e4));
-  Map ekf = m.map("ekf");
-  thermals::EkfParams& e = d.manager.ekf;
-  ekf.read("strength_process_sigma_mps", e.strength_process_sigma_mps, Bounds::non_negative());
-  ekf.read("radius_process_sigma_m", e.radius_process_sigma_m, Bounds::non_negative());
-  ekf.read("position_process_sigma_m", e.position_process_sigma_m, Bounds::non_negative());
-  ekf.read("measurement_sigma_mps", e.measurement_sigma_mps, Bounds::positive());
-  ekf.read("min_radius_m", e.min_radius_m, Bounds::positive());
-  ekf.finish();
+  yaml::read_params(m, d);
   m.finish();
 }
 
 void read_deconfliction(Map m, double dt_s, DeconflictionConfig& d) {
   d.planner.time_quantum_s = dt_s;
-  m.read("enabled", d.enabled);
-  m.read("horizon_s", d.horizon_s, Bounds::open_closed(0.0, 3600.0));
-  m.read("act_horizon_s", d.act_horizon_s, Bounds::open_closed(0.0, 3600.0));
-  m.read("min_goal_distance_m", d.min_goal_distance_m, Bounds::open_closed(0.0, 1e5));
-  m.read("horizontal_buffer_m", d.horizontal_buffer_m, Bounds::closed(0.0, 1e4));
-  m.read("vertical_buffer_m", d.vertical_buffer_m, Bounds::closed(0.0, 1e4));
-  m.read("plan_check_s", d.plan_check_s, Bounds::closed(0.0, 3600.0));
-  m.read("max_plan_deferral_s", d.max_plan_deferral_s, Bounds::closed(0.0, 1e5));
-  m.read_enum("strategy", d.planner.strategy,
-              {{"sequential", planner::DeconflictionStrategy::sequential},
-               {"joint", planner::DeconflictionStrategy::joint}});
-  m.read("max_iterations", d.planner.max_iterations, Bounds::closed(1, 10000000));
-  m.read("restart_iterations", d.planner.restart_iterations, Bounds::closed(1, 10000000));
-  m.read("improve_iterations", d.planner.improve_iterations, Bounds::closed(0, 10000000));
-  m.read("check_step_s", d.planner.check_step_s, Bounds::open_closed(0.0, 5.0));
-  m.read("margin_m", d.planner.margin_m, Bounds::closed(0.0, 1000.0));
-  m.read("fallback_hold_s", d.planner.fallback_hold_s, Bounds::open_closed(0.0, 3600.0));
+  yaml::read_params(m, d);
+  check_deconfliction(m, d.planner);
   m.finish();
 }
 
@@ -313,14 +229,13 @@ void read_sweep(Map m, SweepSpec& sweep) {
     }
     sweep.uav_counts.push_back(n);
   });
-  m.read("runs", sweep.runs, Bounds::closed(1, 100000));
+  yaml::read_params(m, sweep);
   m.finish();
 }
 
 void read_output(Map m, double dt_s, OutputParams& p) {
-  if (m.read("log_period_s", p.log_period_s, Bounds::open_closed(0.0, 3600.0))) {
-    require_multiple_of_dt(m, "log_period_s", p.log_period_s, dt_s, false);
-  }
+  yaml::read_params(m, p);
+  if (m.has("log_period_s")) require_multiple_of_dt(m, "log_period_s", p.log_period_s, dt_s, false);
   m.finish();
 }
 

@@ -11,13 +11,6 @@
 namespace soarsim::sim::yaml {
 namespace {
 
-std::string format_number(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
 bool is_plain(const YAML::Node& node) { return node.Tag() != "!"; }
 
 std::string lower(std::string s) {
@@ -54,12 +47,19 @@ bool parse_integer(const std::string& text, Int& out) {
 
 }  // namespace
 
-std::string Bounds::violation(double v) const {
-  if (min && (min_inclusive ? v < *min : v <= *min)) {
-    return std::string("must be ") + (min_inclusive ? ">= " : "> ") + format_number(*min);
+std::string format_number(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+std::string violation(const Bounds& b, double v) {
+  if (b.min && (b.min_inclusive ? v < *b.min : v <= *b.min)) {
+    return std::string("must be ") + (b.min_inclusive ? ">= " : "> ") + format_number(*b.min);
   }
-  if (max && (max_inclusive ? v > *max : v >= *max)) {
-    return std::string("must be ") + (max_inclusive ? "<= " : "< ") + format_number(*max);
+  if (b.max && (b.max_inclusive ? v > *b.max : v >= *b.max)) {
+    return std::string("must be ") + (b.max_inclusive ? "<= " : "< ") + format_number(*b.max);
   }
   return {};
 }
@@ -151,8 +151,8 @@ std::string Map::scalar_text(std::string_view key, const YAML::Node& value,
   return value.Scalar();
 }
 
-void Map::check_number(std::string_view key, double v, const Bounds& bounds) const {
-  const std::string problem = bounds.violation(v);
+void Map::check(std::string_view key, double v, const Bounds& bounds) const {
+  const std::string problem = violation(bounds, v);
   if (!problem.empty()) fail(key, problem + " (got " + format_number(v) + ")");
 }
 
@@ -172,7 +172,7 @@ bool Map::read(std::string_view key, double& out, Bounds bounds) {
     fail(key, "expected a number, got " + describe(*value));
   }
   if (!std::isfinite(v)) fail(key, "must be a finite number (got " + text + ")");
-  check_number(key, v, bounds);
+  check(key, v, bounds);
   out = v;
   return true;
 }
@@ -203,7 +203,7 @@ bool Map::read_range(std::string_view key, double& min, double& max, Bounds boun
     if (!std::isfinite(bound[i]) || is_yaml_non_finite(text)) {
       fail(key, "must be finite numbers (got " + text + ")");
     }
-    check_number(key, bound[i], bounds);
+    check(key, bound[i], bounds);
   }
   if (bound[0] > bound[1]) fail(key, "min is above max in [min, max]");
   min = bound[0];
@@ -219,7 +219,7 @@ bool Map::read(std::string_view key, int& out, Bounds bounds) {
   if (!is_plain(*value) || !parse_integer(text, v)) {
     fail(key, "expected an integer, got " + describe(*value));
   }
-  check_number(key, v, bounds);
+  check(key, v, bounds);
   out = v;
   return true;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Strict reading of YAML input files (private to sim/): every key must be known,
 // every value of the right type, finite and in range; errors are ScenarioErrors
-// naming file, line, column and the full key path.
+// naming file, line, column and the full key path. read_params reads a params
+// struct's table (common/param.hpp) in one call.
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,31 +11,25 @@
 #include <initializer_list>
 #include <map>
 #include <optional>
+#include <tuple>
+#include <type_traits>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "soarsim/common/enum_names.hpp"
+#include "soarsim/common/param.hpp"
 #include "soarsim/sim/scenario_error.hpp"
 
 namespace soarsim::sim::yaml {
 
 /// Bounds on a number; each side open or closed, or absent.
-struct Bounds {
-  std::optional<double> min;
-  std::optional<double> max;
-  bool min_inclusive = true;
-  bool max_inclusive = true;
-
-  static Bounds any() { return {}; }
-  static Bounds positive() { return {0.0, std::nullopt, false, true}; }
-  static Bounds non_negative() { return {0.0, std::nullopt, true, true}; }
-  static Bounds at_least(double lo) { return {lo, std::nullopt, true, true}; }
-  static Bounds closed(double lo, double hi) { return {lo, hi, true, true}; }
-  static Bounds open_closed(double lo, double hi) { return {lo, hi, false, true}; }
-  /// Empty when v is within bounds, else what is wrong ("must be > 0").
-  std::string violation(double v) const;
-};
+using Bounds = ParamRange;
+/// Empty when v is within bounds, else what is wrong ("must be > 0").
+std::string violation(const Bounds& bounds, double v);
+/// A number as messages and the schema print it (12 significant digits).
+std::string format_number(double v);
 
 /// The document being read: its path (as given) and parsed root.
 struct Document {
@@ -72,10 +67,13 @@ class Map {
   bool read(std::string_view key, std::string& out);
   /// A range: a number (min = max) or a list [min, max] with min <= max, both in bounds.
   bool read_range(std::string_view key, double& min, double& max, Bounds bounds = Bounds::any());
-  /// An enumerated value: the key's text must be one of choices' names.
+  /// An enumerated value: the key's text must be one of enum_names(Enum).
   template <class Enum>
-  bool read_enum(std::string_view key, Enum& out,
-                 std::initializer_list<std::pair<std::string_view, Enum>> choices);
+    requires std::is_enum_v<Enum>
+  bool read_enum(std::string_view key, Enum& out);
+  /// Checks a value already read against bounds known only now (another
+  /// parameter): the same message as read's.
+  void check(std::string_view key, double v, const Bounds& bounds) const;
 
   /// Like read, but a missing key is an error.
   void require(std::string_view key, double& out, Bounds bounds = Bounds::any());
@@ -99,8 +97,6 @@ class Map {
   const YAML::Node* consume(std::string_view key);
   std::string scalar_text(std::string_view key, const YAML::Node& value,
                           std::string_view expected) const;
-  void check_number(std::string_view key, double v, const Bounds& bounds) const;
-
   const Document* doc_;
   YAML::Node node_;
   std::string path_;
@@ -110,20 +106,81 @@ class Map {
 };
 
 template <class Enum>
-bool Map::read_enum(std::string_view key, Enum& out,
-                    std::initializer_list<std::pair<std::string_view, Enum>> choices) {
+  requires std::is_enum_v<Enum>
+bool Map::read_enum(std::string_view key, Enum& out) {
   std::string text;
   if (!read(key, text)) return false;
+  if (const std::optional<Enum> value = enum_from_name<Enum>(text)) {
+    out = *value;
+    return true;
+  }
   std::string names;
-  for (const auto& [name, value] : choices) {
-    if (name == text) {
-      out = value;
-      return true;
-    }
+  for (const std::string_view name : enum_names(Enum{})) {
     names += names.empty() ? "" : ", ";
     names += name;
   }
   fail(key, "unknown value \"" + text + "\" (expected one of: " + names + ")");
+}
+
+// ---- Reading a params table (common/param.hpp) ----
+
+/// A {min, max} member: read as a number or a list [min, max].
+template <class M>
+concept MinMax = requires(M m) {
+  { m.min } -> std::convertible_to<double>;
+  { m.max } -> std::convertible_to<double>;
+};
+
+template <class M>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+
+/// Reads one value of any table member type; false when the key is absent.
+template <class M>
+bool read_value(Map& m, std::string_view key, M& out, const Bounds& bounds) {
+  if constexpr (std::is_same_v<M, double> || std::is_same_v<M, int>) {
+    return m.read(key, out, bounds);
+  } else if constexpr (std::is_same_v<M, bool> || std::is_same_v<M, std::uint64_t>) {
+    return m.read(key, out);
+  } else if constexpr (std::is_enum_v<M>) {
+    return m.read_enum(key, out);
+  } else if constexpr (IsOptional<M>::value) {
+    typename M::value_type value{};
+    if (!read_value(m, key, value, bounds)) return false;
+    out = value;
+    return true;
+  } else {
+    static_assert(MinMax<M>, "a parameter is a number, a bool, an enum, an optional or a range");
+    return m.read_range(key, out.min, out.max, bounds);
+  }
+}
+
+template <class S>
+  requires HasParams<S>
+void read_params(Map& m, S& params);
+
+template <class S, class M>
+void read_entry(Map& m, S& params, const Param<S, M>& p) {
+  read_value(m, p.info.key, params.*p.member, p.info.range);
+}
+template <class S, class M>
+void read_entry(Map& m, S& params, const Flatten<S, M>& f) {
+  read_params(m, params.*f.member);
+}
+template <class S, class M>
+void read_entry(Map& m, S& params, const Group<S, M>& g) {
+  Map nested = m.map(g.key);
+  read_params(nested, params.*g.member);
+  nested.finish();
+}
+
+/// Reads every key of S's table present in m (in table order); absent keys keep
+/// their values. Does not call m.finish(): the caller reads what the table cannot.
+template <class S>
+  requires HasParams<S>
+void read_params(Map& m, S& params) {
+  std::apply([&](const auto&... entry) { (read_entry(m, params, entry), ...); }, S::params());
 }
 
 }  // namespace soarsim::sim::yaml

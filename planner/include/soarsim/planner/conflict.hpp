@@ -13,6 +13,8 @@
 
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/ids.hpp"
+#include "soarsim/common/paper.hpp"
+#include "soarsim/common/param.hpp"
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/planner/guidance.hpp"
 #include "soarsim/planner/points.hpp"
@@ -22,8 +24,17 @@ namespace soarsim::planner {
 struct GlidePerformance;
 
 struct SeparationMinima {
-  double horizontal_m = 50.0;
-  double vertical_m = 25.0;
+  double horizontal_m = paper::kHorizontalSeparation_m;
+  double vertical_m = paper::kVerticalSeparation_m;
+
+  static constexpr auto params() {
+    return std::tuple{
+        param("horizontal_m", &SeparationMinima::horizontal_m, "m", ParamRange::closed(0.0, 1e5),
+              "Table I: horizontal separation minimum"),
+        param("vertical_m", &SeparationMinima::vertical_m, "m", ParamRange::closed(0.0, 1e5),
+              "Table I: vertical separation minimum (lost only when both are)"),
+    };
+  }
 };
 
 /// Both distances below their minima at once (strictly).

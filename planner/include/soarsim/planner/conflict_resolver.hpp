@@ -13,9 +13,11 @@
 
 #include <cstdint>
 #include <span>
+#include <tuple>
 #include <vector>
 
 #include "soarsim/common/ids.hpp"
+#include "soarsim/common/param.hpp"
 #include "soarsim/planner/conflict.hpp"
 #include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
@@ -38,7 +40,40 @@ struct ConflictResolutionParams {
   /// until the turn is clear, for at most max_plan_deferral_s (0: off).
   double plan_check_s = 10.0;
   double max_plan_deferral_s = 20.0;
-  DeconflictionParams planner;
+  DeconflictionParams planner;  ///< its time_quantum_s is the engine's step
+
+  static constexpr auto params() {
+    using P = ConflictResolutionParams;
+    using R = ParamRange;
+    return std::tuple{
+        param("enabled", &P::enabled, "", R::any(),
+              "predict paths and resolve conflicts at every planning round"),
+        param("horizon_s", &P::horizon_s, "s", R::open_closed(0.0, 3600.0),
+              "paths are predicted this far ahead from the flight plans"),
+        param("act_horizon_s", &P::act_horizon_s, "s", R::open_closed(0.0, 3600.0),
+              "ours: conflicts are resolved once they are this close; those further ahead are "
+              "watched (a UAV flying a maneuver does not replan, and the plans would likely "
+              "change a conflict a minute ahead)"),
+        param("min_goal_distance_m", &P::min_goal_distance_m, "m", R::open_closed(0.0, 1e5),
+              "a resolution's goal is the predicted position this far along (or ahead)"),
+        param("horizontal_buffer_m", &P::horizontal_buffer_m, "m", R::closed(0.0, 1e4),
+              "ours: conflicts are predicted and resolved with the horizontal minimum grown by "
+              "this, since flown paths differ from predicted ones by metres; losses are still "
+              "counted at the minimum"),
+        param("vertical_buffer_m", &P::vertical_buffer_m, "m", R::closed(0.0, 1e4),
+              "... and the vertical minimum by this (predictions ignore the lift and noise of the "
+              "air: two UAVs kept apart by height alone drift several metres together in ten "
+              "seconds)"),
+        param("plan_check_s", &P::plan_check_s, "s", R::closed(0.0, 3600.0),
+              "ours: a new plan that would lose the buffered separation within this many "
+              "seconds, where the plan being flown would not, waits (the UAV keeps its plan until "
+              "the turn is clear); such a conflict is too close for any maneuver. 0: off"),
+        param("max_plan_deferral_s", &P::max_plan_deferral_s, "s", R::closed(0.0, 1e5),
+              "... for at most this long, then the new plan is flown and the RRT resolves what "
+              "remains"),
+        flatten(&P::planner),
+    };
+  }
 };
 
 /// What a UAV is doing, as far as conflict resolution cares.

@@ -32,9 +32,12 @@
 #include <string_view>
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "soarsim/common/enum_names.hpp"
+#include "soarsim/common/paper.hpp"
+#include "soarsim/common/param.hpp"
 #include "soarsim/planner/conflict.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
@@ -60,7 +63,7 @@ struct DeconflictionProblem {
   std::vector<BelievedThermal> thermals;  ///< believed vertical wind, thermal bias
   GlidePerformance glider;
   /// g tan(max bank) / V: Table I airspeed, 30 degrees.
-  double max_turn_rate_radps = 9.80665 * 0.57735026918962573 / 13.89;
+  double max_turn_rate_radps = paper::kMaxTurnRate_radps;
   SeparationMinima separation;
   double goal_radius_m = 30.0;
 };
@@ -89,6 +92,48 @@ struct DeconflictionParams {
   /// Control durations are whole multiples of this (the engine's step), so that an
   /// autopilot replaying them tick by tick flies exactly the plan; 0: any.
   double time_quantum_s = 0.0;
+
+  /// Read by scenarios (section deconfliction) and conflict cases (section
+  /// planner) alike; time_quantum_s is the engine's step, not an input. The
+  /// readers also check goal_bias + thermal_bias <= 1 and max_control_s >= min_control_s.
+  static constexpr auto params() {
+    using P = DeconflictionParams;
+    using R = ParamRange;
+    return std::tuple{
+        param("strategy", &P::strategy, "", R::any(),
+              "`sequential` (one UAV after another in space-time; another order, then joint, "
+              "when one fails) or `joint` (the paper's); `soarsim bench-rrt` measures both: "
+              "sequential has the lower path overhead (2.5 % against 5.2 %) and no heavy tail"),
+        param("max_iterations", &P::max_iterations, "", R::closed(1, 10000000),
+              "RRT iterations per tree, all restarts included"),
+        param("restart_iterations", &P::restart_iterations, "", R::closed(1, 10000000),
+              "first budget before a restart; grows 1.5x"),
+        param("improve_iterations", &P::improve_iterations, "", R::closed(0, 10000000),
+              "iterations spent improving after the first solution"),
+        param("check_step_s", &P::check_step_s, "s", R::open_closed(0.0, 5.0),
+              "validity is checked this often along every edge"),
+        param("margin_m", &P::margin_m, "m", R::closed(0.0, 1000.0),
+              "added to the minima: two UAVs close 3.5 m in half a 0.25 s check step"),
+        param("min_control_s", &P::min_control_s, "s", R::open_closed(0.0, 600.0),
+              "a maneuver's turn rate is held at least this long ..."),
+        param("max_control_s", &P::max_control_s, "s", R::open_closed(0.0, 600.0),
+              "... and at most this long"),
+        param("goal_bias", &P::goal_bias, "", R::closed(0.0, 1.0),
+              "part of the samples drawn at the goal"),
+        param("thermal_bias", &P::thermal_bias, "", R::closed(0.0, 1.0),
+              "part drawn at believed thermals near the start-goal segment (the paper's local "
+              "bias; `goal_bias + thermal_bias <= 1`)"),
+        param("node_rejection", &P::node_rejection, "", R::any(),
+              "the paper's: drop a node whose cost-to-come plus cost-to-go cannot beat the best "
+              "solution"),
+        param("connect_horizon_s", &P::connect_horizon_s, "s", R::open_closed(0.0, 3600.0),
+              "a steered connection to the goal lasts at most this"),
+        param("sample_margin_m", &P::sample_margin_m, "m", R::closed(0.0, 1e5),
+              "samples lie in the start-goal box grown by this"),
+        param("fallback_hold_s", &P::fallback_hold_s, "s", R::open_closed(0.0, 3600.0),
+              "a fallback hold lasts this long"),
+    };
+  }
 };
 
 enum class DeconflictionStatus : std::uint8_t { solved, fallback_hold, failed };

@@ -26,7 +26,11 @@
 
 #include <cstdint>
 #include <span>
+#include <tuple>
 #include <vector>
+
+#include "soarsim/common/paper.hpp"
+#include "soarsim/common/param.hpp"
 
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/planner/point_assigner.hpp"
@@ -38,10 +42,10 @@ namespace soarsim::planner {
 
 /// What the planner knows of its own airframe (the glider model's parameters).
 struct GlidePerformance {
-  double airspeed_mps = 13.89;
-  double sink_rate_mps = 1.11;
-  double climb_rate_mps = 1.9;
-  double min_altitude_m = 80.0;
+  double airspeed_mps = paper::kAirspeed_mps;
+  double sink_rate_mps = paper::kSinkRate_mps;
+  double climb_rate_mps = paper::kClimbRate_mps;
+  double min_altitude_m = paper::kMinAltitude_m;
   bool physical_climb = false;  ///< climb at believed w minus sink instead of climb_rate_mps
   double orbit_radius_m = 40.0;
 
@@ -82,6 +86,50 @@ struct LocalPlannerParams {
   /// pass identifies a thermal the UAV may then climb in (ours: the paper gives
   /// thermal points no priority).
   double scarce_thermal_point_bonus_s = 60.0;
+
+  /// The scenario's planner keys (exit_tolerance_m and drift_sigma_mps are copied
+  /// from the autopilot and the detection sections).
+  static constexpr auto params() {
+    using P = LocalPlannerParams;
+    using R = ParamRange;
+    return std::tuple{
+        param("depth", &P::depth, "", R::closed(1, 8), "BRHS actions per plan (the authors' depth)"),
+        param("safety_coefficient", &P::safety_coefficient, "", R::closed(1.0, 10.0),
+              "on every glide's altitude loss (the authors' value)"),
+        param("climb_ceiling_m", &P::climb_ceiling_m, "m", R::open_closed(0.0, 20000.0),
+              "where a climb ends while a thermal's top is not known"),
+        param("climb_need_factor", &P::climb_need_factor, "", R::closed(0.0, 100.0),
+              "ours: when above 0, a climb ends once the UAV has this times what the rest of the "
+              "mission needs (plus `thermal_reserve_m`), if that is below the ceiling. Off: "
+              "measured, it shortens missions but strands more of them"),
+        param("top_margin_m", &P::top_margin_m, "m", R::closed(0.0, 1000.0),
+              "exit this far below a believed top (a climb that stalled at the top)"),
+        param("climb_in_unidentified", &P::climb_in_unidentified, "", R::any(),
+              "climb in thermals seen once only"),
+        param("hold_offset_m", &P::hold_offset_m, "m", R::closed(0.0, 5000.0),
+              "wait for a safe entry this far outside a thermal's believed radius"),
+        param("min_climb_rate_mps", &P::min_climb_rate_mps, "m/s", R::closed(0.0, 20.0),
+              "slower climbs are not planned"),
+        param("thermal_reserve_m", &P::thermal_reserve_m, "m", R::closed(0.0, 10000.0),
+              "ours: arrive at the nearest believed thermal with this much above the minimum, to "
+              "have time to find its lift (not after the last task: the mission is over then)"),
+        param("max_centre_uncertainty_m", &P::max_centre_uncertainty_m, "m", R::positive(),
+              "ours: a thermal whose centre may have drifted further than this since last "
+              "observed (drift prior x age) is not planned on"),
+        param("scarce_altitude_weight", &P::scarce_altitude_weight, "", R::closed(0.0, 10.0),
+              "ours: when the remaining PoIs need more height than the UAV has (the glide of a "
+              "nearest-first tour through them, shared among the team, times "
+              "`safety_coefficient`), a metre gained is worth this many seconds per second of "
+              "climbing"),
+        param("min_climb_gain_m", &P::min_climb_gain_m, "m", R::closed(0.0, 1e4),
+              "ours: a climb must gain at least this; otherwise a UAV just out of a thermal below "
+              "the ceiling circles back for a few metres, again and again"),
+        param("scarce_thermal_point_bonus_s", &P::scarce_thermal_point_bonus_s, "s",
+              R::closed(0.0, 1e5),
+              "ours: ... and a thermal's points count this many seconds nearer, since their "
+              "second pass identifies a thermal to climb in"),
+    };
+  }
 };
 
 /// Everything one UAV's planner reads (a snapshot of belief).

@@ -8,7 +8,10 @@
 
 #include <array>
 
+#include <tuple>
+
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/common/param.hpp"
 
 namespace soarsim::planner {
 
@@ -18,6 +21,18 @@ struct MissionPlannerParams {
   /// (ours: they do not drift, and a thermal drifting at the 0.5 m/s prior has
   /// moved the TP distance by then, so the second pass would likely miss it).
   double tp_max_age_s = 300.0;
+
+  static constexpr auto params() {
+    using P = MissionPlannerParams;
+    return std::tuple{
+        param("tp_distance_m", &P::tp_distance_m, "m", ParamRange::open_closed(0.0, 1e4),
+              "TP1 and TP2 lie this far from the estimated centre"),
+        param("tp_max_age_s", &P::tp_max_age_s, "s", ParamRange::open_closed(0.0, 1e7),
+              "ours: thermal points not flown this long after the first detection are dropped "
+              "(they do not drift; at the 0.5 m/s drift prior the thermal has moved the TP "
+              "distance by then). The belief stays, unidentified, for a later pass"),
+    };
+  }
 };
 
 /// (TP1, TPc, TP2), TP1 being the one nearer `from` (where the detecting UAV is),

@@ -13,6 +13,7 @@
 
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/ids.hpp"
+#include "soarsim/common/paper.hpp"
 
 namespace soarsim::planner {
 
@@ -21,7 +22,7 @@ struct ClimbSlot {
   ThermalId thermal;
   double entry_s = 0.0;
   double entry_z_m = 0.0;
-  double climb_rate_mps = 1.9;
+  double climb_rate_mps = paper::kClimbRate_mps;
   double top_m = 0.0;  ///< where the climb ends
 
   double exit_s() const { return entry_s + std::max(0.0, top_m - entry_z_m) / climb_rate_mps; }
@@ -38,8 +39,8 @@ struct ClimbRequest {
   ThermalId thermal;
   double arrival_s = 0.0;
   double arrival_z_m = 0.0;
-  double sink_mps = 1.11;
-  double climb_rate_mps = 1.9;
+  double sink_mps = paper::kSinkRate_mps;
+  double climb_rate_mps = paper::kClimbRate_mps;
   double top_m = 0.0;
   double lowest_entry_z_m = 0.0;  ///< waiting must not take it below this
 };
@@ -72,7 +73,7 @@ class ThermalAccess {
 struct ClimbStackRule {
   double horizontal_reach_m = 65.0;  ///< the horizontal minimum plus the stacking margin
   double vertical_gap_m = 40.0;      ///< max(vertical minimum, d_safety) plus the stacking margin
-  double nominal_climb_rate_mps = 1.9;
+  double nominal_climb_rate_mps = paper::kClimbRate_mps;
   /// The UAV above keeps ahead while its recent climb rate is within this of the nominal.
   double keep_ahead_margin_mps = 0.3;
 };

@@ -20,6 +20,8 @@
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/enum_names.hpp"
 #include "soarsim/common/ids.hpp"
+#include "soarsim/common/paper.hpp"
+#include "soarsim/common/param.hpp"
 #include "soarsim/planner/thermal_access.hpp"
 #include "soarsim/thermals/centre_track.hpp"
 #include "soarsim/thermals/detector.hpp"
@@ -57,8 +59,28 @@ struct ThermalManagerParams {
   thermals::CentroidParams centroid;
   thermals::EkfParams ekf;
   double association_distance_m = 150.0;  ///< a pass this near a believed centre is a re-pass
-  double belief_lifetime_s = 1500.0;      ///< Table I lifetime: belief ages like the thermals
-  double drift_sigma_mps = 0.5;           ///< prior on the drift (Table I drift as its scale)
+  double belief_lifetime_s = paper::kThermalLifetime_s;  ///< belief ages like the thermals
+  double drift_sigma_mps = paper::kDriftSpeed_mps;  ///< prior on the drift (Table I drift as its scale)
+
+  static constexpr auto params() {
+    using P = ThermalManagerParams;
+    using R = ParamRange;
+    return std::tuple{
+        param("estimator", &P::estimator, "", R::any(),
+              "`centroid` (the paper's, after Allen) or `ekf` (ArduPilot's 4-state EKF)"),
+        param("association_distance_m", &P::association_distance_m, "m", R::open_closed(0.0, 1e5),
+              "a pass this near a believed centre is a pass through it again"),
+        param("belief_lifetime_s", &P::belief_lifetime_s, "s", R::open_closed(0.0, 1e7),
+              "believed thermals are forgotten this long after their first detection (default: "
+              "`thermals.lifetime_s`)"),
+        param("drift_sigma_mps", &P::drift_sigma_mps, "m/s", R::open_closed(0.0, 100.0),
+              "prior scale of the drift before passes show it (Table I drift)"),
+        flatten(&P::centroid),
+        group("ekf", &P::ekf,
+              "ArduPilot's soaring EKF: its defaults (SOAR_Q1, SOAR_Q2, SOAR_R), each a standard "
+              "deviation per update (the covariances are their squares, as in ArduPilot)"),
+    };
+  }
 };
 
 /// A detection handed to the Thermal Manager.

@@ -10,11 +10,17 @@
 /// V is the horizontal speed (models.md §2), so the still-air glide loses
 /// sin(gamma) metres of height per metre flown.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string_view>
+#include <tuple>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/common/enum_names.hpp"
+#include "soarsim/common/paper.hpp"
+#include "soarsim/common/param.hpp"
 
 namespace soarsim::sim {
 
@@ -23,15 +29,36 @@ enum class ClimbModel : std::uint8_t {
   fixed_rate,  ///< the paper's simulation: climb_rate_mps while inside a living thermal's lift
   physical,    ///< w - sink everywhere, thermal or not
 };
+inline constexpr std::array<std::string_view, 2> kClimbModelNames = {"fixed_rate", "physical"};
+constexpr std::span<const std::string_view> enum_names(ClimbModel) { return kClimbModelNames; }
 
 /// Airframe and performance, with the paper's Table I defaults.
 struct GliderParams {
-  double airspeed_mps = 13.89;
-  double descent_angle_rad = 0.08;
-  double climb_rate_mps = 1.9;
-  double min_altitude_m = 80.0;
-  double max_bank_rad = deg_to_rad(30.0);
+  double airspeed_mps = paper::kAirspeed_mps;
+  double descent_angle_rad = paper::kDescentAngle_rad;
+  double climb_rate_mps = paper::kClimbRate_mps;
+  double min_altitude_m = paper::kMinAltitude_m;
+  double max_bank_rad = paper::kMaxBank_rad;
   ClimbModel climb_model = ClimbModel::fixed_rate;
+
+  static constexpr auto params() {
+    using P = GliderParams;
+    return std::tuple{
+        param("airspeed_mps", &P::airspeed_mps, "m/s", ParamRange::open_closed(0.0, 100.0),
+              "Table I: horizontal airspeed, constant"),
+        param("descent_angle_rad", &P::descent_angle_rad, "rad", ParamRange::open_closed(0.0, 0.5),
+              "Table I; own sink `airspeed * sin(angle)` = 1.11 m/s"),
+        param("climb_rate_mps", &P::climb_rate_mps, "m/s", ParamRange::open_closed(0.0, 20.0),
+              "Table I: climb in a thermal with `climb_model: fixed_rate`"),
+        param("min_altitude_m", &P::min_altitude_m, "m", ParamRange::closed(0.0, 20000.0),
+              "Table I: below it a UAV has failed"),
+        param("max_bank_rad", &P::max_bank_rad, "rad", ParamRange::open_closed(0.0, deg_to_rad(80.0)),
+              "bank limit (30 degrees): turn radius 34 m at 13.89 m/s"),
+        param("climb_model", &P::climb_model, "", ParamRange::any(),
+              "`fixed_rate`: circling inside a living thermal's lift climbs at `climb_rate_mps` "
+              "(the paper's simulation); `physical`: always `w - sink`"),
+    };
+  }
 
   /// Own sink rate in still air, V sin(gamma) (1.11 m/s with Table I).
   double sink_rate_mps() const { return airspeed_mps * std::sin(descent_angle_rad); }

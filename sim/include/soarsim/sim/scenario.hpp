@@ -8,13 +8,19 @@
 /// (apply command-line overrides and draw the random placements from the seed).
 /// Both throw ScenarioError naming file, line, column and key.
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "soarsim/common/enum_names.hpp"
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/common/paper.hpp"
+#include "soarsim/common/param.hpp"
 #include "soarsim/planner/conflict_resolver.hpp"
 #include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
@@ -34,6 +40,16 @@ struct SimulationParams {
   double dt_s = 0.1;
   double duration_limit_s = 7200.0;
   std::uint64_t seed = 1;
+
+  static constexpr auto params() {
+    using P = SimulationParams;
+    return std::tuple{
+        param("dt_s", &P::dt_s, "s", ParamRange::open_closed(0.0, 1.0), "fixed engine step"),
+        param("duration_limit_s", &P::duration_limit_s, "s", ParamRange::open_closed(0.0, 1e7),
+              "the run stops here if the mission is not over"),
+        param("seed", &P::seed, "", ParamRange::non_negative(), "seeds every random stream of the run"),
+    };
+  }
 };
 
 /// A WGS-84 point that the local frame's origin (0, 0) sits at (for KML export).
@@ -47,8 +63,21 @@ struct GeodeticOrigin {
 struct EnvironmentParams {
   double width_m = 2000.0;
   double height_m = 2000.0;
-  double cell_size_m = 10.0;
-  std::optional<GeodeticOrigin> origin;
+  double cell_size_m = paper::kCellSize_m;
+  std::optional<GeodeticOrigin> origin;  ///< read by hand: a nested mapping with required keys
+
+  static constexpr auto params() {
+    using P = EnvironmentParams;
+    return std::tuple{
+        param("width_m", &P::width_m, "m", ParamRange::open_closed(0.0, 1e6),
+              "the mission area's extent along x (the paper does not give it; 2 km x 2 km fits "
+              "its mission times, models.md §5)"),
+        param("height_m", &P::height_m, "m", ParamRange::open_closed(0.0, 1e6),
+              "... and along y"),
+        param("cell_size_m", &P::cell_size_m, "m", ParamRange::open_closed(0.0, 1e6),
+              "Table I: wind-map cell (at most `width_m` and `height_m`)"),
+    };
+  }
 };
 
 /// UAVs: an explicit list, or a count placed at random (uniform in the area,
@@ -59,6 +88,22 @@ struct UavSpec {
   double z_m = 500.0;
   double min_spacing_m = 200.0;
   double margin_m = 100.0;
+
+  static constexpr auto params() {
+    using P = UavSpec;
+    using R = ParamRange;
+    return std::tuple{
+        param("z_m", &P::z_m, "m", R::open_closed(0.0, 20000.0),
+              "starting altitude (above `min_altitude_m`)"),
+        param("min_spacing_m", &P::min_spacing_m, "m", R::closed(0.0, 1e6),
+              "for `count`: UAVs start at least this far apart"),
+        param("margin_m", &P::margin_m, "m", R::closed(0.0, 1e6),
+              "for `count`: UAVs start at least this far from the edges"),
+        param("count", &P::count, "", R::closed(1, 1000),
+              "number of UAVs, placed uniformly in the area, headings uniform; drawn from the "
+              "stream `uavs.placement`"),
+    };
+  }
 };
 
 /// PoIs: an explicit list, or a count drawn uniformly in the area (away from its edges).
@@ -68,14 +113,29 @@ struct PoiSpec {
   int count = 10;
   double margin_m = 100.0;
   double visit_radius_m = 30.0;
+
+  static constexpr auto params() {
+    using P = PoiSpec;
+    using R = ParamRange;
+    return std::tuple{
+        param("seed", &P::seed, "", R::non_negative(),
+              "draw the PoIs from their own seed instead of `simulation.seed`, so a sweep that "
+              "varies the run seed keeps one PoI layout"),
+        param("margin_m", &P::margin_m, "m", R::closed(0.0, 1e6),
+              "for `count`: PoIs lie at least this far from the edges"),
+        param("visit_radius_m", &P::visit_radius_m, "m", R::open_closed(0.0, 10000.0),
+              "a PoI is visited by the first UAV (lowest id first) this close, horizontally"),
+        param("count", &P::count, "", R::closed(1, 100000), "number of PoIs drawn (stream `pois`)"),
+    };
+  }
 };
 
 /// Separation (paper §III, §V; Table I).
 struct SeparationParams {
-  double horizontal_m = 50.0;
-  double vertical_m = 25.0;
-  double d_safety_m = 25.0;
-  double t_visit_s = 5.0;
+  double horizontal_m = paper::kHorizontalSeparation_m;
+  double vertical_m = paper::kVerticalSeparation_m;
+  double d_safety_m = paper::kDSafety_m;
+  double t_visit_s = paper::kTVisit_s;
   /// Ours: a climber is held level (VerticalMode::held_climb) while a UAV above
   /// it within horizontal_m + this is less than max(vertical_m, d_safety_m) +
   /// this higher and not climbing as fast as it would: the Thermal Manager's
@@ -85,12 +145,37 @@ struct SeparationParams {
   /// ... and the UAV above keeps ahead (holds nobody) while its recent climb
   /// rate is within this of the nominal climb rate.
   double climb_stack_rate_margin_mps = 0.3;
+
+  static constexpr auto params() {
+    using P = SeparationParams;
+    using R = ParamRange;
+    return std::tuple{
+        param("horizontal_m", &P::horizontal_m, "m", R::closed(0.0, 1e5), "Table I"),
+        param("vertical_m", &P::vertical_m, "m", R::closed(0.0, 1e5), "Table I"),
+        param("d_safety_m", &P::d_safety_m, "m", R::closed(0.0, 1e5),
+              "Table I: vertical gap between climbers in a thermal"),
+        param("t_visit_s", &P::t_visit_s, "s", R::closed(0.0, 1e5),
+              "Table I: Point Assigner hysteresis"),
+        param("climb_stack_margin_m", &P::climb_stack_margin_m, "m", R::closed(0.0, 1e4),
+              "ours: a climber is held level (circling, no higher) while a UAV above it within "
+              "`horizontal_m` + this horizontally is less than max(`vertical_m`, `d_safety_m`) + "
+              "this higher and not climbing nearly as fast. The Thermal Manager's slots assume "
+              "every climber reaches its exit altitude; one that stops short (a lower top than "
+              "believed, weaker lift) would otherwise be caught from below"),
+        param("climb_stack_rate_margin_mps", &P::climb_stack_rate_margin_mps, "m/s",
+              R::closed(0.0, 20.0),
+              "... and the UAV above holds nobody while its recent climb rate is within this of "
+              "the nominal climb rate"),
+    };
+  }
 };
 
 enum class PlannerKind : std::uint8_t {
   brhs,           ///< the paper's: BRHS local planners, Point Assigner, Thermal Manager
   nearest_first,  ///< fly to the nearest unvisited PoI (the baseline)
 };
+inline constexpr std::array<std::string_view, 2> kPlannerKindNames = {"brhs", "nearest_first"};
+constexpr std::span<const std::string_view> enum_names(PlannerKind) { return kPlannerKindNames; }
 
 struct PlannerConfig {
   PlannerKind kind = PlannerKind::brhs;
@@ -98,6 +183,24 @@ struct PlannerConfig {
   double period_s = 1.0;
   double offset_s = 0.0;
   bool stagger = false;  ///< spread the UAVs' planning over the period
+
+  /// period_s and offset_s are whole numbers of simulation.dt_s steps: the reader checks.
+  static constexpr auto params() {
+    using P = PlannerConfig;
+    using R = ParamRange;
+    return std::tuple{
+        param("kind", &P::kind, "", R::any(),
+              "`brhs`: BRHS Local Path Planners, Point Assigner and Thermal Manager (the paper's); "
+              "`nearest_first`: each UAV flies to the nearest PoI no lower id has taken (the "
+              "baseline)"),
+        flatten(&P::local),
+        param("period_s", &P::period_s, "s", R::open_closed(0.0, 3600.0),
+              "the paper's replanning period"),
+        param("offset_s", &P::offset_s, "s", R::closed(0.0, 3600.0), "first planning time"),
+        param("stagger", &P::stagger, "", R::any(),
+              "spread the UAVs' planning over the period (UAV i at `offset + i * period / n`)"),
+    };
+  }
 };
 
 /// The thermal field: its parameters, the generator's inputs and explicit thermals.
@@ -109,6 +212,17 @@ struct ThermalsSpec {
   thermals::truth::FieldParams field;
   thermals::truth::GeneratorParams generator;
   std::vector<thermals::truth::Thermal> list;  ///< explicit thermals (ids 0, 1, ...)
+
+  static constexpr auto params() {
+    using P = ThermalsSpec;
+    return std::tuple{
+        param("seed", &P::seed, "", ParamRange::non_negative(),
+              "generate the field (thermals, noise, births) from its own seed instead of "
+              "`simulation.seed`: the same wind map for every run of a sweep (paper §VI-B)"),
+        flatten(&P::generator),
+        flatten(&P::field),
+    };
+  }
 };
 
 /// Thermal detection (paper §IV-B, C): the detectors, the Thermal Manager's
@@ -119,6 +233,18 @@ struct DetectionConfig {
   thermals::DetectorParams detector;
   planner::ThermalManagerParams manager;
   planner::MissionPlannerParams mission;
+
+  static constexpr auto params() {
+    using P = DetectionConfig;
+    return std::tuple{
+        flatten(&P::detector),
+        flatten(&P::manager),
+        flatten(&P::mission),
+        param("centring_sigma_m", &P::centring_sigma_m, "m", ParamRange::open_closed(0.0, 1e4),
+              "a circle centred on a thermal's lift is a measurement of its centre with this "
+              "error"),
+    };
+  }
 };
 
 /// Conflict detection and resolution (paper §V).
@@ -126,12 +252,24 @@ using DeconflictionConfig = planner::ConflictResolutionParams;
 
 struct OutputParams {
   double log_period_s = 1.0;
+
+  static constexpr auto params() {
+    return std::tuple{param("log_period_s", &OutputParams::log_period_s, "s",
+                            ParamRange::open_closed(0.0, 3600.0),
+                            "UAV tracks are sampled at this period (and at a failure and at the "
+                            "end); a whole number of `simulation.dt_s` steps")};
+  }
 };
 
 /// A sweep's plan (soarsim sweep): the UAV counts and runs per count it makes.
 struct SweepSpec {
   std::vector<int> uav_counts;  ///< empty: the scenario's own count
   int runs = 1;
+
+  static constexpr auto params() {
+    return std::tuple{param("runs", &SweepSpec::runs, "", ParamRange::closed(1, 100000),
+                            "runs per UAV count")};
+  }
 };
 
 /// Values the command line may override.

@@ -19,9 +19,11 @@
 
 #include <deque>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/common/param.hpp"
 
 namespace soarsim::thermals {
 
@@ -38,6 +40,16 @@ struct DetectorParams {
   double h_threshold_m = 2.0;
   /// Samples kept before the climb starts and after it ends, for the estimators.
   double context_s = 15.0;
+
+  static constexpr auto params() {
+    using P = DetectorParams;
+    return std::tuple{
+        param("h_threshold_m", &P::h_threshold_m, "m", ParamRange::open_closed(0.0, 1000.0),
+              "Algorithm 1's H_threshold (see below)"),
+        param("context_s", &P::context_s, "s", ParamRange::closed(0.0, 600.0),
+              "samples kept before a climb, for the estimators"),
+    };
+  }
 };
 
 /// One sample of a pass, with the climb rate over the step that ended at it.

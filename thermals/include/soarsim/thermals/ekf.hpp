@@ -12,7 +12,10 @@
 
 #include <Eigen/Core>
 
+#include <tuple>
+
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/common/param.hpp"
 #include "soarsim/thermals/detector.hpp"
 #include "soarsim/thermals/pass_estimate.hpp"
 
@@ -28,6 +31,23 @@ struct EkfParams {
   double initial_strength_sigma_mps = 1.0;
   double initial_radius_sigma_m = 20.0;
   double initial_position_sigma_m = 30.0;
+
+  static constexpr auto params() {
+    using P = EkfParams;
+    using R = ParamRange;
+    return std::tuple{
+        param("strength_process_sigma_mps", &P::strength_process_sigma_mps, "m/s", R::non_negative(),
+              "strength's random walk per update (SOAR_Q1)"),
+        param("radius_process_sigma_m", &P::radius_process_sigma_m, "m", R::non_negative(),
+              "radius's random walk per update (SOAR_Q2)"),
+        param("position_process_sigma_m", &P::position_process_sigma_m, "m", R::non_negative(),
+              "the centre's, per axis, per update (SOAR_Q2)"),
+        param("measurement_sigma_mps", &P::measurement_sigma_mps, "m/s", R::positive(),
+              "of a netto climb-rate sample (SOAR_R)"),
+        param("min_radius_m", &P::min_radius_m, "m", R::positive(),
+              "ArduPilot's floor on the Gaussian radius"),
+    };
+  }
 };
 
 /// The EKF's state: Gaussian strength and radius, centre.

@@ -13,9 +13,14 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <array>
+#include <span>
 #include <string_view>
+#include <tuple>
 
+#include "soarsim/common/enum_names.hpp"
 #include "soarsim/common/geometry.hpp"
+#include "soarsim/common/param.hpp"
 #include "soarsim/thermals/detector.hpp"
 
 namespace soarsim::thermals {
@@ -24,6 +29,8 @@ enum class EstimatorKind : std::uint8_t {
   centroid,  ///< the paper's (Allen's) estimates from the climb
   ekf,       ///< ArduPilot's soaring EKF over the pass
 };
+inline constexpr std::array<std::string_view, 2> kEstimatorKindNames = {"centroid", "ekf"};
+constexpr std::span<const std::string_view> enum_names(EstimatorKind) { return kEstimatorKindNames; }
 
 std::string_view to_string(EstimatorKind kind);
 
@@ -47,6 +54,19 @@ struct CentroidParams {
   double cross_track_sigma_m = 25.0;
   double min_radius_m = 20.0;
   double max_radius_m = 500.0;
+
+  static constexpr auto params() {
+    using P = CentroidParams;
+    return std::tuple{
+        param("along_track_sigma_m", &P::along_track_sigma_m, "m", ParamRange::open_closed(0.0, 1e4),
+              "error of a pass's centroid along the pass"),
+        param("cross_track_sigma_m", &P::cross_track_sigma_m, "m", ParamRange::open_closed(0.0, 1e4),
+              "what a pass line says of the cross-track centre; 1 gives the paper's (C2 - C1) / dt "
+              "drift. 25 m and 0.5 m/s are the best of a 3 x 3 grid in `soarsim bench-detect` "
+              "(two-pass drift error median 0.50, p90 0.69 m/s, against 0.73 / 1.30 for the "
+              "paper's)"),
+    };
+  }
 };
 
 /// The paper's estimates from a detected pass. @pre pass has a climb of 2+ samples

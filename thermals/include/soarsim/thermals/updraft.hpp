@@ -9,9 +9,13 @@
 /// constants' row chosen as the breakpoint nearest to r1/r2. Public ports
 /// disagree on this (some print a fifth column as k4, some write |k1 r/r2 + k3|).
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string_view>
+
+#include "soarsim/common/enum_names.hpp"
 
 namespace soarsim::thermals {
 
@@ -106,6 +110,9 @@ enum class DecayProfile : std::uint8_t {
   constant,   ///< w0 until it dies
   half_sine,  ///< w0 sin(pi age / lifetime): grows, matures, fades
 };
+inline constexpr std::array<std::string_view, 3> kDecayProfileNames = {"linear", "constant",
+                                                                       "half_sine"};
+constexpr std::span<const std::string_view> enum_names(DecayProfile) { return kDecayProfileNames; }
 
 std::string_view to_string(DecayProfile profile);
 

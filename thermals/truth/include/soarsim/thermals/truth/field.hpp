@@ -15,12 +15,18 @@
 /// the same field whatever the UAVs do, and samples are independent of the order
 /// in which they are asked.
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
+#include "soarsim/common/enum_names.hpp"
 #include "soarsim/common/ids.hpp"
+#include "soarsim/common/paper.hpp"
+#include "soarsim/common/param.hpp"
 #include "soarsim/common/random.hpp"
 #include "soarsim/thermals/truth/thermal.hpp"
 #include "soarsim/thermals/updraft.hpp"
@@ -32,6 +38,8 @@ enum class UpdraftModel : std::uint8_t {
   paper,  ///< peak x Allen's radial shape with r2 = radius; 0 at and above max altitude
   allen,  ///< Allen's full height-dependent model: zi = max altitude, w* = peak
 };
+inline constexpr std::array<std::string_view, 2> kUpdraftModelNames = {"paper", "allen"};
+constexpr std::span<const std::string_view> enum_names(UpdraftModel) { return kUpdraftModelNames; }
 
 /// The sink of the air between thermals.
 enum class EnvironmentalSink : std::uint8_t {
@@ -39,6 +47,11 @@ enum class EnvironmentalSink : std::uint8_t {
   mass_balance,  ///< Allen's: what the thermals lift sinks over the rest of the area
   constant,      ///< a fixed sink_mps
 };
+inline constexpr std::array<std::string_view, 3> kEnvironmentalSinkNames = {"none", "mass_balance",
+                                                                            "constant"};
+constexpr std::span<const std::string_view> enum_names(EnvironmentalSink) {
+  return kEnvironmentalSinkNames;
+}
 
 std::string_view to_string(UpdraftModel model);
 std::string_view to_string(EnvironmentalSink sink);
@@ -52,19 +65,41 @@ struct Range {
 /// How a random thermal is drawn (at the start or when born).
 struct ThermalDraw {
   Range radius_m{80.0, 80.0};
-  Range peak_mps{3.0, 3.0};
+  Range peak_mps{paper::kThermalPeak_mps, paper::kThermalPeak_mps};
   Range max_altitude_m{1000.0, 1500.0};
-  double lifetime_s = 1500.0;
-  double drift_speed_mps = 0.5;
+  double lifetime_s = paper::kThermalLifetime_s;
+  double drift_speed_mps = paper::kDriftSpeed_mps;
   std::optional<double> drift_heading_rad;  ///< none: a uniform direction per thermal
+
+  static constexpr auto params() {
+    using P = ThermalDraw;
+    using R = ParamRange;
+    return std::tuple{
+        param("lifetime_s", &P::lifetime_s, "s", R::open_closed(0.0, 1e7),
+              "Table I: 25 min; a thermal dies at the end of it"),
+        param("radius_m", &P::radius_m, "m", R::open_closed(0.0, 1e4),
+              "drawn uniformly (the authors used 80 m)"),
+        param("peak_mps", &P::peak_mps, "m/s", R::closed(0.0, 50.0), "Table I"),
+        param("max_altitude_m", &P::max_altitude_m, "m", R::open_closed(0.0, 2e4), "not in the paper"),
+        param("drift_speed_mps", &P::drift_speed_mps, "m/s", R::closed(0.0, 50.0), "Table I"),
+        param("drift_heading_rad", &P::drift_heading_rad, "rad", R::any(),
+              "a direction for every thermal; absent, each draws its own"),
+    };
+  }
 };
 
 /// The area thermals live in: [0, width] x [0, height], cells of cell_size.
 struct FieldArea {
   double width_m = 2000.0;
   double height_m = 2000.0;
-  double cell_size_m = 10.0;
+  double cell_size_m = paper::kCellSize_m;
   double margin_m = 100.0;  ///< random thermals are placed this far from the edges
+
+  /// Only the margin: the area is the scenario's environment.
+  static constexpr auto params() {
+    return std::tuple{param("margin_m", &FieldArea::margin_m, "m", ParamRange::closed(0.0, 1e6),
+                            "random thermals are placed this far from the edges")};
+  }
 };
 
 struct FieldParams {
@@ -73,12 +108,42 @@ struct FieldParams {
   DecayProfile decay = DecayProfile::linear;
   EnvironmentalSink sink = EnvironmentalSink::none;
   double sink_mps = 0.0;          ///< for EnvironmentalSink::constant (<= 0)
-  double noise_std_mps = 0.3;     ///< Table I
+  double noise_std_mps = paper::kNoiseStd_mps;
   double noise_period_s = 10.0;   ///< 0: the noise never changes
   double birth_probability = 0.0035;  ///< per birth period
   double birth_period_s = 1.0;
   double min_separation_m = 300.0;    ///< between a new thermal's centre and every living one
   ThermalDraw draw;
+
+  static constexpr auto params() {
+    using P = FieldParams;
+    using R = ParamRange;
+    return std::tuple{
+        param("model", &P::model, "", R::any(),
+              "`paper`: peak x Allen's radial shape with r2 = `radius_m`, 0 at and above "
+              "`max_altitude_m`; `allen`: Allen's full height-dependent model with zi = "
+              "`max_altitude_m` and w* = `peak_mps` (radius from the model)"),
+        param("decay", &P::decay, "", R::any(),
+              "strength over the lifetime: `linear` (the authors'), `constant`, `half_sine`"),
+        flatten(&P::draw),
+        param("noise_std_mps", &P::noise_std_mps, "m/s", R::closed(0.0, 50.0),
+              "Table I: zero-mean Gaussian noise per wind-map cell (`environment.cell_size_m`)"),
+        param("noise_period_s", &P::noise_period_s, "s", R::closed(0.0, 1e7),
+              "the noise is redrawn every period (0: never)"),
+        param("birth_probability", &P::birth_probability, "", R::closed(0.0, 1.0),
+              "probability of a birth in each `birth_period_s` (about 5 in 24 min)"),
+        param("birth_period_s", &P::birth_period_s, "s", R::open_closed(0.0, 1e5),
+              "see `birth_probability`"),
+        param("min_separation_m", &P::min_separation_m, "m", R::closed(0.0, 1e6),
+              "a new thermal's centre keeps this far from every living one"),
+        flatten(&P::area),
+        param("environmental_sink", &P::sink, "", R::any(),
+              "`none`, `mass_balance` (Allen's: what the thermals lift sinks over the rest of the "
+              "area) or `constant`"),
+        param("environmental_sink_mps", &P::sink_mps, "m/s", R::closed(-20.0, 0.0),
+              "for `constant`"),
+    };
+  }
 };
 
 /// The air at one point: everything, and the thermal's own updraft.

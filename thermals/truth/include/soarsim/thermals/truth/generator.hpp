@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "soarsim/common/ids.hpp"
@@ -24,6 +25,16 @@ class GenerationError : public std::runtime_error {
 struct GeneratorParams {
   int count = 12;                  ///< thermals at the start (the paper's 12)
   Range initial_age_s{0.0, 0.0};   ///< their ages at t = 0
+
+  static constexpr auto params() {
+    using P = GeneratorParams;
+    return std::tuple{
+        param("count", &P::count, "", ParamRange::closed(0, 10000),
+              "thermals generated at the start (paper §VI-A)"),
+        param("initial_age_s", &P::initial_age_s, "s", ParamRange::closed(0.0, 1e7),
+              "age at t = 0 of the generated thermals (below `lifetime_s`)"),
+    };
+  }
 };
 
 /// The most discs of diameter separation_m that fit, centres in a width x height

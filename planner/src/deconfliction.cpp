@@ -18,6 +18,7 @@
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/arc.hpp"
 #include "soarsim/common/random.hpp"
+#include "soarsim/common/tuning.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
 namespace soarsim::planner {
@@ -29,7 +30,7 @@ double believed_vertical_wind(const std::vector<BelievedThermal>& thermals, cons
   for (const BelievedThermal& t : thermals) {
     if (!t.alive_at(t_s)) continue;
     const double r = (t.centre_at(t_s) - p).norm();
-    if (r < 1.5 * t.radius_m) return thermals::paper_updraft(t.strength_mps, t.radius_m, r);
+    if (r < tuning::kBelievedLiftReach * t.radius_m) return thermals::paper_updraft(t.strength_mps, t.radius_m, r);
   }
   return 0.0;
 }
@@ -243,7 +244,7 @@ class FlyableRrt : public ob::Planner {
       if (best_cost_ == kInf && ++since_restart > budget) {
         reset_tree(start);  // restart: drop the tree, keep the best (none yet)
         since_restart = 0;
-        budget = static_cast<int>(budget * 1.5);
+        budget = static_cast<int>(budget * tuning::kRestartBudgetGrowth);
       }
       grow_once();
     }
@@ -334,11 +335,11 @@ class FlyableRrt : public ob::Planner {
         const Vec2 c = t.centre_at(u.start.t_s);
         const Vec2 ab = b - a;
         const double f = std::clamp((c - a).dot(ab) / std::max(ab.squaredNorm(), 1.0), 0.0, 1.0);
-        if ((a + f * ab - c).norm() < 300.0) near.push_back(&t);
+        if ((a + f * ab - c).norm() < tuning::kThermalBiasCorridor_m) near.push_back(&t);
       }
       if (!near.empty()) {
         const BelievedThermal& t = *near[rng_.uniform_index(near.size())];
-        const double angle = rng_.uniform(-kPi, kPi), radius = rng_.uniform(0.0, 2.0 * t.radius_m);
+        const double angle = rng_.uniform(-kPi, kPi), radius = rng_.uniform(0.0, tuning::kThermalBiasSpread * t.radius_m);
         return t.centre_at(u.start.t_s) + radius * Vec2(std::cos(angle), std::sin(angle));
       }
     }
@@ -397,7 +398,7 @@ class FlyableRrt : public ob::Planner {
     }
     // Try to steer on to the goal from promising nodes.
     const double h = cost_to_go(*added);
-    if (h < best_heuristic_ || rng_.bernoulli(0.05)) {
+    if (h < best_heuristic_ || rng_.bernoulli(tuning::kConnectProbability)) {
       best_heuristic_ = std::min(best_heuristic_, h);
       try_connect(added);
     }
@@ -410,7 +411,7 @@ class FlyableRrt : public ob::Planner {
     std::vector<bool> done = m->done;
     std::vector<JointStep> steps;
     double length = 0.0;
-    const double dt = 0.5;
+    const double dt = tuning::kSteeringStep_s;
     for (double t = 0.0; t < params_.connect_horizon_s; t += dt) {
       if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) {
         offer_solution(m, steps, length);
@@ -559,17 +560,17 @@ PredictedPath as_obstacle(UavId id, const Trajectory& t) { return PredictedPath{
 TimedState steer_for(const TimedState& s, const Vec2& goal, double dt, const DeconflictionProblem& p) {
   const Vec2 to = goal - horizontal(s.position_m);
   const double error = wrap_pi(std::atan2(to.y(), to.x()) - s.heading_rad);
-  return advance(s, std::clamp(error / 0.5, -p.max_turn_rate_radps, p.max_turn_rate_radps), dt, p);
+  return advance(s, std::clamp(error / tuning::kSteeringTimeConstant_s, -p.max_turn_rate_radps, p.max_turn_rate_radps), dt, p);
 }
 
 double direct_length(const DeconflictionProblem& p, std::size_t a) {
   // The steered direct path, ignoring everyone else.
   TimedState s = p.uavs[a].start;
   double length = 0.0;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < tuning::kDirectPathMaxSteps; ++i) {
     if ((p.uavs[a].goal_m - horizontal(s.position_m)).norm() <= p.goal_radius_m) break;
-    s = steer_for(s, p.uavs[a].goal_m, 0.5, p);
-    length += p.glider.airspeed_mps * 0.5;
+    s = steer_for(s, p.uavs[a].goal_m, tuning::kSteeringStep_s, p);
+    length += p.glider.airspeed_mps * tuning::kSteeringStep_s;
   }
   return length;
 }
@@ -826,8 +827,9 @@ Flyability check_flyable(const Trajectory& tr, const DeconflictionProblem& p, do
       f.worst_track_error_rad = std::max(f.worst_track_error_rad, track_error);
     }
   }
-  f.flyable = f.worst_speed_error <= 0.02 && f.worst_turn_rate_radps <= 1.05 * p.max_turn_rate_radps &&
-              f.worst_sink_error_mps <= 0.25 &&
+  f.flyable = f.worst_speed_error <= tuning::kFlyableSpeedTolerance &&
+              f.worst_turn_rate_radps <= tuning::kFlyableTurnRateFactor * p.max_turn_rate_radps &&
+              f.worst_sink_error_mps <= tuning::kFlyableSinkTolerance_mps &&
               f.worst_track_error_rad <= p.max_turn_rate_radps * resample_s;
   return f;
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "soarsim/common/tuning.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
 namespace soarsim::planner {
@@ -311,7 +312,8 @@ double team_share_of_tour_glide_m(const std::vector<Task>& tasks, const Vec2& he
   }
   const Vec2 span = hi - lo;
   const double tour_m =
-      (1.25 * 0.7124 * std::sqrt(n * span.x() * span.y()) + lines_m) / std::max(1, team_size);
+      (tuning::kNearestFirstTourFactor * tuning::kBhhTourConstant * std::sqrt(n * span.x() * span.y()) +
+       lines_m) / std::max(1, team_size);
   return params.safety_coefficient * glider.glide_slope() * tour_m;
 }
 

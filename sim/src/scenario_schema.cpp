@@ -128,9 +128,8 @@ std::vector<KeyDoc> keys(const std::string& section, std::vector<KeyDoc> before,
 
 // ---- The sections ----
 
-std::vector<SectionDoc> build_schema() {
-  const Scenario s;
-  std::vector<SectionDoc> out;
+/// The run, the area, the UAVs and their tasks.
+void add_mission_sections(const Scenario& s, std::vector<SectionDoc>& out) {
   out.push_back({"simulation", "",
                  keys("simulation", {}, {}, s.simulation),
                  "Periods elsewhere (`planner.period_s`, `planner.offset_s`, `output.log_period_s`)\n"
@@ -161,6 +160,10 @@ std::vector<SectionDoc> build_schema() {
                       s.pois),
                  ""});
   out.push_back({"separation", "", keys("separation", {}, {}, s.separation), ""});
+}
+
+/// Planning, the air, detection, deconfliction and what is written.
+void add_model_sections(const Scenario& s, std::vector<SectionDoc>& out) {
   out.push_back({"planner",
                  "The cooperative planning blocks (paper §III; `planner/local_path_planner.hpp`,\n"
                  "`point_assigner.hpp`, `thermal_access.hpp`, `cooperative_planner.hpp`).\n",
@@ -216,6 +219,13 @@ std::vector<SectionDoc> build_schema() {
        "(common random numbers: with `pois.seed` and `thermals.seed` fixed, run r puts\n"
        "the UAVs at the same draw whatever their number), and its file is\n"
        "`uavs<N>_run<rrrr>.h5` in the output folder.\n"});
+}
+
+std::vector<SectionDoc> build_schema() {
+  const Scenario defaults;
+  std::vector<SectionDoc> out;
+  add_mission_sections(defaults, out);
+  add_model_sections(defaults, out);
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/ids.hpp"
+#include "soarsim/common/paper.hpp"
 
 namespace soarsim::thermals::truth {
 
@@ -13,11 +14,11 @@ struct Thermal {
   ThermalId id;                     ///< never reused within a run
   Vec2 centre_at_birth_m = Vec2::Zero();
   Vec2 drift_mps = Vec2::Zero();    ///< the centre moves at this constant velocity
-  double peak_mps = 3.0;            ///< centre velocity at birth (w* in Allen mode)
+  double peak_mps = paper::kThermalPeak_mps;  ///< centre velocity at birth (w* in Allen mode)
   double radius_m = 80.0;           ///< Allen's outer radius r2 (paper mode)
   double max_altitude_m = 1200.0;   ///< no lift at and above it (zi in Allen mode)
   double birth_s = 0.0;
-  double lifetime_s = 1500.0;
+  double lifetime_s = paper::kThermalLifetime_s;
 
   Vec2 centre_at(double t_s) const { return centre_at_birth_m + drift_mps * (t_s - birth_s); }
   double age_s(double t_s) const { return t_s - birth_s; }

@@ -84,3 +84,8 @@ add_subdirectory(architecture)
 add_test(NAME Install.FindPackageFromAnotherProject
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Install.FindPackageFromAnotherProject PROPERTIES TIMEOUT 600)
+
+# No function in the project over 60 lines (issue 10); the script names any that is.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Style.NoFunctionOver60Lines
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 60)

@@ -315,7 +315,7 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
 }
 
 void Autopilot::circle_held(const Tick& tick, const Vec2& believed, AutopilotOutput& out) {
-  // Held level below another UAV (Engine::stack_climbers): circle on where we
+  // Held level below another UAV (planner::held_climbs): circle on where we
   // were, and learn nothing about the lift from a climb we are not making.
   restart_stall_window(tick);
   centring_.hold(tick.step_s);

@@ -109,7 +109,7 @@ class Autopilot {
   /// A maneuver is being flown at t_s.
   bool maneuvering(double t_s) const;
 
-  /// The engine holds this climb level (a UAV close above: Engine::stack_climbers)
+  /// The engine holds this climb level (a UAV close above: planner::held_climbs)
   /// or releases it. While held the autopilot circles on and learns nothing from
   /// its altitude: the stall window and any search for lift wait.
   void hold_climb(bool held) { held_ = held && climb_state().has_value(); }

@@ -38,8 +38,8 @@ planner::SharedBeliefParams shared_belief_params(const Scenario& s) {
 
 planner::ClimbStackRule stack_rule(const Scenario& s) {
   const SeparationParams& sep = s.separation;
-  return planner::ClimbStackRule{sep.horizontal_m + sep.climb_stack_margin_m,
-                                 std::max(sep.vertical_m, sep.d_safety_m) + sep.climb_stack_margin_m,
+  return planner::ClimbStackRule{sep.minima.horizontal_m + sep.climb_stack_margin_m,
+                                 std::max(sep.minima.vertical_m, sep.d_safety_m) + sep.climb_stack_margin_m,
                                  s.glider.climb_rate_mps, sep.climb_stack_rate_margin_mps};
 }
 
@@ -74,7 +74,7 @@ Engine::Engine(Scenario scenario)
       glide_(glide_performance(scenario_)),
       stack_rule_(stack_rule(scenario_)),
       account_(gliders_, kClimbRateWindow_s),
-      separation_(gliders_.size(), {scenario_.separation.horizontal_m, scenario_.separation.vertical_m},
+      separation_(gliders_.size(), scenario_.separation.minima,
                   scenario_.separation.d_safety_m),
       scorer_(field_),
       log_schedule_(Schedule::from_seconds(scenario_.output.log_period_s, 0.0, scenario_.simulation.dt_s)),

@@ -14,7 +14,7 @@ PlanningRound::PlanningRound(const Scenario& scenario, const planner::GlidePerfo
                              planner::SharedBelief& belief, RunRecorder& recorder, const CycleClock& clock)
     : scenario_(&scenario),
       glide_(glide),
-      resolver_(scenario.deconfliction, {scenario.separation.horizontal_m, scenario.separation.vertical_m},
+      resolver_(scenario.deconfliction, scenario.separation.minima,
                 scenario.separation.d_safety_m, glide, scenario.glider.max_turn_rate_radps(),
                 scenario.autopilot.waypoint_radius_m),
       uavs_(&uavs),

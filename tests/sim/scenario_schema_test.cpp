@@ -35,8 +35,7 @@ TEST(ScenarioSchema, ReadmeKeyTablesMatchTheCommand) {
   const std::string in_readme = readme.substr(b + begin.size(), e - b - begin.size());
   EXPECT_EQ(in_readme, scenario_schema_markdown(scenario_schema()))
       << "scenarios/README.md's key tables differ from the parameter tables; regenerate them:\n"
-         "  build/soarsim schema --scenario --markdown\n"
-         "and paste the output between the markers in scenarios/README.md";
+         "  scripts/update-readme-schema.sh";
 }
 
 /// The keys a section's reader accepts, from its unknown-key message.

@@ -42,8 +42,8 @@ TEST(Scenario, DefaultsAreThePapersTableI) {
   EXPECT_DOUBLE_EQ(s.glider.climb_rate_mps, 1.9);
   EXPECT_DOUBLE_EQ(s.glider.min_altitude_m, 80.0);
   EXPECT_NEAR(s.glider.max_bank_rad, deg_to_rad(30.0), 1e-15);
-  EXPECT_DOUBLE_EQ(s.separation.horizontal_m, 50.0);
-  EXPECT_DOUBLE_EQ(s.separation.vertical_m, 25.0);
+  EXPECT_DOUBLE_EQ(s.separation.minima.horizontal_m, 50.0);
+  EXPECT_DOUBLE_EQ(s.separation.minima.vertical_m, 25.0);
   EXPECT_DOUBLE_EQ(s.separation.d_safety_m, 25.0);
   EXPECT_DOUBLE_EQ(s.separation.t_visit_s, 5.0);
   EXPECT_DOUBLE_EQ(s.planner.period_s, 1.0);

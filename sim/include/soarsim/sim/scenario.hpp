@@ -132,8 +132,7 @@ struct PoiSpec {
 
 /// Separation (paper §III, §V; Table I).
 struct SeparationParams {
-  double horizontal_m = paper::kHorizontalSeparation_m;
-  double vertical_m = paper::kVerticalSeparation_m;
+  planner::SeparationMinima minima;  ///< horizontal_m, vertical_m (Table I)
   double d_safety_m = paper::kDSafety_m;
   double t_visit_s = paper::kTVisit_s;
   /// Ours: a climber is held level (VerticalMode::held_climb) while a UAV above
@@ -150,8 +149,7 @@ struct SeparationParams {
     using P = SeparationParams;
     using R = ParamRange;
     return std::tuple{
-        param("horizontal_m", &P::horizontal_m, "m", R::closed(0.0, 1e5), "Table I"),
-        param("vertical_m", &P::vertical_m, "m", R::closed(0.0, 1e5), "Table I"),
+        flatten(&P::minima),
         param("d_safety_m", &P::d_safety_m, "m", R::closed(0.0, 1e5),
               "Table I: vertical gap between climbers in a thermal"),
         param("t_visit_s", &P::t_visit_s, "s", R::closed(0.0, 1e5),

@@ -186,6 +186,7 @@ void visit_group(hid_t group, const std::string& path, std::vector<DigestEntry>&
                        H5P_DEFAULT);
     name.resize(static_cast<std::size_t>(length));
     const std::string child = path + "/" + name;
+    if (excluded(path, name)) continue;  // a wall-clock or provenance field stored as its own dataset
     const Handle object(H5Oopen(group, name.c_str(), H5P_DEFAULT), H5Oclose, "H5Oopen");
     switch (H5Iget_type(object.id())) {
       case H5I_GROUP: visit_group(object.id(), child, out); break;

@@ -298,7 +298,7 @@ void Engine::visit_points() {
 void Engine::check_end() {
   if (belief_.points().unvisited_pois() == 0) {
     end_reason_ = EndReason::all_pois_visited;
-  } else if (active_uavs() == 0) {
+  } else if (active_count(uavs_) == 0) {
     end_reason_ = EndReason::all_uavs_failed;
   } else if (time_s() >= scenario_.simulation.duration_limit_s - 1e-9) {
     end_reason_ = EndReason::duration_limit;
@@ -335,16 +335,12 @@ void Engine::record_track_sample(std::size_t uav) {
                               account_.tally(uav).climb_rate_mps, uavs_[uav].autopilot.mode()});
 }
 
-std::size_t Engine::active_uavs() const {
-  return static_cast<std::size_t>(std::count_if(uavs_.begin(), uavs_.end(), [](const Uav& u) { return !u.failed; }));
-}
-
 RunSummary Engine::summarize(double wall_s) const {
   RunSummary s;
   s.pois_total = static_cast<std::int64_t>(scenario_.poi_positions.size());
   s.pois_visited = s.pois_total - static_cast<std::int64_t>(belief_.points().unvisited_pois());
   s.uavs = static_cast<std::int64_t>(uavs_.size());
-  s.uavs_failed = s.uavs - static_cast<std::int64_t>(active_uavs());
+  s.uavs_failed = s.uavs - static_cast<std::int64_t>(active_count(uavs_));
   s.mission_complete = belief_.points().unvisited_pois() == 0 && s.uavs_failed == 0;
   s.elapsed_s = belief_.points().unvisited_pois() == 0 ? account_.last_visit_s() : time_s();
   s.detections = scorer_.detections();

@@ -23,11 +23,6 @@ PlanningRound::PlanningRound(const Scenario& scenario, const planner::GlidePerfo
       recorder_(&recorder),
       clock_(&clock) {}
 
-std::size_t PlanningRound::active_uavs() const {
-  return static_cast<std::size_t>(
-      std::count_if(uavs().begin(), uavs().end(), [](const Uav& u) { return !u.failed; }));
-}
-
 // Conflicts are looked for whenever a planner is due, maneuvering or not: UAVs
 // flying maneuvers can still meet.
 void PlanningRound::run(std::int64_t tick, double t_s) {
@@ -82,7 +77,7 @@ planner::PlannerView PlanningRound::view_of(double t_s, std::size_t uav) const {
   v.assigner = &belief_->assigner();
   v.access = &belief_->thermal_manager().access();
   v.d_safety_m = scenario_->separation.d_safety_m;
-  v.team_size = static_cast<int>(active_uavs());
+  v.team_size = static_cast<int>(active_count(uavs()));
   return v;
 }
 
@@ -150,7 +145,7 @@ bool PlanningRound::defer(double t_s, std::size_t uav, const planner::FlightPlan
 
 // Conflicts ahead: groups of UAVs in conflict get maneuvers (paper §V).
 void PlanningRound::resolve_conflicts(std::int64_t tick, double t_s) {
-  if (!scenario_->deconfliction.enabled || active_uavs() < 2) return;  // nobody to meet
+  if (!scenario_->deconfliction.enabled || active_count(uavs()) < 2) return;  // nobody to meet
   const double t = t_s;
   std::vector<planner::TrafficUav> traffic;
   for (const Uav& u : uavs()) {

@@ -91,7 +91,8 @@ std::vector<SweepRecord> execute_sweep(
 
 namespace {
 
-/// A summary value as CSV text: enums by name, numbers at full precision.
+/// A summary value as CSV text: enums by name, doubles to 10 significant digits
+/// (summary.h5 holds them whole).
 template <class M>
 std::string csv_cell(const M& v) {
   if constexpr (std::is_enum_v<M>) {

@@ -12,6 +12,10 @@ planner::TrafficActivity Uav::activity(double t_s) const {
   return planner::TrafficActivity::holding;
 }
 
+std::size_t active_count(std::span<const Uav> uavs) {
+  return static_cast<std::size_t>(std::count_if(uavs.begin(), uavs.end(), [](const Uav& u) { return !u.failed; }));
+}
+
 planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerformance& glide,
                                       double horizon_s) {
   const double t = uav.report.t_s;

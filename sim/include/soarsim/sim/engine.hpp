@@ -124,7 +124,6 @@ class Engine {
   void check_end();
   void fail_uav(std::size_t uav);
   void record_track_sample(std::size_t uav);
-  std::size_t active_uavs() const;
   RunSummary summarize(double wall_s) const;
 
   Scenario scenario_;

@@ -52,7 +52,6 @@ class PlanningRound {
   bool defer(double t_s, std::size_t uav, const planner::FlightPlan& plan);
   void resolve_conflicts(std::int64_t tick, double t_s);
   void apply(double t_s, const planner::GroupResolution& r, double wall_us);
-  std::size_t active_uavs() const;
   std::vector<Uav>& uavs() { return *uavs_; }
   const std::vector<Uav>& uavs() const { return *uavs_; }
 

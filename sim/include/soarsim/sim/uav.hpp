@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 
 #include "soarsim/common/ids.hpp"
 #include "soarsim/planner/conflict.hpp"
@@ -42,6 +43,9 @@ struct Uav {
   /// What conflict resolution needs to know of it.
   planner::TrafficActivity activity(double t_s) const;
 };
+
+/// How many UAVs are still in the mission.
+std::size_t active_count(std::span<const Uav> uavs);
 
 /// The UAV's path over horizon_s on a 1 s grid from its report: the rest of its
 /// maneuver (if it flies one), then its plan from where the maneuver ends.

@@ -28,6 +28,7 @@
 /// checked free of conflict; otherwise failure, and never a plan known to collide.
 
 #include <array>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <cstdint>
@@ -51,6 +52,17 @@ struct DeconflictionUav {
   Vec2 goal_m = Vec2::Zero();
 };
 
+/// An axis-aligned rectangle the planned trajectories must stay in (the mission
+/// area): a plan leaving it is invalid, except for a UAV that starts outside it,
+/// for which the area is not a constraint.
+struct PlanarBounds {
+  Vec2 min_m = Vec2::Zero();
+  Vec2 max_m = Vec2::Zero();
+  bool contains(const Vec2& p) const {
+    return p.x() >= min_m.x() && p.y() >= min_m.y() && p.x() <= max_m.x() && p.y() <= max_m.y();
+  }
+};
+
 /// A flyable piece of trajectory: a turn rate held for a duration.
 struct ManeuverSegment {
   double duration_s = 0.0;
@@ -66,6 +78,7 @@ struct DeconflictionProblem {
   double max_turn_rate_radps = paper::kMaxTurnRate_radps;
   SeparationMinima separation;
   double goal_radius_m = 30.0;
+  std::optional<PlanarBounds> area;       ///< absent: no boundary constraint
 };
 
 enum class DeconflictionStrategy : std::uint8_t { sequential, joint };
@@ -74,8 +87,20 @@ constexpr std::span<const std::string_view> enum_names(DeconflictionStrategy) {
   return kDeconflictionStrategyNames;
 }
 
+/// Which tree grows each plan (deconfliction.hpp's file comment).
+enum class DeconflictionAlgorithm : std::uint8_t {
+  rrt_star,      ///< RRT* with Dubins-with-glide steering and timing-consistent rewiring
+  rrt_shortcut,  ///< RRT with exact arcs, restarts and separation-preserving shortcuts
+};
+inline constexpr std::array<std::string_view, 2> kDeconflictionAlgorithmNames = {"rrt_star",
+                                                                                  "rrt_shortcut"};
+constexpr std::span<const std::string_view> enum_names(DeconflictionAlgorithm) {
+  return kDeconflictionAlgorithmNames;
+}
+
 struct DeconflictionParams {
   DeconflictionStrategy strategy = DeconflictionStrategy::sequential;
+  DeconflictionAlgorithm algorithm = DeconflictionAlgorithm::rrt_shortcut;
   double check_step_s = 0.25;   ///< validity is checked this often along every edge
   double margin_m = 4.0;        ///< added to the minima: two UAVs close 3.5 m in half a check step
   double min_control_s = 2.0;
@@ -104,6 +129,10 @@ struct DeconflictionParams {
               "`sequential` (one UAV after another in space-time; another order, then joint, "
               "when one fails) or `joint` (the paper's); `soarsim bench-rrt` measures both: "
               "sequential has the lower path overhead (2.5 % against 5.2 %) and no heavy tail"),
+        param("algorithm", &P::algorithm, "", R::any(),
+              "`rrt_star` (RRT* with Dubins-with-glide steering and rewiring that re-checks "
+              "every retimed descendant) or `rrt_shortcut` (RRT with exact arcs, restarts and "
+              "shortcuts); a joint plan always uses rrt_shortcut"),
         param("max_iterations", &P::max_iterations, "", R::closed(1, 10000000),
               "RRT iterations per tree, all restarts included"),
         param("restart_iterations", &P::restart_iterations, "", R::closed(1, 10000000),
@@ -158,6 +187,12 @@ constexpr std::span<const std::string_view> enum_names(DeconflictionMethod) {
   return kDeconflictionMethodNames;
 }
 
+/// One point of a planner's anytime curve.
+struct AnytimePoint {
+  std::int64_t iterations = 0;
+  double length_m = 0.0;
+};
+
 struct DeconflictionResult {
   DeconflictionStatus status = DeconflictionStatus::failed;
   DeconflictionMethod method = DeconflictionMethod::none;  ///< which attempt, or fallback, gave it
@@ -168,6 +203,9 @@ struct DeconflictionResult {
   double min_separation_m = 0.0;            ///< smallest horizontal distance while vertically within the minimum
   std::int64_t iterations = 0;
   UavId holding;                            ///< the UAV holding, for fallback_hold
+  /// The anytime curve: after how many iterations (all trees of the call counted)
+  /// the plan's total length (m, all UAVs) improved to what. Empty if not solved.
+  std::vector<AnytimePoint> progress;
 };
 
 /// Resolves a conflict. The problem's UAV states are at one common time.

@@ -13,6 +13,7 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/thermal_access.cpp
     src/mission_planner.cpp
     src/ompl_seed.cpp
+    src/paper_rrtstar.cpp
     src/nearest_first.cpp
     src/points.cpp
     src/shared_belief.cpp

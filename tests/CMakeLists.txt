@@ -65,6 +65,7 @@ soarsim_add_test(NAME sim_tests
     sim/autopilot_test.cpp
     sim/thermal_centring_test.cpp
     sim/scenario_test.cpp
+    sim/conflict_case_test.cpp
     sim/scenario_schema_test.cpp
     sim/engine_test.cpp
     sim/run_output_test.cpp

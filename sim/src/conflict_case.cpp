@@ -4,6 +4,8 @@
 #include <set>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/planner/conflict.hpp"
+#include "soarsim/planner/guidance.hpp"
 #include "soarsim/sim/glider.hpp"
 #include "param_checks.hpp"
 #include "yaml_reader.hpp"
@@ -55,8 +57,8 @@ planner::DeconflictionUav read_uav(const Map& root, const YAML::Node& node, cons
   return d;
 }
 
-void read_uavs(Map& root, const GliderParams& g, planner::DeconflictionProblem& p) {
-  std::set<std::int64_t> ids;
+void read_uavs(Map& root, const GliderParams& g, planner::DeconflictionProblem& p,
+               std::set<std::int64_t>& ids) {
   const bool has_uavs = root.sequence("uavs", [&](const YAML::Node& node, const std::string& path,
                                                   SourceMark where) {
     p.uavs.push_back(read_uav(root, node, path, where, g, ids));
@@ -95,7 +97,56 @@ void read_planner(Map m, ConflictCase& c) {
   m.finish();
 }
 
+/// area: the mission area the plans must stay in; every goal inside it.
+void read_area(Map& root, planner::DeconflictionProblem& p) {
+  if (!root.has("area")) return;
+  Map m = root.map("area");
+  planner::PlanarBounds b;
+  m.require("x_min_m", b.min_m.x());
+  m.require("y_min_m", b.min_m.y());
+  m.require("x_max_m", b.max_m.x(), Bounds::open_closed(b.min_m.x(), 1e9));
+  m.require("y_max_m", b.max_m.y(), Bounds::open_closed(b.min_m.y(), 1e9));
+  m.finish();
+  for (const planner::DeconflictionUav& u : p.uavs) {
+    if (!b.contains(u.goal_m)) {
+      root.fail("area", "the goal of UAV " + std::to_string(u.id.value()) + " lies outside the area");
+    }
+  }
+  p.area = b;
+}
+
+/// traffic: UAVs already committed to flying straight for their goals, predicted
+/// as the direct paths are, into problem.others; ids distinct from the uavs'.
+void read_traffic(Map& root, const GliderParams& g, ConflictCase& c, std::set<std::int64_t>& ids) {
+  std::vector<planner::DeconflictionUav> traffic;
+  const bool has = root.sequence("traffic", [&](const YAML::Node& node, const std::string& path,
+                                                SourceMark where) {
+    traffic.push_back(read_uav(root, node, path, where, g, ids));
+  });
+  if (!has) return;
+  if (traffic.empty()) root.fail("traffic", "the list is empty: give at least one UAV, or leave the key out");
+  for (const planner::DeconflictionUav& t : traffic) {
+    if (t.start.t_s != c.problem.uavs.front().start.t_s) {
+      root.fail("traffic", "every UAV must start at the t_s of the uavs");
+    }
+    c.problem.others.push_back(predict_direct_path(t, c.problem, c.params));
+  }
+}
+
 }  // namespace
+
+planner::PredictedPath predict_direct_path(const planner::DeconflictionUav& uav,
+                                           const planner::DeconflictionProblem& problem,
+                                           const planner::DeconflictionParams& params) {
+  planner::FlightPlan plan;
+  plan.waypoints = {planner::Waypoint{}, planner::Waypoint{}};
+  plan.waypoints[0].kind = planner::WaypointKind::start;
+  plan.waypoints[1].kind = planner::WaypointKind::poi;
+  plan.waypoints[1].position_m = Vec3(uav.goal_m.x(), uav.goal_m.y(), 0.0);
+  const planner::UavReport report{uav.id, uav.start.t_s, uav.start.position_m, uav.start.heading_rad, true};
+  return planner::predict_path(report, plan, problem.glider, planner::GuidanceParams{}, kDirectHorizon_s,
+                               params.check_step_s);
+}
 
 ConflictCase parse_conflict_case(const std::string& file, const std::string& text) {
   ConflictCase c;
@@ -107,9 +158,14 @@ ConflictCase parse_conflict_case(const std::string& file, const std::string& tex
   Map root(doc, doc.root, "", SourceMark{});
   const GliderParams glider = read_glider(root.map("glider"), c.problem);
   read_separation(root.map("separation"), c.problem);
-  read_uavs(root, glider, c.problem);
+  std::set<std::int64_t> ids;
+  read_uavs(root, glider, c.problem, ids);
   read_thermals(root, c.problem);
   read_planner(root.map("planner"), c);
+  read_area(root, c.problem);
+  read_traffic(root, glider, c, ids);
+  root.read("class", c.case_class);
+  if (c.case_class.empty()) root.fail("class", "is empty: name the case's class, or leave the key out");
   root.finish();
   return c;
 }

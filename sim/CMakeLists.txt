@@ -6,7 +6,9 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/belief_scoring.cpp
     src/conflict_case.cpp
     src/engine.cpp
+    src/experiments/conflict_cases.cpp
     src/experiments/deconfliction_benchmark.cpp
+    src/experiments/ompl_benchmark_log.cpp
     src/experiments/detection_quality.cpp
     src/glider.cpp
     src/glider_integrator.cpp
@@ -54,7 +56,7 @@ add_executable(soarsim
   app/sweep_command.cpp)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
-target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::options CLI11::CLI11 MPI::MPI_C Threads::Threads)
+target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::ompl soarsim::options CLI11::CLI11 MPI::MPI_C Threads::Threads)
 # We use the C API only; keep OpenMPI's deprecated C++ bindings out of mpi.h.
 target_compile_definitions(soarsim PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 # The executable is build/soarsim.

@@ -73,7 +73,9 @@ soarsim_add_test(NAME sim_tests
     sim/sweep_test.cpp
     sim/golden_test.cpp
     sim/cli_test.cpp
+    sim/experiments/conflict_cases_test.cpp
     sim/experiments/deconfliction_benchmark_test.cpp
+    sim/experiments/ompl_benchmark_log_test.cpp
     sim/experiments/detection_quality_test.cpp
     support/temp_dir.cpp
   LIBS soarsim::sim hdf5::hdf5)
@@ -90,3 +92,9 @@ set_tests_properties(Install.FindPackageFromAnotherProject PROPERTIES TIMEOUT 60
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME Style.NoFunctionOver60Lines
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 60)
+
+# bench-rrt's OMPL benchmark logs read by our reader of the grammar of OMPL's
+# ompl_benchmark_statistics.py (which Debian's packages do not ship).
+add_test(NAME OmplLog.ReadsAsOmplBenchmarkStatisticsDoes
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/experiments/ompl_log_check.py
+          $<TARGET_FILE:soarsim> ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,5 @@
 # converging (case 22, made by soarsim make-rrt-cases)
+class: converging
 uavs:
   - {id: 0, x_m: 1749.244445, y_m: 2456.736941, z_m: 368.9148778, heading_rad: 4.457538474, goal_x_m: 1250.755555, goal_y_m: 543.2630592}
   - {id: 1, x_m: 543.2630592, y_m: 1749.244445, z_m: 373.698638, heading_rad: 6.028334801, goal_x_m: 2456.736941, goal_y_m: 1250.755555}

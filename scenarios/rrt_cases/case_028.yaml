@@ -1,4 +1,5 @@
 # converging (case 28, made by soarsim make-rrt-cases)
+class: converging
 uavs:
   - {id: 0, x_m: 1097.431717, y_m: 782.7645189, z_m: 542.5178061, heading_rad: 1.059335863, goal_x_m: 1902.568283, goal_y_m: 2217.235481}
   - {id: 1, x_m: 2057.731037, y_m: 895.4968588, z_m: 554.814975, heading_rad: 2.315972924, goal_x_m: 942.2689627, goal_y_m: 2104.503141}

@@ -1,4 +1,5 @@
 # converging (case 34, made by soarsim make-rrt-cases)
+class: converging
 uavs:
   - {id: 0, x_m: 872.9872336, y_m: 2098.227453, z_m: 550.3443328, heading_rad: 5.521276431, goal_x_m: 2127.012766, goal_y_m: 901.772547}
   - {id: 1, x_m: 737.2942821, y_m: 1088.537872, z_m: 547.6578456, heading_rad: 6.777913492, goal_x_m: 2262.705718, goal_y_m: 1911.462128}

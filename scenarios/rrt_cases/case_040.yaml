@@ -1,4 +1,5 @@
 # converging (case 40, made by soarsim make-rrt-cases)
+class: converging
 uavs:
   - {id: 0, x_m: 710.6105383, y_m: 1068.386865, z_m: 311.5279439, heading_rad: 0.5003586748, goal_x_m: 2289.389462, goal_y_m: 1931.613135}
   - {id: 1, x_m: 1666.553726, y_m: 615.8702149, z_m: 320.0908261, heading_rad: 1.756995736, goal_x_m: 1333.446274, goal_y_m: 2384.129785}

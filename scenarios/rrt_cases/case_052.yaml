@@ -1,4 +1,5 @@
 # converging (case 52, made by soarsim make-rrt-cases)
+class: converging
 uavs:
   - {id: 0, x_m: 1511.669739, y_m: 2481.741679, z_m: 580.2239278, heading_rad: 4.700502769, goal_x_m: 1488.330261, goal_y_m: 518.2583212}
   - {id: 1, x_m: 569.9143267, y_m: 1814.473444, z_m: 568.6796284, heading_rad: 5.95713983, goal_x_m: 2430.085673, goal_y_m: 1185.526556}

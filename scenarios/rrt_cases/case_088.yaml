@@ -1,4 +1,5 @@
 # converging (case 88, made by soarsim make-rrt-cases)
+class: converging
 uavs:
   - {id: 0, x_m: 1194.59935, y_m: 2410.119274, z_m: 468.660967, heading_rad: 5.036143208, goal_x_m: 1805.40065, goal_y_m: 589.8807262}
   - {id: 1, x_m: 864.5139136, y_m: 780.4556415, z_m: 482.2012067, heading_rad: 7.130538311, goal_x_m: 2135.486086, goal_y_m: 2219.544359}

@@ -1,4 +1,5 @@
 # converging (case 94, made by soarsim make-rrt-cases)
+class: converging
 uavs:
   - {id: 0, x_m: 1722.953324, y_m: 2389.350726, z_m: 257.809128, heading_rad: 4.466758906, goal_x_m: 1277.046676, goal_y_m: 610.6492737}
   - {id: 1, x_m: 723.0735624, y_m: 1986.8657, z_m: 256.1259424, heading_rad: 5.723395967, goal_x_m: 2276.926438, goal_y_m: 1013.1343}

@@ -1,4 +1,5 @@
 # converging (case 100, made by soarsim make-rrt-cases)
+class: converging
 uavs:
   - {id: 0, x_m: 938.8251879, y_m: 2260.71949, z_m: 349.2813839, heading_rad: 5.34796473, goal_x_m: 2061.174812, goal_y_m: 739.2805101}
   - {id: 1, x_m: 603.1002183, y_m: 1201.366289, z_m: 345.4523689, heading_rad: 6.604601791, goal_x_m: 2396.899782, goal_y_m: 1798.633711}

@@ -1,4 +1,5 @@
 # converging (case 106, made by soarsim make-rrt-cases)
+class: converging
 uavs:
   - {id: 0, x_m: 2321.027141, y_m: 965.170432, z_m: 330.3019798, heading_rad: 2.564223201, goal_x_m: 678.9728588, goal_y_m: 2034.829568}
   - {id: 1, x_m: 2262.364485, y_m: 2115.571787, z_m: 344.6217835, heading_rad: 3.820860262, goal_x_m: 737.6355148, goal_y_m: 884.4282129}

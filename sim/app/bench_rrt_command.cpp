@@ -1,17 +1,26 @@
 // soarsim make-rrt-cases --out DIR [--count N] [--seed S]
 // soarsim bench-rrt [--cases N] [--dir DIR] [--json] [--baseline-iterations N]
+//                   [--baseline-time S] [--ompl-log FILE]
 //
 // The deconfliction benchmark (sim/experiments/deconfliction_benchmark.hpp):
-// parse the options, make the cases or run the benchmark, print.
+// parse the options, make the cases or run the benchmark, print, and write the
+// OMPL benchmark logs (sim/experiments/ompl_benchmark_log.hpp).
 
+#include <unistd.h>
 
+#include <chrono>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <ompl/config.h>
+#include <sstream>
 
 #include "commands.hpp"
 #include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/experiments/deconfliction_benchmark.hpp"
+#include "soarsim/sim/experiments/ompl_benchmark_log.hpp"
 
 namespace soarsim::app {
 namespace {
@@ -38,10 +47,61 @@ int make_cases(const MakeCasesOptions& o) {
 struct BenchRrtOptions {
   ex::DeconflictionBenchmarkParams design;
   bool json = false;
+  std::string ompl_log;  ///< empty: none
 };
 
-/// OMPL's seed for bench-rrt: the baseline's samples.
+/// OMPL's seed for bench-rrt: paper_rrtstar's samples.
 constexpr std::uint64_t kBenchRrtOmplSeed = 1;
+
+/// The command line that gives these options, for the log's setup.
+std::string command_line(const BenchRrtOptions& options) {
+  const ex::DeconflictionBenchmarkParams& o = options.design;
+  std::ostringstream s;
+  s << "soarsim bench-rrt --dir " << o.dir << " --baseline-iterations " << o.baseline_iterations
+    << " --baseline-time " << o.baseline_time_s;
+  if (o.cases > 0) s << " --cases " << o.cases;
+  s << " --ompl-log " << options.ompl_log;
+  return s.str();
+}
+
+/// /proc/cpuinfo's model name and the number of cores it lists.
+std::string cpu_info() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  int cores = 0;
+  while (std::getline(f, line)) {
+    if (line.rfind("processor", 0) == 0) ++cores;
+    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) model = line.substr(line.find(':') + 2);
+  }
+  return model + ", " + std::to_string(cores) + " cores";
+}
+
+ex::OmplLogContext log_context(const BenchRrtOptions& options, std::time_t started) {
+  ex::OmplLogContext c;
+  c.library_version = std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+                      std::to_string(OMPL_PATCH_VERSION);
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) == 0 && host[0] != '\0') c.host = host;
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&started));
+  c.date = date;
+  c.setup = command_line(options);
+  c.cpu_info = cpu_info();
+  c.seed = kBenchRrtOmplSeed;
+  return c;
+}
+
+void print_markdown(std::size_t files, const std::string& dir, const ex::DeconflictionStatistics& s,
+                    const std::vector<ex::AnytimeRow>& anytime) {
+  std::cout << "soarsim bench-rrt: " << files << " cases from " << dir << "\n\n"
+            << "All cases:\n\n"
+            << ex::kOverallTableBegin << ex::deconfliction_markdown_table(s.overall) << ex::kOverallTableEnd
+            << "\n\nBy class:\n\n"
+            << ex::deconfliction_class_table(s) << "\n"
+            << "Anytime curve of " << ex::kAnytimePlanner
+            << " (mean path overhead over the solved cases, all UAVs' lengths summed):\n\n"
+            << ex::anytime_markdown_table(anytime);
+}
 
 int bench_rrt(const BenchRrtOptions& options) {
   const ex::DeconflictionBenchmarkParams& o = options.design;
@@ -54,16 +114,26 @@ int bench_rrt(const BenchRrtOptions& options) {
     print_error("--dir: " + o.dir + " has no conflict cases (*.yaml)");
     return kExitBadInput;
   }
-  // Every case has its own planner seed; OMPL's, which the baseline draws from, is
-  // the benchmark's.
+  if (!options.ompl_log.empty() && std::filesystem::is_directory(options.ompl_log)) {
+    print_error("--ompl-log: " + options.ompl_log + " is a folder");
+    return kExitBadInput;
+  }
+  // Every case has its own planner seed; OMPL's, which paper_rrtstar draws from,
+  // is the benchmark's.
   planner::seed_ompl(kBenchRrtOmplSeed);
-  const std::vector<ex::CaseRecord> records = ex::run_deconfliction_benchmark(o);
-  const ex::DeconflictionStatistics statistics = ex::deconfliction_statistics(records);
+  const std::time_t started = std::time(nullptr);
+  const std::vector<ex::BenchmarkPlanner> planners = ex::benchmark_planners(o);
+  std::vector<std::string> names;
+  for (const ex::BenchmarkPlanner& p : planners) names.push_back(p.name);
+  const std::vector<ex::CaseRecord> records = ex::run_deconfliction_benchmark(o, planners);
+  const ex::DeconflictionStatistics statistics = ex::deconfliction_statistics(records, names);
+  const std::size_t anytime_planner = 0;  // ours_rrt_star, first in the list
+  const std::vector<ex::AnytimeRow> anytime = ex::anytime_curve(records, anytime_planner);
+  if (!options.ompl_log.empty()) ex::write_ompl_benchmark_logs(options.ompl_log, planners, records, log_context(options, started));
   if (options.json) {
-    std::cout << ex::to_json(statistics).dump() << "\n";
+    std::cout << ex::to_json(statistics, anytime).dump() << "\n";
   } else {
-    std::cout << "soarsim bench-rrt: " << files << " cases from " << o.dir << "\n\n"
-              << ex::deconfliction_markdown_table(statistics);
+    print_markdown(files, o.dir, statistics, anytime);
   }
   return kExitOk;
 }
@@ -74,7 +144,8 @@ Command add_make_rrt_cases_command(CLI::App& app) {
   auto options = std::make_shared<MakeCasesOptions>();
   CLI::App* cmd = app.add_subcommand("make-rrt-cases", "Generate the deconfliction benchmark's conflict cases.");
   cmd->add_option("--out", options->out, "Folder (default scenarios/rrt_cases)");
-  cmd->add_option("--count", options->design.count, "Number of cases (default 120)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--count", options->design.count, "Number of cases (default 180: 120 classic, 12 per harder class)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed", options->design.seed, "Seed (default 1)");
   return [options] { return make_cases(*options); };
 }
@@ -87,8 +158,14 @@ Command add_bench_rrt_command(CLI::App& app) {
   cmd->add_option("--dir", d.dir, "Folder of cases (default scenarios/rrt_cases)");
   cmd->add_flag("--json", options->json, "Print the results as one JSON object");
   cmd->add_option("--baseline-iterations", d.baseline_iterations,
-                  "RRTstar iterations per case for the baseline (default 3000)")
-      ->check(CLI::Range(1, 10000000));
+                  "paper_rrtstar (the paper's planner, for comparison): OMPL iterations per UAV (default 5000)")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}));
+  cmd->add_option("--baseline-time", d.baseline_time_s,
+                  "paper_rrtstar: also stop at this wall time per UAV, as the paper did (not reproducible; "
+                  "default 0: no budget)")
+      ->check(CLI::Range(0.0, 3600.0));
+  cmd->add_option("--ompl-log", options->ompl_log,
+                  "Also write OMPL benchmark logs, one per case class: FILE's stem, _CLASS, FILE's extension");
   return [options] { return bench_rrt(*options); };
 }
 

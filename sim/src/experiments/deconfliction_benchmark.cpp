@@ -5,151 +5,16 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <map>
 
-#include "soarsim/common/angles.hpp"
-#include "soarsim/common/random.hpp"
+#include "soarsim/common/enum_names.hpp"
 #include "soarsim/common/statistics.hpp"
-#include "soarsim/planner/conflict.hpp"
-#include "soarsim/sim/run_output.hpp"
-#include "soarsim/thermals/truth/thermal.hpp"
+#include "soarsim/planner/paper_rrtstar.hpp"
 
 namespace soarsim::sim::experiments {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// One UAV of a generated case: where it starts, how, and its goal.
-struct CaseUav {
-  Vec2 start_m;
-  double heading_rad = 0.0;
-  double z_m = 0.0;
-  Vec2 goal_m;
-};
-
-/// A case's draws: its UAVs and the believed thermals' centres.
-struct CaseGeometry {
-  std::vector<CaseUav> uavs;
-  std::vector<Vec2> thermals_m;
-};
-
-/// The draws every kind starts with: the first UAV's heading and the altitude.
-struct CommonDraws {
-  const ConflictCaseDesign& design;
-  double heading_rad = 0.0;
-  double z_m = 0.0;
-};
-
-/// A UAV flying through `through` on heading, `before` metres before it and
-/// `after` past it.
-CaseUav leg(Vec2 through, double heading_rad, double z_m, double before_m, double after_m) {
-  const Vec2 u(std::cos(heading_rad), std::sin(heading_rad));
-  return {through - before_m * u, heading_rad, z_m, through + after_m * u};
-}
-
-CaseUav leg(const CommonDraws& d, double heading_rad, double z_m) {
-  return leg(d.design.conflict_point_m, heading_rad, z_m, d.design.leg_m, d.design.leg_m);
-}
-
-// The kinds, each drawing in the order the checked-in cases were made with.
-
-CaseGeometry head_on(const CommonDraws& d, RandomStream& rng) {
-  const double offset_m = rng.uniform(-15.0, 15.0);
-  const double z2 = d.z_m + rng.uniform(-5.0, 5.0);
-  const Vec2 n(-std::sin(d.heading_rad), std::cos(d.heading_rad));
-  const CaseUav opposite = leg(d.design.conflict_point_m + offset_m * n, d.heading_rad + kPi, z2,
-                               d.design.leg_m, d.design.leg_m);
-  return {{leg(d, d.heading_rad, d.z_m), opposite}, {}};
-}
-
-CaseGeometry crossing(const CommonDraws& d, RandomStream& rng) {
-  const double angle = deg_to_rad(15.0 * (1 + static_cast<int>(rng.uniform_index(11))));  // 15..165
-  const double z2 = d.z_m + rng.uniform(-10.0, 10.0);
-  return {{leg(d, d.heading_rad, d.z_m), leg(d, d.heading_rad + angle, z2)}, {}};
-}
-
-CaseGeometry near_miss(const CommonDraws& d, RandomStream& rng) {
-  const double angle = rng.uniform(0.3, 2.8);
-  const double delay_m = rng.uniform(20.0, 45.0);  // passes the crossing this much later
-  const CaseUav late = leg(d.design.conflict_point_m, d.heading_rad + angle, d.z_m,
-                           d.design.leg_m + delay_m, d.design.leg_m - delay_m);
-  return {{leg(d, d.heading_rad, d.z_m), late}, {}};
-}
-
-CaseGeometry altitude_offset(const CommonDraws& d, RandomStream& rng) {
-  const double angle = rng.uniform(1.0, 2.6);
-  const double z2 = d.z_m + rng.uniform(8.0, 22.0);
-  return {{leg(d, d.heading_rad, d.z_m), leg(d, d.heading_rad + angle, z2)}, {}};
-}
-
-CaseGeometry converging(const CommonDraws& d, RandomStream& rng) {
-  const int n = 3 + static_cast<int>(rng.uniform_index(3));  // 3 to 5
-  const double radius_m = rng.uniform(800.0, 1000.0);
-  const Vec2 c = d.design.conflict_point_m;
-  CaseGeometry g;
-  for (int k = 0; k < n; ++k) {
-    const double a = d.heading_rad + kTwoPi * k / n;
-    const Vec2 out(std::cos(a), std::sin(a));
-    const double z = d.z_m + rng.uniform(-10.0, 10.0);
-    g.uavs.push_back({c + radius_m * out, a + kPi, z, c - radius_m * out});
-  }
-  return g;
-}
-
-CaseGeometry near_thermal(const CommonDraws& d, RandomStream& rng) {
-  const double angle = rng.uniform(1.0, 2.6);
-  CaseGeometry g{{leg(d, d.heading_rad, d.z_m), leg(d, d.heading_rad + angle, d.z_m)}, {}};
-  const double side = rng.uniform(-kPi, kPi);
-  const double distance_m = rng.uniform(100.0, 250.0);
-  g.thermals_m.push_back(d.design.conflict_point_m + distance_m * Vec2(std::cos(side), std::sin(side)));
-  return g;
-}
-
-CaseGeometry draw_case(ConflictKind kind, const ConflictCaseDesign& design, RandomStream& rng) {
-  CommonDraws d{design};
-  d.heading_rad = rng.uniform(-kPi, kPi);
-  d.z_m = rng.uniform(design.min_altitude_m, design.max_altitude_m);
-  switch (kind) {
-    case ConflictKind::head_on: return head_on(d, rng);
-    case ConflictKind::crossing: return crossing(d, rng);
-    case ConflictKind::near_miss: return near_miss(d, rng);
-    case ConflictKind::altitude_offset: return altitude_offset(d, rng);
-    case ConflictKind::converging: return converging(d, rng);
-    case ConflictKind::near_thermal: return near_thermal(d, rng);
-  }
-  return {};
-}
-
-/// The case file: its UAVs, believed thermals of Table I strength and radius,
-/// and a planner seed of its own.
-std::string case_text(ConflictKind kind, int index, const CaseGeometry& g) {
-  std::ostringstream y;
-  y.precision(10);
-  y << "# " << to_string(kind) << " (case " << index << ", made by soarsim make-rrt-cases)\nuavs:\n";
-  for (std::size_t k = 0; k < g.uavs.size(); ++k) {
-    const CaseUav& u = g.uavs[k];
-    y << "  - {id: " << k << ", x_m: " << u.start_m.x() << ", y_m: " << u.start_m.y()
-      << ", z_m: " << u.z_m << ", heading_rad: " << u.heading_rad << ", goal_x_m: " << u.goal_m.x()
-      << ", goal_y_m: " << u.goal_m.y() << "}\n";
-  }
-  if (!g.thermals_m.empty()) {
-    const thermals::truth::Thermal table_i;
-    y << "thermals:\n";
-    for (const Vec2& t : g.thermals_m) {
-      y << "  - {x_m: " << t.x() << ", y_m: " << t.y() << ", peak_mps: " << table_i.peak_mps
-        << ", radius_m: " << table_i.radius_m << "}\n";
-    }
-  }
-  y << "planner: {seed: " << index + 1 << "}\n";
-  return y.str();
-}
-
-std::string case_file_name(int index) {
-  char name[64];
-  std::snprintf(name, sizeof name, "case_%03d.yaml", index);
-  return name;
-}
 
 /// Wall-clock seconds that f takes.
 template <typename F>
@@ -159,48 +24,38 @@ double wall_seconds(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// Flyable and separated, re-simulated: the same checks for every planner.
-PlannerOutcome score(const planner::DeconflictionProblem& p, const std::vector<planner::Trajectory>& tr,
-                     bool solved, double wall_s, const std::vector<double>& length_m,
-                     const std::vector<double>& direct_m) {
-  PlannerOutcome o;
-  o.solved = solved;
-  o.wall_s = wall_s;
-  if (!solved) return o;
-  o.flyable = std::all_of(tr.begin(), tr.end(),
-                          [&](const planner::Trajectory& t) { return planner::check_flyable(t, p).flyable; });
-  o.separated = !(planner::min_separation(tr, p.others, p.separation) < p.separation.horizontal_m);
-  if (!length_m.empty()) {
-    double overhead = 0.0;
-    for (std::size_t k = 0; k < length_m.size(); ++k) overhead += (length_m[k] - direct_m[k]) / direct_m[k];
-    o.path_overhead = overhead / static_cast<double>(length_m.size());
-  }
-  return o;
+double horizontal_length_m(const planner::Trajectory& t) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) l += horizontal(t[i].position_m - t[i - 1].position_m).norm();
+  return l;
 }
 
-PlannerOutcome run_ours(ConflictCase c, planner::DeconflictionStrategy strategy) {
-  c.params.strategy = strategy;
-  planner::DeconflictionResult r;
-  const double s = wall_seconds([&] { r = planner::deconflict(c.problem, c.params, c.seed); });
-  return score(c.problem, r.trajectories, r.status == planner::DeconflictionStatus::solved, s,
-               r.path_length_m, r.direct_length_m);
-}
-
-PlannerOutcome run_baseline(const ConflictCase& c, const DeconflictionBenchmarkParams& params) {
-  planner::BaselineResult b;
-  const double s = wall_seconds([&] {
-    b = planner::baseline_rrtstar(c.problem, params.baseline_iterations, params.baseline_time_bound_factor);
+/// Above the minimum altitude throughout, and inside the area if it starts there.
+bool within_limits(const planner::Trajectory& t, const planner::DeconflictionProblem& p) {
+  if (t.empty()) return false;
+  const bool bounded = p.area && p.area->contains(horizontal(t.front().position_m));
+  return std::all_of(t.begin(), t.end(), [&](const planner::TimedState& s) {
+    return s.position_m.z() >= p.glider.min_altitude_m && (!bounded || p.area->contains(horizontal(s.position_m)));
   });
-  std::vector<double> length_m, direct_m;
-  for (const planner::Trajectory& t : b.trajectories) {
-    double l = 0.0;
-    for (std::size_t i = 1; i < t.size(); ++i) l += horizontal(t[i].position_m - t[i - 1].position_m).norm();
-    length_m.push_back(l);
-  }
-  for (const planner::DeconflictionUav& u : c.problem.uavs) {
-    direct_m.push_back((horizontal(u.start.position_m) - u.goal_m).norm());
-  }
-  return score(c.problem, b.trajectories, b.solved, s, length_m, direct_m);
+}
+
+PlannerRun run_ours(ConflictCase c, planner::DeconflictionStrategy strategy, planner::DeconflictionAlgorithm algorithm) {
+  c.params.strategy = strategy;
+  c.params.algorithm = algorithm;
+  const planner::DeconflictionResult r = planner::deconflict(c.problem, c.params, c.seed);
+  return {r.status == planner::DeconflictionStatus::solved, r.trajectories, r.iterations, r.progress};
+}
+
+PlannerRun run_paper(const ConflictCase& c, const planner::PaperRrtStarParams& params) {
+  planner::PaperRrtStarResult r = planner::paper_rrtstar(c.problem, params);
+  return {r.solved, std::move(r.trajectories), r.iterations, {}};
+}
+
+BenchmarkPlanner ours(std::string name, planner::DeconflictionStrategy strategy,
+                      planner::DeconflictionAlgorithm algorithm) {
+  const std::string s(name_of(strategy)), a(name_of(algorithm));
+  return {std::move(name), {{"strategy", s}, {"algorithm", a}},
+          [strategy, algorithm](const ConflictCase& c) { return run_ours(c, strategy, algorithm); }};
 }
 
 double rate(int count, int cases) { return cases ? double(count) / cases : 0.0; }
@@ -214,61 +69,92 @@ nlohmann::json to_json(const PlannerStatistics& s) {
           {"std_s", s.std_wall_s},
           {"median_s", s.median_wall_s},
           {"p95_s", s.p95_wall_s},
-          {"mean_overhead", s.mean_overhead}};
+          {"mean_overhead", s.mean_overhead},
+          {"mean_iterations", s.mean_iterations}};
+}
+
+nlohmann::json to_json(const ClassStatistics& c) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const PlannerStatistics& p : c.planners) j[p.planner] = to_json(p);
+  return j;
+}
+
+std::string table_row(const std::string& lead, const PlannerStatistics& x) {
+  char line[512];
+  std::snprintf(line, sizeof line, "| %s%s | %d | %.2f | %.2f | %.2f | %.4f | %.4f | %.4f | %.4f | %.1f %% | %.0f |\n",
+                lead.c_str(), x.planner.c_str(), x.cases, x.success_rate, x.flyable_rate, x.separation_rate,
+                x.mean_wall_s, x.std_wall_s, x.median_wall_s, x.p95_wall_s, 100.0 * x.mean_overhead,
+                x.mean_iterations);
+  return line;
+}
+
+constexpr const char* kColumns = "planner | cases | success | flyable | separated | mean_s | std_s | median_s | p95_s | overhead | iterations |\n";
+constexpr const char* kRule = "---|---|---|---|---|---|---|---|---|---|---|\n";
+
+/// The plan's length after `iterations` past the first solution.
+double length_after(const std::vector<planner::AnytimePoint>& progress, std::int64_t iterations) {
+  const std::int64_t until = progress.front().iterations + iterations;
+  double length_m = progress.front().length_m;
+  for (const planner::AnytimePoint& p : progress) {
+    if (p.iterations <= until) length_m = p.length_m;
+  }
+  return length_m;
 }
 
 }  // namespace
 
-std::string_view to_string(ConflictKind kind) {
-  switch (kind) {
-    case ConflictKind::head_on: return "head-on";
-    case ConflictKind::crossing: return "crossing";
-    case ConflictKind::near_miss: return "near-miss";
-    case ConflictKind::altitude_offset: return "altitude-offset";
-    case ConflictKind::converging: return "converging";
-    case ConflictKind::near_thermal: return "near-thermal";
-  }
-  return "unknown";
+std::vector<BenchmarkPlanner> benchmark_planners(const DeconflictionBenchmarkParams& params) {
+  using planner::DeconflictionAlgorithm;
+  using planner::DeconflictionStrategy;
+  planner::PaperRrtStarParams paper;
+  paper.iterations = params.baseline_iterations;
+  paper.time_budget_s = params.baseline_time_s;
+  return {
+      ours("ours_rrt_star", DeconflictionStrategy::sequential, DeconflictionAlgorithm::rrt_star),
+      ours("ours_rrt_shortcut", DeconflictionStrategy::sequential, DeconflictionAlgorithm::rrt_shortcut),
+      ours("ours_joint", DeconflictionStrategy::joint, DeconflictionAlgorithm::rrt_shortcut),
+      {"paper_rrtstar",
+       {{"iterations_per_uav", std::to_string(paper.iterations)},
+        {"time_budget_per_uav_s", std::to_string(paper.time_budget_s)}},
+       [paper](const ConflictCase& c) { return run_paper(c, paper); }},
+  };
 }
 
-bool direct_paths_conflict(const ConflictCase& conflict, double horizon_s) {
-  std::vector<planner::PredictedPath> direct;
+std::vector<double> direct_lengths_m(const ConflictCase& conflict) {
+  std::vector<double> lengths;
   for (const planner::DeconflictionUav& u : conflict.problem.uavs) {
-    planner::FlightPlan plan;
-    plan.waypoints = {planner::Waypoint{}, planner::Waypoint{}};
-    plan.waypoints[0].kind = planner::WaypointKind::start;
-    plan.waypoints[1].kind = planner::WaypointKind::poi;
-    plan.waypoints[1].position_m = Vec3(u.goal_m.x(), u.goal_m.y(), 0.0);
-    const planner::UavReport report{u.id, u.start.t_s, u.start.position_m, u.start.heading_rad, true};
-    direct.push_back(planner::predict_path(report, plan, conflict.problem.glider, planner::GuidanceParams{}, horizon_s,
-                                           conflict.params.check_step_s));
+    const planner::Trajectory path = predict_direct_path(u, conflict.problem, conflict.params).samples;
+    double l = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      l += horizontal(path[i].position_m - path[i - 1].position_m).norm();
+      if ((horizontal(path[i].position_m) - u.goal_m).norm() <= conflict.problem.goal_radius_m) break;
+    }
+    lengths.push_back(l);
   }
-  return !planner::find_conflicts(direct, conflict.problem.separation).empty();
+  return lengths;
 }
 
-std::vector<GeneratedCase> generate_conflict_cases(const ConflictCaseDesign& design) {
-  RandomStream rng(design.seed, "rrt.cases");
-  std::vector<GeneratedCase> cases;
-  while (static_cast<int>(cases.size()) < design.count) {
-    const int index = static_cast<int>(cases.size());
-    const auto kind = static_cast<ConflictKind>(index % kConflictKinds);
-    std::string text = case_text(kind, index, draw_case(kind, design, rng));
-    // Keep only real conflicts: otherwise this case is drawn again.
-    if (!direct_paths_conflict(parse_conflict_case("generated", text), design.direct_horizon_s)) continue;
-    cases.push_back({index, kind, case_file_name(index), std::move(text)});
+PlannerOutcome score(const planner::DeconflictionProblem& p, const PlannerRun& run, double wall_s,
+                     const std::vector<double>& direct_m) {
+  PlannerOutcome o;
+  o.solved = run.solved && run.trajectories.size() == p.uavs.size();
+  o.wall_s = wall_s;
+  o.iterations = run.iterations;
+  o.progress = run.progress;
+  if (!o.solved) return o;
+  o.flyable = std::all_of(run.trajectories.begin(), run.trajectories.end(), [&](const planner::Trajectory& t) {
+    return planner::check_flyable(t, p).flyable && within_limits(t, p);
+  });
+  o.separated = !(planner::min_separation(run.trajectories, p.others, p.separation) < p.separation.horizontal_m);
+  double overhead = 0.0;
+  o.length_m = 0.0;
+  for (std::size_t k = 0; k < direct_m.size(); ++k) {
+    const double l = horizontal_length_m(run.trajectories[k]);
+    *o.length_m += l;
+    overhead += (l - direct_m[k]) / direct_m[k];
   }
-  return cases;
-}
-
-void write_conflict_cases(std::span<const GeneratedCase> cases, const std::string& folder) {
-  fs::create_directories(folder);
-  for (const GeneratedCase& c : cases) {
-    write_atomically((fs::path(folder) / c.file_name).string(), [&](const std::string& temporary) {
-      std::ofstream f(temporary);
-      f << c.text;
-      if (!f) throw std::runtime_error("cannot write " + temporary);
-    });
-  }
+  o.path_overhead = overhead / static_cast<double>(direct_m.size());
+  return o;
 }
 
 std::vector<std::string> conflict_case_files(const std::string& dir, int limit) {
@@ -281,34 +167,45 @@ std::vector<std::string> conflict_case_files(const std::string& dir, int limit) 
   return files;
 }
 
-CaseRecord benchmark_case(const ConflictCase& conflict, const DeconflictionBenchmarkParams& params) {
+CaseRecord benchmark_case(const ConflictCase& conflict, std::span<const BenchmarkPlanner> planners) {
   CaseRecord r;
   r.file = conflict.file;
-  r.sequential = run_ours(conflict, planner::DeconflictionStrategy::sequential);
-  r.joint = run_ours(conflict, planner::DeconflictionStrategy::joint);
-  r.baseline = run_baseline(conflict, params);
+  r.case_class = conflict.case_class;
+  const std::vector<double> direct_m = direct_lengths_m(conflict);
+  for (const double l : direct_m) r.direct_length_m += l;
+  for (const BenchmarkPlanner& p : planners) {
+    PlannerRun run;
+    const double s = wall_seconds([&] { run = p.solve(conflict); });
+    r.outcomes.push_back(score(conflict.problem, run, s, direct_m));
+  }
   return r;
 }
 
-std::vector<CaseRecord> run_deconfliction_benchmark(const DeconflictionBenchmarkParams& params) {
-  std::vector<CaseRecord> records;
+std::vector<CaseRecord> run_deconfliction_benchmark(const DeconflictionBenchmarkParams& params,
+                                                    std::span<const BenchmarkPlanner> planners) {
+  std::vector<ConflictCase> cases;
   for (const std::string& file : conflict_case_files(params.dir, params.cases)) {
-    records.push_back(benchmark_case(load_conflict_case(file), params));
+    cases.push_back(load_conflict_case(file));
   }
+  std::vector<CaseRecord> records;
+  for (const ConflictCase& c : cases) records.push_back(benchmark_case(c, planners));
   return records;
 }
 
-PlannerStatistics planner_statistics(std::span<const CaseRecord> records,
-                                     PlannerOutcome CaseRecord::*planner) {
+PlannerStatistics planner_statistics(std::span<const CaseRecord> records, std::size_t planner,
+                                     const std::string& name) {
   PlannerStatistics s;
+  s.planner = name;
   std::vector<double> wall_s, overhead;
+  double iterations = 0.0;
   for (const CaseRecord& record : records) {
-    const PlannerOutcome& o = record.*planner;
+    const PlannerOutcome& o = record.outcomes.at(planner);
     ++s.cases;
     s.solved += o.solved;
     s.flyable += o.flyable;
     s.separated += o.separated;
     wall_s.push_back(o.wall_s);
+    iterations += static_cast<double>(o.iterations);
     if (o.path_overhead) overhead.push_back(*o.path_overhead);
   }
   s.success_rate = rate(s.solved, s.cases);
@@ -318,35 +215,90 @@ PlannerStatistics planner_statistics(std::span<const CaseRecord> records,
     s.mean_wall_s = mean(wall_s);
     s.median_wall_s = quantile(wall_s, 0.5);
     s.p95_wall_s = quantile(wall_s, 0.95);
+    s.mean_iterations = iterations / static_cast<double>(s.cases);
   }
   if (wall_s.size() > 1) s.std_wall_s = sample_standard_deviation(wall_s);
   if (!overhead.empty()) s.mean_overhead = mean(overhead);
   return s;
 }
 
-DeconflictionStatistics deconfliction_statistics(std::span<const CaseRecord> records) {
-  return {planner_statistics(records, &CaseRecord::sequential),
-          planner_statistics(records, &CaseRecord::joint),
-          planner_statistics(records, &CaseRecord::baseline)};
+DeconflictionStatistics deconfliction_statistics(std::span<const CaseRecord> records,
+                                                 std::span<const std::string> planner_names) {
+  const auto statistics = [&](std::string name, std::span<const CaseRecord> of) {
+    ClassStatistics c{std::move(name), static_cast<int>(of.size()), {}};
+    for (std::size_t k = 0; k < planner_names.size(); ++k) {
+      c.planners.push_back(planner_statistics(of, k, planner_names[k]));
+    }
+    return c;
+  };
+  std::map<std::string, std::vector<CaseRecord>> by_class;  // in name order
+  for (const CaseRecord& r : records) by_class[r.case_class].push_back(r);
+  DeconflictionStatistics s;
+  for (const auto& [name, of] : by_class) s.classes.push_back(statistics(name, of));
+  s.overall = statistics("overall", records);
+  return s;
 }
 
-nlohmann::json to_json(const DeconflictionStatistics& s) {
-  return {{"ours_sequential", to_json(s.sequential)},
-          {"ours_joint", to_json(s.joint)},
-          {"baseline_rrtstar", to_json(s.baseline)}};
+std::span<const std::int64_t> anytime_iterations() {
+  static constexpr std::int64_t kIterations[] = {0, 50, 100, 200, 400, 800, 1600, 3200};
+  return kIterations;
 }
 
-std::string deconfliction_markdown_table(const DeconflictionStatistics& s) {
-  std::string m =
-      "| planner | success | flyable | separated | mean_s | std_s | median_s | p95_s | overhead |\n"
-      "|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& [name, x] : {std::pair{"ours_sequential", &s.sequential},
-                                std::pair{"ours_joint", &s.joint},
-                                std::pair{"baseline_rrtstar", &s.baseline}}) {
-    char line[256];
-    std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %.2f | %.4f | %.4f | %.4f | %.4f | %.1f %% |\n",
-                  name, x->success_rate, x->flyable_rate, x->separation_rate, x->mean_wall_s,
-                  x->std_wall_s, x->median_wall_s, x->p95_wall_s, 100.0 * x->mean_overhead);
+std::vector<AnytimeRow> anytime_curve(std::span<const CaseRecord> records, std::size_t planner) {
+  std::vector<AnytimeRow> rows;
+  for (const std::int64_t k : anytime_iterations()) {
+    AnytimeRow row{k, 0, 0.0};
+    for (const CaseRecord& r : records) {
+      const PlannerOutcome& o = r.outcomes.at(planner);
+      if (!o.solved || o.progress.empty() || r.direct_length_m <= 0.0) continue;
+      ++row.cases;
+      row.mean_overhead += length_after(o.progress, k) / r.direct_length_m - 1.0;
+    }
+    if (row.cases > 0) row.mean_overhead /= row.cases;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json to_json(const DeconflictionStatistics& s, std::span<const AnytimeRow> anytime) {
+  nlohmann::json j;
+  j["classes"] = nlohmann::json::object();
+  for (const ClassStatistics& c : s.classes) j["classes"][c.case_class] = to_json(c);
+  j["overall"] = to_json(s.overall);
+  j["anytime"] = {{"planner", kAnytimePlanner}, {"points", nlohmann::json::array()}};
+  for (const AnytimeRow& row : anytime) {
+    j["anytime"]["points"].push_back({{"iterations_after_first", row.iterations_after_first},
+                                      {"cases", row.cases},
+                                      {"mean_overhead", row.mean_overhead}});
+  }
+  return j;
+}
+
+std::string deconfliction_markdown_table(const ClassStatistics& s) {
+  std::string m = std::string("| ") + kColumns + "|" + kRule;
+  for (const PlannerStatistics& x : s.planners) m += table_row("", x);
+  return m;
+}
+
+std::string deconfliction_class_table(const DeconflictionStatistics& s) {
+  std::string m = std::string("| class | ") + kColumns + "|---|" + kRule;
+  for (const ClassStatistics* c : [&] {
+         std::vector<const ClassStatistics*> all;
+         for (const ClassStatistics& x : s.classes) all.push_back(&x);
+         all.push_back(&s.overall);
+         return all;
+       }()) {
+    for (const PlannerStatistics& x : c->planners) m += table_row(c->case_class + " | ", x);
+  }
+  return m;
+}
+
+std::string anytime_markdown_table(std::span<const AnytimeRow> anytime) {
+  std::string m = "| iterations after the first solution | cases | mean overhead |\n|---|---|---|\n";
+  for (const AnytimeRow& row : anytime) {
+    char line[128];
+    std::snprintf(line, sizeof line, "| %lld | %d | %.2f %% |\n", static_cast<long long>(row.iterations_after_first),
+                  row.cases, 100.0 * row.mean_overhead);
     m += line;
   }
   return m;

@@ -1,115 +1,111 @@
 #pragma once
 /// @file
-/// The deconfliction benchmark (soarsim make-rrt-cases, soarsim bench-rrt; paper
-/// §V and its RRT* timing): conflict cases generated from a seed and kept under
-/// scenarios/rrt_cases/, solved by our planner with both strategies and by the
-/// paper's formulation as the baseline (vanilla OMPL RRTstar on the joint space),
-/// every output checked the same way: flyable (speed, turn rate, sink) and
-/// separation kept (re-simulated every check step).
+/// The deconfliction benchmark (soarsim bench-rrt; paper §V and its RRT*
+/// timing): a list of named planners (benchmark_planners) run on the conflict
+/// cases of scenarios/rrt_cases/ (conflict_cases.hpp), every output checked the
+/// same way: flyable (speed, turn rate, sink; above the minimum altitude; inside
+/// the case's area) and separation kept (re-simulated every check step, against
+/// the other UAVs and the committed traffic). Statistics by case class and
+/// overall, and our RRT*'s anytime curve.
 ///
-/// Solved, flyable, separated and path overhead are deterministic; the times are
-/// wall-clock and vary from run to run and machine to machine.
+/// Solved, flyable, separated, iterations and path overhead are deterministic;
+/// the times are wall-clock and vary from run to run and machine to machine.
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
-#include <string_view>
 #include <vector>
 
-#include "soarsim/common/geometry.hpp"
 #include "soarsim/sim/conflict_case.hpp"
+#include "soarsim/sim/experiments/conflict_cases.hpp"
 
 namespace soarsim::sim::experiments {
-
-/// The kinds of conflict generated, in the order cases cycle through them.
-enum class ConflictKind : std::uint8_t {
-  head_on,          ///< opposite headings, a lateral offset of up to 15 m
-  crossing,         ///< crossing tracks at 15 to 165 degrees
-  near_miss,        ///< crossing, the second UAV 20 to 45 m behind the first at the crossing
-  altitude_offset,  ///< crossing, 8 to 22 m apart vertically
-  converging,       ///< 3 to 5 UAVs from a circle towards its centre
-  near_thermal,     ///< crossing beside a believed thermal
-};
-inline constexpr int kConflictKinds = 6;
-
-/// "head-on", "crossing", ...: as the case files' first line names them.
-std::string_view to_string(ConflictKind kind);
-
-/// make-rrt-cases' design: where and how the UAVs meet.
-struct ConflictCaseDesign {
-  int count = 120;
-  std::uint64_t seed = 1;  ///< one stream (seed, "rrt.cases") for all the cases
-  Vec2 conflict_point_m = Vec2(1500.0, 1500.0);  ///< every conflict is around it
-  double leg_m = 1000.0;        ///< a UAV starts this far before the point and its goal is as far past
-  double min_altitude_m = 250.0;  ///< the case's altitude is drawn in [min, max)
-  double max_altitude_m = 600.0;
-  /// Direct paths are predicted this long (beyond both legs at Table I airspeed)
-  /// to keep only cases whose direct flights lose separation.
-  double direct_horizon_s = 200.0;
-};
-
-/// One generated case: a conflict case file's text (scenarios/README.md,
-/// "Conflict cases"), whose direct paths lose separation.
-struct GeneratedCase {
-  int index = 0;
-  ConflictKind kind = ConflictKind::head_on;
-  std::string file_name;  ///< case_<index, 3 digits>.yaml
-  std::string text;
-};
-
-/// count cases, kind index % 6; a draw without a conflict is drawn again.
-std::vector<GeneratedCase> generate_conflict_cases(const ConflictCaseDesign& design);
-
-/// Writes each case into folder (created if needed), each file atomically.
-void write_conflict_cases(std::span<const GeneratedCase> cases, const std::string& folder);
-
-/// Whether the UAVs of a case, each flying straight to its goal, lose separation.
-bool direct_paths_conflict(const ConflictCase& conflict, double horizon_s);
 
 /// bench-rrt's design.
 struct DeconflictionBenchmarkParams {
   std::string dir = "scenarios/rrt_cases";
-  int cases = 0;                  ///< the first this many files, in name order; 0: all
-  int baseline_iterations = 3000;  ///< RRTstar iterations per case
-  double baseline_time_bound_factor = 2.0;  ///< see planner::baseline_rrtstar
+  int cases = 0;  ///< the first this many files, in name order; 0: all
+  /// paper_rrtstar's OMPL iterations per UAV (the paper's comparison).
+  std::int64_t baseline_iterations = 5000;
+  /// paper_rrtstar's wall-time budget per UAV, as the paper's (not reproducible); 0: none.
+  double baseline_time_s = 0.0;
 };
+
+/// What a planner gives for one case, before it is checked.
+struct PlannerRun {
+  bool solved = false;
+  std::vector<planner::Trajectory> trajectories;  ///< per problem UAV
+  std::int64_t iterations = 0;
+  std::vector<planner::AnytimePoint> progress;  ///< its anytime curve, if it gives one
+};
+
+/// One entry of the planner list: a name (as in the tables and the OMPL log),
+/// its settings (the log's common properties) and how it solves a case.
+struct BenchmarkPlanner {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::function<PlannerRun(const ConflictCase&)> solve;
+};
+
+/// ours_rrt_star, ours_rrt_shortcut (today's default), ours_joint and
+/// paper_rrtstar (planner/paper_rrtstar.hpp, iterations and time budget from
+/// params): adding a planner is one entry here.
+std::vector<BenchmarkPlanner> benchmark_planners(const DeconflictionBenchmarkParams& params);
+
+/// The planner whose anytime curve bench-rrt tabulates.
+inline constexpr std::string_view kAnytimePlanner = "ours_rrt_star";
 
 /// One planner on one case, checked the same way for every planner.
 struct PlannerOutcome {
   bool solved = false;
-  bool flyable = false;    ///< solved, and every trajectory flyable
+  bool flyable = false;    ///< solved, every trajectory flyable, above the minimum altitude, in the area
   bool separated = false;  ///< solved, and the minima kept among them and the others
   double wall_s = 0.0;     ///< wall-clock time of the planner call
   /// Solved: the mean over the UAVs of (path length - direct length) / direct length.
   std::optional<double> path_overhead;
+  std::optional<double> length_m;  ///< solved: the trajectories' horizontal length, all UAVs
+  std::int64_t iterations = 0;
+  std::vector<planner::AnytimePoint> progress;  ///< as the planner gave it
 };
 
-/// One case: our planner with both strategies, and the baseline.
+/// One case: its class, the sum of its UAVs' direct path lengths, and each
+/// planner's outcome, in the order of the planner list.
 struct CaseRecord {
   std::string file;
-  PlannerOutcome sequential;
-  PlannerOutcome joint;
-  PlannerOutcome baseline;
+  std::string case_class;
+  double direct_length_m = 0.0;
+  std::vector<PlannerOutcome> outcomes;
 };
+
+/// The horizontal length of each UAV's direct path (predict_direct_path) until
+/// it first comes within the goal radius: the one yardstick of path overhead.
+std::vector<double> direct_lengths_m(const ConflictCase& conflict);
+
+/// The checks every planner's run gets (direct_m: direct_lengths_m).
+PlannerOutcome score(const planner::DeconflictionProblem& problem, const PlannerRun& run, double wall_s,
+                     const std::vector<double>& direct_m);
 
 /// The case files (*.yaml) of dir in name order, the first `limit` of them
 /// (0: all). @throws std::filesystem::filesystem_error if dir cannot be read.
 std::vector<std::string> conflict_case_files(const std::string& dir, int limit);
 
-/// Solves one case with the three planners.
+/// Solves one case with every planner, in order.
 /// @pre ompl::RNG::setSeed was called once, before any OMPL object existed, if
-///      the baseline's results must be reproducible.
-CaseRecord benchmark_case(const ConflictCase& conflict, const DeconflictionBenchmarkParams& params);
+///      paper_rrtstar's results must be reproducible.
+CaseRecord benchmark_case(const ConflictCase& conflict, std::span<const BenchmarkPlanner> planners);
 
-/// Every case of params.dir. @throws ScenarioError naming a malformed case file.
-/// @pre as benchmark_case.
-std::vector<CaseRecord> run_deconfliction_benchmark(const DeconflictionBenchmarkParams& params);
+/// Every case of params.dir, all loaded before the first is solved.
+/// @throws ScenarioError naming a malformed case file. @pre as benchmark_case.
+std::vector<CaseRecord> run_deconfliction_benchmark(const DeconflictionBenchmarkParams& params,
+                                                    std::span<const BenchmarkPlanner> planners);
 
-/// One planner's statistics over the cases. Rates are over all cases (0 for no
-/// case); times over all cases; the overhead over the solved ones.
+/// One planner's statistics over some cases. Rates are over all cases (0 for no
+/// case); times and iterations over all cases; the overhead over the solved ones.
 struct PlannerStatistics {
+  std::string planner;
   int cases = 0;
   int solved = 0;
   int flyable = 0;
@@ -122,27 +118,59 @@ struct PlannerStatistics {
   double median_wall_s = 0.0;  ///< common/statistics.hpp's quantile; 0 for no case
   double p95_wall_s = 0.0;
   double mean_overhead = 0.0;  ///< a fraction; 0 when no case was solved
+  double mean_iterations = 0.0;
 };
 
-/// Our planner with both strategies, and the baseline.
+/// The statistics of planner (an index into the outcomes) over records.
+PlannerStatistics planner_statistics(std::span<const CaseRecord> records, std::size_t planner,
+                                     const std::string& name);
+
+/// Every planner's statistics over the cases of one class ("overall": all cases).
+struct ClassStatistics {
+  std::string case_class;
+  int cases = 0;
+  std::vector<PlannerStatistics> planners;  ///< in the order of the planner list
+};
+
+/// The classes in name order, each with every planner; then "overall".
 struct DeconflictionStatistics {
-  PlannerStatistics sequential;
-  PlannerStatistics joint;
-  PlannerStatistics baseline;
+  std::vector<ClassStatistics> classes;
+  ClassStatistics overall;
 };
 
-/// The statistics of one planner, picked by member (e.g. &CaseRecord::joint).
-PlannerStatistics planner_statistics(std::span<const CaseRecord> records,
-                                     PlannerOutcome CaseRecord::*planner);
-DeconflictionStatistics deconfliction_statistics(std::span<const CaseRecord> records);
+DeconflictionStatistics deconfliction_statistics(std::span<const CaseRecord> records,
+                                                 std::span<const std::string> planner_names);
 
-/// {"ours_sequential", "ours_joint", "baseline_rrtstar"}, each with keys cases,
+/// One point of the anytime table: after a given number of iterations past the
+/// first solution (0: the first solution itself), the mean over the solved cases
+/// with a curve of the plan's overhead, its length (the last progress point by
+/// then, all UAVs) over the case's direct length, minus 1.
+struct AnytimeRow {
+  std::int64_t iterations_after_first = 0;
+  int cases = 0;
+  double mean_overhead = 0.0;  ///< a fraction; 0 for no case
+};
+
+/// The iterations of the anytime table: 0, 50, 100, 200, ..., 3200.
+std::span<const std::int64_t> anytime_iterations();
+std::vector<AnytimeRow> anytime_curve(std::span<const CaseRecord> records, std::size_t planner);
+
+/// {"classes": {class: {planner: stats}}, "overall": {planner: stats},
+/// "anytime": {"planner": name, "points": [...]}}; stats have keys cases,
 /// success_rate, flyable_rate, separation_rate, mean_s, std_s, median_s, p95_s
-/// (wall-clock seconds) and mean_overhead.
-nlohmann::json to_json(const DeconflictionStatistics& statistics);
+/// (wall-clock seconds), mean_overhead and mean_iterations.
+nlohmann::json to_json(const DeconflictionStatistics& statistics, std::span<const AnytimeRow> anytime);
 
-/// The markdown table: one row per planner, columns planner, success, flyable,
-/// separated, mean_s, std_s, median_s, p95_s (wall-clock) and overhead (%).
-std::string deconfliction_markdown_table(const DeconflictionStatistics& statistics);
+/// One row per planner: planner, cases, success, flyable, separated, mean_s,
+/// std_s, median_s, p95_s (wall-clock), overhead (%), iterations.
+std::string deconfliction_markdown_table(const ClassStatistics& statistics);
+/// The same with a class column first, every class then overall.
+std::string deconfliction_class_table(const DeconflictionStatistics& statistics);
+/// iterations after the first solution, cases, mean overhead (%).
+std::string anytime_markdown_table(std::span<const AnytimeRow> anytime);
+
+/// The markers around the overall table in bench-rrt's markdown (README copies it).
+inline constexpr std::string_view kOverallTableBegin = "<!-- soarsim bench-rrt overall: begin -->\n";
+inline constexpr std::string_view kOverallTableEnd = "<!-- soarsim bench-rrt overall: end -->";
 
 }  // namespace soarsim::sim::experiments

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces everything checked in under results/ from the paper's scenarios
 # (paper section VI): Tables II and III, Figures 6 to 8, the La Cartuja KML, and
-# the detection quality table (soarsim bench-detect).
+# the detection quality table (soarsim bench-detect), and the deconfliction
+# benchmark (soarsim bench-rrt: results/bench_rrt.md, its OMPL logs, README's table).
 #
 #   scripts/reproduce.sh [--jobs J]
 #
@@ -54,6 +55,9 @@ step "La Cartuja (two UAVs; KML)"
 step "detection quality (200 seeded passes, both estimators)"
 "$soarsim" bench-detect --passes 200 --seed 1 --out results/detection_quality.md >/dev/null
 
+step "deconfliction benchmark (180 conflict cases, every planner; OMPL logs)"
+"$root/scripts/bench-rrt-results.sh"
+
 total_s=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 cat > results/REPRODUCE.md.tmp <<MD
 # How results/ was made
@@ -74,10 +78,12 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | fig8_three_uavs.png | three-UAV trajectories, run 0 (Fig. 8) | results/sweeps/table3/uavs3_run0000.h5 |
 | la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
 | detection_quality.md | detection rate and estimate errors over seeded passes, both estimators | \`soarsim bench-detect --passes 200 --seed 1\` |
+| bench_rrt.md | deconfliction planners on the conflict cases, by class and overall, and the anytime curve (README's table is copied from it) | \`soarsim bench-rrt --ompl-log results/bench_rrt.log\`, scripts/bench-rrt-results.sh |
+| bench_rrt_<class>.log | the same run as OMPL benchmark logs, one per case class (\`ompl_benchmark_statistics.py\` loads them for Planner Arena) | same run |
 
 Every number comes from seeded runs: the same commit gives the same tables and
-figures, byte for byte, except the wall_s column of table3_runs.csv and the
-times above.
+figures, byte for byte, except the wall_s column of table3_runs.csv, the
+wall-clock times of bench_rrt.md and its logs, and the times above.
 MD
 mv results/REPRODUCE.md.tmp results/REPRODUCE.md
 step "done in $(printf '%.1f' "$total_s") s"

@@ -79,12 +79,20 @@ nlohmann::json to_json(const ClassStatistics& c) {
   return j;
 }
 
+/// "2.5 %", or "-" when nothing was measured.
+std::string percent(double fraction, bool measured, const char* format) {
+  if (!measured) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, format, 100.0 * fraction);
+  return text;
+}
+
 std::string table_row(const std::string& lead, const PlannerStatistics& x) {
   char line[512];
-  std::snprintf(line, sizeof line, "| %s%s | %d | %.2f | %.2f | %.2f | %.4f | %.4f | %.4f | %.4f | %.1f %% | %.0f |\n",
+  std::snprintf(line, sizeof line, "| %s%s | %d | %.2f | %.2f | %.2f | %.4f | %.4f | %.4f | %.4f | %s | %.0f |\n",
                 lead.c_str(), x.planner.c_str(), x.cases, x.success_rate, x.flyable_rate, x.separation_rate,
-                x.mean_wall_s, x.std_wall_s, x.median_wall_s, x.p95_wall_s, 100.0 * x.mean_overhead,
-                x.mean_iterations);
+                x.mean_wall_s, x.std_wall_s, x.median_wall_s, x.p95_wall_s,
+                percent(x.mean_overhead, x.solved > 0, "%.1f %%").c_str(), x.mean_iterations);
   return line;
 }
 
@@ -297,8 +305,8 @@ std::string anytime_markdown_table(std::span<const AnytimeRow> anytime) {
   std::string m = "| iterations after the first solution | cases | mean overhead |\n|---|---|---|\n";
   for (const AnytimeRow& row : anytime) {
     char line[128];
-    std::snprintf(line, sizeof line, "| %lld | %d | %.2f %% |\n", static_cast<long long>(row.iterations_after_first),
-                  row.cases, 100.0 * row.mean_overhead);
+    std::snprintf(line, sizeof line, "| %lld | %d | %s |\n", static_cast<long long>(row.iterations_after_first),
+                  row.cases, percent(row.mean_overhead, row.cases > 0, "%.2f %%").c_str());
     m += line;
   }
   return m;

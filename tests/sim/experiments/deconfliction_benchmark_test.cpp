@@ -186,12 +186,14 @@ TEST(DeconflictionBenchmark, TablesAndJsonHaveEveryClassPlannerAndColumn) {
             0u);
   EXPECT_NE(md.find("| ours_rrt_star | 2 | 1.00 | 1.00 | 1.00 | 0.0040 | 0.0000 | 0.0040 | 0.0040 | 2.5 % | 0 |"),
             std::string::npos) << md;
-  EXPECT_NE(md.find("| paper_rrtstar | 2 | 0.00 | 0.00 | 0.00 |"), std::string::npos);
+  EXPECT_NE(md.find("| paper_rrtstar | 2 | 0.00 | 0.00 | 0.00 | 1.0000 | 0.0000 | 1.0000 | 1.0000 | - | 100 |"),
+            std::string::npos) << "no overhead measured: -";
   const std::string by_class = deconfliction_class_table(s);
   EXPECT_NE(by_class.find("| area-edge | ours_rrt_star | 1 | 0.00 |"), std::string::npos) << by_class;
   EXPECT_NE(by_class.find("| overall | paper_rrtstar | 3 |"), std::string::npos) << by_class;
   const std::vector<AnytimeRow> anytime = {{0, 2, 0.031}};
   EXPECT_NE(anytime_markdown_table(anytime).find("| 0 | 2 | 3.10 % |"), std::string::npos);
+  EXPECT_NE(anytime_markdown_table(std::vector<AnytimeRow>{{50, 0, 0.0}}).find("| 50 | 0 | - |"), std::string::npos);
   const nlohmann::json j = to_json(s, anytime);
   for (const char* c : {"area-edge", "head-on"}) {
     for (const std::string& planner : names) {

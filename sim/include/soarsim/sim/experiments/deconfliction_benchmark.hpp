@@ -162,11 +162,11 @@ std::vector<AnytimeRow> anytime_curve(std::span<const CaseRecord> records, std::
 nlohmann::json to_json(const DeconflictionStatistics& statistics, std::span<const AnytimeRow> anytime);
 
 /// One row per planner: planner, cases, success, flyable, separated, mean_s,
-/// std_s, median_s, p95_s (wall-clock), overhead (%), iterations.
+/// std_s, median_s, p95_s (wall-clock), overhead (%; - when none solved), iterations.
 std::string deconfliction_markdown_table(const ClassStatistics& statistics);
 /// The same with a class column first, every class then overall.
 std::string deconfliction_class_table(const DeconflictionStatistics& statistics);
-/// iterations after the first solution, cases, mean overhead (%).
+/// iterations after the first solution, cases, mean overhead (%; - for no case).
 std::string anytime_markdown_table(std::span<const AnytimeRow> anytime);
 
 /// The markers around the overall table in bench-rrt's markdown (README copies it).

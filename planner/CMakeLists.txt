@@ -2,12 +2,13 @@
 # It links the belief side of thermals/, never the true field.
 soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
-    src/baseline_rrtstar.cpp
     src/conflict.cpp
     src/conflict_resolver.cpp
     src/flight_plan.cpp
     src/cooperative_planner.cpp
     src/deconfliction.cpp
+    src/dubins_glide.cpp
+    src/rrt_star.cpp
     src/local_path_planner.cpp
     src/point_assigner.cpp
     src/thermal_access.cpp

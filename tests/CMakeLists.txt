@@ -45,6 +45,8 @@ soarsim_add_test(NAME planner_tests
     planner/local_path_planner_test.cpp
     planner/conflict_test.cpp
     planner/deconfliction_test.cpp
+    planner/dubins_glide_test.cpp
+    planner/paper_rrtstar_test.cpp
     planner/ompl_seed_test.cpp
   LIBS soarsim::planner soarsim::ompl)
 

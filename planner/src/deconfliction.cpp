@@ -19,7 +19,10 @@
 #include "soarsim/common/arc.hpp"
 #include "soarsim/common/random.hpp"
 #include "soarsim/common/tuning.hpp"
+#include "soarsim/planner/dubins_glide.hpp"
 #include "soarsim/thermals/updraft.hpp"
+#include "space_time_check.hpp"
+#include "rrt_star.hpp"
 
 namespace soarsim::planner {
 
@@ -39,56 +42,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// One constant-turn-rate step of the glider model (exact arcs; the vertical wind
-/// at the step's midpoint).
 TimedState advance(const TimedState& s, double rate, double dt, const DeconflictionProblem& p) {
-  TimedState n = s;
-  const ArcStep arc = arc_step(s.heading_rad, rate, p.glider.airspeed_mps, dt);
-  n.position_m.x() += arc.displacement_m.x();
-  n.position_m.y() += arc.displacement_m.y();
-  const Vec2 mid = 0.5 * (horizontal(s.position_m) + horizontal(n.position_m));
-  const double w = believed_vertical_wind(p.thermals, mid, s.t_s + 0.5 * dt);
-  n.position_m.z() += (w - p.glider.sink_rate_mps) * dt;
-  n.heading_rad = wrap_pi(arc.heading_rad);
-  n.t_s = s.t_s + dt;
-  return n;
+  return advance_glide(s, rate, dt, p);
 }
-
-/// The space-time validity of a set of UAV states at one time.
-class Separation {
- public:
-  Separation(const DeconflictionProblem& p, const DeconflictionParams& params,
-             std::vector<PredictedPath> obstacles)
-      : problem_(p), obstacles_(std::move(obstacles)) {
-    minima_.horizontal_m = p.separation.horizontal_m + params.margin_m;
-    minima_.vertical_m = p.separation.vertical_m + params.margin_m;
-  }
-
-  bool valid(const std::vector<TimedState>& agents, const std::vector<bool>& done) const {
-    for (std::size_t i = 0; i < agents.size(); ++i) {
-      if (done[i]) continue;
-      const TimedState& a = agents[i];
-      if (a.position_m.z() < problem_.glider.min_altitude_m) return false;
-      for (const PredictedPath& o : obstacles_) {
-        if (o.samples.empty() || a.t_s > o.samples.back().t_s || a.t_s < o.samples.front().t_s) {
-          continue;
-        }
-        if (separation_lost(a.position_m, state_at(o.samples, a.t_s).position_m, minima_)) {
-          return false;
-        }
-      }
-      for (std::size_t j = i + 1; j < agents.size(); ++j) {
-        if (!done[j] && separation_lost(a.position_m, agents[j].position_m, minima_)) return false;
-      }
-    }
-    return true;
-  }
-
- private:
-  const DeconflictionProblem& problem_;
-  std::vector<PredictedPath> obstacles_;
-  SeparationMinima minima_;
-};
 
 // OMPL's view of the problem: a compound space of (x, y, z) and heading per UAV,
 // plus time (weight 0: distance is spatial).
@@ -150,15 +106,17 @@ std::vector<TimedState> read_state(const ob::State* state, std::size_t agents) {
 /// in the state active).
 class SpaceTimeValidity : public ob::StateValidityChecker {
  public:
-  SpaceTimeValidity(const ob::SpaceInformationPtr& si, const Separation& separation, std::size_t n)
-      : ob::StateValidityChecker(si), separation_(separation), n_(n) {}
+  SpaceTimeValidity(const ob::SpaceInformationPtr& si, const SpaceTimeCheck& separation,
+                    std::vector<std::size_t> agents)
+      : ob::StateValidityChecker(si), separation_(separation), agents_(std::move(agents)) {}
   bool isValid(const ob::State* state) const override {
-    return separation_.valid(read_state(state, n_), std::vector<bool>(n_, false));
+    return separation_.valid(read_state(state, agents_.size()), std::vector<bool>(agents_.size(), false),
+                             agents_);
   }
 
  private:
-  const Separation& separation_;
-  std::size_t n_;
+  const SpaceTimeCheck& separation_;
+  std::vector<std::size_t> agents_;
 };
 
 /// Goal: every UAV within goal_radius_m of its goal (threshold above 0: OMPL's
@@ -199,7 +157,7 @@ struct Motion {
 class FlyableRrt : public ob::Planner {
  public:
   FlyableRrt(const ob::SpaceInformationPtr& si, const DeconflictionProblem& problem,
-             const DeconflictionParams& params, const Separation& separation,
+             const DeconflictionParams& params, const SpaceTimeCheck& separation,
              std::vector<std::size_t> agents, std::uint64_t seed)
       : ob::Planner(si, "FlyableRrt"),
         problem_(problem),
@@ -230,17 +188,16 @@ class FlyableRrt : public ob::Planner {
     std::vector<TimedState> start;
     for (const std::size_t a : agents_) start.push_back(problem_.uavs[a].start);
     const std::vector<bool> none(n, false);
-    if (!separation_.valid(start, none)) return ob::PlannerStatus::INVALID_START;
+    if (!separation_.valid(start, none, agents_)) return ob::PlannerStatus::INVALID_START;
 
     // The direct path first: steer every UAV straight for its goal.
     reset_tree(start);
     try_connect(root_);
     int budget = params_.restart_iterations;
     int since_restart = 0;
-    int after_solution = 0;
     while (!ptc() && iterations_ < params_.max_iterations) {
       ++iterations_;
-      if (best_cost_ < kInf && ++after_solution > params_.improve_iterations) break;
+      if (best_cost_ < kInf && ++after_solution_ > params_.improve_iterations) break;
       if (best_cost_ == kInf && ++since_restart > budget) {
         reset_tree(start);  // restart: drop the tree, keep the best (none yet)
         since_restart = 0;
@@ -250,12 +207,18 @@ class FlyableRrt : public ob::Planner {
     }
     if (best_cost_ == kInf) return ob::PlannerStatus::TIMEOUT;
     shortcut();
+    if (best_cost_ < progress_.back().length_m - 1e-9) {
+      progress_.push_back(AnytimePoint{after_solution_, best_cost_});  // the shortcuts, at the end
+    }
     publish();
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
 
   bool solved() const { return best_cost_ < kInf; }
   std::int64_t iterations() const { return iterations_; }
+
+  /// (iterations after the first solution, length of all UAVs' paths) at each improvement.
+  const std::vector<AnytimePoint>& progress() const { return progress_; }
 
   /// The solution's steps from the start, in order.
   std::vector<JointStep> solution_steps() const { return best_steps_; }
@@ -311,7 +274,7 @@ class FlyableRrt : public ob::Planner {
         agents[k] = advance(agents[k], step[k].turn_rate_radps, h, problem_);
         if (at_goal(agents[k], k)) done[k] = true;
       }
-      if (!separation_.valid(agents, done)) return false;
+      if (!separation_.valid(agents, done, agents_)) return false;
       write_state(scratch(), agents);
       if (!si_->satisfiesBounds(scratch())) return false;
     }
@@ -438,6 +401,7 @@ class FlyableRrt : public ob::Planner {
     const double cost = m->cost_m + length;
     if (cost >= best_cost_) return;
     best_cost_ = cost;
+    progress_.push_back(AnytimePoint{std::max(0, after_solution_ - 1), cost});
     best_steps_.clear();
     std::vector<const Motion*> chain;
     for (const Motion* p = m; p->parent != nullptr; p = p->parent) chain.push_back(p);
@@ -463,7 +427,7 @@ class FlyableRrt : public ob::Planner {
 
   const DeconflictionProblem& problem_;
   const DeconflictionParams& params_;
-  const Separation& separation_;
+  const SpaceTimeCheck& separation_;
   std::vector<std::size_t> agents_;
   std::vector<Vec2> goals_;
   RandomStream rng_;
@@ -475,6 +439,8 @@ class FlyableRrt : public ob::Planner {
   double best_heuristic_ = kInf;
   std::vector<JointStep> best_steps_;
   std::vector<const Motion*> best_nodes_;
+  std::vector<AnytimePoint> progress_;
+  int after_solution_ = 0;
   std::int64_t iterations_ = 0;
 };
 
@@ -517,10 +483,36 @@ void realise(const DeconflictionProblem& p, const DeconflictionParams& params,
 }
 
 /// Plans the given UAVs of the problem together, against obstacles.
+/// Our RRT* for one UAV (rrt_star.hpp).
+bool plan_star(const DeconflictionProblem& p, const DeconflictionParams& params, std::size_t a,
+               const std::vector<PredictedPath>& obstacles, std::uint64_t seed, DeconflictionResult& out,
+               std::vector<AnytimePoint>& progress) {
+  const SpaceTimeCheck check(p, params.margin_m, obstacles);
+  RrtStarPlan plan;
+  const bool solved = plan_rrt_star(p, params, a, check, mix64(seed ^ static_cast<std::uint64_t>(p.uavs[a].id.value())),
+                                    plan);
+  out.iterations += plan.iterations;
+  out.rewires += plan.rewires;
+  out.rewires_refused += plan.rewires_refused;
+  if (!solved) return false;
+  out.trajectories[a] = std::move(plan.trajectory);
+  out.maneuvers[a] = std::move(plan.maneuver);
+  out.path_length_m[a] = plan.length_m;
+  progress = std::move(plan.progress);
+  return true;
+}
+
+/// Plans the given UAVs of the problem together, against obstacles: our RRT* for
+/// one UAV if asked, else the RRT with shortcuts. progress: the plan's anytime curve.
 bool plan_group(const DeconflictionProblem& p, const DeconflictionParams& params,
                 const std::vector<std::size_t>& agents, const std::vector<PredictedPath>& obstacles,
-                std::uint64_t seed, DeconflictionResult& out) {
-  const Separation separation(p, params, obstacles);
+                std::uint64_t seed, DeconflictionResult& out, std::vector<AnytimePoint>& progress) {
+  if (params.algorithm == DeconflictionAlgorithm::rrt_star && agents.size() == 1 &&
+      plan_star(p, params, agents.front(), obstacles, seed, out, progress)) {
+    return true;
+  }
+  // The RRT with shortcuts: asked for, jointly, or when RRT* found nothing.
+  const SpaceTimeCheck separation(p, params.margin_m, obstacles);
   double horizon = 0.0;
   for (const std::size_t a : agents) {
     horizon = std::max(horizon, 3.0 * (horizontal(p.uavs[a].start.position_m) - p.uavs[a].goal_m).norm() /
@@ -528,7 +520,7 @@ bool plan_group(const DeconflictionProblem& p, const DeconflictionParams& params
   }
   auto si = std::make_shared<ob::SpaceInformation>(
       make_space(p, agents.size(), params.sample_margin_m, p.uavs.front().start.t_s + horizon + 600.0));
-  si->setStateValidityChecker(std::make_shared<SpaceTimeValidity>(si, separation, agents.size()));
+  si->setStateValidityChecker(std::make_shared<SpaceTimeValidity>(si, separation, agents));
   si->setup();
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   std::vector<TimedState> start;
@@ -550,7 +542,30 @@ bool plan_group(const DeconflictionProblem& p, const DeconflictionParams& params
   out.iterations += planner->iterations();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return false;
   realise(p, params, agents, planner->solution_steps(), out);
+  progress = planner->progress();
   return true;
+}
+
+/// The anytime curves of plans made one after another, as one: at each
+/// iteration count, the sum of every plan's length after that many.
+std::vector<AnytimePoint> merge_progress(const std::vector<std::vector<AnytimePoint>>& curves) {
+  std::vector<std::int64_t> at;
+  for (const auto& c : curves) {
+    for (const AnytimePoint& q : c) at.push_back(q.iterations);
+  }
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end()), at.end());
+  std::vector<AnytimePoint> out;
+  for (const std::int64_t k : at) {
+    double total = 0.0;
+    for (const auto& c : curves) {
+      const auto after = std::upper_bound(c.begin(), c.end(), k,
+                                          [](std::int64_t v, const AnytimePoint& q) { return v < q.iterations; });
+      total += (after == c.begin() ? c.front() : *(after - 1)).length_m;
+    }
+    out.push_back(AnytimePoint{k, total});
+  }
+  return out;
 }
 
 PredictedPath as_obstacle(UavId id, const Trajectory& t) { return PredictedPath{id, t}; }
@@ -592,10 +607,13 @@ bool plan_one_after_another(const DeconflictionProblem& p, const DeconflictionPa
                             const std::vector<std::size_t>& order, std::uint64_t seed,
                             DeconflictionResult& out) {
   std::vector<PredictedPath> obstacles = p.others;
+  std::vector<std::vector<AnytimePoint>> curves;
   for (const std::size_t a : order) {
-    if (!plan_group(p, params, {a}, obstacles, seed, out)) return false;
+    curves.emplace_back();
+    if (!plan_group(p, params, {a}, obstacles, seed, out, curves.back())) return false;
     obstacles.push_back(as_obstacle(p.uavs[a].id, out.trajectories[a]));
   }
+  out.progress = merge_progress(curves);
   return true;
 }
 
@@ -615,9 +633,10 @@ bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& 
     return attempt(plan_one_after_another(p, params, order, seed, out), DeconflictionMethod::sequential) ||
            (n > 1 && attempt(plan_one_after_another(p, params, reversed, seed, out),
                              DeconflictionMethod::sequential_reversed)) ||
-           (n > 1 && attempt(plan_group(p, params, order, p.others, seed, out), DeconflictionMethod::joint));
+           (n > 1 && attempt(plan_group(p, params, order, p.others, seed, out, out.progress),
+                             DeconflictionMethod::joint));
   }
-  return attempt(plan_group(p, params, order, p.others, seed, out), DeconflictionMethod::joint) ||
+  return attempt(plan_group(p, params, order, p.others, seed, out, out.progress), DeconflictionMethod::joint) ||
          attempt(plan_one_after_another(p, params, order, seed, out), DeconflictionMethod::sequential);
 }
 
@@ -628,8 +647,10 @@ bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& 
 class Fallback {
  public:
   Fallback(const DeconflictionProblem& p, const DeconflictionParams& params)
-      : p_(p), params_(params), check_(p, params, p.others), hold_s_(hold_duration_s()),
-        candidates_(make_candidates()) {}
+      : p_(p), params_(params), check_(p, params.margin_m, p.others), all_(p.uavs.size()),
+        hold_s_(hold_duration_s()), candidates_(make_candidates()) {
+    for (std::size_t a = 0; a < all_.size(); ++a) all_[a] = a;
+  }
 
   /// Tries every holder (the last UAV first) with every candidate; fills out with
   /// the first that keeps separation.
@@ -723,7 +744,7 @@ class Fallback {
           done[a] = true;
         }
       }
-      ok = check_.valid(agents, done);
+      ok = check_.valid(agents, done, all_);
     }
     return ok;
   }
@@ -746,7 +767,8 @@ class Fallback {
 
   const DeconflictionProblem& p_;
   const DeconflictionParams& params_;
-  const Separation check_;
+  const SpaceTimeCheck check_;
+  std::vector<std::size_t> all_;
   double hold_s_;
   std::vector<Candidate> candidates_;
 };

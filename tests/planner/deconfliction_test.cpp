@@ -4,9 +4,11 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/common/arc.hpp"
 
 namespace soarsim::planner {
 namespace {
@@ -129,6 +131,7 @@ TEST(Deconfliction, AnUnsolvableConflictGetsASafeFallbackOrNothingThatCollides) 
   // escapes: a full-bank reverse turn (7.7 s), then straight, away from UAV 0.
   params.max_iterations = 1;
   params.improve_iterations = 0;
+  params.algorithm = DeconflictionAlgorithm::rrt_shortcut;  // RRT* solves this one in one iteration
   DeconflictionProblem q = head_on();
   q.uavs[1].start.position_m.x() = 700.0;
   const DeconflictionResult h = deconflict(q, params, 1);
@@ -293,6 +296,84 @@ TEST(Deconfliction, FlyabilityCheckRejectsTeleportsAndBackwardTime) {
   EXPECT_FALSE(check_flyable(t, p).flyable);
   t.back() = TimedState{0.5, Vec3(27.78, 0, 297.78), 0.0, ThermalId::none()};
   EXPECT_FALSE(check_flyable(t, p).flyable);
+}
+
+}  // namespace
+}  // namespace soarsim::planner
+
+namespace soarsim::planner {
+namespace {
+
+TEST(DeconflictionRrtStar, RewiresAndImprovesAndStaysFlyableAndSeparated) {
+  DeconflictionParams params;
+  params.algorithm = DeconflictionAlgorithm::rrt_star;
+  params.improve_iterations = 1500;
+  const DeconflictionProblem p = converging(5);
+  const DeconflictionResult r = deconflict(p, params, 3);
+  expect_good(p, r);
+  EXPECT_EQ(r.method, DeconflictionMethod::sequential);
+  EXPECT_GT(r.rewires, 0);  // RRT* proper: nodes found shorter parents
+  // The anytime curve only falls, and ends at the plan's length.
+  ASSERT_FALSE(r.progress.empty());
+  for (std::size_t i = 1; i < r.progress.size(); ++i) {
+    EXPECT_GT(r.progress[i].iterations, r.progress[i - 1].iterations);
+    EXPECT_LT(r.progress[i].length_m, r.progress[i - 1].length_m);
+  }
+  double total_m = 0.0;
+  for (const double l : r.path_length_m) total_m += l;
+  EXPECT_NEAR(r.progress.back().length_m, total_m, 1e-6 * total_m);
+}
+
+TEST(DeconflictionRrtStar, MoreImprovementNeverLengthensThePlan) {
+  DeconflictionParams params;
+  params.algorithm = DeconflictionAlgorithm::rrt_star;
+  const DeconflictionProblem p = converging(4);
+  double previous_m = std::numeric_limits<double>::infinity();
+  for (const int improve : {0, 200, 1600}) {
+    params.improve_iterations = improve;
+    const DeconflictionResult r = deconflict(p, params, 5);
+    expect_good(p, r);
+    double total_m = 0.0;
+    for (const double l : r.path_length_m) total_m += l;
+    EXPECT_LE(total_m, previous_m + 1e-6) << improve;  // same seed: the same tree, grown further
+    previous_m = total_m;
+  }
+}
+
+TEST(DeconflictionRrtStar, PlansStayInsideTheArea) {
+  // Head-on in a corridor 240 m wide: the detour must stay in it.
+  DeconflictionProblem p = head_on();
+  p.area = PlanarBounds{Vec2(-200.0, -120.0), Vec2(2200.0, 120.0)};
+  for (const auto algorithm : {DeconflictionAlgorithm::rrt_star, DeconflictionAlgorithm::rrt_shortcut}) {
+    DeconflictionParams params;
+    params.algorithm = algorithm;
+    const DeconflictionResult r = deconflict(p, params, 2);
+    expect_good(p, r);
+    for (const Trajectory& t : r.trajectories) {
+      for (const TimedState& s : t) ASSERT_TRUE(p.area->contains(horizontal(s.position_m))) << name_of(algorithm);
+    }
+  }
+}
+
+TEST(DeconflictionRrtStar, ItsManeuversReplayToItsTrajectories) {
+  // What the autopilot flies (the maneuver, from the start) is what was checked.
+  DeconflictionParams params;
+  params.algorithm = DeconflictionAlgorithm::rrt_star;
+  const DeconflictionProblem p = converging(3);
+  const DeconflictionResult r = deconflict(p, params, 9);
+  expect_good(p, r);
+  for (std::size_t k = 0; k < p.uavs.size(); ++k) {
+    TimedState s = p.uavs[k].start;
+    for (const ManeuverSegment& seg : r.maneuvers[k]) {
+      for (double t = 0.0; t < seg.duration_s - 1e-9; t += 0.05) {
+        const double h = std::min(0.05, seg.duration_s - t);
+        const ArcStep a = arc_step(s.heading_rad, seg.turn_rate_radps, p.glider.airspeed_mps, h);
+        s.position_m += Vec3(a.displacement_m.x(), a.displacement_m.y(), 0.0);
+        s.heading_rad = a.heading_rad;
+      }
+    }
+    EXPECT_LT((horizontal(s.position_m) - horizontal(r.trajectories[k].back().position_m)).norm(), 1e-6);
+  }
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 /// @file
 /// Tuning constants, in one documented place (after OMPL's MagicConstants.h):
 /// choices of ours, not the paper's, that a user is not expected to change and
@@ -32,6 +33,19 @@ inline constexpr double kThermalBiasSpread = 2.0;
 /// A node that does not improve the best cost-to-go still tries to connect to the
 /// goal with this probability (keeps the anytime search from starving a branch).
 inline constexpr double kConnectProbability = 0.05;
+/// RRT*'s neighbours: k = this * ln(n) nearest, e (1 + 1/d) for the plane and
+/// heading (d = 3), Karaman and Frazzoli's bound for k-nearest RRT*.
+inline constexpr double kRrtStarKFactor = 2.718281828459045 * (1.0 + 1.0 / 3.0);
+/// ... of which those whose Dubins path is at most this many extension lengths.
+inline constexpr double kRrtStarNeighbourReach = 1.5;
+/// A rewire whose retimed subtree needs more check steps than this is skipped
+/// (bounds the work of one iteration).
+inline constexpr std::int64_t kRrtStarRetimeCheckLimit = 20000;
+/// With the engine's step as quantum, a rewiring edge must arrive this close
+/// to the node it replaces the parent of (a 0.1 s rounding at 13.9 m/s is 0.7 m
+/// and 0.02 rad per segment end).
+inline constexpr double kRrtStarQuantumReach_m = 1.5;
+inline constexpr double kRrtStarQuantumReach_rad = 0.05;
 /// Believed lift counts out to this many radii (the paper's updraft is 0 beyond
 /// about 1.25 R; 1.5 covers it with margin and keeps far thermals out of the sum).
 inline constexpr double kBelievedLiftReach = 1.5;

@@ -1,31 +1,37 @@
 #pragma once
 /// @file
 /// Collision-free, flyable trajectories for UAVs in conflict (paper §V;
-/// models.md §4), on OMPL: a space-time state space (x, y, z, heading per UAV,
-/// plus time), its validity checker (separation against the other UAVs' predicted
-/// paths, with a margin for the distance flown between checks; the minimum
-/// altitude), OMPL's nearest-neighbour structure and planner and termination
-/// interfaces.
+/// models.md §4): validity in space-time (separation against the traffic's and
+/// the UAVs planned before's predicted paths, with a margin for the distance
+/// flown between checks; the minimum altitude; the area), two planners, and a
+/// safe fallback.
 ///
-/// Our planner (FlyableRrt) is an RRT whose extension propagates the glider model
-/// exactly: a turn rate within the bank limit held for 2 to 5 s (exact arcs at
-/// constant airspeed), the glide slope plus the believed vertical wind, time
-/// from path length. Every edge is therefore flyable and runs forward in time. A
-/// steering sampler turns each UAV toward its part of the sample. The paper's
-/// heuristics are kept: a local bias toward believed thermals near the
-/// start-goal segment, and node rejection (a node whose cost-to-come plus
-/// cost-to-go cannot beat the best solution is dropped). It tries the direct path
-/// first, restarts after an iteration budget that grows 1.5 times, and, after the
-/// first solution, keeps improving for improve_iterations (anytime: further
-/// solutions, then separation-preserving shortcuts to the goal). Everything is
-/// bounded by iteration counts and draws from our own seeded stream: the same
-/// case and seed give the same trajectories.
+/// rrt_star (rrt_star.hpp): RRT* for one UAV at a time whose edges
+/// are Dubins-with-glide paths (dubins_glide.hpp: the shortest Dubins path at the
+/// bank limit's turn radius, altitude from the glide slope and the believed
+/// vertical wind, time from length at the airspeed), so every edge is flyable and
+/// runs forward in time. Choose-parent and rewiring among the k nearest; a rewire
+/// changes the arrival time of the node's whole subtree, so every descendant is
+/// re-flown and re-checked against the moving traffic at its new times, and the
+/// rewire is refused if any would become invalid. The paper's heuristics: local
+/// bias toward believed thermals near the start-goal segment, node rejection
+/// (cost-to-come plus the straight line to the goal cannot beat the best). The
+/// direct Dubins path first; restarts while nothing is found; improve_iterations
+/// after the first solution (anytime).
 ///
-/// Strategies: the UAVs in conflict planned jointly, as the paper does, or one
-/// after another in space-time against those already planned (another order,
-/// then a joint plan, when one fails). When nothing is found within the budget,
-/// a safe fallback: one UAV holds in a circle while the others fly on, if that is
-/// checked free of conflict; otherwise failure, and never a plan known to collide.
+/// rrt_shortcut (the default; FlyableRrt): an RRT whose extension holds a turn rate within the
+/// bank limit for 2 to 5 s (exact arcs), with a steering sampler, restarts and,
+/// after improve_iterations, separation-preserving shortcuts; it alone plans
+/// several UAVs jointly (in a compound OMPL space of (x, y, z, heading) per UAV
+/// plus time).
+///
+/// Strategies: the UAVs in conflict planned one after another in space-time
+/// against those already planned (another order, then a joint plan, when one
+/// fails), or jointly, as the paper does. When nothing is found within the
+/// budget, a safe fallback: one UAV holds or escapes while the others fly on, if
+/// that is checked free of conflict; otherwise failure, and never a plan known
+/// to collide. Everything is bounded by iteration counts and draws from our own
+/// seeded streams: the same case and seed give the same trajectories.
 
 #include <array>
 #include <optional>
@@ -113,6 +119,7 @@ struct DeconflictionParams {
   bool node_rejection = true;
   double connect_horizon_s = 150.0;  ///< a steered connection to the goal lasts at most this
   double sample_margin_m = 400.0;    ///< samples in the start-goal box grown by this
+  double extend_m = 150.0;           ///< rrt_star: an extension is at most this long
   double fallback_hold_s = 60.0;
   /// Control durations are whole multiples of this (the engine's step), so that an
   /// autopilot replaying them tick by tick flies exactly the plan; 0: any.
@@ -159,6 +166,8 @@ struct DeconflictionParams {
               "a steered connection to the goal lasts at most this"),
         param("sample_margin_m", &P::sample_margin_m, "m", R::closed(0.0, 1e5),
               "samples lie in the start-goal box grown by this"),
+        param("extend_m", &P::extend_m, "m", R::open_closed(0.0, 1e5),
+              "rrt_star: an extension (a Dubins path) is at most this long"),
         param("fallback_hold_s", &P::fallback_hold_s, "s", R::open_closed(0.0, 3600.0),
               "a fallback hold lasts this long"),
     };
@@ -206,24 +215,13 @@ struct DeconflictionResult {
   /// The anytime curve: after how many iterations (all trees of the call counted)
   /// the plan's total length (m, all UAVs) improved to what. Empty if not solved.
   std::vector<AnytimePoint> progress;
+  std::int64_t rewires = 0;          ///< rrt_star: nodes moved under a shorter parent ...
+  std::int64_t rewires_refused = 0;  ///< ... and rewires refused: a retimed descendant would be invalid
 };
 
 /// Resolves a conflict. The problem's UAV states are at one common time.
 DeconflictionResult deconflict(const DeconflictionProblem& problem,
                                const DeconflictionParams& params, std::uint64_t seed);
-
-/// The paper's formulation as a baseline: vanilla OMPL geometric RRTstar on the
-/// joint space (x, y, z, heading per UAV, plus time), straight-line interpolation,
-/// the same validity (separation, altitude) at its interpolated states, time
-/// within time_bound_factor times the direct flight time, iteration-bounded.
-/// @pre ompl::RNG::setSeed was called once, before any OMPL object existed.
-struct BaselineResult {
-  bool solved = false;
-  std::vector<Trajectory> trajectories;  ///< per UAV, the path's states in order
-  std::int64_t iterations = 0;
-};
-BaselineResult baseline_rrtstar(const DeconflictionProblem& problem, int iterations,
-                                double time_bound_factor);
 
 /// Can the glider fly it? Resampled every resample_s (states joined by straight
 /// lines, headings by the shorter arc): speed within 2 % of the airspeed, turn

@@ -9,8 +9,8 @@
 /// OMPL object calls seed_ompl once, first: the soarsim commands with their
 /// scenario's or case's seed, the test and benchmark executables with a constant.
 ///
-/// Which results depend on OMPL's draws: only the baseline (baseline_rrtstar,
-/// OMPL's RRTstar samples from it). Our deconfliction planner draws from its own
+/// Which results depend on OMPL's draws: only the paper's planner (paper_rrtstar:
+/// OMPL's RRTstar samples from it). Our deconfliction planners draw from their own
 /// seeded stream, and the only OMPL object in it that draws is GNAT's pivot
 /// selector, which shapes the tree GNAT keeps, never the nearest neighbour it
 /// returns (README, "Determinism").

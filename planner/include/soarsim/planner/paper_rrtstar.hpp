@@ -23,6 +23,11 @@
 /// to another by paths of equal length, which steering between two arbitrary
 /// states does not give.
 ///
+/// OMPL warns that RRTstar expects a symmetric distance; a Dubins path is not
+/// (A to B is not B to A). OMPL copes as it is written to: neighbourhoods by the
+/// distance to the new state, rewiring costs computed in the rewiring direction
+/// (PathLengthOptimizationObjective is then not symmetric).
+///
 /// Vanilla RRT* does not know that rewiring a node changes the arrival time of
 /// its whole subtree: the descendants keep the times they were checked at. The
 /// result is therefore re-timed from the path's lengths and checked as flown;
@@ -36,7 +41,7 @@
 namespace soarsim::planner {
 
 struct PaperRrtStarParams {
-  std::int64_t iterations = 5000;  ///< per UAV: OMPL iterations (termination checks)
+  std::int64_t iterations = 2000;  ///< per UAV: OMPL iterations (termination checks)
   /// Also stop at this wall time per UAV, as the paper did (not reproducible); 0: never.
   double time_budget_s = 0.0;
   double range_m = 150.0;          ///< OMPL's maximum extension, Dubins length
@@ -48,8 +53,17 @@ struct PaperRrtStarParams {
   double sample_margin_m = 400.0;  ///< samples in the start-goal box grown by this
 };
 
+/// Edges the extend procedure refused, by the first limit they broke.
+struct RejectedEdges {
+  std::int64_t below_minimum = 0;
+  std::int64_t outside_area = 0;
+  std::int64_t separation = 0;
+};
+
 struct PaperRrtStarResult {
   bool solved = false;                    ///< every UAV reached its goal disc
+  std::size_t unsolved_uav = 0;           ///< not solved: the UAV (index) with no path
+  RejectedEdges rejected;                 ///< of the last UAV planned (the unsolved one)
   std::vector<Trajectory> trajectories;   ///< per UAV, re-timed, every check step
   std::vector<double> path_length_m;
   std::int64_t iterations = 0;            ///< all UAVs

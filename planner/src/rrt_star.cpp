@@ -1,0 +1,406 @@
+#include "rrt_star.hpp"
+
+#include <iostream>  // OMPL's GNAT header uses std::cout without including it
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "soarsim/common/angles.hpp"
+#include "soarsim/common/random.hpp"
+#include "soarsim/common/tuning.hpp"
+#include "soarsim/planner/dubins_glide.hpp"
+
+namespace soarsim::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct StarNode {
+  TimedState state;  ///< the arrival, as flown from the parent
+  double cost_m = 0.0;
+  StarNode* parent = nullptr;
+  std::vector<StarNode*> children;
+  GlideEdge edge;  ///< from the parent
+  bool goal = false;  ///< in the goal disc (a leaf, not in the neighbour structure)
+};
+
+double bearing(const Vec2& from, const Vec2& to) {
+  const Vec2 d = to - from;
+  return std::atan2(d.y(), d.x());
+}
+
+/// Merges consecutive segments of the same turn rate.
+void append_merged(std::vector<ManeuverSegment>& out, const std::vector<ManeuverSegment>& segments) {
+  for (const ManeuverSegment& seg : segments) {
+    if (!out.empty() && std::abs(out.back().turn_rate_radps - seg.turn_rate_radps) < 1e-12) {
+      out.back().duration_s += seg.duration_s;
+    } else {
+      out.push_back(seg);
+    }
+  }
+}
+
+class StarTree {
+ public:
+  StarTree(const DeconflictionProblem& p, const DeconflictionParams& params, std::size_t uav,
+           const SpaceTimeCheck& check, std::uint64_t seed)
+      : p_(p), params_(params), uav_(p.uavs[uav]), check_(check), area_(check.area_applies(uav)),
+        steer_(p.glider.airspeed_mps, p.max_turn_rate_radps), rng_(seed, "planner.rrt_star") {}
+
+  std::int64_t iterations() const { return iterations_; }
+  std::int64_t rewires() const { return rewires_; }
+  std::int64_t rewires_refused() const { return rewires_refused_; }
+
+  bool solve(RrtStarPlan& out) {
+    if (!check_.valid(uav_.start, area_)) return false;
+    reset();
+    try_goal(root_);
+    if (best_ != nullptr) return finish(out);  // the direct path is clear
+    int budget = params_.restart_iterations, since_restart = 0, after_solution = 0;
+    while (iterations_ < params_.max_iterations) {
+      ++iterations_;
+      if (best_ != nullptr && ++after_solution > params_.improve_iterations) break;
+      if (best_ == nullptr && ++since_restart > budget) {
+        reset();
+        since_restart = 0;
+        budget = static_cast<int>(budget * tuning::kRestartBudgetGrowth);
+      }
+      grow_once();
+      note_progress(after_solution);
+    }
+    return best_ != nullptr && finish(out);
+  }
+
+ private:
+  void reset() {
+    nodes_.clear();
+    goals_.clear();
+    best_ = nullptr;
+    nn_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<StarNode*>>();
+    nn_->setDistanceFunction([](const StarNode* a, const StarNode* b) {
+      return horizontal(a->state.position_m - b->state.position_m).norm();
+    });
+    nodes_.push_back(std::make_unique<StarNode>());
+    root_ = nodes_.back().get();
+    root_->state = uav_.start;
+    nn_->add(root_);
+    best_heuristic_ = kInf;
+  }
+
+  bool at_goal(const TimedState& s) const {
+    return (horizontal(s.position_m) - uav_.goal_m).norm() <= p_.goal_radius_m;
+  }
+
+  double cost_to_go(const Vec2& q) const {
+    return std::max(0.0, (q - uav_.goal_m).norm() - p_.goal_radius_m);
+  }
+
+  double best_cost() const { return best_ == nullptr ? kInf : best_->cost_m; }
+
+  /// With the engine's step as quantum, every segment lasts a whole number of
+  /// steps, so that the autopilot's tick-by-tick replay flies exactly the edge
+  /// that was checked; the edge then ends near, not at, the pose it steered for.
+  GlideEdge quantised(GlideEdge e) const {
+    const double q = params_.time_quantum_s;
+    if (q <= 0.0) return e;
+    GlideEdge out;
+    for (const ManeuverSegment& seg : e.segments) {
+      const double d = std::round(seg.duration_s / q) * q;
+      if (d > 1e-9) out.segments.push_back(ManeuverSegment{d, seg.turn_rate_radps});
+      out.length_m += d * p_.glider.airspeed_mps;
+    }
+    return out;
+  }
+
+  GlideEdge steer(const TimedState& from, const Vec2& to, double to_heading) const {
+    return steer_.steer(horizontal(from.position_m), from.heading_rad, to, to_heading);
+  }
+
+  /// Flies an edge from `from`, checking every step; stops at the goal disc if
+  /// stop_at_goal (the edge is then cut there). False if a step is invalid.
+  bool fly(const TimedState& from, GlideEdge& edge, TimedState& end, bool stop_at_goal = false) const {
+    bool reached = false, completed = false;
+    double flown_s = 0.0;
+    end = fly_segments(from, edge.segments, params_.check_step_s, p_, [&](const TimedState& s) {
+      if (!check_.valid(s, area_)) return false;
+      flown_s = s.t_s - from.t_s;
+      reached = stop_at_goal && at_goal(s);
+      return !reached;
+    }, &completed);
+    if (!reached) return completed;
+    const double q = params_.time_quantum_s;
+    if (q > 0.0) flown_s = std::min(edge.length_m / p_.glider.airspeed_mps, std::ceil(flown_s / q - 1e-9) * q);
+    edge = DubinsGlide::truncated(edge, flown_s * p_.glider.airspeed_mps, p_.glider.airspeed_mps);
+    if (q <= 0.0) return true;
+    return fly(from, edge, end);  // the whole steps, checked as flown
+  }
+
+  StarNode* add_node(StarNode* parent, GlideEdge edge, const TimedState& end) {
+    nodes_.push_back(std::make_unique<StarNode>());
+    StarNode* n = nodes_.back().get();
+    n->state = end;
+    n->parent = parent;
+    n->cost_m = parent->cost_m + edge.length_m;
+    n->edge = std::move(edge);
+    parent->children.push_back(n);
+    if (at_goal(end)) {
+      n->goal = true;
+      goals_.push_back(n);
+      update_best();
+    } else {
+      nn_->add(n);
+    }
+    return n;
+  }
+
+  void update_best() {
+    for (StarNode* g : goals_) {
+      if (best_ == nullptr || g->cost_m < best_->cost_m) best_ = g;
+    }
+  }
+
+  /// Steers from `from` for the goal (heading along the bearing), stopping in the disc.
+  void try_goal(StarNode* from) {
+    const Vec2 here = horizontal(from->state.position_m);
+    GlideEdge edge = quantised(steer(from->state, uav_.goal_m, bearing(here, uav_.goal_m)));
+    if (from->cost_m + edge.length_m >= best_cost()) return;
+    TimedState end;
+    if (fly(from->state, edge, end, true)) add_node(from, std::move(edge), end);
+  }
+
+  Vec2 sample() {
+    const double r = rng_.uniform01();
+    if (r < params_.goal_bias) return uav_.goal_m;
+    if (r < params_.goal_bias + params_.thermal_bias) {
+      if (const auto t = thermal_sample()) return *t;
+    }
+    Vec2 lo = horizontal(uav_.start.position_m).cwiseMin(uav_.goal_m) - Vec2::Constant(params_.sample_margin_m);
+    Vec2 hi = horizontal(uav_.start.position_m).cwiseMax(uav_.goal_m) + Vec2::Constant(params_.sample_margin_m);
+    if (area_) {
+      lo = lo.cwiseMax(p_.area->min_m);
+      hi = hi.cwiseMin(p_.area->max_m);
+    }
+    return Vec2(rng_.uniform(lo.x(), hi.x()), rng_.uniform(lo.y(), hi.y()));
+  }
+
+  /// The paper's local bias: near a believed thermal close to the start-goal segment.
+  std::optional<Vec2> thermal_sample() {
+    const Vec2 a = horizontal(uav_.start.position_m), ab = uav_.goal_m - a;
+    std::vector<const BelievedThermal*> near;
+    for (const BelievedThermal& t : p_.thermals) {
+      const Vec2 c = t.centre_at(uav_.start.t_s);
+      const double f = std::clamp((c - a).dot(ab) / std::max(ab.squaredNorm(), 1.0), 0.0, 1.0);
+      if ((a + f * ab - c).norm() < tuning::kThermalBiasCorridor_m) near.push_back(&t);
+    }
+    if (near.empty()) return std::nullopt;
+    const BelievedThermal& t = *near[rng_.uniform_index(near.size())];
+    const double angle = rng_.uniform(-kPi, kPi);
+    const double radius = rng_.uniform(0.0, tuning::kThermalBiasSpread * t.radius_m);
+    return t.centre_at(uav_.start.t_s) + radius * Vec2(std::cos(angle), std::sin(angle));
+  }
+
+  std::vector<StarNode*> neighbours(const Vec2& q) const {
+    StarNode probe;
+    probe.state.position_m = Vec3(q.x(), q.y(), 0.0);
+    const double n = static_cast<double>(nn_->size());
+    const auto k = static_cast<std::size_t>(std::ceil(tuning::kRrtStarKFactor * std::log(n + 1.0)));
+    std::vector<StarNode*> near;
+    nn_->nearestK(&probe, std::max<std::size_t>(k, 1), near);
+    return near;
+  }
+
+  void grow_once() {
+    StarNode probe;
+    const Vec2 q = sample();
+    probe.state.position_m = Vec3(q.x(), q.y(), 0.0);
+    StarNode* nearest = nn_->nearest(&probe);
+    const Vec2 from = horizontal(nearest->state.position_m);
+    if ((q - from).norm() < 1e-6) return;
+    // Extend: the Dubins path toward the sample, heading along the bearing, cut at the range.
+    GlideEdge edge = quantised(DubinsGlide::truncated(steer(nearest->state, q, bearing(from, q)), params_.extend_m,
+                                                      p_.glider.airspeed_mps));
+    TimedState end = fly_free(nearest->state, edge);
+    const Vec2 target = horizontal(end.position_m);
+    const double heading = end.heading_rad;
+    const std::vector<StarNode*> near = neighbours(target);
+    StarNode* parent = choose_parent(target, heading, near, edge, end);
+    if (parent == nullptr) return;
+    // Node rejection: it cannot beat the best solution.
+    if (params_.node_rejection && parent->cost_m + edge.length_m + cost_to_go(target) >= best_cost()) return;
+    StarNode* fresh = add_node(parent, std::move(edge), end);
+    if (at_goal(fresh->state)) return;
+    rewire(fresh, near);
+    const double h = cost_to_go(target);
+    if (h < best_heuristic_ || rng_.bernoulli(tuning::kConnectProbability)) {
+      best_heuristic_ = std::min(best_heuristic_, h);
+      try_goal(fresh);
+    }
+  }
+
+  /// Where an edge ends, flown without checks (its pose).
+  TimedState fly_free(const TimedState& from, const GlideEdge& edge) const {
+    return fly_segments(from, edge.segments, params_.check_step_s, p_, [](const TimedState&) { return true; });
+  }
+
+  /// The neighbour giving the lowest cost to (target, heading) with a valid edge.
+  StarNode* choose_parent(const Vec2& target, double heading, const std::vector<StarNode*>& near,
+                          GlideEdge& edge, TimedState& end) {
+    struct Option {
+      StarNode* node;
+      double cost_m;
+    };
+    std::vector<Option> options;
+    const double reach_m = params_.extend_m * tuning::kRrtStarNeighbourReach;
+    for (StarNode* n : near) {
+      // The straight line is a lower bound on the Dubins path: skip what it rules out.
+      const double line_m = (horizontal(n->state.position_m) - target).norm();
+      if (line_m > reach_m || n->cost_m + line_m >= best_cost()) continue;
+      const double l = steer_.length_m(horizontal(n->state.position_m), n->state.heading_rad, target, heading);
+      if (l <= reach_m) options.push_back({n, n->cost_m + l});
+    }
+    std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.cost_m < b.cost_m; });
+    for (const Option& o : options) {
+      if (o.cost_m >= best_cost()) return nullptr;
+      GlideEdge e = quantised(steer(o.node->state, target, heading));
+      TimedState arrival;
+      if (!fly(o.node->state, e, arrival)) continue;
+      edge = std::move(e);
+      end = arrival;
+      return o.node;
+    }
+    return nullptr;
+  }
+
+  /// Rewires each neighbour through fresh when that is shorter and every retimed
+  /// descendant stays valid.
+  void rewire(StarNode* fresh, const std::vector<StarNode*>& near) {
+    const Vec2 from = horizontal(fresh->state.position_m);
+    for (StarNode* n : near) {
+      if (n == fresh->parent || n == root_ || n == fresh) continue;
+      const Vec2 to = horizontal(n->state.position_m);
+      if (fresh->cost_m + (to - from).norm() >= n->cost_m - 1e-6) continue;  // a lower bound already fails
+      const double l = steer_.length_m(from, fresh->state.heading_rad, to, n->state.heading_rad);
+      if (fresh->cost_m + l >= n->cost_m - 1e-6) continue;
+      if (is_ancestor(n, fresh)) continue;
+      GlideEdge e = quantised(steer(fresh->state, to, n->state.heading_rad));
+      TimedState arrival;
+      if (!fly(fresh->state, e, arrival) || !arrives_at(arrival, n->state)) continue;
+      if (retime(n, fresh, std::move(e), arrival)) {
+        ++rewires_;
+        update_best();
+      } else {
+        ++rewires_refused_;
+      }
+    }
+  }
+
+  /// Whether a quantised edge's arrival stands in for the node it steered to
+  /// (exact without a quantum); the node's subtree is then re-flown from it.
+  bool arrives_at(const TimedState& arrival, const TimedState& node) const {
+    if (params_.time_quantum_s <= 0.0) return true;
+    return horizontal(arrival.position_m - node.position_m).norm() <= tuning::kRrtStarQuantumReach_m &&
+           std::abs(wrap_pi(arrival.heading_rad - node.heading_rad)) <= tuning::kRrtStarQuantumReach_rad;
+  }
+
+  static bool is_ancestor(const StarNode* a, const StarNode* n) {
+    for (const StarNode* p = n; p != nullptr; p = p->parent) {
+      if (p == a) return true;
+    }
+    return false;
+  }
+
+  /// Moves n under new_parent if its whole subtree, re-flown from the new
+  /// arrival, stays valid (the times of all of it change); otherwise nothing changes.
+  bool retime(StarNode* n, StarNode* new_parent, GlideEdge edge, const TimedState& arrival) {
+    std::vector<std::pair<StarNode*, TimedState>> staged{{n, arrival}};
+    std::int64_t steps = 0;
+    for (std::size_t i = 0; i < staged.size(); ++i) {
+      for (StarNode* c : staged[i].first->children) {
+        GlideEdge e = c->edge;
+        TimedState end;
+        steps += static_cast<std::int64_t>(e.length_m / (p_.glider.airspeed_mps * params_.check_step_s)) + 1;
+        if (steps > tuning::kRrtStarRetimeCheckLimit || !fly(staged[i].second, e, end)) return false;
+        if (c->goal && !at_goal(end)) return false;  // a quantised shift moved it out of the disc
+        staged.emplace_back(c, end);
+      }
+    }
+    auto& siblings = n->parent->children;
+    siblings.erase(std::find(siblings.begin(), siblings.end(), n));
+    n->parent = new_parent;
+    n->edge = std::move(edge);
+    new_parent->children.push_back(n);
+    for (auto& [node, state] : staged) {
+      // A quantised rewire shifts the subtree a little: the neighbour structure
+      // must see the new positions.
+      const bool moved = horizontal(state.position_m - node->state.position_m).norm() > 1e-6;
+      if (moved && !node->goal) nn_->remove(node);
+      node->state = state;
+      node->cost_m = node->parent->cost_m + node->edge.length_m;
+      if (moved && !node->goal) nn_->add(node);
+    }
+    return true;
+  }
+
+  void note_progress(int after_solution) {
+    if (best_ == nullptr) return;
+    if (progress_.empty() || best_->cost_m < progress_.back().length_m - 1e-9) {
+      progress_.push_back(AnytimePoint{std::max(0, after_solution - 1), best_->cost_m});
+    }
+  }
+
+  /// The best solution's maneuver, re-flown from the start and checked again.
+  bool finish(RrtStarPlan& out) {
+    std::vector<const StarNode*> chain;
+    for (const StarNode* n = best_; n != root_; n = n->parent) chain.push_back(n);
+    std::reverse(chain.begin(), chain.end());
+    out.maneuver.clear();
+    for (const StarNode* n : chain) append_merged(out.maneuver, n->edge.segments);
+    out.trajectory = {uav_.start};
+    bool valid = true;
+    fly_segments(uav_.start, out.maneuver, params_.check_step_s, p_, [&](const TimedState& s) {
+      out.trajectory.push_back(s);
+      valid = valid && check_.valid(s, area_);
+      return true;
+    });
+    out.length_m = 0.0;
+    for (const ManeuverSegment& seg : out.maneuver) out.length_m += seg.duration_s * p_.glider.airspeed_mps;
+    out.iterations = iterations_;
+    out.progress = progress_.empty() ? std::vector<AnytimePoint>{{0, out.length_m}} : progress_;
+    return valid;
+  }
+
+  const DeconflictionProblem& p_;
+  const DeconflictionParams& params_;
+  const DeconflictionUav& uav_;
+  const SpaceTimeCheck& check_;
+  bool area_;
+  DubinsGlide steer_;
+  RandomStream rng_;
+  std::vector<std::unique_ptr<StarNode>> nodes_;
+  std::vector<StarNode*> goals_;
+  std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<StarNode*>> nn_;
+  StarNode* root_ = nullptr;
+  StarNode* best_ = nullptr;
+  double best_heuristic_ = kInf;
+  std::vector<AnytimePoint> progress_;
+  std::int64_t iterations_ = 0;
+  std::int64_t rewires_ = 0;
+  std::int64_t rewires_refused_ = 0;
+};
+
+}  // namespace
+
+bool plan_rrt_star(const DeconflictionProblem& problem, const DeconflictionParams& params, std::size_t uav,
+                   const SpaceTimeCheck& check, std::uint64_t seed, RrtStarPlan& out) {
+  StarTree tree(problem, params, uav, check, seed);
+  const bool solved = tree.solve(out);
+  out.iterations = tree.iterations();
+  out.rewires = tree.rewires();
+  out.rewires_refused = tree.rewires_refused();
+  return solved;
+}
+
+}  // namespace soarsim::planner

@@ -1,0 +1,33 @@
+#pragma once
+// Our RRT* for one UAV in space-time (private to planner/; deconfliction.hpp
+// describes it): Dubins-with-glide steering, choose-parent and rewiring among
+// the k nearest (k = e (1 + 1/3) ln n, RRT*'s bound for the three-dimensional
+// plane-and-heading space), and rewiring that re-flies and re-checks every
+// descendant whose times change, refusing the rewire if any of them would
+// become invalid.
+
+#include <cstdint>
+#include <vector>
+
+#include "soarsim/planner/deconfliction.hpp"
+#include "space_time_check.hpp"
+
+namespace soarsim::planner {
+
+struct RrtStarPlan {
+  Trajectory trajectory;                  ///< every check step (a step ends where a segment does)
+  std::vector<ManeuverSegment> maneuver;  ///< merged segments
+  double length_m = 0.0;
+  std::int64_t iterations = 0;
+  /// (improvement iterations after the first solution, length): each improvement.
+  std::vector<AnytimePoint> progress;
+  std::int64_t rewires = 0;          ///< nodes moved under a shorter parent
+  std::int64_t rewires_refused = 0;  ///< shorter, but a retimed descendant would have been invalid
+};
+
+/// Plans problem UAV `uav` against check's obstacles; false if nothing was found
+/// within the budget (params.max_iterations, restarts, improve_iterations).
+bool plan_rrt_star(const DeconflictionProblem& problem, const DeconflictionParams& params,
+                   std::size_t uav, const SpaceTimeCheck& check, std::uint64_t seed, RrtStarPlan& out);
+
+}  // namespace soarsim::planner

@@ -1,0 +1,102 @@
+#pragma once
+// Validity of planned UAV states in space-time (private to planner/): each
+// state above the minimum altitude, inside the area (for a UAV that starts in
+// it), and clear of the obstacles (traffic and UAVs planned before, as predicted
+// paths) and of the other planned states at the same time, by the separation
+// minima plus a margin for the distance flown between checks.
+
+#include <algorithm>
+#include <vector>
+
+#include "soarsim/planner/deconfliction.hpp"
+
+namespace soarsim::planner {
+
+class SpaceTimeCheck {
+ public:
+  SpaceTimeCheck(const DeconflictionProblem& p, double margin_m, std::vector<PredictedPath> obstacles)
+      : problem_(p), obstacles_(std::move(obstacles)) {
+    minima_.horizontal_m = p.separation.horizontal_m + margin_m;
+    minima_.vertical_m = p.separation.vertical_m + margin_m;
+    for (const PredictedPath& o : obstacles_) boxes_.push_back(box_of(o.samples));
+  }
+
+  /// Whether the area constrains UAV a of the problem (it starts inside it).
+  bool area_applies(std::size_t a) const {
+    return problem_.area.has_value() && problem_.area->contains(horizontal(problem_.uavs[a].start.position_m));
+  }
+
+  /// What a state breaks first, if anything.
+  enum class Verdict { valid, below_minimum, outside_area, separation };
+
+  /// One UAV's state against the altitude, the area (if it applies) and the obstacles.
+  Verdict verdict(const TimedState& s, bool area_applies) const {
+    if (s.position_m.z() < problem_.glider.min_altitude_m) return Verdict::below_minimum;
+    if (area_applies && !problem_.area->contains(horizontal(s.position_m))) return Verdict::outside_area;
+    for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+      const Trajectory& o = obstacles_[k].samples;
+      if (o.empty() || s.t_s > o.back().t_s || s.t_s < o.front().t_s || boxes_[k].clear_of(s.position_m, minima_)) {
+        continue;
+      }
+      if (separation_lost(s.position_m, position_at(o, s.t_s), minima_)) return Verdict::separation;
+    }
+    return Verdict::valid;
+  }
+
+  bool valid(const TimedState& s, bool area_applies) const { return verdict(s, area_applies) == Verdict::valid; }
+
+  /// The states of several UAVs (agents[i] is problem UAV uav_index[i]) at one
+  /// time; a UAV done (at its goal) is no longer checked.
+  bool valid(const std::vector<TimedState>& agents, const std::vector<bool>& done,
+             const std::vector<std::size_t>& uav_index) const {
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (done[i]) continue;
+      if (!valid(agents[i], area_applies(uav_index[i]))) return false;
+      for (std::size_t j = i + 1; j < agents.size(); ++j) {
+        if (!done[j] && separation_lost(agents[i].position_m, agents[j].position_m, minima_)) return false;
+      }
+    }
+    return true;
+  }
+
+  const DeconflictionProblem& problem() const { return problem_; }
+
+ private:
+  /// The box an obstacle's whole path lies in: a state clear of it is clear of the path.
+  struct Box {
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    bool clear_of(const Vec3& p, const SeparationMinima& m) const {
+      return p.x() <= lo.x() - m.horizontal_m || p.x() >= hi.x() + m.horizontal_m ||
+             p.y() <= lo.y() - m.horizontal_m || p.y() >= hi.y() + m.horizontal_m ||
+             p.z() <= lo.z() - m.vertical_m || p.z() >= hi.z() + m.vertical_m;
+    }
+  };
+
+  static Box box_of(const Trajectory& t) {
+    Box b;
+    if (t.empty()) return b;
+    b.lo = b.hi = t.front().position_m;
+    for (const TimedState& s : t) {
+      b.lo = b.lo.cwiseMin(s.position_m);
+      b.hi = b.hi.cwiseMax(s.position_m);
+    }
+    return b;
+  }
+
+  /// The position on t at t_s, linear between samples (t_s within t's span).
+  static Vec3 position_at(const Trajectory& t, double t_s) {
+    const auto it = std::upper_bound(t.begin(), t.end(), t_s, [](double v, const TimedState& x) { return v < x.t_s; });
+    if (it == t.end()) return t.back().position_m;
+    if (it == t.begin()) return t.front().position_m;
+    const TimedState& a = *(it - 1);
+    const double f = (t_s - a.t_s) / (it->t_s - a.t_s);
+    return a.position_m + f * (it->position_m - a.position_m);
+  }
+
+  const DeconflictionProblem& problem_;
+  std::vector<PredictedPath> obstacles_;
+  std::vector<Box> boxes_;
+  SeparationMinima minima_;
+};
+
+}  // namespace soarsim::planner

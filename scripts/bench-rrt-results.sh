@@ -10,7 +10,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-command=(./build/soarsim bench-rrt --dir scenarios/rrt_cases --baseline-iterations 5000 --ompl-log results/bench_rrt.log)
+command=(./build/soarsim bench-rrt --dir scenarios/rrt_cases --baseline-iterations 2000 --ompl-log results/bench_rrt.log)
 tables=$("${command[@]}")
 cpu=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo)
 ompl=$(dpkg-query -W -f '${Version}' libompl-dev 2>/dev/null || pkg-config --modversion ompl 2>/dev/null || echo unknown)

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -103,6 +104,11 @@ void print_markdown(std::size_t files, const std::string& dir, const ex::Deconfl
             << ex::anytime_markdown_table(anytime);
 }
 
+void print_failures(const std::vector<ex::CaseRecord>& records, const std::vector<std::string>& names) {
+  std::cout << "\nCases not solved flyably and separated, and why (from the data):\n\n"
+            << ex::failures_markdown_table(records, names);
+}
+
 int bench_rrt(const BenchRrtOptions& options) {
   const ex::DeconflictionBenchmarkParams& o = options.design;
   if (!std::filesystem::is_directory(o.dir)) {
@@ -127,13 +133,15 @@ int bench_rrt(const BenchRrtOptions& options) {
   for (const ex::BenchmarkPlanner& p : planners) names.push_back(p.name);
   const std::vector<ex::CaseRecord> records = ex::run_deconfliction_benchmark(o, planners);
   const ex::DeconflictionStatistics statistics = ex::deconfliction_statistics(records, names);
-  const std::size_t anytime_planner = 0;  // ours_rrt_star, first in the list
+  const auto named = std::find(names.begin(), names.end(), ex::kAnytimePlanner);
+  const auto anytime_planner = static_cast<std::size_t>(named - names.begin());
   const std::vector<ex::AnytimeRow> anytime = ex::anytime_curve(records, anytime_planner);
   if (!options.ompl_log.empty()) ex::write_ompl_benchmark_logs(options.ompl_log, planners, records, log_context(options, started));
   if (options.json) {
     std::cout << ex::to_json(statistics, anytime).dump() << "\n";
   } else {
     print_markdown(files, o.dir, statistics, anytime);
+    print_failures(records, names);
   }
   return kExitOk;
 }
@@ -158,7 +166,7 @@ Command add_bench_rrt_command(CLI::App& app) {
   cmd->add_option("--dir", d.dir, "Folder of cases (default scenarios/rrt_cases)");
   cmd->add_flag("--json", options->json, "Print the results as one JSON object");
   cmd->add_option("--baseline-iterations", d.baseline_iterations,
-                  "paper_rrtstar (the paper's planner, for comparison): OMPL iterations per UAV (default 5000)")
+                  "paper_rrtstar (the paper's planner, for comparison): OMPL iterations per UAV (default 2000)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}));
   cmd->add_option("--baseline-time", d.baseline_time_s,
                   "paper_rrtstar: also stop at this wall time per UAV, as the paper did (not reproducible; "

@@ -39,23 +39,44 @@ bool within_limits(const planner::Trajectory& t, const planner::DeconflictionPro
   });
 }
 
-PlannerRun run_ours(ConflictCase c, planner::DeconflictionStrategy strategy, planner::DeconflictionAlgorithm algorithm) {
+PlannerRun run_ours(ConflictCase c, planner::DeconflictionStrategy strategy, planner::DeconflictionAlgorithm algorithm,
+                    int improve_iterations) {
   c.params.strategy = strategy;
   c.params.algorithm = algorithm;
+  if (improve_iterations >= 0) c.params.improve_iterations = improve_iterations;
   const planner::DeconflictionResult r = planner::deconflict(c.problem, c.params, c.seed);
-  return {r.status == planner::DeconflictionStatus::solved, r.trajectories, r.iterations, r.progress};
+  return {r.status == planner::DeconflictionStatus::solved, r.trajectories, r.iterations, r.progress, {}, {}};
 }
 
 PlannerRun run_paper(const ConflictCase& c, const planner::PaperRrtStarParams& params) {
   planner::PaperRrtStarResult r = planner::paper_rrtstar(c.problem, params);
-  return {r.solved, std::move(r.trajectories), r.iterations, {}};
+  PlannerRun run{r.solved, std::move(r.trajectories), r.iterations, {}, {}, {}};
+  char text[320];
+  if (!r.solved) {
+    std::snprintf(text, sizeof text,
+                  "no path for UAV %zu (planned %zu of %zu) within %lld iterations; edges refused: %lld below the "
+                  "minimum altitude, %lld outside the area, %lld losing separation",
+                  r.unsolved_uav, r.unsolved_uav, c.problem.uavs.size(), static_cast<long long>(params.iterations),
+                  static_cast<long long>(r.rejected.below_minimum), static_cast<long long>(r.rejected.outside_area),
+                  static_cast<long long>(r.rejected.separation));
+    run.why_unsolved = text;
+  } else if (r.stale_edges > 0) {
+    std::snprintf(text, sizeof text, "%d edges kept times from before a rewire (worst %.2f s)", r.stale_edges,
+                  r.worst_timing_error_s);
+    run.remark = text;
+  }
+  return run;
 }
 
+/// improve_iterations < 0: the case's own.
 BenchmarkPlanner ours(std::string name, planner::DeconflictionStrategy strategy,
-                      planner::DeconflictionAlgorithm algorithm) {
+                      planner::DeconflictionAlgorithm algorithm, int improve_iterations = -1) {
   const std::string s(name_of(strategy)), a(name_of(algorithm));
-  return {std::move(name), {{"strategy", s}, {"algorithm", a}},
-          [strategy, algorithm](const ConflictCase& c) { return run_ours(c, strategy, algorithm); }};
+  std::vector<std::pair<std::string, std::string>> settings{{"strategy", s}, {"algorithm", a}};
+  if (improve_iterations >= 0) settings.emplace_back("improve_iterations", std::to_string(improve_iterations));
+  return {std::move(name), std::move(settings), [strategy, algorithm, improve_iterations](const ConflictCase& c) {
+            return run_ours(c, strategy, algorithm, improve_iterations);
+          }};
 }
 
 double rate(int count, int cases) { return cases ? double(count) / cases : 0.0; }
@@ -121,6 +142,8 @@ std::vector<BenchmarkPlanner> benchmark_planners(const DeconflictionBenchmarkPar
       ours("ours_rrt_star", DeconflictionStrategy::sequential, DeconflictionAlgorithm::rrt_star),
       ours("ours_rrt_shortcut", DeconflictionStrategy::sequential, DeconflictionAlgorithm::rrt_shortcut),
       ours("ours_joint", DeconflictionStrategy::joint, DeconflictionAlgorithm::rrt_shortcut),
+      ours(std::string(kAnytimePlanner), DeconflictionStrategy::sequential, DeconflictionAlgorithm::rrt_star,
+           kAnytimeImproveIterations),
       {"paper_rrtstar",
        {{"iterations_per_uav", std::to_string(paper.iterations)},
         {"time_budget_per_uav_s", std::to_string(paper.time_budget_s)}},
@@ -142,6 +165,29 @@ std::vector<double> direct_lengths_m(const ConflictCase& conflict) {
   return lengths;
 }
 
+/// Why a solved plan is not good, from the checks: the first trajectory that is
+/// not flyable and which limit it breaks; the closest approach if separation is
+/// lost; with the planner's remark.
+std::string failure_of(const planner::DeconflictionProblem& p, const PlannerRun& run, bool flyable, bool separated,
+                       double closest_m) {
+  std::string why;
+  char text[200];
+  for (std::size_t k = 0; !flyable && k < run.trajectories.size() && why.empty(); ++k) {
+    const planner::Flyability f = planner::check_flyable(run.trajectories[k], p);
+    if (f.flyable && within_limits(run.trajectories[k], p)) continue;
+    std::snprintf(text, sizeof text, "UAV %zu not flyable (speed %.3f, turn %.3f rad/s, sink %.2f m/s, track %.3f rad%s)",
+                  k, f.worst_speed_error, f.worst_turn_rate_radps, f.worst_sink_error_mps, f.worst_track_error_rad,
+                  within_limits(run.trajectories[k], p) ? "" : ", below the minimum or outside the area");
+    why = text;
+  }
+  if (!separated) {
+    std::snprintf(text, sizeof text, "%sseparation lost: closest %.1f m", why.empty() ? "" : "; ", closest_m);
+    why += text;
+  }
+  if (!why.empty() && !run.remark.empty()) why += "; " + run.remark;
+  return why;
+}
+
 PlannerOutcome score(const planner::DeconflictionProblem& p, const PlannerRun& run, double wall_s,
                      const std::vector<double>& direct_m) {
   PlannerOutcome o;
@@ -149,11 +195,16 @@ PlannerOutcome score(const planner::DeconflictionProblem& p, const PlannerRun& r
   o.wall_s = wall_s;
   o.iterations = run.iterations;
   o.progress = run.progress;
-  if (!o.solved) return o;
+  if (!o.solved) {
+    o.failure = run.why_unsolved.empty() ? "no plan within the budget" : run.why_unsolved;
+    return o;
+  }
   o.flyable = std::all_of(run.trajectories.begin(), run.trajectories.end(), [&](const planner::Trajectory& t) {
     return planner::check_flyable(t, p).flyable && within_limits(t, p);
   });
-  o.separated = !(planner::min_separation(run.trajectories, p.others, p.separation) < p.separation.horizontal_m);
+  const double closest_m = planner::min_separation(run.trajectories, p.others, p.separation);
+  o.separated = !(closest_m < p.separation.horizontal_m);
+  o.failure = failure_of(p, run, o.flyable, o.separated, closest_m);
   double overhead = 0.0;
   o.length_m = 0.0;
   for (std::size_t k = 0; k < direct_m.size(); ++k) {
@@ -299,6 +350,21 @@ std::string deconfliction_class_table(const DeconflictionStatistics& s) {
     for (const PlannerStatistics& x : c->planners) m += table_row(c->case_class + " | ", x);
   }
   return m;
+}
+
+std::string failures_markdown_table(std::span<const CaseRecord> records,
+                                    std::span<const std::string> planner_names) {
+  std::string m = "| case | class | planner | why |\n|---|---|---|---|\n";
+  bool any = false;
+  for (const CaseRecord& r : records) {
+    for (std::size_t k = 0; k < r.outcomes.size() && k < planner_names.size(); ++k) {
+      if (r.outcomes[k].failure.empty()) continue;
+      m += "| " + fs::path(r.file).filename().string() + " | " + r.case_class + " | " + planner_names[k] + " | " +
+           r.outcomes[k].failure + " |\n";
+      any = true;
+    }
+  }
+  return any ? m : "none\n";
 }
 
 std::string anytime_markdown_table(std::span<const AnytimeRow> anytime) {

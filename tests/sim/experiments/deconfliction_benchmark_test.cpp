@@ -33,9 +33,11 @@ TEST(DeconflictionBenchmark, ThePlannerListIsOursThreeWaysAndThePapers) {
   params.baseline_iterations = 1234;
   const std::vector<BenchmarkPlanner> planners = benchmark_planners(params);
   EXPECT_EQ(names_of(planners),
-            (std::vector<std::string>{"ours_rrt_star", "ours_rrt_shortcut", "ours_joint", "paper_rrtstar"}));
-  EXPECT_EQ(planners.front().name, kAnytimePlanner);
-  EXPECT_EQ(planners[3].settings.front(), (std::pair<std::string, std::string>{"iterations_per_uav", "1234"}));
+            (std::vector<std::string>{"ours_rrt_star", "ours_rrt_shortcut", "ours_joint", "ours_rrt_star_long",
+                                      "paper_rrtstar"}));
+  EXPECT_EQ(planners[3].name, kAnytimePlanner);
+  EXPECT_EQ(planners[3].settings.back(), (std::pair<std::string, std::string>{"improve_iterations", "3200"}));
+  EXPECT_EQ(planners[4].settings.front(), (std::pair<std::string, std::string>{"iterations_per_uav", "1234"}));
   for (const BenchmarkPlanner& p : planners) EXPECT_TRUE(static_cast<bool>(p.solve)) << p.name;
 }
 
@@ -204,7 +206,7 @@ TEST(DeconflictionBenchmark, TablesAndJsonHaveEveryClassPlannerAndColumn) {
       }
     }
   }
-  EXPECT_EQ(j["anytime"]["planner"], "ours_rrt_star");
+  EXPECT_EQ(j["anytime"]["planner"], "ours_rrt_star_long");
   EXPECT_EQ(j["anytime"]["points"][0]["cases"], 2);
 }
 

@@ -29,7 +29,7 @@ struct DeconflictionBenchmarkParams {
   std::string dir = "scenarios/rrt_cases";
   int cases = 0;  ///< the first this many files, in name order; 0: all
   /// paper_rrtstar's OMPL iterations per UAV (the paper's comparison).
-  std::int64_t baseline_iterations = 5000;
+  std::int64_t baseline_iterations = 2000;
   /// paper_rrtstar's wall-time budget per UAV, as the paper's (not reproducible); 0: none.
   double baseline_time_s = 0.0;
 };
@@ -40,6 +40,8 @@ struct PlannerRun {
   std::vector<planner::Trajectory> trajectories;  ///< per problem UAV
   std::int64_t iterations = 0;
   std::vector<planner::AnytimePoint> progress;  ///< its anytime curve, if it gives one
+  std::string why_unsolved;  ///< not solved: what the planner says (empty: nothing)
+  std::string remark;        ///< solved: what else it reports (the paper's planner: stale times)
 };
 
 /// One entry of the planner list: a name (as in the tables and the OMPL log),
@@ -50,13 +52,16 @@ struct BenchmarkPlanner {
   std::function<PlannerRun(const ConflictCase&)> solve;
 };
 
-/// ours_rrt_star, ours_rrt_shortcut (today's default), ours_joint and
+/// ours_rrt_star, ours_rrt_shortcut (the default), ours_joint, ours_rrt_star_long and
 /// paper_rrtstar (planner/paper_rrtstar.hpp, iterations and time budget from
 /// params): adding a planner is one entry here.
 std::vector<BenchmarkPlanner> benchmark_planners(const DeconflictionBenchmarkParams& params);
 
 /// The planner whose anytime curve bench-rrt tabulates.
-inline constexpr std::string_view kAnytimePlanner = "ours_rrt_star";
+inline constexpr std::string_view kAnytimePlanner = "ours_rrt_star_long";
+/// ... which is ours_rrt_star given this many improvement iterations (8x the
+/// default), so that its curve shows what further iterations buy.
+inline constexpr int kAnytimeImproveIterations = 3200;
 
 /// One planner on one case, checked the same way for every planner.
 struct PlannerOutcome {
@@ -69,6 +74,9 @@ struct PlannerOutcome {
   std::optional<double> length_m;  ///< solved: the trajectories' horizontal length, all UAVs
   std::int64_t iterations = 0;
   std::vector<planner::AnytimePoint> progress;  ///< as the planner gave it
+  /// Empty if solved, flyable and separated; otherwise why not, from the data
+  /// (the planner's word, the first check that fails, the closest approach).
+  std::string failure;
 };
 
 /// One case: its class, the sum of its UAVs' direct path lengths, and each
@@ -168,6 +176,11 @@ std::string deconfliction_markdown_table(const ClassStatistics& statistics);
 std::string deconfliction_class_table(const DeconflictionStatistics& statistics);
 /// iterations after the first solution, cases, mean overhead (%; - for no case).
 std::string anytime_markdown_table(std::span<const AnytimeRow> anytime);
+
+/// Every case a planner did not solve flyably and separated: case, class,
+/// planner, why (PlannerOutcome::failure); "none" if there is none.
+std::string failures_markdown_table(std::span<const CaseRecord> records,
+                                    std::span<const std::string> planner_names);
 
 /// The markers around the overall table in bench-rrt's markdown (README copies it).
 inline constexpr std::string_view kOverallTableBegin = "<!-- soarsim bench-rrt overall: begin -->\n";

@@ -1,4 +1,5 @@
-// soarsim resolve CASE.yaml [--json] [--strategy sequential|joint] [--seed N]
+// soarsim resolve CASE.yaml [--json] [--strategy sequential|joint]
+//                 [--algorithm rrt_star|rrt_shortcut] [--seed N]
 
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,7 @@ struct ResolveOptions {
   std::string file;
   bool json = false;
   std::string strategy;
+  std::string algorithm;
   std::optional<std::uint64_t> seed;
 };
 
@@ -38,6 +40,8 @@ int resolve(const ResolveOptions& o) {
   sim::ConflictCase c = sim::load_conflict_case(o.file);
   if (o.strategy == "joint") c.params.strategy = planner::DeconflictionStrategy::joint;
   if (o.strategy == "sequential") c.params.strategy = planner::DeconflictionStrategy::sequential;
+  if (o.algorithm == "rrt_star") c.params.algorithm = planner::DeconflictionAlgorithm::rrt_star;
+  if (o.algorithm == "rrt_shortcut") c.params.algorithm = planner::DeconflictionAlgorithm::rrt_shortcut;
   if (o.seed) c.seed = *o.seed;
   planner::seed_ompl(c.seed);
   const auto start = std::chrono::steady_clock::now();
@@ -96,6 +100,8 @@ Command add_resolve_command(CLI::App& app) {
   cmd->add_flag("--json", options->json, "Print the result as one JSON object");
   cmd->add_option("--strategy", options->strategy, "sequential (default) or joint")
       ->check(CLI::IsMember({"sequential", "joint"}));
+  cmd->add_option("--algorithm", options->algorithm, "rrt_star or rrt_shortcut (default: the case's planner.algorithm)")
+      ->check(CLI::IsMember({"rrt_star", "rrt_shortcut"}));
   cmd->add_option("--seed", options->seed, "Override planner.seed");
   return [options] { return resolve(*options); };
 }

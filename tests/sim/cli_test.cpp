@@ -154,6 +154,12 @@ TEST(Cli, ResolveSolvesTheHeadOnCaseAsJson) {
   - {id: 0, x_m: 0, y_m: 0, z_m: 300, heading_rad: 0, goal_x_m: 2000, goal_y_m: 0}
   - {id: 1, x_m: 2000, y_m: 0, z_m: 300, heading_rad: -3.14159, goal_x_m: 0, goal_y_m: 0}
 )");
+  for (const char* algorithm : {"rrt_star", "rrt_shortcut"}) {
+    const auto a = run_command(exe() + " resolve case.yaml --json --algorithm " + algorithm, dir.path());
+    ASSERT_EQ(a.status, 0) << a.err;
+    EXPECT_TRUE(nlohmann::json::parse(a.out)["solved"].get<bool>()) << algorithm;
+  }
+  EXPECT_EQ(run_command(exe() + " resolve case.yaml --algorithm rrt", dir.path()).status, 2);
   const auto r = run_command(exe() + " resolve case.yaml --json", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

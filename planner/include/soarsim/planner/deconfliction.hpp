@@ -134,12 +134,12 @@ struct DeconflictionParams {
     return std::tuple{
         param("strategy", &P::strategy, "", R::any(),
               "`sequential` (one UAV after another in space-time; another order, then joint, "
-              "when one fails) or `joint` (the paper's); `soarsim bench-rrt` measures both: "
-              "sequential has the lower path overhead (2.5 % against 5.2 %) and no heavy tail"),
+              "when one fails) or `joint` (the paper's); `soarsim bench-rrt` measures both "
+              "(results/bench_rrt.md)"),
         param("algorithm", &P::algorithm, "", R::any(),
               "`rrt_star` (RRT* with Dubins-with-glide steering and rewiring that re-checks "
               "every retimed descendant) or `rrt_shortcut` (RRT with exact arcs, restarts and "
-              "shortcuts); a joint plan always uses rrt_shortcut"),
+              "shortcuts); a joint plan, or a UAV rrt_star finds nothing for, uses rrt_shortcut"),
         param("max_iterations", &P::max_iterations, "", R::closed(1, 10000000),
               "RRT iterations per tree, all restarts included"),
         param("restart_iterations", &P::restart_iterations, "", R::closed(1, 10000000),

@@ -39,4 +39,4 @@ not comparable with the same-run rows above: the comparison is paper_rrtstar
 (the paper's planner as its section V describes it) against ours, in one run.
 MD
 mv results/bench_rrt.md.tmp results/bench_rrt.md
-"$root/scripts/update-readme-bench.sh"
+"$root/scripts/update-readme-results.sh"

@@ -95,6 +95,10 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME Style.NoFunctionOver60Lines
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py --limit 60)
 
+# README's result tables are copies of results/ (scripts/update-readme-results.sh).
+add_test(NAME Readme.ResultTablesAreTheResultsFiles
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/update-readme-results.sh --check)
+
 # bench-rrt's OMPL benchmark logs read by our reader of the grammar of OMPL's
 # ompl_benchmark_statistics.py (which Debian's packages do not ship).
 add_test(NAME OmplLog.ReadsAsOmplBenchmarkStatisticsDoes

@@ -223,7 +223,7 @@ TEST(DeconflictionBenchmark, ReadmeFiguresAreResultsBenchRrt) {
   EXPECT_NE(results, "(markers not found)");
   EXPECT_EQ(overall_block(read_text(std::string(SOARSIM_SOURCE_DIR) + "/README.md")), results)
       << "README.md's bench-rrt table differs from results/bench_rrt.md's; copy it with "
-         "scripts/update-readme-bench.sh (scripts/reproduce.sh does)";
+         "scripts/update-readme-results.sh (scripts/reproduce.sh does)";
 }
 
 }  // namespace

@@ -42,10 +42,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-TimedState advance(const TimedState& s, double rate, double dt, const DeconflictionProblem& p) {
-  return advance_glide(s, rate, dt, p);
-}
-
 // OMPL's view of the problem: a compound space of (x, y, z) and heading per UAV,
 // plus time (weight 0: distance is spatial).
 ob::StateSpacePtr make_space(const DeconflictionProblem& p, std::size_t agents, double margin_m,
@@ -271,7 +267,7 @@ class FlyableRrt : public ob::Planner {
           agents[k].t_s += h;  // frozen at its goal
           continue;
         }
-        agents[k] = advance(agents[k], step[k].turn_rate_radps, h, problem_);
+        agents[k] = advance_glide(agents[k], step[k].turn_rate_radps, h, problem_);
         if (at_goal(agents[k], k)) done[k] = true;
       }
       if (!separation_.valid(agents, done, agents_)) return false;
@@ -467,7 +463,7 @@ void realise(const DeconflictionProblem& p, const DeconflictionParams& params,
       if (seg.duration_s <= 0.0) break;  // reached its goal
       for (double t = 0.0; t < seg.duration_s - 1e-9; t += params.check_step_s) {
         const double h = std::min(params.check_step_s, seg.duration_s - t);
-        s = advance(s, seg.turn_rate_radps, h, p);
+        s = advance_glide(s, seg.turn_rate_radps, h, p);
         tr.push_back(s);
       }
       length += p.glider.airspeed_mps * seg.duration_s;
@@ -575,7 +571,7 @@ PredictedPath as_obstacle(UavId id, const Trajectory& t) { return PredictedPath{
 TimedState steer_for(const TimedState& s, const Vec2& goal, double dt, const DeconflictionProblem& p) {
   const Vec2 to = goal - horizontal(s.position_m);
   const double error = wrap_pi(std::atan2(to.y(), to.x()) - s.heading_rad);
-  return advance(s, std::clamp(error / tuning::kSteeringTimeConstant_s, -p.max_turn_rate_radps, p.max_turn_rate_radps), dt, p);
+  return advance_glide(s, std::clamp(error / tuning::kSteeringTimeConstant_s, -p.max_turn_rate_radps, p.max_turn_rate_radps), dt, p);
 }
 
 double direct_length(const DeconflictionProblem& p, std::size_t a) {
@@ -713,7 +709,7 @@ class Fallback {
       while (k < segments.size() && t >= start + segments[k].duration_s - 1e-9) start += segments[k++].duration_s;
       const double rate = k < segments.size() ? segments[k].turn_rate_radps : segments.back().turn_rate_radps;
       const double h = k < segments.size() ? std::min(dt, start + segments[k].duration_s - t) : dt;
-      s = advance(s, rate, h, p_);
+      s = advance_glide(s, rate, h, p_);
       t += h;
       dt -= h;
     }

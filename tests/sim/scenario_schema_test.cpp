@@ -11,21 +11,15 @@
 
 #include "soarsim/sim/conflict_case.hpp"
 #include "soarsim/sim/scenario.hpp"
+#include "support/temp_dir.hpp"
 
 namespace soarsim::sim {
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(ScenarioSchema, ReadmeKeyTablesMatchTheCommand) {
   const char* source = std::getenv("SOARSIM_SOURCE_DIR");
   ASSERT_NE(source, nullptr);
-  const std::string readme = read_text(std::string(source) + "/scenarios/README.md");
+  const std::string readme = test::read_text(std::string(source) + "/scenarios/README.md");
   const std::string begin = "<!-- soarsim schema --scenario --markdown: begin -->\n";
   const std::string end = "<!-- soarsim schema --scenario --markdown: end -->";
   const auto b = readme.find(begin);

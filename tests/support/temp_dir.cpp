@@ -10,16 +10,12 @@
 #include <stdexcept>
 
 namespace soarsim::test {
-namespace {
-
-std::string read_file(const std::filesystem::path& p) {
+std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
-
-}  // namespace
 
 TempDir::TempDir() {
   static std::atomic<int> counter{0};
@@ -48,8 +44,8 @@ CommandResult run_command(const std::string& command_line, const std::filesystem
   const int raw = std::system(full.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
+  r.out = read_text(out);
+  r.err = read_text(err);
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;

@@ -32,6 +32,9 @@ struct CommandResult {
 /// Runs a shell command line in folder dir.
 CommandResult run_command(const std::string& command_line, const std::filesystem::path& dir);
 
+/// A whole file's text ("" if it cannot be read).
+std::string read_text(const std::filesystem::path& path);
+
 /// Number of lines in text (a last line without newline counts).
 int line_count(const std::string& text);
 

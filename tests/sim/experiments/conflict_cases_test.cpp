@@ -14,16 +14,10 @@
 #include <vector>
 
 #include "soarsim/sim/glider.hpp"
+#include "support/temp_dir.hpp"
 
 namespace soarsim::sim::experiments {
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 const std::vector<GeneratedCase>& all_cases() {
   static const std::vector<GeneratedCase> cases = generate_conflict_cases(ConflictCaseDesign{});
@@ -36,7 +30,7 @@ TEST(ConflictCases, GeneratesEveryCheckedInCaseFromItsSeed) {
   ASSERT_EQ(all_cases().size(), 180u);
   for (const GeneratedCase& c : all_cases()) {
     const std::string path = std::string(SOARSIM_SOURCE_DIR) + "/scenarios/rrt_cases/" + c.file_name;
-    EXPECT_EQ(c.text, read_text(path)) << path << ": regenerate with soarsim make-rrt-cases";
+    EXPECT_EQ(c.text, test::read_text(path)) << path << ": regenerate with soarsim make-rrt-cases";
     EXPECT_EQ(parsed(c).case_class, to_string(c.kind));
     EXPECT_TRUE(direct_paths_conflict(parsed(c))) << c.file_name;
   }
@@ -130,7 +124,7 @@ TEST(ConflictCases, WritesEveryCaseIntoTheFolder) {
   d.count = 2;
   const std::vector<GeneratedCase> cases = generate_conflict_cases(d);
   write_conflict_cases(cases, dir);
-  for (const GeneratedCase& c : cases) EXPECT_EQ(read_text(dir + "/" + c.file_name), c.text);
+  for (const GeneratedCase& c : cases) EXPECT_EQ(test::read_text(dir + "/" + c.file_name), c.text);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // the anytime curve and the tables; README's figures are results/bench_rrt.md's.
 
 #include "soarsim/sim/experiments/deconfliction_benchmark.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,13 +15,6 @@
 
 namespace soarsim::sim::experiments {
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> names_of(const std::vector<BenchmarkPlanner>& planners) {
   std::vector<std::string> names;
@@ -219,9 +213,9 @@ std::string overall_block(const std::string& text) {
 }
 
 TEST(DeconflictionBenchmark, ReadmeFiguresAreResultsBenchRrt) {
-  const std::string results = overall_block(read_text(std::string(SOARSIM_SOURCE_DIR) + "/results/bench_rrt.md"));
+  const std::string results = overall_block(test::read_text(std::string(SOARSIM_SOURCE_DIR) + "/results/bench_rrt.md"));
   EXPECT_NE(results, "(markers not found)");
-  EXPECT_EQ(overall_block(read_text(std::string(SOARSIM_SOURCE_DIR) + "/README.md")), results)
+  EXPECT_EQ(overall_block(test::read_text(std::string(SOARSIM_SOURCE_DIR) + "/README.md")), results)
       << "README.md's bench-rrt table differs from results/bench_rrt.md's; copy it with "
          "scripts/update-readme-results.sh (scripts/reproduce.sh does)";
 }

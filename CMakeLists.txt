@@ -25,10 +25,12 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 include(cmake/FindOmplTarget.cmake)
 
-# Three layers, one direction: common <- thermals <- planner <- sim.
+# Layers, one direction: common <- thermals <- planner <- sim, and
+# thermals <- flightlog <- sim (real flights read like a UAV's own altitude).
 add_subdirectory(common)
 add_subdirectory(thermals)
 add_subdirectory(planner)
+add_subdirectory(flightlog)
 add_subdirectory(sim)
 
 if(SOARSIM_BUILD_TESTS)

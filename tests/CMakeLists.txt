@@ -35,6 +35,15 @@ soarsim_add_test(NAME thermals_tests
     thermals/truth/generator_test.cpp
   LIBS soarsim::thermals_truth)
 
+soarsim_add_test(NAME flightlog_tests
+  SOURCES
+    flightlog/igc_test.cpp
+    flightlog/flight_test.cpp
+    flightlog/climbs_test.cpp
+    flightlog/analysis_test.cpp
+    flightlog/segmentation_test.cpp
+  LIBS soarsim::flightlog)
+
 soarsim_add_test(NAME planner_tests
   SOURCES
     planner/nearest_first_test.cpp

@@ -10,6 +10,9 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/experiments/deconfliction_benchmark.cpp
     src/experiments/ompl_benchmark_log.cpp
     src/experiments/detection_quality.cpp
+    src/experiments/day_scenario.cpp
+    src/experiments/real_flights.cpp
+    src/flight_file.cpp
     src/glider.cpp
     src/glider_integrator.cpp
     src/hdf5_file.cpp
@@ -29,7 +32,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/thermal_centring.cpp
     src/uav.cpp
     src/yaml_reader.cpp
-  PUBLIC_DEPS soarsim::planner soarsim::thermals_truth soarsim::common nlohmann_json::nlohmann_json
+  PUBLIC_DEPS soarsim::planner soarsim::flightlog soarsim::thermals_truth soarsim::common nlohmann_json::nlohmann_json
   PRIVATE_DEPS SUNDIALS::arkode SUNDIALS::nvecserial yaml-cpp hdf5::hdf5 Threads::Threads)
 
 # The build's identity (git commit, and a hash of uncommitted changes) for run
@@ -50,6 +53,7 @@ add_executable(soarsim
   app/bench_rrt_command.cpp
   app/digest_command.cpp
   app/field_command.cpp
+  app/igc_command.cpp
   app/resolve_command.cpp
   app/run_command.cpp
   app/schema_command.cpp

@@ -20,6 +20,8 @@ Command add_bench_rrt_command(CLI::App& app);
 Command add_make_rrt_cases_command(CLI::App& app);
 Command add_digest_command(CLI::App& app);
 Command add_schema_command(CLI::App& app);
+Command add_igc_command(CLI::App& app);
+Command add_real_flights_command(CLI::App& app);
 
 /// Exit statuses.
 inline constexpr int kExitOk = 0;

@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   add(&app::add_make_rrt_cases_command);
   add(&app::add_digest_command);
   add(&app::add_schema_command);
+  add(&app::add_igc_command);
+  add(&app::add_real_flights_command);
 
   try {
     app.parse(argc, argv);

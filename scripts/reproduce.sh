@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces everything checked in under results/ from the paper's scenarios
 # (paper section VI): Tables II and III, Figures 6 to 8, the La Cartuja KML, and
-# the detection quality table (soarsim bench-detect), and the deconfliction
+# the detection quality table (soarsim bench-detect), the real flights' table and
+# figure (soarsim real-flights, soarsim igc), and the deconfliction
 # benchmark (soarsim bench-rrt: results/bench_rrt.md, its OMPL logs, README's table).
 #
 #   scripts/reproduce.sh [--jobs J]
@@ -55,6 +56,14 @@ step "La Cartuja (two UAVs; KML)"
 step "detection quality (200 seeded passes, both estimators)"
 "$soarsim" bench-detect --passes 200 --seed 1 --out results/detection_quality.md >/dev/null
 
+step "real flights (every IGC file in tests/data/igc; one drawn, its day as a scenario)"
+"$soarsim" real-flights tests/data/igc/*.igc --out results/real_flights.md >/dev/null
+"$soarsim" igc tests/data/igc/olsztyn.igc --out "$runs/olsztyn_flight.h5" \
+  --scenario "$runs/olsztyn_day.yaml" >/dev/null
+"${py[@]}" flight "$runs/olsztyn_flight.h5" results/real_flight_olsztyn.png \
+  --title "olsztyn.igc: circling climbs and Algorithm 1's total-energy detections"
+"$soarsim" run "$runs/olsztyn_day.yaml" --out "$runs/olsztyn_day.h5" >/dev/null
+
 step "deconfliction benchmark (180 conflict cases, every planner; OMPL logs)"
 "$root/scripts/bench-rrt-results.sh"
 
@@ -78,6 +87,8 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | fig8_three_uavs.png | three-UAV trajectories, run 0 (Fig. 8) | results/sweeps/table3/uavs3_run0000.h5 |
 | la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
 | detection_quality.md | detection rate and estimate errors over seeded passes, both estimators | \`soarsim bench-detect --passes 200 --seed 1\` |
+| real_flights.md | every real flight: climbs, Algorithm 1's recall (plain, total energy), unconfirmed detections, centre scatter, wind | \`soarsim real-flights tests/data/igc/*.igc\` |
+| real_flight_olsztyn.png | one real flight: track, climbs, detections, vertical profile | \`soarsim igc tests/data/igc/olsztyn.igc --out\` |
 | bench_rrt.md | deconfliction planners on the conflict cases, by class and overall, and the anytime curve (README's table is copied from it) | \`soarsim bench-rrt --ompl-log results/bench_rrt.log\`, scripts/bench-rrt-results.sh |
 | bench_rrt_<class>.log | the same run as OMPL benchmark logs, one per case class (\`ompl_benchmark_statistics.py\` loads them for Planner Arena) | same run |
 

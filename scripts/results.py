@@ -327,6 +327,37 @@ def profile(run_path, out_path):
         save_figure(fig, out_path)
 
 
+def flight(run_path, out_path, title):
+    """A real flight's file (soarsim igc --out): the track with its circling climbs
+    and the detections' centre estimates, and the vertical profile."""
+    with h5py.File(run_path, "r") as run:
+        track = run["uavs/0"]
+        t, x, y, z = (track[k][:] for k in ("t_s", "x_m", "y_m", "z_m"))
+        climbs = run["climbs"][:]
+        det = run["detections"][:]
+        signal = run["meta"].attrs.get("signal", "")
+        fig, (top, side) = plt.subplots(1, 2, figsize=(13, 5.5), gridspec_kw={"width_ratios": [1, 1.4]})
+        top.plot(x / 1000, y / 1000, lw=0.6, color="grey", label="track")
+        top.plot(climbs["x_m"] / 1000, climbs["y_m"] / 1000, "o", mfc="none", mec="tab:red", ms=7,
+                 label="circling climb (mean centre)")
+        top.plot(det["centroid_x_m"] / 1000, det["centroid_y_m"] / 1000, ".", color="tab:blue", ms=3,
+                 label="detection (centroid estimate)")
+        top.set_xlabel("east (km)")
+        top.set_ylabel("north (km)")
+        top.set_aspect("equal")
+        top.legend(fontsize=7)
+        side.plot(t / 60, z, lw=0.7, color="black", label="altitude")
+        for c in climbs:
+            side.axvspan(c["start_s"] / 60, c["end_s"] / 60, color="tab:red", alpha=0.15, lw=0)
+        side.plot(det["t_s"] / 60, det["z_m"], "|", color="tab:blue", ms=8, label="detection (%s)" % signal)
+        side.plot([], [], "s", color="tab:red", alpha=0.3, label="circling climb")
+        side.set_xlabel("t (min after the first fix)")
+        side.set_ylabel("altitude (m)")
+        side.legend(fontsize=7)
+        fig.suptitle(title)
+        save_figure(fig, out_path)
+
+
 # --------------------------------------------------------------------- KML
 
 WGS84_A = 6378137.0
@@ -370,13 +401,18 @@ def kml(run_path, out_path):
                       "<LineString><altitudeMode>absolute</altitudeMode><coordinates>",
                       " ".join(coord(x, y, z) for x, y, z in zip(xs, ys, zs)),
                       "</coordinates></LineString></Placemark>"]
-        for pid, x, y in zip(run["pois/id"][:], run["pois/x_m"][:], run["pois/y_m"][:]):
+        pois = run["pois"] if "pois" in run else {"id": [], "x_m": [], "y_m": []}  # a flight has none
+        for pid, x, y in zip(pois["id"][:], pois["x_m"][:], pois["y_m"][:]):
             parts.append("<Placemark><name>PoI%d</name><Point><coordinates>%s</coordinates></Point></Placemark>"
                          % (int(pid) + 1, coord(x, y, 0.0)))
-        for t in run["thermals/all"][:]:
+        for t in (run["thermals/all"][:] if "thermals" in run else []):
             parts.append("<Placemark><name>thermal %d (%.1f m/s, r %.0f m)</name><Point><coordinates>%s"
                          "</coordinates></Point></Placemark>" % (
                              int(t["id"]), t["peak_mps"], t["radius_m"], coord(t["x_m"], t["y_m"], 0.0)))
+        for k, c in enumerate(run["climbs"][:] if "climbs" in run else []):
+            parts.append("<Placemark><name>climb %d (%.1f m/s, %.0f m)</name><Point><coordinates>%s"
+                         "</coordinates></Point></Placemark>" % (
+                             k + 1, c["climb_mps"], c["gain_m"], coord(c["x_m"], c["y_m"], 0.0)))
         parts.append("</Document></kml>\n")
     write_text(out_path, "\n".join(parts))
 
@@ -390,6 +426,8 @@ def main():
     p.add_argument("--title", default="UAV trajectories over the wind map")
     p = sub.add_parser("profile"); p.add_argument("run"); p.add_argument("out")
     p = sub.add_parser("kml"); p.add_argument("run"); p.add_argument("out")
+    p = sub.add_parser("flight"); p.add_argument("run"); p.add_argument("out")
+    p.add_argument("--title", default="A real flight: circling climbs and Algorithm 1's detections")
     a = parser.parse_args()
     if a.command == "table2":
         table2(a.run, a.out)
@@ -399,6 +437,8 @@ def main():
         trajectory(a.run, a.field, a.out, a.title)
     elif a.command == "profile":
         profile(a.run, a.out)
+    elif a.command == "flight":
+        flight(a.run, a.out, a.title)
     else:
         kml(a.run, a.out)
 

@@ -4,16 +4,18 @@
 #   - the deconfliction benchmark's overall table, from results/bench_rrt.md,
 #     between the marker comments "soarsim bench-rrt overall";
 #   - Table III, the table rows of results/table3.md, between the marker
-#     comments "results/table3.md".
+#     comments "results/table3.md";
+#   - the real flights, the table rows of results/real_flights.md, between the
+#     marker comments "results/real_flights.md".
 #
 #   scripts/update-readme-results.sh           rewrite README.md (atomically)
 #   scripts/update-readme-results.sh --check   exit 1 if README.md differs (CTest)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-/usr/bin/env python3 - "${1:-}" README.md results/bench_rrt.md results/table3.md <<'PY'
+/usr/bin/env python3 - "${1:-}" README.md results/bench_rrt.md results/table3.md results/real_flights.md <<'PY'
 import sys, pathlib
-check, readme, bench, table3 = sys.argv[1] == "--check", *map(pathlib.Path, sys.argv[2:])
+check, readme, bench, table3, flights = sys.argv[1] == "--check", *map(pathlib.Path, sys.argv[2:])
 
 def markers(name):
     return "<!-- %s: begin -->\n" % name, "<!-- %s: end -->" % name
@@ -31,12 +33,16 @@ def replace(text, name, body):
 
 source = bench.read_text()
 s, e = between(source, "soarsim bench-rrt overall", bench)
-rows = "".join(l + "\n" for l in table3.read_text().splitlines() if l.startswith("|"))
+def table_rows(path):
+    return "".join(l + "\n" for l in path.read_text().splitlines() if l.startswith("|"))
+
 text = readme.read_text()
-new = replace(replace(text, "soarsim bench-rrt overall", source[s:e]), "results/table3.md", rows)
+new = replace(replace(text, "soarsim bench-rrt overall", source[s:e]), "results/table3.md", table_rows(table3))
+new = replace(new, "results/real_flights.md", table_rows(flights))
 if check:
     if new != text:
-        sys.exit("README.md's result tables differ from results/bench_rrt.md or results/table3.md: "
+        sys.exit("README.md's result tables differ from results/bench_rrt.md, results/table3.md or "
+                 "results/real_flights.md: "
                  "run scripts/update-readme-results.sh (scripts/reproduce.sh does)")
     sys.exit(0)
 tmp = readme.with_suffix(".md.tmp")

@@ -84,6 +84,7 @@ soarsim_add_test(NAME sim_tests
     sim/sweep_test.cpp
     sim/golden_test.cpp
     sim/cli_test.cpp
+    sim/igc_cli_test.cpp
     sim/experiments/conflict_cases_test.cpp
     sim/experiments/deconfliction_benchmark_test.cpp
     sim/experiments/ompl_benchmark_log_test.cpp

@@ -71,6 +71,7 @@ std::string fixed(double v, int digits) {
 std::string optional_m(const std::optional<double>& v) { return v ? fixed(*v, 0) + " m" : "-"; }
 
 std::string recall_text(const fl::Scores& s) {
+  if (s.climbs == 0) return "-";
   return std::to_string(s.climbs_detected) + "/" + std::to_string(s.climbs) + " (" + fixed(100.0 * s.recall, 0) + " %)";
 }
 
@@ -141,7 +142,9 @@ std::string real_flights_markdown(const std::vector<RealFlightRow>& rows, const 
     << "Every flight of every IGC file (../shared/data/igc, copied in tests/data/igc). Climbs: circling\n"
     << "climbs found by the turn rate (flightlog/climbs.hpp); scored: those of 60 s or more at 0.5 m/s\n"
     << "or more. Recall: scored climbs with a detection from 60 s before their start to 30 s after,\n"
-    << "within 300 m. Unconfirmed: detections with no climb starting within 120 s (per hour of flight).\n"
+    << "the glider then within 300 m of the climb's first circle. Unconfirmed: detections with no climb\n"
+    << "starting within 120 s and outside every climb (per hour of flight). Plain: on the altitude;\n"
+    << "total energy: altitude + v^2/2g, v the logged TAS, else the ground speed less the wind.\n"
     << "Scatter: the median over climbs of the RMS spread of the centre estimates of the passes\n"
     << "detected in one climb (total-energy signal). Wind: the circles' mean drift.\n\n"
     << "| file | flight | duration | fixes | cadence | altitude | TAS | climbs | scored | recall plain | "

@@ -4,7 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <random>
 #include <sstream>
+
+#include "soarsim/flightlog/analysis.hpp"
 
 namespace soarsim::flightlog {
 namespace {
@@ -131,6 +136,37 @@ TEST(Igc, ReadsTheRealFilesQuirks) {
   EXPECT_EQ(olsztyn.stats.b_records, 2469u);
   EXPECT_TRUE(olsztyn.extension("TAS").has_value());
   EXPECT_TRUE(olsztyn.has_pressure_altitude());
+}
+
+// Hostile input: a real file with bytes changed or cut short is either read or
+// refused with an IgcError, never anything else; what is read can be analysed.
+TEST(Igc, MutatedFilesAreReadOrRefusedCleanly) {
+  std::ifstream in(std::string(SOARSIM_SOURCE_DIR) + "/tests/data/igc/no_time_increment.igc", std::ios::binary);
+  const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::mt19937_64 rng(12);
+  int read = 0, refused = 0;
+  for (int k = 0; k < 400; ++k) {
+    std::string text = original;
+    const int changes = 1 + static_cast<int>(rng() % 4);
+    for (int c = 0; c < changes; ++c) text[rng() % text.size()] = static_cast<char>(rng() % 256);
+    if (k % 3 == 0) text.resize(rng() % text.size());
+    try {
+      const IgcFile f = parse(text);
+      ++read;
+      if (!f.fixes.empty()) {
+        try {
+          (void)analyse_flight(read_flight(f, 0));
+        } catch (const IgcError&) {
+          // no flight in what is left: a clean refusal too
+        }
+      }
+    } catch (const IgcError&) {
+      ++refused;
+    }
+  }
+  EXPECT_EQ(read + refused, 400);
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(read, 0);
 }
 
 }  // namespace

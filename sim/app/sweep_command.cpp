@@ -1,4 +1,4 @@
-// soarsim sweep SCENARIO.yaml [--runs N] [--uavs LIST] [--jobs J] --out DIR
+// soarsim sweep SCENARIO.yaml [--set KEY=V1,V2,...]... [--runs N] [--uavs LIST] [--jobs J] --out DIR
 //
 // Under mpirun (OpenMPI) the runs are shared across the ranks (run i on rank
 // i % size), each rank on its own threads; rank 0 writes the summary once all
@@ -28,9 +28,70 @@ struct SweepOptions {
   std::string scenario;
   std::optional<int> runs;
   std::vector<int> uavs;
+  std::vector<std::string> set;  ///< KEY=V1,V2,...
   int jobs = 0;
   std::string out;
 };
+
+/// KEY=V1,V2,... as an axis: values split at commas outside brackets, so that a
+/// list value ([80, 100]) is one value.
+std::optional<sim::SweepAxis> axis_of(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) return std::nullopt;
+  sim::SweepAxis axis{text.substr(0, eq), {}};
+  int depth = 0;
+  std::string value;
+  for (const char c : text.substr(eq + 1)) {
+    depth += (c == '[' || c == '{') - (c == ']' || c == '}');
+    if (c == ',' && depth == 0) {
+      axis.values.push_back(value);
+      value.clear();
+    } else {
+      value += c;
+    }
+  }
+  axis.values.push_back(value);
+  for (std::string& v : axis.values) {
+    v.erase(0, v.find_first_not_of(' '));
+    v.erase(v.find_last_not_of(' ') + 1);
+    if (v.empty()) return std::nullopt;
+  }
+  return axis;
+}
+
+/// The grid: --set replaces the file's sweep.set (as --uavs its counts). False
+/// (the error printed) on a malformed or repeated --set.
+bool grid_of(const std::vector<std::string>& set, std::vector<sim::SweepAxis>& axes) {
+  if (!set.empty()) axes.clear();
+  for (const std::string& text : set) {
+    const std::optional<sim::SweepAxis> axis = axis_of(text);
+    if (!axis) {
+      print_error("--set " + text + ": expected KEY=VALUE[,VALUE...], such as thermals.radius_m=80,150");
+      return false;
+    }
+    for (const sim::SweepAxis& a : axes) {
+      if (a.key == axis->key) {
+        print_error("--set " + text + ": " + a.key + " is set twice");
+        return false;
+      }
+    }
+    axes.push_back(*axis);
+  }
+  return true;
+}
+
+/// Every grid point parsed and resolved once for every UAV count, before any run:
+/// a key or value the file would refuse is bad input now, not in the middle of a sweep.
+std::vector<sim::Scenario> parse_points(const std::string& file, const std::vector<sim::SweepAxis>& axes,
+                                        const std::vector<int>& counts) {
+  std::vector<sim::Scenario> points;
+  for (const std::vector<sim::ScenarioSetting>& settings : sim::grid_points(axes)) {
+    points.push_back(sim::parse_scenario_file(file, settings));
+    for (const int n : counts) (void)sim::resolve_scenario(points.back(), {.uav_count = n});
+    if (counts.empty()) (void)sim::resolve_scenario(points.back(), {});
+  }
+  return points;
+}
 
 struct Mpi {
   int rank = 0, size = 1;
@@ -60,7 +121,10 @@ int sweep(const SweepOptions& o) {
   }
   const std::vector<int> counts = o.uavs.empty() ? parsed.sweep.uav_counts : o.uavs;
   const int runs = o.runs.value_or(parsed.sweep.runs);
-  const std::vector<sim::SweepRun> plan = sim::plan_sweep(parsed, counts, runs, o.out);
+  std::vector<sim::SweepAxis> axes = parsed.sweep.grid;
+  if (!grid_of(o.set, axes)) return kExitBadInput;
+  const std::vector<sim::Scenario> points = parse_points(o.scenario, axes, counts);
+  const std::vector<sim::SweepRun> plan = sim::plan_sweep(parsed, counts, runs, o.out, points.size());
   const Mpi mpi;
   // One OMPL seed for the process, the sweep's; no result depends on it (README, Determinism).
   planner::seed_ompl(parsed.simulation.seed);
@@ -82,10 +146,10 @@ int sweep(const SweepOptions& o) {
                    last.summary.elapsed_s, eta);
     }
   };
-  sim::execute_sweep(parsed, plan, jobs, mpi.rank, mpi.size, progress);
+  sim::execute_sweep(points, plan, jobs, mpi.rank, mpi.size, progress);
   mpi.barrier();
   if (mpi.rank != 0) return kExitOk;
-  const std::vector<sim::SweepRecord> records = sim::write_sweep_summary(plan, o.out);
+  const std::vector<sim::SweepRecord> records = sim::write_sweep_summary(plan, o.out, axes);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   int complete = 0;
   std::int64_t losses = 0;
@@ -112,6 +176,9 @@ Command add_sweep_command(CLI::App& app) {
   cmd->add_option("--uavs", options->uavs, "UAV counts, e.g. 1,2,3 (default: the scenario's sweep.uavs)")
       ->delimiter(',')
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--set", options->set,
+                  "Sweep a scenario key over values, KEY=V1,V2,... (repeatable: the Cartesian product; "
+                  "replaces the scenario's sweep.set)");
   cmd->add_option("--jobs", options->jobs, "Threads (default: the machine's cores)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--out", options->out, "Output folder")->required();

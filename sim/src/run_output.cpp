@@ -35,6 +35,7 @@ void write_meta(h5::Group& root, const Scenario& scenario) {
   if (const std::optional<GeodeticOrigin>& o = scenario.environment.origin) {
     write_record_attributes(meta, OriginMeta{o->latitude_deg, o->longitude_deg, o->altitude_m});
   }
+  if (!scenario.settings.empty()) write_record_attributes(meta, SettingsMeta{settings_text(scenario.settings)});
 }
 
 void write_tracks(h5::Group& root, const RunLog& log) {
@@ -173,9 +174,10 @@ bool run_file_matches(const std::string& path, const RunIdentity& identity) {
   const std::optional<std::string> yaml = detail::read_string_attribute(f, "/meta", "scenario_yaml");
   const std::optional<std::uint64_t> seed = detail::read_u64_attribute(f, "/meta", "seed");
   const std::optional<std::uint64_t> uavs = detail::read_u64_attribute(f, "/summary", "uavs");
+  const std::string settings = detail::read_string_attribute(f, "/meta", "settings").value_or("");
   H5Fclose(f);
   return file_version == std::string(version()) && file_build == std::string(build_id()) &&
-         yaml == identity.scenario_yaml &&
+         yaml == identity.scenario_yaml && settings == identity.settings &&
          seed == identity.seed && uavs == static_cast<std::uint64_t>(identity.uavs);
 }
 

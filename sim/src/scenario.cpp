@@ -230,6 +230,23 @@ void read_sweep(Map m, SweepSpec& sweep) {
     sweep.uav_counts.push_back(n);
   });
   yaml::read_params(m, sweep);
+  // set: {dotted.key: [v1, v2, ...]}: each value as YAML text, checked when a
+  // grid point is parsed (plan_grid).
+  m.map("set").each_entry([&](const std::string& key, const YAML::Node& node, SourceMark where) {
+    SweepAxis axis{key, {}};
+    const auto text = [](const YAML::Node& v) {
+      YAML::Emitter e;
+      e << YAML::Flow << v;
+      return std::string(e.c_str());
+    };
+    if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) axis.values.push_back(text(node[i]));
+    } else {
+      axis.values.push_back(text(node));
+    }
+    if (axis.values.empty()) throw ScenarioError(m.document().file, where, "sweep.set." + key, "no values to sweep");
+    sweep.grid.push_back(std::move(axis));
+  });
   m.finish();
 }
 
@@ -326,11 +343,82 @@ void Scenario::fail(const std::string& key, const std::string& message) const {
   throw ScenarioError(file, mark_of(key), key, message);
 }
 
-Scenario parse_scenario_text(const std::string& file, const std::string& text) {
+std::string settings_text(const std::vector<ScenarioSetting>& settings) {
+  std::string out;
+  for (const ScenarioSetting& k : settings) out += (out.empty() ? "" : ";") + k.key + "=" + k.value;
+  return out;
+}
+
+namespace {
+
+[[noreturn]] void fail_setting(const ScenarioSetting& k, const std::string& key, const std::string& message) {
+  throw ScenarioError("--set " + k.key + "=" + k.value, SourceMark{0, 0}, key, message);
+}
+
+/// Puts each setting's value at its key in the parsed tree (maps made as needed).
+void apply_settings(YAML::Node& root, const std::vector<ScenarioSetting>& settings) {
+  if (!settings.empty() && (!root.IsDefined() || root.IsNull())) root = YAML::Node(YAML::NodeType::Map);
+  for (const ScenarioSetting& k : settings) {
+    YAML::Node value;
+    try {
+      value = YAML::Load(k.value);
+    } catch (const YAML::Exception& e) {
+      fail_setting(k, k.key, "the value is not YAML: " + e.msg);
+    }
+    std::vector<std::string> parts;
+    for (std::size_t from = 0;;) {
+      const std::size_t dot = k.key.find('.', from);
+      parts.push_back(k.key.substr(from, dot - from));
+      if (dot == std::string::npos) break;
+      from = dot + 1;
+    }
+    YAML::Node at = root;
+    std::string path;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (parts[i].empty()) fail_setting(k, k.key, "an empty part in the key");
+      path += (path.empty() ? "" : ".") + parts[i];
+      YAML::Node next = at[parts[i]];
+      if (!next.IsDefined() || next.IsNull()) next = YAML::Node(YAML::NodeType::Map);
+      if (!next.IsMap()) fail_setting(k, path, "is not a mapping: no key can be set inside it");
+      at[parts[i]] = next;
+      at.reset(next);
+    }
+    if (parts.back().empty()) fail_setting(k, k.key, "an empty part in the key");
+    at[parts.back()] = value;
+  }
+}
+
+/// The setting an error about key is about, if any.
+const ScenarioSetting* setting_of(const std::vector<ScenarioSetting>& settings, const std::string& key) {
+  for (const ScenarioSetting& k : settings) {
+    if (key == k.key || key.rfind(k.key + ".", 0) == 0 || key.rfind(k.key + "[", 0) == 0) return &k;
+  }
+  return nullptr;
+}
+
+Scenario parse_applied(const std::string& file, const std::string& text, const std::vector<ScenarioSetting>& settings);
+
+}  // namespace
+
+Scenario parse_scenario_text(const std::string& file, const std::string& text,
+                             const std::vector<ScenarioSetting>& settings) {
+  try {
+    return parse_applied(file, text, settings);
+  } catch (const ScenarioError& e) {
+    if (const ScenarioSetting* k = setting_of(settings, e.key())) fail_setting(*k, e.key(), e.message());
+    throw;
+  }
+}
+
+namespace {
+
+Scenario parse_applied(const std::string& file, const std::string& text, const std::vector<ScenarioSetting>& settings) {
   Scenario s;
   s.file = file;
   s.source_text = text;
+  s.settings = settings;
   yaml::Document doc = yaml::parse(file, text);
+  apply_settings(doc.root, settings);
   doc.marks = &s.marks;
   if (!doc.root.IsDefined() || doc.root.IsNull()) {
     throw ScenarioError(file, SourceMark{}, "(document)",
@@ -357,10 +445,12 @@ Scenario parse_scenario_text(const std::string& file, const std::string& text) {
   return s;
 }
 
-Scenario parse_scenario_file(const std::string& path) {
+}  // namespace
+
+Scenario parse_scenario_file(const std::string& path, const std::vector<ScenarioSetting>& settings) {
   std::string text;
   yaml::load(path, &text);  // reports unreadable files and syntax errors
-  return parse_scenario_text(path, text);
+  return parse_scenario_text(path, text, settings);
 }
 
 Scenario resolve_scenario(Scenario s, const ScenarioOverrides& overrides) {

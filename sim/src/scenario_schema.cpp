@@ -163,6 +163,24 @@ void add_mission_sections(const Scenario& s, std::vector<SectionDoc>& out) {
 }
 
 /// Planning, the air, detection, deconfliction and what is written.
+SectionDoc sweep_section(const Scenario& s) {
+  return SectionDoc{"sweep", "What `soarsim sweep FILE` runs without options (`--uavs`, `--runs`, `--set` override it).\n",
+       keys("sweep",
+            {{"sweep.uavs", "list", "the scenario's UAV count", "", "",
+              "UAV counts, each from 1 to 1000"},
+             {"sweep.set", "mapping", "none", "", "",
+              "a grid: `{dotted.key: [v1, v2, ...]}`, every value read as that key of the file would be; "
+              "the Cartesian product of all keys is swept (a list value, such as a range, is one element: "
+              "`[[80, 100], 150]`)"}},
+            {}, s.sweep),
+       "Run r of every UAV count and every grid point gets the seed\n"
+       "`stream_key(simulation.seed, \"sweep.run\", r)` (common random numbers: with\n"
+       "`pois.seed` and `thermals.seed` fixed, run r puts the UAVs at the same draw whatever\n"
+       "their number, so grid points and UAV counts are paired comparisons), and its file is\n"
+       "`uavs<N>_run<rrrr>.h5` in the output folder (`p<ppp>_uavs<N>_run<rrrr>.h5` for grid\n"
+       "point p, in the order of the product, the last key fastest).\n"};
+}
+
 void add_model_sections(const Scenario& s, std::vector<SectionDoc>& out) {
   out.push_back({"planner",
                  "The cooperative planning blocks (paper §III; `planner/local_path_planner.hpp`,\n"
@@ -209,16 +227,7 @@ void add_model_sections(const Scenario& s, std::vector<SectionDoc>& out) {
        "too). Control durations are whole engine steps, so the autopilot flies the plan\n"
        "exactly.\n"});
   out.push_back({"output", "", keys("output", {}, {}, s.output), ""});
-  out.push_back(
-      {"sweep", "What `soarsim sweep FILE` runs without options (`--uavs`, `--runs` override it).\n",
-       keys("sweep",
-            {{"sweep.uavs", "list", "the scenario's UAV count", "", "",
-              "UAV counts, each from 1 to 1000"}},
-            {}, s.sweep),
-       "Run r of every UAV count gets the seed `stream_key(simulation.seed, \"sweep.run\", r)`\n"
-       "(common random numbers: with `pois.seed` and `thermals.seed` fixed, run r puts\n"
-       "the UAVs at the same draw whatever their number), and its file is\n"
-       "`uavs<N>_run<rrrr>.h5` in the output folder.\n"});
+  out.push_back(sweep_section(s));
 }
 
 std::vector<SectionDoc> build_schema() {

@@ -26,6 +26,7 @@ ObjectSchema meta_schema() {
                                                 : f.meaning;
     meta.fields.push_back(f);
   }
+  for (const FieldInfo& f : field_infos<SettingsMeta>()) meta.fields.push_back(f);
   return meta;
 }
 

@@ -1,6 +1,9 @@
 #include "soarsim/sim/sweep.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cstdlib>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,22 +22,44 @@
 
 namespace soarsim::sim {
 
+std::vector<std::vector<ScenarioSetting>> grid_points(const std::vector<SweepAxis>& axes) {
+  std::vector<std::vector<ScenarioSetting>> points{{}};
+  for (const SweepAxis& axis : axes) {
+    std::vector<std::vector<ScenarioSetting>> next;
+    for (const auto& p : points) {
+      for (const std::string& v : axis.values) {
+        next.push_back(p);
+        next.back().push_back({axis.key, v});
+      }
+    }
+    points = std::move(next);
+  }
+  return points;
+}
+
 std::vector<SweepRun> plan_sweep(const Scenario& parsed, const std::vector<int>& counts, int runs,
-                                 const std::string& folder) {
+                                 const std::string& folder, std::size_t grid_size) {
   std::vector<int> uavs = counts;
   if (uavs.empty()) uavs = {static_cast<int>(parsed.uavs.list.empty() ? parsed.uavs.count : parsed.uavs.list.size())};
   std::vector<SweepRun> out;
-  for (const int n : uavs) {
-    for (int r = 0; r < runs; ++r) {
-      SweepRun run;
-      run.index = static_cast<int>(out.size());
-      run.uavs = n;
-      run.run = r;
-      run.seed = stream_key(parsed.simulation.seed, "sweep.run", static_cast<std::uint64_t>(r)).value;
-      char name[64];
-      std::snprintf(name, sizeof name, "uavs%d_run%04d.h5", n, r);
-      run.file = (std::filesystem::path(folder) / name).string();
-      out.push_back(run);
+  for (std::size_t p = 0; p < grid_size; ++p) {
+    for (const int n : uavs) {
+      for (int r = 0; r < runs; ++r) {
+        SweepRun run;
+        run.index = static_cast<int>(out.size());
+        run.point = static_cast<int>(p);
+        run.uavs = n;
+        run.run = r;
+        run.seed = stream_key(parsed.simulation.seed, "sweep.run", static_cast<std::uint64_t>(r)).value;
+        char name[64];
+        if (grid_size > 1) {
+          std::snprintf(name, sizeof name, "p%03zu_uavs%d_run%04d.h5", p, n, r);
+        } else {
+          std::snprintf(name, sizeof name, "uavs%d_run%04d.h5", n, r);
+        }
+        run.file = (std::filesystem::path(folder) / name).string();
+        out.push_back(run);
+      }
     }
   }
   return out;
@@ -48,7 +73,7 @@ RunSummary run_sweep_run(const Scenario& parsed, const SweepRun& run) {
 }
 
 std::vector<SweepRecord> execute_sweep(
-    const Scenario& parsed, const std::vector<SweepRun>& runs, int jobs, int offset, int stride,
+    const std::vector<Scenario>& points, const std::vector<SweepRun>& runs, int jobs, int offset, int stride,
     const std::function<void(int, int, const SweepRecord&)>& progress) {
   std::vector<const SweepRun*> mine;
   for (const SweepRun& r : runs) {
@@ -63,10 +88,11 @@ std::vector<SweepRecord> execute_sweep(
     for (std::size_t k = next++; k < mine.size(); k = next++) {
       try {
         const SweepRun& run = *mine[k];
-        // A complete file from an earlier sweep of this same scenario text, seed,
-        // UAV count and soarsim version stands; anything else is run again.
+        const Scenario& parsed = points.at(static_cast<std::size_t>(run.point));
+        // A complete file from an earlier sweep of this same scenario text and
+        // settings, seed, UAV count and soarsim version stands; anything else is run again.
         std::optional<RunSummary> summary;
-        if (run_file_matches(run.file, {run.seed, run.uavs, parsed.source_text})) {
+        if (run_file_matches(run.file, {run.seed, run.uavs, parsed.source_text, settings_text(parsed.settings)})) {
           summary = read_run_summary(run.file);
         }
         if (!summary) summary = run_sweep_run(parsed, run);
@@ -109,15 +135,28 @@ std::string csv_cell(const M& v) {
   }
 }
 
+/// A CSV cell: quoted when it holds a comma or a quote (a list value such as [80, 100]).
+std::string csv_text(const std::string& v) {
+  if (v.find_first_of(",\"") == std::string::npos) return v;
+  std::string q = "\"";
+  for (const char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 }  // namespace
 
-std::string summary_csv(const std::vector<SweepRecord>& records) {
+std::string summary_csv(const std::vector<SweepRecord>& records, const std::vector<SweepAxis>& axes,
+                        const std::vector<std::vector<ScenarioSetting>>& points) {
   std::ostringstream csv;
   csv << "run";
+  for (const SweepAxis& a : axes) csv << ',' << csv_text(a.key);
   for_each_field<RunSummary>([&](const auto& f) { csv << ',' << f.info.name; });
   csv << ",file\n";
   for (const SweepRecord& r : records) {
     csv << r.run.index;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      csv << ',' << csv_text(points.at(static_cast<std::size_t>(r.run.point)).at(k).value);
+    }
     for_each_value(r.summary, [&](const FieldInfo&, const auto& v) { csv << ',' << csv_cell(v); });
     csv << ',' << std::filesystem::path(r.run.file).filename().string() << '\n';
   }
@@ -128,8 +167,25 @@ namespace {
 
 // /runs: run, then every numeric summary key (enums as integers, with their
 // names in "<key>_values"); /seed: the seeds, all 64 bits.
-void write_summary_table(const h5::Group& root, const std::vector<SweepRecord>& records) {
+/// A swept value as a number, if it is one.
+std::optional<double> number_of(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) return std::nullopt;
+  return v;
+}
+
+bool numeric_axis(const SweepAxis& a) {
+  return std::all_of(a.values.begin(), a.values.end(), [](const std::string& v) { return number_of(v).has_value(); });
+}
+
+// /runs: run, each swept key (its number, or the index of its value with the
+// values in "<key>_values"), then every numeric summary key (enums as integers,
+// with their names in "<key>_values"); /seed: the seeds, all 64 bits.
+void write_summary_table(const h5::Group& root, const std::vector<SweepRecord>& records,
+                         const std::vector<SweepAxis>& axes, const std::vector<std::vector<ScenarioSetting>>& points) {
   std::vector<h5::Group::Field> columns{{"run", true}};
+  for (const SweepAxis& a : axes) columns.push_back({a.key, !numeric_axis(a)});
   for_each_field<RunSummary>([&](const auto& f) {
     if (f.info.storage == Storage::f64 || f.info.storage == Storage::i64) {
       columns.push_back({std::string(f.info.name), f.info.storage == Storage::i64});
@@ -139,6 +195,13 @@ void write_summary_table(const h5::Group& root, const std::vector<SweepRecord>& 
   std::vector<std::int64_t> seeds;
   for (const SweepRecord& r : records) {
     rows.push_back(static_cast<double>(r.run.index));
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const std::string& v = points.at(static_cast<std::size_t>(r.run.point)).at(k).value;
+      const auto& values = axes[k].values;
+      rows.push_back(numeric_axis(axes[k])
+                         ? *number_of(v)
+                         : static_cast<double>(std::find(values.begin(), values.end(), v) - values.begin()));
+    }
     for_each_value(r.summary, [&](const FieldInfo& f, const auto& v) {
       using M = std::decay_t<decltype(v)>;
       if constexpr (!std::is_same_v<M, std::string> && !std::is_same_v<M, std::uint64_t>) {
@@ -148,6 +211,11 @@ void write_summary_table(const h5::Group& root, const std::vector<SweepRecord>& 
     seeds.push_back(static_cast<std::int64_t>(r.run.seed));
   }
   root.write_table("runs", columns, rows);
+  for (const SweepAxis& a : axes) {
+    if (numeric_axis(a)) continue;
+    const std::vector<std::string_view> names(a.values.begin(), a.values.end());
+    root.dataset_attribute("runs", a.key + "_values", enum_values_text(names));
+  }
   for_each_field<RunSummary>([&](const auto& f) {
     if (!f.info.enum_names.empty()) {
       root.dataset_attribute("runs", std::string(f.info.name) + "_values", enum_values_text(f.info.enum_names));
@@ -159,8 +227,9 @@ void write_summary_table(const h5::Group& root, const std::vector<SweepRecord>& 
 
 }  // namespace
 
-std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs,
-                                             const std::string& folder) {
+std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs, const std::string& folder,
+                                             const std::vector<SweepAxis>& axes) {
+  const std::vector<std::vector<ScenarioSetting>> points = grid_points(axes);
   std::vector<SweepRecord> records;
   for (const SweepRun& run : runs) {
     const std::optional<RunSummary> s = read_run_summary(run.file);
@@ -169,13 +238,13 @@ std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs,
   }
   write_atomically((std::filesystem::path(folder) / "summary.csv").string(), [&](const std::string& tmp) {
     std::ofstream out(tmp);
-    out << summary_csv(records);
+    out << summary_csv(records, axes, points);
     if (!out) throw std::runtime_error("cannot write " + tmp);
   });
   std::lock_guard<std::mutex> lock(hdf5_mutex());
   write_atomically((std::filesystem::path(folder) / "summary.h5").string(), [&](const std::string& tmp) {
     h5::File file(tmp);
-    write_summary_table(file.root(), records);
+    write_summary_table(file.root(), records, axes, points);
     file.close();
   });
   return records;

@@ -280,6 +280,13 @@ bool Map::sequence(std::string_view key,
   return true;
 }
 
+void Map::each_entry(const std::function<void(const std::string&, const YAML::Node&, SourceMark)>& each) {
+  for (const auto& [name, value] : entries_) {
+    known_.push_back(name);
+    each(name, value, mark_of(value));
+  }
+}
+
 void Map::finish() const {
   std::set<std::string> seen;
   for (auto it = node_.begin(); node_.IsMap() && it != node_.end(); ++it) {

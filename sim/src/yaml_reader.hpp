@@ -86,6 +86,10 @@ class Map {
   bool sequence(std::string_view key,
                 const std::function<void(const YAML::Node&, const std::string&, SourceMark)>& each);
 
+  /// A mapping whose keys are data, not names this reader knows (sweep.set):
+  /// each(key, value_node, value_mark) for every entry; all are taken as known.
+  void each_entry(const std::function<void(const std::string&, const YAML::Node&, SourceMark)>& each);
+
   /// Rejects unknown and duplicate keys.
   void finish() const;
 

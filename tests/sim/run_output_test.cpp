@@ -88,7 +88,8 @@ TEST(RunOutput, WritesTheDocumentedLayout) {
   const Scenario s = resolve_scenario(
       parse_scenario_text("out.yaml",
                           "environment: {origin: {latitude_deg: 37.4, longitude_deg: -6.0}}\n"
-                          "uavs: {count: 2, z_m: 900}\npois: {count: 5}\n"),
+                          "uavs: {count: 2, z_m: 900}\npois: {count: 5}\n",
+                          {{"thermals.radius_m", "90"}}),  // a setting: /meta settings too
       {});
   const RunResult r = Engine(s).run();
   const std::string path = dir.file("nested/run.h5");

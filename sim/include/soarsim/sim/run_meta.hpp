@@ -53,4 +53,16 @@ struct OriginMeta {
   }
 };
 
+/// /meta attribute added when keys were set from outside the file (a sweep's
+/// grid point, `soarsim sweep --set`): applied over scenario_yaml.
+struct SettingsMeta {
+  std::string settings;
+
+  static constexpr RecordInfo info{"meta", "with settings"};
+  static constexpr auto fields() {
+    return std::tuple{field("settings", &SettingsMeta::settings, "",
+                            "with settings: key=value;... applied over scenario_yaml (a sweep's grid point)")};
+  }
+};
+
 }  // namespace soarsim::sim

@@ -35,10 +35,11 @@ struct RunIdentity {
   std::uint64_t seed = 0;
   int uavs = 0;
   std::string scenario_yaml;  ///< the scenario file's text
+  std::string settings;       ///< settings_text of the keys set over it
 };
 
 /// True if the file at path is a run file written by this soarsim version and
-/// build from exactly this identity (seed, UAV count, scenario text); false
+/// build from exactly this identity (seed, UAV count, scenario text, settings); false
 /// otherwise, including when it is missing or unreadable.
 bool run_file_matches(const std::string& path, const RunIdentity& identity);
 

@@ -260,9 +260,28 @@ struct OutputParams {
 };
 
 /// A sweep's plan (soarsim sweep): the UAV counts and runs per count it makes.
+/// One scenario key set from outside the file (`soarsim sweep --set`, a `sweep.set`
+/// grid): key a dotted path (thermals.radius_m), value YAML text (150, [100, 200],
+/// paper), read by the same strict reader as the file's own values.
+struct ScenarioSetting {
+  std::string key;
+  std::string value;
+  bool operator==(const ScenarioSetting&) const = default;
+};
+
+/// "key=value;key=value" (the /meta attribute and the sweep identity).
+std::string settings_text(const std::vector<ScenarioSetting>& settings);
+
+/// One swept key and its values (a `sweep.set` entry or a `--set`).
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;  ///< YAML text each
+};
+
 struct SweepSpec {
   std::vector<int> uav_counts;  ///< empty: the scenario's own count
   int runs = 1;
+  std::vector<SweepAxis> grid;  ///< sweep.set: the Cartesian product is swept
 
   static constexpr auto params() {
     return std::tuple{param("runs", &SweepSpec::runs, "", ParamRange::closed(1, 100000),
@@ -279,6 +298,7 @@ struct ScenarioOverrides {
 struct Scenario {
   std::string file;         ///< path as given
   std::string source_text;  ///< the YAML text, stored in every run's /meta
+  std::vector<ScenarioSetting> settings;  ///< applied over the text (its /meta settings)
   SimulationParams simulation;
   EnvironmentParams environment;
   UavSpec uavs;
@@ -312,9 +332,12 @@ struct Scenario {
 
 
 /// Parses a scenario file without resolving it. @throws ScenarioError
-Scenario parse_scenario_file(const std::string& path);
-/// Parses scenario text (file names it in errors). @throws ScenarioError
-Scenario parse_scenario_text(const std::string& file, const std::string& text);
+Scenario parse_scenario_file(const std::string& path, const std::vector<ScenarioSetting>& settings = {});
+/// Parses scenario text (file names it in errors), with settings applied over the
+/// file's values first; an error about a set key names the setting
+/// ("--set KEY=VALUE: KEY: what is wrong"). @throws ScenarioError
+Scenario parse_scenario_text(const std::string& file, const std::string& text,
+                             const std::vector<ScenarioSetting>& settings = {});
 /// Applies overrides and draws random placements. @throws ScenarioError
 Scenario resolve_scenario(Scenario parsed, const ScenarioOverrides& overrides);
 /// parse_scenario_file, then resolve_scenario. @throws ScenarioError

@@ -14,7 +14,8 @@ struct SourceMark {
 };
 
 /// Bad input: what() is "FILE:LINE:COL: KEY: what is wrong", the line the CLI
-/// prints after "soarsim: error: " before exiting with status 2.
+/// prints after "soarsim: error: " before exiting with status 2. With a mark of
+/// line 0 (a value from the command line, not a file) it is "WHERE: KEY: ...".
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(const std::string& file, SourceMark mark, const std::string& key,

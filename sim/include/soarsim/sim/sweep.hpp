@@ -20,16 +20,22 @@ namespace soarsim::sim {
 
 struct SweepRun {
   int index = 0;          ///< position in the sweep (how runs are shared among ranks)
+  int point = 0;          ///< grid point (0 without a grid)
   int uavs = 1;
   int run = 0;            ///< run number within its UAV count
   std::uint64_t seed = 0;
   std::string file;       ///< its HDF5 file in the sweep folder
 };
 
-/// The runs: for each UAV count (the scenario's own if counts is empty), runs
-/// runs, in that order; run r's seed is stream_key(scenario seed, "sweep.run", r).
+/// The grid's points: the Cartesian product of the axes' values, in order, the
+/// last axis fastest; one empty point without axes.
+std::vector<std::vector<ScenarioSetting>> grid_points(const std::vector<SweepAxis>& axes);
+
+/// The runs: for each grid point, for each UAV count (the scenario's own if counts
+/// is empty), runs runs, in that order; run r's seed is stream_key(scenario seed,
+/// "sweep.run", r) at every point and count (paired comparisons).
 std::vector<SweepRun> plan_sweep(const Scenario& parsed, const std::vector<int>& counts, int runs,
-                                 const std::string& folder);
+                                 const std::string& folder, std::size_t grid_size = 1);
 
 /// Runs one (resolving the parsed scenario with the run's UAV count and seed) and
 /// writes its file; returns its summary.
@@ -42,18 +48,21 @@ struct SweepRecord {
 
 /// Runs the runs whose index is i with i % stride == offset (an MPI rank's share),
 /// on jobs threads, skipping those with a complete file; progress(done, total,
-/// last) after each.
+/// last) after each. points[run.point] is the run's parsed scenario (its grid
+/// point's settings applied).
 std::vector<SweepRecord> execute_sweep(
-    const Scenario& parsed, const std::vector<SweepRun>& runs, int jobs, int offset, int stride,
+    const std::vector<Scenario>& points, const std::vector<SweepRun>& runs, int jobs, int offset, int stride,
     const std::function<void(int done, int total, const SweepRecord& last)>& progress);
 
-/// summary.csv's text: a header (run, every summary key in the field list's
-/// order, file), then one row per record; enums by name.
-std::string summary_csv(const std::vector<SweepRecord>& records);
+/// summary.csv's text: a header (run, one column per swept key, every summary key
+/// in the field list's order, file), then one row per record; enums by name.
+std::string summary_csv(const std::vector<SweepRecord>& records, const std::vector<SweepAxis>& axes = {},
+                        const std::vector<std::vector<ScenarioSetting>>& points = {{}});
 
 /// Reads every run's file and writes folder/summary.csv and folder/summary.h5
-/// (atomically). @throws std::runtime_error if a run's file is missing or partial.
-std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs,
-                                             const std::string& folder);
+/// (atomically), with one column per swept key. @throws std::runtime_error if a
+/// run's file is missing or partial.
+std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs, const std::string& folder,
+                                             const std::vector<SweepAxis>& axes = {});
 
 }  // namespace soarsim::sim

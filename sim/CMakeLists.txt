@@ -2,6 +2,7 @@
 # loading (the only YAML reader), HDF5 output; and the soarsim executable.
 soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
+    src/altimeter.cpp
     src/autopilot.cpp
     src/belief_scoring.cpp
     src/conflict_case.cpp

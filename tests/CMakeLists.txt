@@ -58,6 +58,7 @@ add_test(NAME OmplSeed.TooLateIsAnError COMMAND ompl_seed_too_late)
 
 soarsim_add_test(NAME sim_tests
   SOURCES
+    sim/altimeter_test.cpp
     sim/glider_test.cpp
     sim/glider_integrator_test.cpp
     sim/field_air_test.cpp

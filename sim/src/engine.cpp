@@ -60,6 +60,18 @@ const Scenario& checked(const Scenario& s) {
   return s;
 }
 
+/// What the UAV's detector reads at this tick: its report, with the altitude of
+/// its altimeter when it has one (then only when a sample is due).
+std::optional<thermals::AltitudeSample> detector_sample(Uav& u) {
+  const planner::UavReport& r = u.report;
+  thermals::AltitudeSample sample{r.t_s, r.position_m, r.heading_rad};
+  if (!u.barometer) return sample;
+  const std::optional<double> sensed_m = u.barometer->step(r.position_m.z());
+  if (!sensed_m) return std::nullopt;
+  sample.position_m.z() = *sensed_m;
+  return sample;
+}
+
 }  // namespace
 
 Engine::Engine(Scenario scenario)
@@ -85,6 +97,10 @@ Engine::Engine(Scenario scenario)
   for (std::size_t i = 0; i < gliders_.size(); ++i) {
     Uav& u = uavs_.emplace_back(UavId{static_cast<std::int64_t>(i)}, autopilot, detector,
                                 planner_schedule(scenario_, i));
+    if (scenario_.sensors.barometer.enabled) {
+      u.barometer.emplace(scenario_.sensors.barometer, scenario_.simulation.dt_s,
+                          barometer_stream(scenario_.simulation.seed, i));
+    }
     if (scenario_.planner.kind == PlannerKind::brhs) {
       u.planner.emplace(planner::LocalPathPlanner(scenario_.planner.local, glide_));
     }
@@ -149,20 +165,21 @@ void Engine::sense() {
   }
 }
 
-// 2. detect: every UAV's Algorithm 1 on its own altitude, except while it circles
-// in a thermal (a climb there is exploitation, not a pass).
+// 2. detect: every UAV's Algorithm 1 on its own altitude (the truth, or its
+// altimeter's samples), except while it circles in a thermal (a climb there is
+// exploitation, not a pass). An altimeter runs whatever the mode.
 void Engine::detect() {
   const double sink = scenario_.glider.sink_rate_mps();
   for (Uav& u : uavs_) {
     if (u.failed) continue;
+    const std::optional<thermals::AltitudeSample> sample = detector_sample(u);
     if (u.autopilot.mode() == FlightMode::climb) {
       u.detector.reset();
       continue;
     }
-    const planner::UavReport& r = u.report;
-    if (std::optional<thermals::Pass> pass =
-            u.detector.step(thermals::AltitudeSample{r.t_s, r.position_m, r.heading_rad})) {
-      detections_.push_back({r.id, std::move(*pass), sink});
+    if (!sample) continue;
+    if (std::optional<thermals::Pass> pass = u.detector.step(*sample)) {
+      detections_.push_back({u.id, std::move(*pass), sink});
     }
   }
 }

@@ -212,6 +212,24 @@ void read_detection(Map m, double lifetime_s, DetectionConfig& d) {
   m.finish();
 }
 
+void read_sensors(Map m, double dt_s, SensorParams& p) {
+  // The table's one group, read here so that the period can be checked against dt_s.
+  Map barometer = m.map("barometer");
+  BarometerParams& b = p.barometer;
+  yaml::read_params(barometer, b);
+  // Only an enabled altimeter samples: its period (the default too) must fit dt_s then.
+  if (b.enabled && whole_steps(b.sample_period_s, dt_s) == 0) {
+    const bool given = barometer.has("sample_period_s");
+    barometer.fail(given ? "sample_period_s" : "enabled",
+                   std::string(given ? "" : "the default sample_period_s (" +
+                                                yaml::format_number(b.sample_period_s) + ") ") +
+                       "must be a whole number of simulation.dt_s steps (dt_s = " +
+                       yaml::format_number(dt_s) + ")");
+  }
+  barometer.finish();
+  m.finish();
+}
+
 void read_deconfliction(Map m, double dt_s, DeconflictionConfig& d) {
   d.planner.time_quantum_s = dt_s;
   yaml::read_params(m, d);
@@ -349,6 +367,7 @@ Scenario parse_scenario_text(const std::string& file, const std::string& text) {
   read_thermals(root.map("thermals"), s.environment, s.thermals);
   read_detection(root.map("detection"), s.thermals.field.draw.lifetime_s, s.detection);
   s.planner.local.drift_sigma_mps = s.detection.manager.drift_sigma_mps;
+  read_sensors(root.map("sensors"), s.simulation.dt_s, s.sensors);
   read_deconfliction(root.map("deconfliction"), s.simulation.dt_s, s.deconfliction);
   read_output(root.map("output"), s.simulation.dt_s, s.output);
   read_sweep(root.map("sweep"), s.sweep);

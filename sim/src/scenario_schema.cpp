@@ -162,6 +162,20 @@ void add_mission_sections(const Scenario& s, std::vector<SectionDoc>& out) {
   out.push_back({"separation", "", keys("separation", {}, {}, s.separation), ""});
 }
 
+/// What the detectors read (sim/altimeter.hpp).
+void add_sensors_section(const Scenario& s, std::vector<SectionDoc>& out) {
+  out.push_back(
+      {"sensors",
+       "What the Thermal Detectors read (`sim/altimeter.hpp`). Off by default, as in the paper,\n"
+       "where Algorithm 1 reads the true altitude at every step.\n",
+       keys("sensors", {}, {}, s.sensors),
+       "With `barometer.enabled`, each UAV's detector gets one sample every `sample_period_s`:\n"
+       "its true altitude through a first-order lag (`lag_s`), plus white noise\n"
+       "(`noise_sigma_m`), rounded to `quantum_m`, with its true position at that time. The\n"
+       "autopilots, planners and logs keep the true altitude. A flight recorder's values are\n"
+       "about `{noise_sigma_m: 0.5, quantum_m: 1, lag_s: 1, sample_period_s: 1}` (to 4 s).\n"});
+}
+
 /// Planning, the air, detection, deconfliction and what is written.
 void add_model_sections(const Scenario& s, std::vector<SectionDoc>& out) {
   out.push_back({"planner",
@@ -198,6 +212,7 @@ void add_model_sections(const Scenario& s, std::vector<SectionDoc>& out) {
        "is 3.7 noise deviations; at 0.6 m/s noise 0.5 m gives 19, 1 m none; at 0.9 m/s 1 m\n"
        "gives 31, 2 m gives 1. 2 m keeps that margin and still detects every pass within\n"
        "0.4 R of a Table I thermal's centre (`results/detection_quality.md`).\n"});
+  add_sensors_section(s, out);
   out.push_back(
       {"deconfliction",
        "Conflict detection and resolution (paper §V; `planner/conflict.hpp`,\n"

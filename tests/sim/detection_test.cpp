@@ -45,6 +45,48 @@ TEST(Detection, StraightPassThroughANoiseFreeThermalIsDetectedNearItsCentre) {
   }
 }
 
+/// A central eastbound pass through a noise-free Table I thermal, with a sensors section.
+std::string central_pass(const std::string& sensors) {
+  return "simulation: {duration_limit_s: 90}\n"
+         "thermals: {still_air: true, list: [{x_m: 1000, y_m: 1000, peak_mps: 3, radius_m: 80, "
+         "max_altitude_m: 1500, lifetime_s: 3000}]}\n"
+         "uavs: {list: [{x_m: 500, y_m: 1000, z_m: 600, heading_rad: 0}]}\n"
+         "pois: {list: [{x_m: 1900, y_m: 1000}]}\n" + sensors;
+}
+
+TEST(Detection, WithAnAltimeterAlgorithm1SeesOnlyItsSamples) {
+  const RunResult truth = Engine(scenario(central_pass(""))).run();
+  ASSERT_GE(table(truth, "thermal_detected").rows(), 1u);
+  // Detections happen at samples only: every 4 s.
+  const RunResult sampled = Engine(scenario(central_pass(
+      "sensors: {barometer: {enabled: true, noise_sigma_m: 0, quantum_m: 0, lag_s: 0, sample_period_s: 4}}\n")))
+                                .run();
+  const EventTable& d = table(sampled, "thermal_detected");
+  ASSERT_GE(d.rows(), 1u);
+  for (std::size_t i = 0; i < d.rows(); ++i) {
+    const double t = at(d, i, "t_s");
+    EXPECT_NEAR(t / 4.0, std::round(t / 4.0), 1e-9) << "detection at " << t << " s";
+  }
+  EXPECT_NE(at(d, 0, "t_s"), at(table(truth, "thermal_detected"), 0, "t_s"));
+  // An altimeter rounding to 100 m reads 600 m, then 500 m: no climb to detect.
+  const RunResult flat =
+      Engine(scenario(central_pass("sensors: {barometer: {enabled: true, quantum_m: 100}}\n"))).run();
+  EXPECT_EQ(flat.summary.detections, 0);
+  // The autopilot and the log still fly and record the true altitude.
+  EXPECT_EQ(flat.log.tracks.front().front().z_m, 600.0);
+}
+
+TEST(Detection, TheAltimeterIsPartOfTheDeterministicRun) {
+  const std::string text = central_pass("sensors: {barometer: {enabled: true}}\n");
+  const RunResult a = Engine(scenario(text)).run(), b = Engine(scenario(text)).run();
+  const EventTable &da = table(a, "thermal_detected"), &db = table(b, "thermal_detected");
+  ASSERT_EQ(da.rows(), db.rows());
+  for (std::size_t i = 0; i < da.rows(); ++i) {
+    EXPECT_EQ(at(da, i, "t_s"), at(db, i, "t_s"));
+    EXPECT_EQ(at(da, i, "x_m"), at(db, i, "x_m"));
+  }
+}
+
 TEST(Detection, NothingInStillAir) {
   const RunResult r = Engine(scenario(R"(
 simulation: {duration_limit_s: 3600}

@@ -88,6 +88,44 @@ output: {log_period_s: 0.25}
   EXPECT_EQ(s.source_text, text);
 }
 
+TEST(Scenario, SensorsAreOffByDefaultAndReadFromTheirSection) {
+  const Scenario defaults = resolve_scenario(parse_scenario_text("d.yaml", "simulation: {seed: 1}\n"), {});
+  EXPECT_FALSE(defaults.sensors.barometer.enabled) << "the paper's: Algorithm 1 on the true altitude";
+  const Scenario s = resolve_scenario(parse_scenario_text("s.yaml", R"(
+simulation: {dt_s: 0.5}
+sensors:
+  barometer: {enabled: true, noise_sigma_m: 0.3, quantum_m: 0.5, lag_s: 2, sample_period_s: 4}
+)"), {});
+  const BarometerParams& b = s.sensors.barometer;
+  EXPECT_TRUE(b.enabled);
+  EXPECT_DOUBLE_EQ(b.noise_sigma_m, 0.3);
+  EXPECT_DOUBLE_EQ(b.quantum_m, 0.5);
+  EXPECT_DOUBLE_EQ(b.lag_s, 2.0);
+  EXPECT_DOUBLE_EQ(b.sample_period_s, 4.0);
+}
+
+TEST(ScenarioErrors, SensorsBadInput) {
+  expect_error("sensors:\n  barometer: {enabled: true, sample_period_s: 0.25}\n",
+               "sensors.barometer.sample_period_s", 2, 30, "whole number of simulation.dt_s steps");
+  // The default period (1 s) does not fit dt_s = 0.3 either, once enabled ...
+  expect_error("simulation: {dt_s: 0.3, duration_limit_s: 30}\nplanner: {period_s: 0.9}\n"
+               "output: {log_period_s: 0.9}\nsensors: {barometer: {enabled: true}}\n",
+               "sensors.barometer.enabled", 4, 23, "the default sample_period_s (1) must be a whole number");
+  // ... and is not checked while the altimeter is off.
+  EXPECT_NO_THROW(parse_scenario_text("case.yaml", "simulation: {dt_s: 0.3}\nplanner: {period_s: 0.9}\n"
+                                                   "output: {log_period_s: 0.9}\n"
+                                                   "sensors: {barometer: {sample_period_s: 1}}\n"));
+  expect_error("sensors: {barometer: {noise_sigma_m: -1}}\n", "sensors.barometer.noise_sigma_m", 1, 23,
+               "must be >= 0");
+  expect_error("sensors: {barometer: {sample_period_s: 0}}\n", "sensors.barometer.sample_period_s", 1, 23,
+               "must be > 0");
+  expect_error("sensors: {barometer: {lag_s: fast}}\n", "sensors.barometer.lag_s", 1, 23, "expected a number");
+  expect_error("sensors: {barometer: {enabled: yes please}}\n", "sensors.barometer.enabled", 1, 23,
+               "true or false");
+  expect_error("sensors: {barometer: {bias_m: 3}}\n", "sensors.barometer.bias_m", 1, 23, "unknown key");
+  expect_error("sensors: {gps: {}}\n", "sensors.gps", 1, 11, "unknown key");
+}
+
 TEST(Scenario, EkfNoisesAreStandardDeviations) {
   const Scenario s = resolve_scenario(parse_scenario_text("ekf.yaml", R"(
 detection:

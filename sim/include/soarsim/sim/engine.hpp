@@ -8,7 +8,9 @@
 ///
 ///   1. sense      every UAV reports its state (UavReport) from the truth at t_k;
 ///   2. detect     each UAV's Thermal Detector (Algorithm 1) takes its altitude
-///                 sample (not while circling in a thermal);
+///                 sample (not while circling in a thermal): the true altitude,
+///                 or with sensors.barometer its altimeter's, when one is due
+///                 (altimeter.hpp);
 ///   3. learn      the Thermal Manager turns the tick's detections into shared
 ///                 belief (first detections, identifications, refinements), the
 ///                 Mission Planner adds thermal points for first detections,
@@ -32,7 +34,7 @@
 ///
 /// Agents are scheduled (Schedule): planners every planner.period_s with an
 /// offset (spread over the period per UAV when planner.stagger is set),
-/// detectors every tick, the logger every output.log_period_s.
+/// detectors every tick (or every altimeter sample), the logger every output.log_period_s.
 ///
 /// The mission ends when every PoI is visited (elapsed time = the last visit),
 /// when every UAV has failed, or at simulation.duration_limit_s.

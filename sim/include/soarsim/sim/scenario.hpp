@@ -26,6 +26,7 @@
 #include "soarsim/planner/local_path_planner.hpp"
 #include "soarsim/planner/mission_planner.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
+#include "soarsim/sim/altimeter.hpp"
 #include "soarsim/sim/autopilot.hpp"
 #include "soarsim/thermals/detector.hpp"
 #include "soarsim/sim/glider.hpp"
@@ -289,6 +290,7 @@ struct Scenario {
   PlannerConfig planner;
   ThermalsSpec thermals;
   DetectionConfig detection;
+  SensorParams sensors;  ///< what the detectors read (sim/altimeter.hpp)
   DeconflictionConfig deconfliction;
   OutputParams output;
   SweepSpec sweep;

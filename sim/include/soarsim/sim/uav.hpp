@@ -15,6 +15,7 @@
 #include "soarsim/planner/cooperative_planner.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
 #include "soarsim/planner/points.hpp"
+#include "soarsim/sim/altimeter.hpp"
 #include "soarsim/sim/autopilot.hpp"
 #include "soarsim/sim/schedule.hpp"
 #include "soarsim/thermals/detector.hpp"
@@ -31,6 +32,7 @@ struct Uav {
   planner::UavReport report;      ///< its state as sensed this tick
   Autopilot autopilot;
   thermals::ThermalDetector detector;
+  std::optional<Barometer> barometer;  ///< what the detector reads, if enabled (else the truth)
   std::optional<planner::CooperativePlanner> planner;  ///< BRHS; none with the nearest-first baseline
   Schedule planner_schedule;
   bool infeasible = false;        ///< its last plan was infeasible (logged once per episode)

@@ -115,5 +115,24 @@ TEST(Ekf, GaussianAndAllenRadiiShareTheirOneOverEWidth) {
   EXPECT_NEAR(gaussian_radius_from_allen(r2), 52.0, 1e-9);
 }
 
+TEST(Ekf, APassOfOneClimbingSampleTakesItsHeadingFromTheSpan) {
+  // An altimeter sampled every 4 s, flying north-east: one sample climbs.
+  const Vec2 u(std::cos(0.8), std::sin(0.8));
+  Pass pass;
+  const double z[] = {500.0, 495.6, 503.0, 498.0};
+  for (int k = 0; k < 4; ++k) {
+    const Vec2 p = 55.56 * k * u;
+    pass.samples.push_back({4.0 * k, Vec3(p.x(), p.y(), z[k]), k > 0 ? (z[k] - z[k - 1]) / 4.0 : 0.0});
+  }
+  pass.climb_begin = 2;
+  pass.climb_end = 3;
+  EkfState start;
+  start.centre_m = pass.samples[2].position_m.head<2>();
+  const PassEstimate e = estimate_by_ekf(pass, 1.11, EkfParams{}, start);
+  EXPECT_NEAR(e.heading_rad, 0.8, 1e-9);
+  EXPECT_EQ(e.t_s, 8.0);
+  EXPECT_TRUE(e.centre_m.allFinite());
+}
+
 }  // namespace
 }  // namespace soarsim::thermals

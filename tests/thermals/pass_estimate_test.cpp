@@ -70,5 +70,29 @@ TEST(CentroidEstimate, RejectsAPassWithoutClimb) {
   EXPECT_THROW(estimate_by_centroid(empty, kSink), std::invalid_argument);
 }
 
+/// Algorithm 1 on an altimeter sampled every 4 s: the climb is one sample, 7.4 m
+/// up from the sample before, then a descent.
+Pass one_sample_climb() {
+  ThermalDetector d(DetectorParams{2.0, 15.0});
+  const double z[] = {500.0, 495.6, 503.0, 498.0};
+  for (int k = 0; k < 4; ++k) {
+    if (auto pass = d.step({4.0 * k, Vec3(55.56 * k, 0.0, z[k]), 0.0})) return *pass;
+  }
+  ADD_FAILURE() << "no detection";
+  return {};
+}
+
+TEST(CentroidEstimate, OneClimbingSampleIsAClimb) {
+  const Pass pass = one_sample_climb();
+  ASSERT_EQ(pass.climb_end, pass.climb_begin + 1);
+  const PassEstimate e = estimate_by_centroid(pass, kSink);
+  EXPECT_EQ(e.centre_m, Vec2(2 * 55.56, 0.0));
+  EXPECT_EQ(e.t_s, 8.0);
+  EXPECT_NEAR(e.strength_mps, 7.4 / 4.0 + kSink, 1e-9);
+  EXPECT_NEAR(e.heading_rad, 0.0, 1e-12) << "from the pass's span";
+  EXPECT_GT(e.radius_m, 0.0);
+  EXPECT_TRUE(std::isfinite(e.radius_m));
+}
+
 }  // namespace
 }  // namespace soarsim::thermals

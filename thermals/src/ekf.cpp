@@ -92,7 +92,11 @@ PassEstimate estimate_by_ekf(const Pass& pass, double sink_rate_mps, const EkfPa
   e.radius_m = allen_radius_from_gaussian(ekf.state().gaussian_radius_m);
   const Vec2 along = (last.position_m - first.position_m).head<2>();
   e.chord_m = along.norm();
-  e.heading_rad = std::atan2(along.y(), along.x());
+  // One climbing sample (a sparse altimeter) has no chord: the pass's span gives the heading.
+  const Vec2 direction = pass.climb_end > pass.climb_begin + 1
+                             ? along
+                             : Vec2((pass.samples.back().position_m - pass.samples.front().position_m).head<2>());
+  e.heading_rad = std::atan2(direction.y(), direction.x());
   return e;
 }
 

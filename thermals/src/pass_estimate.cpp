@@ -29,9 +29,23 @@ double radius_from_chord(double half_chord_m, double strength_mps, double sink_m
   return r2;
 }
 
+namespace {
+
+/// The length of the step that ended at a pass's first climbing sample (0 if none before it).
+double single_step_m(const Pass& pass) {
+  if (pass.climb_begin == 0) return 0.0;
+  return (pass.samples[pass.climb_begin].position_m - pass.samples[pass.climb_begin - 1].position_m)
+      .head<2>()
+      .norm();
+}
+
+}  // namespace
+
 PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
                                   const CentroidParams& params) {
-  if (pass.climb_end <= pass.climb_begin + 1 || pass.climb_end > pass.samples.size()) {
+  // One climbing sample is a climb too: an altimeter sampled every few seconds
+  // (sim/altimeter.hpp, flight logs) can gain H_threshold in one step.
+  if (pass.climb_end <= pass.climb_begin || pass.climb_end > pass.samples.size()) {
     throw std::invalid_argument("estimate_by_centroid: the pass has no climb");
   }
   PassEstimate e;
@@ -69,9 +83,11 @@ PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
   }
   e.strength_mps = std::max(0.0, best) + sink_rate_mps;
 
-  // Radius: lift beats the sink over the chord (one step longer than the samples span).
+  // Radius: lift beats the sink over the chord (one step longer than the samples
+  // span; a single climbing sample's step is the one that ended at it).
+  const std::size_t climbing = pass.climb_end - pass.climb_begin;
   const double step =
-      e.chord_m / static_cast<double>(std::max<std::size_t>(1, pass.climb_end - pass.climb_begin - 1));
+      climbing > 1 ? e.chord_m / static_cast<double>(climbing - 1) : single_step_m(pass);
   e.radius_m = std::clamp(radius_from_chord(0.5 * (e.chord_m + step), e.strength_mps, sink_rate_mps),
                           params.min_radius_m, params.max_radius_m);
 

@@ -1,7 +1,8 @@
 // soarsim bench-detect [--passes N] [--seed S] [--out FILE.md] [--json]
 //
 // The detection quality experiment (sim/experiments/detection_quality.hpp):
-// parse the options, run it, write its markdown table and print.
+// parse the options, run it (the true altitude, then each altimeter), write its
+// markdown tables and print.
 
 #include <fstream>
 #include <iostream>
@@ -36,13 +37,18 @@ void write_text(const std::string& path, const std::string& text) {
 int bench_detect(const BenchDetectOptions& o) {
   planner::seed_ompl(o.design.seed);  // the passes' engines may resolve conflicts
   if (!o.out.empty() && !output_file_usable(o.out)) return kExitBadInput;
-  const ex::DetectionQualityRecords records = ex::run_detection_quality(o.design);
-  const ex::DetectionStatistics centroid = ex::detection_statistics(records.centroid, o.design);
-  const ex::DetectionStatistics ekf = ex::detection_statistics(records.ekf, o.design);
-  const std::string markdown = ex::detection_quality_markdown(o.design, centroid, ekf);
+  // The first case is the true altitude: the tables of the paper's detection.
+  const std::vector<ex::SensorComparison> cases = ex::run_sensor_comparison(o.design);
+  const ex::DetectionStatistics& centroid = cases.front().centroid;
+  const ex::DetectionStatistics& ekf = cases.front().ekf;
+  const std::string markdown = ex::detection_quality_markdown(o.design, centroid, ekf) +
+                               ex::sensor_comparison_markdown(o.design, cases);
   if (!o.out.empty()) write_text(o.out, markdown);
   if (o.json) {
-    std::cout << nlohmann::json{{"centroid", ex::to_json(centroid)}, {"ekf", ex::to_json(ekf)}}.dump()
+    nlohmann::json sensors = nlohmann::json::array();
+    for (const ex::SensorComparison& c : cases) sensors.push_back(ex::to_json(c));
+    std::cout << nlohmann::json{{"centroid", ex::to_json(centroid)}, {"ekf", ex::to_json(ekf)},
+                                {"sensors", sensors}}.dump()
               << "\n";
   } else {
     std::cout << markdown << (o.out.empty() ? "" : "\noutput      " + o.out + "\n");

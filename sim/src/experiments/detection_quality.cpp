@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/random.hpp"
@@ -151,10 +152,32 @@ std::string markdown_errors(const DetectionStatistics& c, const DetectionStatist
   return m;
 }
 
+/// The sensors section of an altimeter ("" when it is off: the scenario default).
+std::string sensors_yaml(const BarometerParams& b) {
+  if (!b.enabled) return "";
+  std::ostringstream y;
+  y.precision(17);
+  y << "sensors: {barometer: {enabled: true, noise_sigma_m: " << b.noise_sigma_m << ", quantum_m: "
+    << b.quantum_m << ", lag_s: " << b.lag_s << ", sample_period_s: " << b.sample_period_s << "}}\n";
+  return y.str();
+}
+
 }  // namespace
 
+std::vector<BarometerParams> default_sensor_cases() {
+  BarometerParams recorder;  // the defaults: a flight recorder at 1 s
+  recorder.enabled = true;
+  BarometerParams every_4_s = recorder;
+  every_4_s.sample_period_s = 4.0;
+  BarometerParams rounding_only = recorder;  // which part of the recorder costs the detections
+  rounding_only.noise_sigma_m = 0.0;
+  rounding_only.lag_s = 0.0;
+  return {BarometerParams{}, recorder, every_4_s, rounding_only};
+}
+
 Scenario detection_design_scenario(const DetectionQualityParams& params,
-                                   thermals::EstimatorKind estimator) {
+                                   thermals::EstimatorKind estimator,
+                                   const BarometerParams& barometer) {
   // Only what this experiment changes; the thermals are set per pass, in code.
   std::ostringstream y;
   y.precision(17);
@@ -164,7 +187,7 @@ Scenario detection_design_scenario(const DetectionQualityParams& params,
     << "detection: {estimator: " << thermals::to_string(estimator);
   if (params.cross_track_sigma_m) y << ", cross_track_sigma_m: " << *params.cross_track_sigma_m;
   if (params.drift_sigma_mps) y << ", drift_sigma_mps: " << *params.drift_sigma_mps;
-  y << "}\n";
+  y << "}\n" << sensors_yaml(barometer);
   return parse_scenario_text("bench-detect", y.str());
 }
 
@@ -221,12 +244,17 @@ DetectionRecord fly_detection_pass(const Scenario& scenario, const DetectionPass
     r.identified_centre_error_m = id->centre_error_m;
     r.drift_error_mps = id->drift_error_mps;
   }
+  for (const ThermalDetectedEvent& d : result.log.events.of<ThermalDetectedEvent>()) {
+    r.false_detections += d.truth_id == ThermalId::none();
+  }
+  r.flight_s = result.summary.sim_time_s;
   return r;
 }
 
-DetectionQualityRecords run_detection_quality(const DetectionQualityParams& params) {
-  const Scenario centroid = detection_design_scenario(params, thermals::EstimatorKind::centroid);
-  const Scenario ekf = detection_design_scenario(params, thermals::EstimatorKind::ekf);
+DetectionQualityRecords run_detection_quality(const DetectionQualityParams& params,
+                                              const BarometerParams& barometer) {
+  const Scenario centroid = detection_design_scenario(params, thermals::EstimatorKind::centroid, barometer);
+  const Scenario ekf = detection_design_scenario(params, thermals::EstimatorKind::ekf, barometer);
   DetectionQualityRecords records;
   for (int i = 0; i < params.passes; ++i) {
     const DetectionPass pass = draw_detection_pass(params, i);
@@ -236,6 +264,31 @@ DetectionQualityRecords run_detection_quality(const DetectionQualityParams& para
   return records;
 }
 
+Scenario noise_flight_scenario(const DetectionQualityParams& params, const BarometerParams& barometer,
+                               int index) {
+  RandomStream rng(params.seed, "bench.detect.noise", static_cast<std::uint64_t>(index));
+  std::ostringstream y;
+  y.precision(17);
+  y << "simulation: {duration_limit_s: " << params.noise_flight_s << "}\n"
+    << "environment: {width_m: 20000, height_m: 20000}\n"
+    << "thermals: {count: 0, birth_probability: 0}\n"
+    << "uavs: {count: 1, z_m: 5000}\n"
+    << "pois: {count: 50}\n" << sensors_yaml(barometer);
+  ScenarioOverrides seed;
+  seed.seed = rng.next_u64() % kRunSeedModulus;
+  return resolve_scenario(parse_scenario_text("bench-detect-noise", y.str()), seed);
+}
+
+NoiseFlightRecord fly_noise_flights(const DetectionQualityParams& params, const BarometerParams& barometer) {
+  NoiseFlightRecord total;
+  for (int i = 0; i < params.noise_flights; ++i) {
+    const RunResult r = Engine(noise_flight_scenario(params, barometer, i)).run();
+    total.detections += static_cast<int>(r.summary.detections);
+    total.flight_s += r.summary.sim_time_s;
+  }
+  return total;
+}
+
 DetectionStatistics detection_statistics(std::span<const DetectionRecord> records,
                                          const DetectionQualityParams& params) {
   DetectionStatistics s;
@@ -243,7 +296,10 @@ DetectionStatistics detection_statistics(std::span<const DetectionRecord> record
   s.passes = static_cast<int>(records.size());
   std::vector<double> centre, strength, radius, id_centre, drift;
   for (const DetectionRecord& r : records) {
+    s.false_detections += r.false_detections;
+    s.flight_s += r.flight_s;
     if (r.detected) {
+      s.widest_detection_m = std::max(s.widest_detection_m.value_or(0.0), r.offset_m);
       ++s.detected;
       centre.push_back(r.centre_error_m);
       strength.push_back(r.strength_error_mps);
@@ -255,6 +311,7 @@ DetectionStatistics detection_statistics(std::span<const DetectionRecord> record
       drift.push_back(r.drift_error_mps);
     }
   }
+  s.swath_half_width_m = s.passes > 0 ? max_offset_m(params) * s.detected / s.passes : 0.0;
   s.first_pass_centre_error_m = summarize_errors(centre);
   s.first_pass_strength_error_mps = summarize_errors(strength);
   s.first_pass_radius_error_m = summarize_errors(radius);
@@ -277,7 +334,11 @@ nlohmann::json to_json(const DetectionStatistics& s) {
           {"first_pass_strength_error_mps", to_json(s.first_pass_strength_error_mps)},
           {"first_pass_radius_error_m", to_json(s.first_pass_radius_error_m)},
           {"identified_centre_error_m", to_json(s.identified_centre_error_m)},
-          {"identified_drift_error_mps", to_json(s.identified_drift_error_mps)}};
+          {"identified_drift_error_mps", to_json(s.identified_drift_error_mps)},
+          {"swath_half_width_m", s.swath_half_width_m},
+          {"widest_detection_m", s.widest_detection_m ? nlohmann::json(*s.widest_detection_m) : nlohmann::json(nullptr)},
+          {"false_detections", s.false_detections},
+          {"flight_s", s.flight_s}};
 }
 
 std::string detection_quality_markdown(const DetectionQualityParams& params,
@@ -295,6 +356,111 @@ std::string detection_quality_markdown(const DetectionQualityParams& params,
          "along the first pass needs a later pass (thermals/centre_track.hpp). The drift error "
          "after two passes is therefore about the first pass's cross-track offset divided by the "
          "time between the passes.\n";
+}
+
+std::vector<SensorComparison> run_sensor_comparison(const DetectionQualityParams& params) {
+  if (params.sensor_cases.empty() || params.sensor_cases.front().enabled) {
+    throw std::invalid_argument("bench-detect: the first sensor case must be the true altitude (off)");
+  }
+  std::vector<SensorComparison> out;
+  for (const BarometerParams& barometer : params.sensor_cases) {
+    const DetectionQualityRecords records = run_detection_quality(params, barometer);
+    out.push_back({barometer, detection_statistics(records.centroid, params),
+                   detection_statistics(records.ekf, params), fly_noise_flights(params, barometer)});
+  }
+  return out;
+}
+
+std::string sensor_label(const BarometerParams& b) {
+  if (!b.enabled) return "true altitude";
+  char text[160];
+  std::snprintf(text, sizeof text, "σ %g m, %g m steps, lag %g s, every %g s", b.noise_sigma_m,
+                b.quantum_m, b.lag_s, b.sample_period_s);
+  return text;
+}
+
+nlohmann::json to_json(const SensorComparison& c) {
+  const BarometerParams& b = c.barometer;
+  return {{"sensor", {{"enabled", b.enabled}, {"noise_sigma_m", b.noise_sigma_m}, {"quantum_m", b.quantum_m},
+                      {"lag_s", b.lag_s}, {"sample_period_s", b.sample_period_s}}},
+          {"centroid", to_json(c.centroid)},
+          {"ekf", to_json(c.ekf)},
+          {"noise", {{"detections", c.noise.detections}, {"flight_s", c.noise.flight_s}}}};
+}
+
+namespace {
+
+double per_hour(int count, double flight_s) { return flight_s > 0.0 ? count * 3600.0 / flight_s : 0.0; }
+
+std::string sensor_summary_rows(std::span<const SensorComparison> comparisons) {
+  std::string m;
+  char line[512];
+  for (const SensorComparison& c : comparisons) {
+    const DetectionStatistics& s = c.centroid;
+    const std::string widest = s.widest_detection_m ? std::to_string(int(std::lround(*s.widest_detection_m))) : "-";
+    std::snprintf(line, sizeof line, "| %s | %d / %d | %.1f | %s | %.2f (%d in %.1f h) | %.2f (%d in %.0f h) | %s | %s |\n",
+                  sensor_label(c.barometer).c_str(), s.detected, c.ekf.detected, s.swath_half_width_m,
+                  widest.c_str(), per_hour(s.false_detections, s.flight_s), s.false_detections,
+                  s.flight_s / 3600.0, per_hour(c.noise.detections, c.noise.flight_s), c.noise.detections,
+                  c.noise.flight_s / 3600.0, format_error(s.first_pass_centre_error_m).c_str(),
+                  format_error(c.ekf.first_pass_centre_error_m).c_str());
+    m += line;
+  }
+  return m;
+}
+
+std::string sensor_rate_table(std::span<const SensorComparison> comparisons) {
+  std::string m = "\n| offset (m) |";
+  std::string rule = "|---|";
+  for (const SensorComparison& c : comparisons) {
+    m += " " + sensor_label(c.barometer) + " |";
+    rule += "---|";
+  }
+  m += "\n" + rule + "\n";
+  char cell[64];
+  for (std::size_t b = 0; b < comparisons.front().centroid.detection_rate_by_offset.size(); ++b) {
+    const OffsetBin& x = comparisons.front().centroid.detection_rate_by_offset[b];
+    std::snprintf(cell, sizeof cell, "| %.0f-%.0f |", x.offset_min_m, x.offset_max_m);
+    m += cell;
+    for (const SensorComparison& c : comparisons) {
+      std::snprintf(cell, sizeof cell, " %.2f |", c.centroid.detection_rate_by_offset.at(b).detection_rate);
+      m += cell;
+    }
+    m += "\n";
+  }
+  return m;
+}
+
+}  // namespace
+
+std::string sensor_comparison_markdown(const DetectionQualityParams& params,
+                                       std::span<const SensorComparison> comparisons) {
+  if (comparisons.empty()) return "";
+  char intro[1024];
+  std::snprintf(intro, sizeof intro,
+                "\n## With a barometric altimeter (sensors.barometer)\n\n"
+                "The same passes, with Algorithm 1 reading an altimeter instead of the true altitude "
+                "(sim/altimeter.hpp: first-order lag, white noise, rounding, one sample per period). "
+                "*Swath*: half the effective sweep width, the integral of the detection probability "
+                "over the offset (%g m times the fraction detected); *widest*: the largest offset that "
+                "detected. A *false detection* is a detection whose estimate lies within 1.5 R + 20 m "
+                "of no true thermal, per hour of flight: in the passes, and in %d flights of %g h each "
+                "in the same noise with no thermal at all (every detection false). Detected, swath, "
+                "widest and the passes' false detections are the centroid runs'.\n\n",
+                max_offset_m(params), params.noise_flights, params.noise_flight_s / 3600.0);
+  return std::string(intro) +
+         "| altimeter | detected (centroid / ekf) | swath (m) | widest (m) | false per hour, passes | "
+         "false per hour, noise only | first-pass centre error, centroid (m) | ekf (m) |\n"
+         "|---|---|---|---|---|---|---|---|\n" +
+         sensor_summary_rows(comparisons) + "\nDetection rate on the first pass (centroid), by offset:\n" +
+         sensor_rate_table(comparisons) +
+         "\nAlgorithm 1 as the paper writes it ends a climb at the first sample that is not higher "
+         "than the one before, and a sample equal to the highest moves the origin up to it: it "
+         "needs an altitude that rises at every sample through the lift. Rounding to 1 m repeats "
+         "values where the net climb is near 1 m per sample, noise adds dips, and a climb broken "
+         "into pieces of at most H_threshold is missed; the lag moves the climb about lag_s "
+         "along the track, and 4 s samples leave one or two in the lift, so the centroid has "
+         "little to weigh. None of them makes a climb out of noise at this H_threshold.\n";
 }
 
 }  // namespace soarsim::sim::experiments

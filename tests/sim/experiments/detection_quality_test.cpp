@@ -144,6 +144,91 @@ TEST(DetectionQuality, StatisticsMatchHandComputedValues) {
   EXPECT_DOUBLE_EQ(*s.identified_centre_error_m.median, 7.5);
   EXPECT_DOUBLE_EQ(*s.identified_drift_error_mps.median, 0.4);
   EXPECT_DOUBLE_EQ(*s.identified_drift_error_mps.p90, 0.56);
+  // Swath: 96 m times 3 of 5 detected; the widest detection at 40 m.
+  EXPECT_DOUBLE_EQ(s.swath_half_width_m, 96.0 * 3.0 / 5.0);
+  EXPECT_DOUBLE_EQ(*s.widest_detection_m, 40.0);
+}
+
+TEST(DetectionQuality, FalseDetectionsAndFlightTimeAddUp) {
+  std::vector<DetectionRecord> records = {made_up(5.0, true, 10.0, true, 0.2), made_up(90.0, false, 0.0, false, 0.0)};
+  records[0].false_detections = 2;
+  records[0].flight_s = 200.0;
+  records[1].flight_s = 260.0;
+  const DetectionStatistics s = detection_statistics(records, DetectionQualityParams{});
+  EXPECT_EQ(s.false_detections, 2);
+  EXPECT_DOUBLE_EQ(s.flight_s, 460.0);
+  const DetectionStatistics none = detection_statistics(std::vector<DetectionRecord>{records[1]}, {});
+  EXPECT_FALSE(none.widest_detection_m.has_value());
+  EXPECT_EQ(none.swath_half_width_m, 0.0);
+}
+
+BarometerParams recorder(double period_s = 1.0) {
+  BarometerParams b;
+  b.enabled = true;
+  b.sample_period_s = period_s;
+  return b;
+}
+
+TEST(DetectionQuality, TheDesignCarriesTheAltimeterOffByDefault) {
+  const DetectionQualityParams p = few_passes(1);
+  EXPECT_FALSE(detection_design_scenario(p, EstimatorKind::centroid).sensors.barometer.enabled);
+  const Scenario s = detection_design_scenario(p, EstimatorKind::ekf, recorder(4.0));
+  EXPECT_TRUE(s.sensors.barometer.enabled);
+  EXPECT_EQ(s.sensors.barometer.sample_period_s, 4.0);
+  EXPECT_EQ(s.sensors.barometer.noise_sigma_m, BarometerParams{}.noise_sigma_m);
+  // The default cases: the true altitude first, then recorders at 1 s and 4 s.
+  const std::vector<BarometerParams> cases = default_sensor_cases();
+  ASSERT_GE(cases.size(), 3u);
+  EXPECT_FALSE(cases[0].enabled);
+  EXPECT_EQ(cases[1].sample_period_s, 1.0);
+  EXPECT_EQ(cases[2].sample_period_s, 4.0);
+  EXPECT_EQ(sensor_label(cases[0]), "true altitude");
+  EXPECT_EQ(sensor_label(cases[2]), "σ 0.5 m, 1 m steps, lag 1 s, every 4 s");
+}
+
+TEST(DetectionQuality, NoiseFlightsHaveNothingToDetect) {
+  DetectionQualityParams p = few_passes(1);
+  p.noise_flight_s = 600.0;
+  const Scenario a = noise_flight_scenario(p, recorder(), 0), b = noise_flight_scenario(p, recorder(), 1);
+  EXPECT_TRUE(a.initial_thermals.empty());
+  EXPECT_EQ(a.thermals.field.birth_probability, 0.0);
+  EXPECT_GT(a.thermals.field.noise_std_mps, 0.0) << "the field's Table I noise";
+  EXPECT_TRUE(a.sensors.barometer.enabled);
+  EXPECT_EQ(a.simulation.duration_limit_s, 600.0);
+  EXPECT_NE(a.simulation.seed, b.simulation.seed);
+  p.noise_flights = 2;
+  const NoiseFlightRecord r = fly_noise_flights(p, recorder());
+  EXPECT_NEAR(r.flight_s, 1200.0, 1.0);
+  EXPECT_EQ(r.detections, 0);
+}
+
+TEST(DetectionQuality, TheAltimeterPassesAreDeterministicAndTheFirstCaseIsTheTruth) {
+  const DetectionQualityRecords a = run_detection_quality(few_passes(3), recorder(4.0));
+  const DetectionQualityRecords b = run_detection_quality(few_passes(3), recorder(4.0));
+  for (std::size_t i = 0; i < 3; ++i) expect_same(a.centroid[i], b.centroid[i]);
+  DetectionQualityParams p = few_passes(1);
+  p.sensor_cases = {recorder()};
+  EXPECT_THROW(run_sensor_comparison(p), std::invalid_argument);
+  p.sensor_cases.clear();
+  EXPECT_THROW(run_sensor_comparison(p), std::invalid_argument);
+}
+
+TEST(DetectionQuality, TheSensorSectionHasEveryCase) {
+  const DetectionQualityParams p = few_passes(2);
+  const std::vector<DetectionRecord> records = {made_up(5.0, true, 10.0, true, 0.2),
+                                                made_up(50.0, false, 0.0, false, 0.0)};
+  const DetectionStatistics s = detection_statistics(records, p);
+  const std::vector<SensorComparison> cases = {{BarometerParams{}, s, s, {0, 36000.0}},
+                                               {recorder(4.0), s, s, {3, 36000.0}}};
+  const std::string md = sensor_comparison_markdown(p, cases);
+  EXPECT_NE(md.find("## With a barometric altimeter"), std::string::npos) << md;
+  EXPECT_NE(md.find("| true altitude | 1 / 1 | 48.0 | 5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| σ 0.5 m, 1 m steps, lag 1 s, every 4 s | 1 / 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.30 (3 in 10 h) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0-16 | 1.00 | 1.00 |"), std::string::npos) << md;
+  const nlohmann::json j = to_json(cases[1]);
+  EXPECT_EQ(j["sensor"]["sample_period_s"], 4.0);
+  EXPECT_EQ(j["noise"]["detections"], 3);
 }
 
 TEST(DetectionQuality, NoDetectionGivesNoErrorsNotANumber) {

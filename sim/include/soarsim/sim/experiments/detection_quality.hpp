@@ -12,6 +12,11 @@
 /// estimators fly the same passes (the first pass is the same flight; the second
 /// follows each estimator's thermal points).
 ///
+/// The same passes are flown again with the barometric altimeter (sim/altimeter.hpp)
+/// at flight-recorder settings, and each altimeter setting also flies hours of
+/// noise with no thermal: the false-detection rate and the detection swath with
+/// the sensor model off (the paper's) and on.
+///
 /// The steps are separate so that each can be tested: draw a pass, make its
 /// scenario, fly it into a record; reduce the records to statistics; render them.
 
@@ -22,10 +27,16 @@
 #include <string>
 #include <vector>
 
+#include "soarsim/sim/altimeter.hpp"
 #include "soarsim/sim/scenario.hpp"
 #include "soarsim/thermals/pass_estimate.hpp"
 
 namespace soarsim::sim::experiments {
+
+/// The altimeters compared: off (the true altitude, the paper's), then a flight
+/// recorder (0.5 m noise, 1 m steps, 1 s lag) sampling every 1 s and every 4 s,
+/// then its 1 m rounding alone (no noise, no lag) every 1 s.
+std::vector<BarometerParams> default_sensor_cases();
 
 /// The experiment's design. The thermal, the glider and every model parameter not
 /// named here are the scenario defaults (Table I).
@@ -47,6 +58,14 @@ struct DetectionQualityParams {
   /// reach its top, where the lift ends.
   double thermal_max_altitude_m = 2000.0;
   double duration_s = 260.0;       ///< long enough for the second pass and identification
+
+  /// Each altimeter flies every pass; the first must be off (the tables of the true altitude).
+  std::vector<BarometerParams> sensor_cases = default_sensor_cases();
+  /// False detections where there is nothing to find: per altimeter, this many
+  /// flights of noise_flight_s each in the field's noise with no thermal (flight
+  /// i seeded from stream (seed, "bench.detect.noise", i)).
+  int noise_flights = 10;
+  double noise_flight_s = 3600.0;
 };
 
 /// One pass's draws: where the UAV flies and where the thermal is.
@@ -72,6 +91,10 @@ struct DetectionRecord {
   bool identified = false;           ///< two passes, and the drift estimated
   double identified_centre_error_m = 0.0;  ///< at identification (if identified)
   double drift_error_mps = 0.0;            ///< at identification
+  /// Detections whose estimate lies within 1.5 R + 20 m of no true thermal
+  /// (belief_scoring.hpp), and the pass's flight time: the false-detection rate.
+  int false_detections = 0;
+  double flight_s = 0.0;
 };
 
 /// Every pass's record, for each estimator, in pass order.
@@ -81,10 +104,12 @@ struct DetectionQualityRecords {
 };
 
 /// The scenario every pass starts from: defaults, with the experiment's area,
-/// duration, no generated thermals or births, and the given estimator and sigmas.
+/// duration, no generated thermals or births, and the given estimator, sigmas
+/// and altimeter (sensors.barometer).
 /// @throws ScenarioError if an override is out of range.
 Scenario detection_design_scenario(const DetectionQualityParams& params,
-                                   thermals::EstimatorKind estimator);
+                                   thermals::EstimatorKind estimator,
+                                   const BarometerParams& barometer = {});
 
 /// Pass index's draws from its own stream: heading, drift heading, offset, seed.
 DetectionPass draw_detection_pass(const DetectionQualityParams& params, int index);
@@ -98,8 +123,25 @@ Scenario detection_pass_scenario(const Scenario& design, const DetectionQualityP
 /// Runs the pass's scenario through the engine and reads its events.
 DetectionRecord fly_detection_pass(const Scenario& scenario, const DetectionPass& pass);
 
-/// Every pass, with both estimators. @throws ScenarioError for bad overrides.
-DetectionQualityRecords run_detection_quality(const DetectionQualityParams& params);
+/// Every pass, with both estimators and the given altimeter. @throws ScenarioError
+/// for bad overrides.
+DetectionQualityRecords run_detection_quality(const DetectionQualityParams& params,
+                                              const BarometerParams& barometer = {});
+
+/// Flights with nothing to detect: every detection is false.
+struct NoiseFlightRecord {
+  int detections = 0;
+  double flight_s = 0.0;
+};
+
+/// The scenario of noise flight index: one UAV flying PoI to PoI for
+/// noise_flight_s over a 20 km square with the field's Table I noise and no
+/// thermal, high enough never to land, with the given altimeter.
+Scenario noise_flight_scenario(const DetectionQualityParams& params, const BarometerParams& barometer,
+                               int index);
+
+/// params.noise_flights such flights, summed.
+NoiseFlightRecord fly_noise_flights(const DetectionQualityParams& params, const BarometerParams& barometer);
 
 /// A sample's median and 90th percentile (common/statistics.hpp's quantile);
 /// none when no pass gave a value.
@@ -127,6 +169,14 @@ struct DetectionStatistics {
   ErrorSummary first_pass_radius_error_m;
   ErrorSummary identified_centre_error_m;
   ErrorSummary identified_drift_error_mps;
+  /// The swath: half the effective sweep width of search theory, the integral of
+  /// the detection probability over the offset, estimated as the largest offset
+  /// drawn times the fraction of passes detected (offsets are uniform) ...
+  double swath_half_width_m = 0.0;
+  /// ... and the largest offset at which a pass detected (none if none did).
+  std::optional<double> widest_detection_m;
+  int false_detections = 0;  ///< over the passes (DetectionRecord::false_detections)
+  double flight_s = 0.0;     ///< the passes' flight time
 };
 
 /// The statistics of records; bins of equal width up to the largest offset drawn
@@ -136,6 +186,30 @@ DetectionStatistics detection_statistics(std::span<const DetectionRecord> record
 
 /// Keys as the fields' names; an ErrorSummary is {"median", "p90"}, null when none.
 nlohmann::json to_json(const DetectionStatistics& statistics);
+
+/// One altimeter's results: both estimators over the passes, and the noise flights.
+struct SensorComparison {
+  BarometerParams barometer;
+  DetectionStatistics centroid;
+  DetectionStatistics ekf;
+  NoiseFlightRecord noise;
+};
+
+/// Every params.sensor_cases altimeter through the passes and the noise flights.
+/// @throws std::invalid_argument if the first case is not off.
+std::vector<SensorComparison> run_sensor_comparison(const DetectionQualityParams& params);
+
+/// "true altitude", or the altimeter's settings in a few words.
+std::string sensor_label(const BarometerParams& barometer);
+
+/// {"sensor": BarometerParams' keys, "centroid", "ekf", "noise": {detections, flight_s}}.
+nlohmann::json to_json(const SensorComparison& comparison);
+
+/// results/detection_quality.md's section on the altimeter: per case, detections,
+/// swath, false detections per hour (in the passes and in the noise flights) and
+/// first-pass centre error; and the detection rate by offset.
+std::string sensor_comparison_markdown(const DetectionQualityParams& params,
+                                       std::span<const SensorComparison> comparisons);
 
 /// results/detection_quality.md: how it was made, the detection rate by offset
 /// and the errors (median / p90), for both estimators.

@@ -77,7 +77,7 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | table3_runs.csv | every run of that sweep (its summary.csv) | same sweep |
 | fig8_three_uavs.png | three-UAV trajectories, run 0 (Fig. 8) | results/sweeps/table3/uavs3_run0000.h5 |
 | la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
-| detection_quality.md | detection rate and estimate errors over seeded passes, both estimators | \`soarsim bench-detect --passes 200 --seed 1\` |
+| detection_quality.md | detection rate and estimate errors over seeded passes, both estimators; swath and false detections with the altimeter model off and on | \`soarsim bench-detect --passes 200 --seed 1\` |
 | bench_rrt.md | deconfliction planners on the conflict cases, by class and overall, and the anytime curve (README's table is copied from it) | \`soarsim bench-rrt --ompl-log results/bench_rrt.log\`, scripts/bench-rrt-results.sh |
 | bench_rrt_<class>.log | the same run as OMPL benchmark logs, one per case class (\`ompl_benchmark_statistics.py\` loads them for Planner Arena) | same run |
 

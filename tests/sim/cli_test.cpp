@@ -78,6 +78,8 @@ INSTANTIATE_TEST_SUITE_P(
                  R"(^soarsim: error: s\.yaml:1:14: separation\.horizontal_m: must be >= 0)"},
         BadInput{"not_finite", "simulation: {dt_s: .nan}\n",
                  R"(^soarsim: error: s\.yaml:1:14: simulation\.dt_s: must be a finite number)"},
+        BadInput{"not_whole_steps", "sensors: {barometer: {enabled: true, sample_period_s: 0.15}}\n",
+                 R"(^soarsim: error: s\.yaml:1:38: sensors\.barometer\.sample_period_s: must be a whole number)"},
         BadInput{"syntax", "simulation: {dt_s: 0.1\n",
                  R"(^soarsim: error: s\.yaml:\d+:\d+: \(yaml\): syntax error)"},
         BadInput{"missing_file", nullptr,

@@ -115,7 +115,7 @@ TEST(Ekf, GaussianAndAllenRadiiShareTheirOneOverEWidth) {
   EXPECT_NEAR(gaussian_radius_from_allen(r2), 52.0, 1e-9);
 }
 
-TEST(Ekf, APassOfOneClimbingSampleTakesItsHeadingFromTheSpan) {
+TEST(Ekf, APassOfOneClimbingSampleSpansTheStepThatMadeIt) {
   // An altimeter sampled every 4 s, flying north-east: one sample climbs.
   const Vec2 u(std::cos(0.8), std::sin(0.8));
   Pass pass;
@@ -130,7 +130,8 @@ TEST(Ekf, APassOfOneClimbingSampleTakesItsHeadingFromTheSpan) {
   start.centre_m = pass.samples[2].position_m.head<2>();
   const PassEstimate e = estimate_by_ekf(pass, 1.11, EkfParams{}, start);
   EXPECT_NEAR(e.heading_rad, 0.8, 1e-9);
-  EXPECT_EQ(e.t_s, 8.0);
+  EXPECT_NEAR(e.chord_m, 55.56, 1e-9);
+  EXPECT_EQ(e.t_s, 6.0);
   EXPECT_TRUE(e.centre_m.allFinite());
 }
 

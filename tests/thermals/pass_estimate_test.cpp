@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "soarsim/thermals/updraft.hpp"
@@ -85,13 +86,16 @@ Pass one_sample_climb() {
 TEST(CentroidEstimate, OneClimbingSampleIsAClimb) {
   const Pass pass = one_sample_climb();
   ASSERT_EQ(pass.climb_end, pass.climb_begin + 1);
+  EXPECT_EQ(climb_start(pass), pass.climb_begin - 1) << "from the origin sample before it";
   const PassEstimate e = estimate_by_centroid(pass, kSink);
-  EXPECT_EQ(e.centre_m, Vec2(2 * 55.56, 0.0));
+  EXPECT_EQ(e.centre_m, Vec2(2 * 55.56, 0.0)) << "the only sample that rose";
   EXPECT_EQ(e.t_s, 8.0);
   EXPECT_NEAR(e.strength_mps, 7.4 / 4.0 + kSink, 1e-9);
-  EXPECT_NEAR(e.heading_rad, 0.0, 1e-12) << "from the pass's span";
-  EXPECT_GT(e.radius_m, 0.0);
-  EXPECT_TRUE(std::isfinite(e.radius_m));
+  EXPECT_NEAR(e.chord_m, 55.56, 1e-9) << "the step that made the climb";
+  EXPECT_NEAR(e.heading_rad, 0.0, 1e-12);
+  EXPECT_NEAR(e.radius_m, std::clamp(radius_from_chord(55.56, e.strength_mps, kSink),
+                                     CentroidParams{}.min_radius_m, CentroidParams{}.max_radius_m),
+              1e-9);
 }
 
 }  // namespace

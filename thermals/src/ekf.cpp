@@ -83,8 +83,9 @@ PassEstimate estimate_by_ekf(const Pass& pass, double sink_rate_mps, const EkfPa
     ekf.update(s.position_m.head<2>(), s.climb_rate_mps + sink_rate_mps);
   }
   PassEstimate e;
-  const PassSample& first = pass.samples[pass.climb_begin];
-  const PassSample& last = pass.samples[std::max(pass.climb_begin, pass.climb_end - 1)];
+  const std::size_t begin = climb_start(pass);
+  const PassSample& first = pass.samples[begin];
+  const PassSample& last = pass.samples[std::max(begin, pass.climb_end - 1)];
   e.t_s = 0.5 * (first.t_s + last.t_s);
   e.centre_m = ekf.state().centre_m;
   e.centre_covariance = ekf.covariance().block<2, 2>(2, 2);
@@ -92,11 +93,7 @@ PassEstimate estimate_by_ekf(const Pass& pass, double sink_rate_mps, const EkfPa
   e.radius_m = allen_radius_from_gaussian(ekf.state().gaussian_radius_m);
   const Vec2 along = (last.position_m - first.position_m).head<2>();
   e.chord_m = along.norm();
-  // One climbing sample (a sparse altimeter) has no chord: the pass's span gives the heading.
-  const Vec2 direction = pass.climb_end > pass.climb_begin + 1
-                             ? along
-                             : Vec2((pass.samples.back().position_m - pass.samples.front().position_m).head<2>());
-  e.heading_rad = std::atan2(direction.y(), direction.x());
+  e.heading_rad = std::atan2(along.y(), along.x());
   return e;
 }
 

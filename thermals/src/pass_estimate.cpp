@@ -29,30 +29,22 @@ double radius_from_chord(double half_chord_m, double strength_mps, double sink_m
   return r2;
 }
 
-namespace {
-
-/// The length of the step that ended at a pass's first climbing sample (0 if none before it).
-double single_step_m(const Pass& pass) {
-  if (pass.climb_begin == 0) return 0.0;
-  return (pass.samples[pass.climb_begin].position_m - pass.samples[pass.climb_begin - 1].position_m)
-      .head<2>()
-      .norm();
+std::size_t climb_start(const Pass& pass) {
+  const bool one_sample = pass.climb_end == pass.climb_begin + 1;
+  return one_sample && pass.climb_begin > 0 ? pass.climb_begin - 1 : pass.climb_begin;
 }
-
-}  // namespace
 
 PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
                                   const CentroidParams& params) {
-  // One climbing sample is a climb too: an altimeter sampled every few seconds
-  // (sim/altimeter.hpp, flight logs) can gain H_threshold in one step.
   if (pass.climb_end <= pass.climb_begin || pass.climb_end > pass.samples.size()) {
     throw std::invalid_argument("estimate_by_centroid: the pass has no climb");
   }
+  const std::size_t begin = climb_start(pass);
   PassEstimate e;
   // Lift-weighted centroid of the climbing samples (Allen and Lin).
   double weight = 0.0, t_weighted = 0.0;
   Vec2 weighted = Vec2::Zero();
-  for (std::size_t i = pass.climb_begin; i < pass.climb_end; ++i) {
+  for (std::size_t i = begin; i < pass.climb_end; ++i) {
     const PassSample& s = pass.samples[i];
     const double dz = i > 0 ? s.position_m.z() - pass.samples[i - 1].position_m.z() : 0.0;
     if (dz <= 0.0) continue;
@@ -60,7 +52,7 @@ PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
     weighted += dz * s.position_m.head<2>();
     t_weighted += dz * s.t_s;
   }
-  const PassSample& first = pass.samples[pass.climb_begin];
+  const PassSample& first = pass.samples[begin];
   const PassSample& last = pass.samples[pass.climb_end - 1];
   e.centre_m = weight > 0.0 ? Vec2(weighted / weight) : Vec2(first.position_m.head<2>());
   e.t_s = weight > 0.0 ? t_weighted / weight : first.t_s;
@@ -72,7 +64,7 @@ PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
 
   // Strength: the highest climb rate over about a second, plus the own sink.
   double best = -1e9;
-  for (std::size_t i = pass.climb_begin; i < pass.climb_end; ++i) {
+  for (std::size_t i = begin; i < pass.climb_end; ++i) {
     double sum = 0.0, time = 0.0;
     for (std::size_t j = i; j < pass.climb_end && time < 1.0 - 1e-9; ++j) {
       const double dt = j > 0 ? pass.samples[j].t_s - pass.samples[j - 1].t_s : 0.0;
@@ -83,11 +75,9 @@ PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
   }
   e.strength_mps = std::max(0.0, best) + sink_rate_mps;
 
-  // Radius: lift beats the sink over the chord (one step longer than the samples
-  // span; a single climbing sample's step is the one that ended at it).
-  const std::size_t climbing = pass.climb_end - pass.climb_begin;
+  // Radius: lift beats the sink over the chord (one step longer than the samples span).
   const double step =
-      climbing > 1 ? e.chord_m / static_cast<double>(climbing - 1) : single_step_m(pass);
+      e.chord_m / static_cast<double>(std::max<std::size_t>(1, pass.climb_end - begin - 1));
   e.radius_m = std::clamp(radius_from_chord(0.5 * (e.chord_m + step), e.strength_mps, sink_rate_mps),
                           params.min_radius_m, params.max_radius_m);
 

@@ -69,7 +69,15 @@ struct CentroidParams {
   }
 };
 
-/// The paper's estimates from a detected pass. @pre pass has a climb of 2+ samples
+/// The first sample of a pass's climb as the estimators take it: climb_begin, or,
+/// for a climb of one sample, the origin sample before it, so that the climb spans
+/// the step that made it. An altimeter sampled every few seconds (sim/altimeter.hpp)
+/// or a flight log in whole metres can gain H_threshold in one step; the true
+/// altitude at the engine's step never does.
+std::size_t climb_start(const Pass& pass);
+
+/// The paper's estimates from a detected pass.
+/// @throws std::invalid_argument if the pass has no climbing sample.
 PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
                                   const CentroidParams& params = {});
 

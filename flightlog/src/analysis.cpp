@@ -60,10 +60,9 @@ std::vector<thermals::AltitudeSample> resampled(const std::vector<thermals::Alti
   return out;
 }
 
-Detection estimate(thermals::Pass pass, const AnalysisParams& params) {
-  // A logged altitude in whole metres can gain H_threshold in one step; the
-  // climb then spans that step, from the origin sample before it.
-  if (pass.climb_end < pass.climb_begin + 2 && pass.climb_begin > 0) --pass.climb_begin;
+Detection estimate(const thermals::Pass& pass, const AnalysisParams& params) {
+  // A logged altitude in whole metres can gain H_threshold in one step: the
+  // estimators take such a climb from its origin sample (thermals::climb_start).
   Detection d;
   d.t_s = pass.detected_s;
   d.position_m = pass.samples.back().position_m;

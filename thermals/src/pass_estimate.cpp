@@ -29,16 +29,22 @@ double radius_from_chord(double half_chord_m, double strength_mps, double sink_m
   return r2;
 }
 
+std::size_t climb_start(const Pass& pass) {
+  const bool one_sample = pass.climb_end == pass.climb_begin + 1;
+  return one_sample && pass.climb_begin > 0 ? pass.climb_begin - 1 : pass.climb_begin;
+}
+
 PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
                                   const CentroidParams& params) {
-  if (pass.climb_end <= pass.climb_begin + 1 || pass.climb_end > pass.samples.size()) {
+  if (pass.climb_end <= pass.climb_begin || pass.climb_end > pass.samples.size()) {
     throw std::invalid_argument("estimate_by_centroid: the pass has no climb");
   }
+  const std::size_t begin = climb_start(pass);
   PassEstimate e;
   // Lift-weighted centroid of the climbing samples (Allen and Lin).
   double weight = 0.0, t_weighted = 0.0;
   Vec2 weighted = Vec2::Zero();
-  for (std::size_t i = pass.climb_begin; i < pass.climb_end; ++i) {
+  for (std::size_t i = begin; i < pass.climb_end; ++i) {
     const PassSample& s = pass.samples[i];
     const double dz = i > 0 ? s.position_m.z() - pass.samples[i - 1].position_m.z() : 0.0;
     if (dz <= 0.0) continue;
@@ -46,7 +52,7 @@ PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
     weighted += dz * s.position_m.head<2>();
     t_weighted += dz * s.t_s;
   }
-  const PassSample& first = pass.samples[pass.climb_begin];
+  const PassSample& first = pass.samples[begin];
   const PassSample& last = pass.samples[pass.climb_end - 1];
   e.centre_m = weight > 0.0 ? Vec2(weighted / weight) : Vec2(first.position_m.head<2>());
   e.t_s = weight > 0.0 ? t_weighted / weight : first.t_s;
@@ -58,7 +64,7 @@ PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
 
   // Strength: the highest climb rate over about a second, plus the own sink.
   double best = -1e9;
-  for (std::size_t i = pass.climb_begin; i < pass.climb_end; ++i) {
+  for (std::size_t i = begin; i < pass.climb_end; ++i) {
     double sum = 0.0, time = 0.0;
     for (std::size_t j = i; j < pass.climb_end && time < 1.0 - 1e-9; ++j) {
       const double dt = j > 0 ? pass.samples[j].t_s - pass.samples[j - 1].t_s : 0.0;
@@ -71,7 +77,7 @@ PassEstimate estimate_by_centroid(const Pass& pass, double sink_rate_mps,
 
   // Radius: lift beats the sink over the chord (one step longer than the samples span).
   const double step =
-      e.chord_m / static_cast<double>(std::max<std::size_t>(1, pass.climb_end - pass.climb_begin - 1));
+      e.chord_m / static_cast<double>(std::max<std::size_t>(1, pass.climb_end - begin - 1));
   e.radius_m = std::clamp(radius_from_chord(0.5 * (e.chord_m + step), e.strength_mps, sink_rate_mps),
                           params.min_radius_m, params.max_radius_m);
 

@@ -28,7 +28,7 @@ packages=(
   g++ make cmake
   libeigen3-dev libsundials-dev libhdf5-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libopenmpi-dev openmpi-bin hdf5-tools python3
 )
 if [[ $want_results -eq 1 ]]; then

@@ -30,6 +30,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/schema.cpp
     src/summary.cpp
     src/sweep.cpp
+    src/sweep_table.cpp
     src/thermal_centring.cpp
     src/uav.cpp
     src/yaml_reader.cpp
@@ -58,7 +59,8 @@ add_executable(soarsim
   app/resolve_command.cpp
   app/run_command.cpp
   app/schema_command.cpp
-  app/sweep_command.cpp)
+  app/sweep_command.cpp
+  app/table_command.cpp)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 target_link_libraries(soarsim PRIVATE soarsim::sim soarsim::ompl soarsim::options CLI11::CLI11 MPI::MPI_C Threads::Threads)

@@ -83,6 +83,7 @@ soarsim_add_test(NAME sim_tests
     sim/run_output_test.cpp
     sim/schema_test.cpp
     sim/sweep_test.cpp
+    sim/sweep_table_test.cpp
     sim/golden_test.cpp
     sim/cli_test.cpp
     sim/igc_cli_test.cpp

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   add(&app::add_schema_command);
   add(&app::add_igc_command);
   add(&app::add_real_flights_command);
+  add(&app::add_table_command);
 
   try {
     app.parse(argc, argv);

@@ -309,3 +309,35 @@ TEST(Cli, SweepBadInputExitsTwo) {
 
 }  // namespace
 }  // namespace soarsim
+
+namespace soarsim {
+namespace {
+
+TEST(CliSweepGrid, SetSweepsAGridAndTableSummarisesItWithPairedDifferences) {
+  test::TempDir dir;
+  dir.write("s.yaml", "simulation: {duration_limit_s: 300}\nuavs: {count: 1, z_m: 600}\npois: {count: 3, seed: 1}\n"
+                      "thermals: {seed: 1}\n");
+  const auto sweep = test::run_command(std::string(SOARSIM_EXE) +
+                                           " sweep s.yaml --set thermals.radius_m=80,150 --runs 2 --jobs 2 --out out",
+                                       dir.path());
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "p001_uavs1_run0001.h5"));
+  const auto table = test::run_command(std::string(SOARSIM_EXE) +
+                                           " table out --by thermals.radius_m --metrics elapsed_s"
+                                           " --against thermals.radius_m=80 --format json",
+                                       dir.path());
+  ASSERT_EQ(table.status, 0) << table.err;
+  const auto j = nlohmann::json::parse(table.out);
+  EXPECT_EQ(j["groups"].size(), 2u);
+  EXPECT_EQ(j["differences"][0]["n"], 2);
+  // A value the file would refuse: exit 2 before any run, naming the setting.
+  const auto bad = test::run_command(std::string(SOARSIM_EXE) + " sweep s.yaml --set thermals.radius_m=80,-1 --out bad",
+                                     dir.path());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--set thermals.radius_m=-1: thermals.radius_m: must be > 0"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad"));
+  EXPECT_EQ(test::run_command(std::string(SOARSIM_EXE) + " table bad", dir.path()).status, 2);
+}
+
+}  // namespace
+}  // namespace soarsim

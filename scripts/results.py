@@ -40,6 +40,8 @@ PAPER_TABLE3 = {
 # The paper's Table II: thermal -> elapsed time (s) of its detection.
 PAPER_TABLE2 = [("4", 140.127), ("1", 273.527), ("N3", 236.468), ("7", 448.528),
                 ("5", 535.565), ("10", 833.640), ("12", 1089.557)]
+# The clock times the paper prints beside them (10:15:44.899, ...), in seconds.
+PAPER_TABLE2_CLOCK_S = [36944.899, 37078.299, 37149.420, 37253.300, 37340.337, 37638.412, 37894.329]
 
 DETECTION_FIRST, DETECTION_REPASS = 0, 1
 
@@ -142,10 +144,15 @@ def table2(run_path, out_path):
             names.get(truth, str(truth)), row["first"],
             "%.1f" % row["identified"] if row["identified"] is not None else "-",
             row["passes"], "%.1f" % row["error"] if not math.isnan(row["error"]) else "-"))
-    lines += ["", "The paper's Table II (elapsed time of each detection, one mission):", "",
-              "| thermal | elapsed (s) |", "|---|---|"]
-    lines += ["| %s | %.1f |" % (name, t) for name, t in PAPER_TABLE2]
-    lines.append("")
+    start = PAPER_TABLE2_CLOCK_S[0] - PAPER_TABLE2[0][1]  # the mission's start by its first row
+    lines += ["", "The paper's Table II (elapsed time of each detection, one mission), with the",
+              "elapsed time its own clock column gives (clock time less the start, 10:13:24.772):", "",
+              "| thermal | elapsed (s) | from its clock time (s) |", "|---|---|---|"]
+    lines += ["| %s | %.1f | %.1f |" % (name, t, clock - start)
+              for (name, t), clock in zip(PAPER_TABLE2, PAPER_TABLE2_CLOCK_S)]
+    lines += ["", "The paper is inconsistent for N3: its clock time gives %.1f s, not the printed %.1f s "
+              "(every other row agrees to the millisecond), so N3 came after thermal 1, not before." % (
+                  PAPER_TABLE2_CLOCK_S[2] - start, PAPER_TABLE2[2][1]), ""]
     write_text(out_path, "\n".join(lines))
 
 
@@ -315,6 +322,17 @@ def profile(run_path, out_path):
             first_identification.setdefault(int(i["thermal"]), i)
         for i in first_identification.values():
             ax.plot(i["t_s"], z_at(int(i["uav"]), i["t_s"]), "s", mfc="none", mec="tab:green", ms=8)
+        for uav in uav_ids(run):  # climbs: the track's mode is climb (1) while circling up
+            track = run["uavs/%d" % uav]
+            t, mode = track["t_s"][:], track["mode"][:]
+            start = None
+            for k in range(len(t)):
+                if mode[k] == 1 and start is None:
+                    start = t[k]
+                if start is not None and (mode[k] != 1 or k == len(t) - 1):
+                    ax.axvspan(start, t[k], color="tab:red", alpha=0.12, lw=0)
+                    start = None
+        ax.plot([], [], "s", color="tab:red", alpha=0.3, label="climb in a thermal")
         ax.plot([], [], "^", color="tab:orange", label="first detection")
         ax.plot([], [], "s", mfc="none", mec="tab:green", label="identification")
         floor = minimum_altitude_m(run)

@@ -28,6 +28,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # headless: files only
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import patheffects  # noqa: E402
 
 # The paper's Table III: UAVs -> (mission time mean, std, thermals detected mean, std).
 PAPER_TABLE3 = {
@@ -263,35 +264,51 @@ def uav_ids(run):
 
 
 def trajectory(run_path, field_path, out_path, title):
+    """Tracks over the wind map at one time. Thermal labels are outlined so they
+    read on dark cells; a track is drawn under them and thin where it climbs, so
+    a climb does not hide its thermal; the axes hold every track, also one that
+    leaves the area; the caption says the map is one instant of drifting thermals."""
     with h5py.File(run_path, "r") as run, h5py.File(field_path, "r") as field:
         w = field["wind_map/w"][:]
         x = field["wind_map/x_m"][:]
         y = field["wind_map/y_m"][:]
         t_map = float(field["wind_map"].attrs["t_s"])
         names = thermal_names(run)
-        fig, ax = plt.subplots(figsize=(7.5, 7))
-        mesh = ax.pcolormesh(x, y, w, cmap="RdBu_r", vmin=-3.0, vmax=3.0, shading="nearest")
+        fig, ax = plt.subplots(figsize=(7.5, 7.4))
+        mesh = ax.pcolormesh(x, y, w, cmap="RdBu_r", vmin=-3.0, vmax=3.0, shading="nearest", zorder=0)
         fig.colorbar(mesh, ax=ax, label="vertical wind at t = %.0f s (m/s)" % t_map)
+        outline = [patheffects.withStroke(linewidth=2.5, foreground="white")]
         for truth in field["thermals/truth"][:]:
             ax.annotate(names.get(int(truth["id"]), str(int(truth["id"]))),
                         (truth["x_m"], truth["y_m"]), fontsize=8, ha="center", va="center",
-                        color="black")
+                        color="black", zorder=5, path_effects=outline)
         colours = plt.cm.tab10.colors
+        lo, hi = [x.min(), y.min()], [x.max(), y.max()]
         for k, uav in enumerate(uav_ids(run)):
             track = run["uavs/%d" % uav]
-            ax.plot(track["x_m"][:], track["y_m"][:], lw=1.0, color=colours[k % 10],
-                    label="UAV %d" % uav)
-            ax.plot(track["x_m"][0], track["y_m"][0], "o", color=colours[k % 10])
-        ax.plot(run["pois/x_m"][:], run["pois/y_m"][:], "k.", ms=5, label="PoI")
+            tx, ty, mode = track["x_m"][:], track["y_m"][:], track["mode"][:]
+            glide = np.where(mode == 1, np.nan, tx)
+            ax.plot(glide, ty, lw=1.0, color=colours[k % 10], label="UAV %d" % uav, zorder=2)
+            ax.plot(np.where(mode == 1, tx, np.nan), ty, lw=0.4, color=colours[k % 10], alpha=0.6, zorder=2)
+            ax.plot(tx[0], ty[0], "o", color=colours[k % 10], mec="black", zorder=3,
+                    label="start" if k == 0 else None)
+            lo = [min(lo[0], tx.min()), min(lo[1], ty.min())]
+            hi = [max(hi[0], tx.max()), max(hi[1], ty.max())]
+        ax.plot(run["pois/x_m"][:], run["pois/y_m"][:], "k.", ms=5, label="PoI", zorder=3)
         det = events(run, "thermal_detected")
         first = det[det["kind"] == DETECTION_FIRST]
         ax.plot(first["x_m"], first["y_m"], "^", mfc="none", mec="black", ms=8,
-                label="detection (estimated centre)")
+                label="detection (estimated centre)", zorder=4)
+        margin = 50.0
+        ax.set_xlim(lo[0] - margin, hi[0] + margin)
+        ax.set_ylim(lo[1] - margin, hi[1] + margin)
         ax.set_xlabel("x (m, east)")
         ax.set_ylabel("y (m, north)")
         ax.set_aspect("equal")
         ax.set_title(title)
         ax.legend(loc="upper right", fontsize=7)
+        fig.text(0.5, 0.01, "Thermals drift (Table I: 0.5 m/s) and are born and die: the map is t = %.0f s, "
+                 "the tracks the whole mission; a thin track is a climb." % t_map, ha="center", fontsize=7)
         save_figure(fig, out_path)
 
 

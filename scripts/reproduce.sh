@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces everything checked in under results/ from the paper's scenarios
-# (paper section VI): Tables II and III, Figures 6 to 8, the La Cartuja KML, and
+# (paper section VI): Tables II and III, Figures 6 to 8, the calibration of the
+# open values (scripts/calibrate.sh), the La Cartuja KML, and
 # the detection quality table (soarsim bench-detect), the real flights' table and
 # figure (soarsim real-flights, soarsim igc), and the deconfliction
 # benchmark (soarsim bench-rrt: results/bench_rrt.md, its OMPL logs, README's table).
@@ -49,6 +50,9 @@ cp "$sweep/summary.csv" results/table3_runs.csv.tmp && mv results/table3_runs.cs
 "${py[@]}" trajectory "$sweep/uavs3_run0000.h5" "$runs/paper_table3_field_t450.h5" \
   results/fig8_three_uavs.png --title "Three UAVs (run 0), wind map at t = 450 s (cf. Fig. 8)"
 
+step "calibration of the open values against Table III (216 grid points; results/calibration.md, sensitivity.md)"
+"$root/scripts/calibrate.sh" --jobs "$jobs"
+
 step "La Cartuja (two UAVs; KML)"
 "$soarsim" run scenarios/la_cartuja.yaml --out "$runs/la_cartuja.h5"
 "${py[@]}" kml "$runs/la_cartuja.h5" results/la_cartuja.kml
@@ -87,6 +91,8 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | fig8_three_uavs.png | three-UAV trajectories, run 0 (Fig. 8) | results/sweeps/table3/uavs3_run0000.h5 |
 | la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
 | detection_quality.md | detection rate and estimate errors over seeded passes, both estimators; swath and false detections with the altimeter model off and on | \`soarsim bench-detect --passes 200 --seed 1\` |
+| calibration.md | the open values calibrated against Table III: grid, criterion, best points, residual per UAV count, Table II held out | \`scripts/calibrate.sh\` (a 216-point \`soarsim sweep --set\` grid) |
+| sensitivity.md | how each headline result moves per unit change of each open value around the calibrated point | the same sweep |
 | real_flights.md | every real flight: climbs, Algorithm 1's recall (plain, total energy), unconfirmed detections, centre scatter, wind | \`soarsim real-flights tests/data/igc/*.igc\` |
 | real_flight_olsztyn.png | one real flight: track, climbs, detections, vertical profile | \`soarsim igc tests/data/igc/olsztyn.igc --out\` |
 | bench_rrt.md | deconfliction planners on the conflict cases, by class and overall, and the anytime curve (README's table is copied from it) | \`soarsim bench-rrt --ompl-log results/bench_rrt.log\`, scripts/bench-rrt-results.sh |

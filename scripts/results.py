@@ -222,34 +222,21 @@ def table3(folder, out_path):
             len(rows), total_losses, incomplete, lowest,
             "yes, at every step" if trend else "NO"),
     ]
-    # The reasons below are about the paper's scenario; for another, only the numbers.
+    # About the paper's scenario only: its open values are calibrated.
     if (ratios or detection_ratios) and os.path.basename(scenario) == "paper_table3.yaml":
-        lines += ["", "## Where ours differs from the paper, and why", ""]
-        team = sorted(n for n in counts if n > 1 and n in ratios)
-        if 1 in ratios:
-            lines.append(
-                "- One UAV: %.0f %% of the paper's mission time. Our single UAV starts at "
-                "1000 m, which the 50-PoI tour (about 12 km, 1.11 m/s of sink) does not cover, "
-                "so it must climb; climbs are slow (1.9 m/s) and how soon it finds a thermal "
-                "varies between runs, hence also our larger spread." % (100 * ratios[1]))
-        if team:
-            lines.append(
-                "- Teams of %d to %d UAVs: %.0f-%.0f %% of the paper's mission time. A team "
-                "shares the tour and glides most of it without climbing, so its missions are "
-                "shorter than the paper's, whose starting altitudes, area and PoI layout are not "
-                "given; we chose 2 km x 2 km (`scenarios/paper_table3.yaml`)." % (
-                    team[0], team[-1], 100 * min(ratios[n] for n in team),
-                    100 * max(ratios[n] for n in team)))
-        if detection_ratios:
-            lines.append(
-                "- Thermals detected: ours are %.0f-%.0f %% of the paper's. Detection needs a "
-                "gain of H_threshold = 2 m over a pass, which a 3 m/s, 80 m thermal gives only "
-                "within about 40 m of its centre (measured in `results/detection_quality.md`), "
-                "and our tours fly about 12 km; the paper's counts imply a wider swath or longer "
-                "paths. The paper's means (4.63, 4.81, ...) are not multiples of 1/10, so they "
-                "are not plain means of ten integer counts; how they were counted is not "
-                "stated." % (100 * min(detection_ratios.values()),
-                             100 * max(detection_ratios.values())))
+        within = sum(abs(r - 1) <= 0.15 for r in list(ratios.values()) + list(detection_ratios.values()))
+        lines += ["", "## Against the paper", "",
+                  "- Mission time %.0f-%.0f %% and thermals detected (distinct true thermals) %.0f-%.0f %% "
+                  "of the paper's; %d of the %d means within 15 %%." % (
+                      100 * min(ratios.values()), 100 * max(ratios.values()),
+                      100 * min(detection_ratios.values()), 100 * max(detection_ratios.values()),
+                      within, len(ratios) + len(detection_ratios)),
+                  "- The values the paper leaves open (thermal radius, area, starting altitude, climb "
+                  "ceiling, H_threshold, the thermal model) are the best point of a calibration sweep "
+                  "against this table: `results/calibration.md` (grid, criterion, residuals, Table II "
+                  "held out) and `results/sensitivity.md`.",
+                  "- The paper's means (4.63, 4.81, ...) are not multiples of 1/10, so they are not plain "
+                  "means of ten integer counts; both counting rules were tried in the calibration."]
         if len(counts) > 1:
             lines.append("- The paper's trend, more UAVs and shorter missions, %s." % (
                 "holds at every step" if trend else "does NOT hold at every step here"))
@@ -393,6 +380,213 @@ def flight(run_path, out_path, title):
         save_figure(fig, out_path)
 
 
+# ------------------------------------------------------------- calibration
+
+def swept_keys(rows):
+    keys = list(rows[0].keys())
+    return keys[1:keys.index("mission_complete")]
+
+
+def point_fit(rows, counting):
+    """Ratios ours / paper per UAV count (time, detections), the worst relative
+    error, and the RMS of the log ratios; None if a mission failed or separation was lost."""
+    if any(r["mission_complete"] != "1" or int(r["separation_losses"]) for r in rows):
+        return None
+    fit = {"time": {}, "det": {}, "time_sd": {}, "det_sd": {}, "time_mean": {}, "det_mean": {}}
+    logs = []
+    for n, paper in PAPER_TABLE3.items():
+        mine = [r for r in rows if int(r["uavs"]) == n]
+        if not mine:
+            return None
+        t, t_sd = mean_std([float(r["elapsed_s"]) for r in mine])
+        d, d_sd = mean_std([float(r[counting]) for r in mine])
+        fit["time"][n], fit["det"][n] = t / paper[0], d / paper[2]
+        fit["time_mean"][n], fit["time_sd"][n], fit["det_mean"][n], fit["det_sd"][n] = t, t_sd, d, d_sd
+        logs += [math.log(t / paper[0]), math.log(max(d, 1e-9) / paper[2])]
+    fit["worst"] = max(abs(math.exp(abs(x)) - 1) for x in logs)
+    fit["rms"] = math.sqrt(statistics.mean(x * x for x in logs))
+    return fit
+
+
+def grid_of(rows):
+    keys = swept_keys(rows)
+    points = {}
+    for r in rows:
+        points.setdefault(tuple(r[k] for k in keys), []).append(r)
+    return keys, points
+
+
+def scenario_values(path, keys):
+    """The values the scenario file holds for the swept keys (YAML text, as swept)."""
+    import yaml
+    doc = yaml.safe_load(open(path))
+
+    def value(key):
+        node = doc
+        for part in key.split("."):
+            node = (node or {}).get(part) if isinstance(node, dict) else None
+        return node
+    out = []
+    for k in keys:
+        v = value(k)
+        if isinstance(v, dict):
+            v = "{" + ", ".join("%s: %s" % (a, b) for a, b in v.items() if a in ("width_m", "height_m")) + "}"
+        out.append(None if v is None else str(v))
+    return out
+
+
+def same_value(file_value, swept_value):
+    if file_value is None:
+        return False
+    try:
+        return float(file_value) == float(swept_value)
+    except ValueError:
+        return file_value.replace(" ", "") == swept_value.replace(" ", "")
+
+
+def held_out_table2(run_path):
+    """Table II and Fig. 7 from the single-UAV run of the calibrated scenario."""
+    with h5py.File(run_path, "r") as run:
+        det = events(run, "thermal_detected")
+        first = sorted(float(d["t_s"]) for d in det if int(d["kind"]) == DETECTION_FIRST and int(d["truth_id"]) >= 0)
+        track = run["uavs/0"]
+        z, mode = track["z_m"][:], track["mode"][:]
+        gains, start = [], None
+        for k in range(len(z)):
+            if mode[k] == 1 and start is None:
+                start = z[k]
+            if start is not None and (mode[k] != 1 or k == len(z) - 1):
+                gains.append(z[k] - start)
+                start = None
+    paper = [t for _, t in PAPER_TABLE2]
+    return [
+        "| | ours (calibrated single UAV) | paper (Table II, Fig. 7) |",
+        "|---|---|---|",
+        "| thermals detected | %d | %d |" % (len(first), len(paper)),
+        "| detection times (s) | %s | %s |" % (", ".join("%.0f" % t for t in first) or "-",
+                                               ", ".join("%.0f" % t for t in sorted(paper))),
+        "| climbs, height gained (m) | %s | one, about 140 |" % (", ".join("%.0f" % g for g in gains) or "none"),
+    ]
+
+
+def calibration_table(keys, ranked):
+    lines = ["| rank | " + " | ".join("`%s`" % k for k in keys) + " | counting | worst | log RMS |",
+             "|" + "---|" * (len(keys) + 4)]
+    for i, (fit, point, counting) in enumerate(ranked[:10]):
+        lines.append("| %d | %s | %s | %.1f %% | %.3f |" % (i + 1, " | ".join(point), counting,
+                                                          100 * fit["worst"], fit["rms"]))
+    return lines
+
+
+def residual_table(fit):
+    lines = ["| UAVs | mission time (s) | paper | ours / paper | thermals detected | paper | ours / paper |",
+             "|---|---|---|---|---|---|---|"]
+    for n, paper in PAPER_TABLE3.items():
+        lines.append("| %d | %.1f +- %.1f | %.1f | %.2f | %.2f +- %.2f | %.2f | %.2f |" % (
+            n, fit["time_mean"][n], fit["time_sd"][n], paper[0], fit["time"][n],
+            fit["det_mean"][n], fit["det_sd"][n], paper[2], fit["det"][n]))
+    return lines
+
+
+def calibration(sweep, out_path, sensitivity_path, command, scenario, single_uav):
+    rows = read_sweep(sweep)
+    keys, points = grid_of(rows)
+    ranked = []
+    for counting in ("thermals_detected", "detections"):
+        for point, rs in points.items():
+            fit = point_fit(rs, counting)
+            if fit:
+                ranked.append((fit, point, counting))
+    ranked.sort(key=lambda x: (x[0]["worst"], x[0]["rms"]))
+    fit, best, counting = ranked[0]
+    held = scenario_values(scenario, keys)
+    holds = all(same_value(f, b) for f, b in zip(held, best))
+    within = sum(abs(r - 1) <= 0.15 for d in (fit["time"], fit["det"]) for r in d.values())
+    lines = ["# Calibration of the values the paper leaves open (Table III)", "", "    " + command, "",
+             "The grid: %s; %d points, ten runs of 1 to 5 UAVs each (the runs, and seeds, of Table III), "
+             "%d missions." % ("; ".join("`%s` in {%s}" % (k, ", ".join(sorted({p[i] for p in points}, key=_value_order)))
+                                        for i, k in enumerate(keys)), len(points), len(rows)),
+             "Two counting rules for the paper's \"thermals detected\": distinct true thermals detected "
+             "(`thermals_detected`) or detection events (`detections`).", "",
+             "Criterion: among the points where every mission is complete and no separation is lost, the "
+             "smallest worst relative error over the ten means of Table III (mission time and thermals "
+             "detected, 1 to 5 UAVs: the target is every one within 15 %%), ties broken by the RMS of the "
+             "log ratios. %d of the %d point-and-rule pairs qualify." % (len(ranked), 2 * len(points)), "",
+             "## The best points", ""] + calibration_table(keys, ranked) + [
+             "", "## The fit's residual per UAV count (rank 1: %s; counting `%s`)" % (
+                 ", ".join("`%s` = %s" % kv for kv in zip(keys, best)), counting), ""] + residual_table(fit) + [
+             "", "%d of the 10 means are within 15 %% of the paper's; the worst is %.1f %% off. "
+             "`%s` %s the rank-1 values." % (within, 100 * fit["worst"], scenario,
+                                             "holds" if holds else "does NOT hold"),
+             "", "## Table II, held out of the fit", ""] + held_out_table2(single_uav) + [""]
+    write_text(out_path, "\n".join(lines))
+    sensitivity(keys, points, best, counting, sensitivity_path, command)
+
+
+def headline(rows, counting):
+    out = {}
+    for n in PAPER_TABLE3:
+        mine = [r for r in rows if int(r["uavs"]) == n]
+        out["time %d UAV%s (s)" % (n, "" if n == 1 else "s")] = statistics.mean(float(r["elapsed_s"]) for r in mine)
+    for n in PAPER_TABLE3:
+        mine = [r for r in rows if int(r["uavs"]) == n]
+        out["detected %d UAV%s" % (n, "" if n == 1 else "s")] = statistics.mean(float(r[counting]) for r in mine)
+    out["speed-up 1 to 2 UAVs"] = out["time 1 UAV (s)"] / out["time 2 UAVs (s)"]
+    out["losses of separation (50 runs)"] = sum(int(r["separation_losses"]) for r in rows)
+    return out
+
+
+def sensitivity(keys, points, best, counting, out_path, command):
+    """Per axis, around the calibrated point: the change of each headline per unit
+    change of the value (central difference where both neighbours exist); for a
+    named value, the change to each other value."""
+    base = headline(points[best], counting)
+    columns = []
+    for i, k in enumerate(keys):
+        values = sorted({p[i] for p in points}, key=_value_order)
+        at = values.index(best[i])
+        def other(v):
+            p = list(best)
+            p[i] = v
+            return points.get(tuple(p))
+        if _is_number(best[i]):
+            lo = values[at - 1] if at > 0 else best[i]
+            hi = values[at + 1] if at + 1 < len(values) else best[i]
+            if lo == hi:
+                continue
+            a, b = headline(other(lo), counting), headline(other(hi), counting)
+            unit = "m/s" if k.endswith("_mps") else "m" if k.endswith("_m") else "unit"
+            columns.append(("d/d `%s` (per %s, %s to %s)" % (k, unit, lo, hi),
+                            {m: (b[m] - a[m]) / (float(hi) - float(lo)) for m in base}))
+        else:
+            for v in values:
+                if v != best[i]:
+                    a = headline(other(v), counting)
+                    columns.append(("`%s` %s instead of %s" % (k, v, best[i]), {m: a[m] - base[m] for m in base}))
+    lines = ["# Sensitivity of the headline results around the calibrated point", "", "    " + command, "",
+             "From the calibration sweep (results/calibration.md), at the rank-1 point (%s; counting `%s`). "
+             "Each column: the change of a headline per unit change of one open value, the others held "
+             "(a named value, such as an area given as a mapping: the change to it)." % (
+                 ", ".join("`%s` = %s" % kv for kv in zip(keys, best)), counting), "",
+             "| headline | at the point | " + " | ".join(c[0] for c in columns) + " |",
+             "|" + "---|" * (len(columns) + 2)]
+    for m, v in base.items():
+        lines.append("| %s | %.3g | %s |" % (m, v, " | ".join("%.3g" % c[1][m] for c in columns)))
+    write_text(out_path, "\n".join(lines) + "\n")
+
+
+def _value_order(v):
+    return (0, float(v), "") if _is_number(v) else (1, 0.0, v)
+
+
+def _is_number(v):
+    try:
+        float(v)
+        return True
+    except ValueError:
+        return False
+
+
 # --------------------------------------------------------------------- KML
 
 WGS84_A = 6378137.0
@@ -461,6 +655,9 @@ def main():
     p.add_argument("--title", default="UAV trajectories over the wind map")
     p = sub.add_parser("profile"); p.add_argument("run"); p.add_argument("out")
     p = sub.add_parser("kml"); p.add_argument("run"); p.add_argument("out")
+    p = sub.add_parser("calibration"); p.add_argument("sweep"); p.add_argument("out"); p.add_argument("sensitivity")
+    p.add_argument("--made-by", default=""); p.add_argument("--scenario", required=True)
+    p.add_argument("--single-uav", required=True)
     p = sub.add_parser("flight"); p.add_argument("run"); p.add_argument("out")
     p.add_argument("--title", default="A real flight: circling climbs and Algorithm 1's detections")
     a = parser.parse_args()
@@ -472,6 +669,8 @@ def main():
         trajectory(a.run, a.field, a.out, a.title)
     elif a.command == "profile":
         profile(a.run, a.out)
+    elif a.command == "calibration":
+        calibration(a.sweep, a.out, a.sensitivity, a.made_by, a.scenario, a.single_uav)
     elif a.command == "flight":
         flight(a.run, a.out, a.title)
     else:

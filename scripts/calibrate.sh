@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The calibration of the values the paper leaves open (issue 13): one sweep of
+# scenarios/paper_table3.yaml over a grid of them, ten runs of 1 to 5 UAVs at each
+# point (the runs Table III uses: the same seeds), then results/calibration.md
+# (the grid, the criterion, the best points, the fit's residual per UAV count, and
+# Table II as a held-out check) and results/sensitivity.md, by scripts/results.py.
+#
+#   scripts/calibrate.sh [--jobs J]     (run by scripts/reproduce.sh; about 4 min on 2 cores)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=$(nproc)
+[[ "${1:-}" == "--jobs" ]] && jobs="$2"
+cd "$root"
+sweep=results/sweeps/calibration
+grid=(
+  --set thermals.radius_m=120,140,160
+  --set 'environment={width_m: 2400, height_m: 2400},{width_m: 2600, height_m: 2600},{width_m: 2800, height_m: 2800}'
+  --set uavs.z_m=900,1100,1300
+  --set planner.climb_ceiling_m=1200,1400
+  --set detection.h_threshold_m=2,3
+  --set thermals.model=paper,allen
+)
+./build/soarsim sweep scenarios/paper_table3.yaml "${grid[@]}" --jobs "$jobs" --out "$sweep"
+shown=""  # the command as one would type it
+for a in "${grid[@]}"; do [[ "$a" == *" "* ]] && shown+=" '$a'" || shown+=" $a"; done
+/usr/bin/python3 scripts/results.py calibration "$sweep" results/calibration.md results/sensitivity.md \
+  --made-by "scripts/calibrate.sh: soarsim sweep scenarios/paper_table3.yaml ${shown# }" \
+  --scenario scenarios/paper_table3.yaml --single-uav results/runs/paper_single_uav.h5

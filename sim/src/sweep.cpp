@@ -13,6 +13,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "csv.hpp"
 #include "hdf5_file.hpp"
 #include "soarsim/common/enum_names.hpp"
 #include "soarsim/sim/record.hpp"
@@ -135,13 +136,6 @@ std::string csv_cell(const M& v) {
   }
 }
 
-/// A CSV cell: quoted when it holds a comma or a quote (a list value such as [80, 100]).
-std::string csv_text(const std::string& v) {
-  if (v.find_first_of(",\"") == std::string::npos) return v;
-  std::string q = "\"";
-  for (const char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 }  // namespace
 
@@ -149,13 +143,13 @@ std::string summary_csv(const std::vector<SweepRecord>& records, const std::vect
                         const std::vector<std::vector<ScenarioSetting>>& points) {
   std::ostringstream csv;
   csv << "run";
-  for (const SweepAxis& a : axes) csv << ',' << csv_text(a.key);
+  for (const SweepAxis& a : axes) csv << ',' << csv::quoted(a.key);
   for_each_field<RunSummary>([&](const auto& f) { csv << ',' << f.info.name; });
   csv << ",file\n";
   for (const SweepRecord& r : records) {
     csv << r.run.index;
     for (std::size_t k = 0; k < axes.size(); ++k) {
-      csv << ',' << csv_text(points.at(static_cast<std::size_t>(r.run.point)).at(k).value);
+      csv << ',' << csv::quoted(points.at(static_cast<std::size_t>(r.run.point)).at(k).value);
     }
     for_each_value(r.summary, [&](const FieldInfo&, const auto& v) { csv << ',' << csv_cell(v); });
     csv << ',' << std::filesystem::path(r.run.file).filename().string() << '\n';
@@ -167,16 +161,8 @@ namespace {
 
 // /runs: run, then every numeric summary key (enums as integers, with their
 // names in "<key>_values"); /seed: the seeds, all 64 bits.
-/// A swept value as a number, if it is one.
-std::optional<double> number_of(const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size()) return std::nullopt;
-  return v;
-}
-
 bool numeric_axis(const SweepAxis& a) {
-  return std::all_of(a.values.begin(), a.values.end(), [](const std::string& v) { return number_of(v).has_value(); });
+  return std::all_of(a.values.begin(), a.values.end(), [](const std::string& v) { return csv::number(v).has_value(); });
 }
 
 // /runs: run, each swept key (its number, or the index of its value with the
@@ -199,7 +185,7 @@ void write_summary_table(const h5::Group& root, const std::vector<SweepRecord>& 
       const std::string& v = points.at(static_cast<std::size_t>(r.run.point)).at(k).value;
       const auto& values = axes[k].values;
       rows.push_back(numeric_axis(axes[k])
-                         ? *number_of(v)
+                         ? *csv::number(v)
                          : static_cast<double>(std::find(values.begin(), values.end(), v) - values.begin()));
     }
     for_each_value(r.summary, [&](const FieldInfo& f, const auto& v) {

@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "csv.hpp"
 #include "soarsim/common/statistics.hpp"
 #include "soarsim/sim/record.hpp"
 #include "soarsim/sim/summary.hpp"
@@ -18,33 +19,6 @@ namespace soarsim::sim {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// One CSV line's cells (double quotes around cells holding commas, "" inside).
-std::vector<std::string> csv_cells(const std::string& line) {
-  std::vector<std::string> cells{""};
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      cells.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      cells.emplace_back();
-    } else {
-      cells.back() += c;
-    }
-  }
-  return cells;
-}
-
-std::optional<double> number(const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size()) return std::nullopt;
-  return v;
-}
 
 std::string joined(const std::vector<std::string>& v, const char* sep) {
   std::string out;
@@ -59,7 +33,7 @@ std::size_t need_column(const SweepTable& t, const std::string& name, const char
 }
 
 double metric_value(const SweepTable& t, std::size_t r, std::size_t c) {
-  const std::optional<double> v = number(t.rows[r][c]);
+  const std::optional<double> v = csv::number(t.rows[r][c]);
   if (!v) {
     throw SweepTableError("--metrics: " + t.columns[c] + " is not a number (row " + std::to_string(r + 1) + ": '" +
                           t.rows[r][c] + "')");
@@ -152,7 +126,7 @@ SweepTable read_sweep_table(const std::string& folder) {
   SweepTable t;
   std::string line;
   if (!std::getline(in, line)) throw SweepTableError(path + ": empty");
-  t.columns = csv_cells(line);
+  t.columns = csv::cells(line);
   std::vector<std::string> summary_keys;
   for_each_field<RunSummary>([&](const auto& f) { summary_keys.emplace_back(f.info.name); });
   for (std::size_t c = 1; c < t.columns.size() && t.columns[c] != summary_keys.front(); ++c) {
@@ -160,7 +134,7 @@ SweepTable read_sweep_table(const std::string& folder) {
   }
   for (std::size_t n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
-    t.rows.push_back(csv_cells(line));
+    t.rows.push_back(csv::cells(line));
     if (t.rows.back().size() != t.columns.size()) {
       throw SweepTableError(path + ":" + std::to_string(n) + ": " + std::to_string(t.rows.back().size()) +
                             " cells, the header has " + std::to_string(t.columns.size()));

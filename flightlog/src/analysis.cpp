@@ -75,17 +75,6 @@ Detection estimate(const thermals::Pass& pass, const AnalysisParams& params) {
   return d;
 }
 
-/// The logged altitude at t (linear between fixes).
-double altitude_at(const Flight& f, double t) {
-  const auto& s = f.samples;
-  const auto it = std::lower_bound(s.begin(), s.end(), t, [](const FlightSample& a, double x) { return a.t_s < x; });
-  if (it == s.begin()) return s.front().position_m.z();
-  if (it == s.end()) return s.back().position_m.z();
-  const FlightSample& b = *it;
-  const FlightSample& a = *(it - 1);
-  return a.position_m.z() + (t - a.t_s) / (b.t_s - a.t_s) * (b.position_m.z() - a.position_m.z());
-}
-
 /// Whether the glider detected within radius_m of where the climb began (its
 /// mean centre may be far from there: the circles drift with the wind).
 bool near(const Climb& c, const Detection& d, double radius_m) {
@@ -95,26 +84,30 @@ bool near(const Climb& c, const Detection& d, double radius_m) {
 }  // namespace
 
 std::vector<thermals::AltitudeSample> detector_input(const Flight& flight, AltitudeSignal signal,
-                                                     const AnalysisParams& params) {
+                                                     const AnalysisParams& params, std::optional<Vec2> wind_mps) {
   Vec2 wind = Vec2::Zero();
   if (signal == AltitudeSignal::total_energy) {
-    if (const auto w = wind_from_climbs(find_climbs(flight, params.circling))) wind = *w;
+    if (!wind_mps) wind_mps = wind_from_climbs(find_climbs(flight, params.circling));
+    wind = wind_mps.value_or(Vec2::Zero());
   }
   std::vector<thermals::AltitudeSample> samples = at_log_cadence(flight, signal, wind);
   if (params.resample_step_s) return resampled(samples, *params.resample_step_s, params.max_gap_s);
   return samples;
 }
 
-std::vector<Detection> detect_thermals(const Flight& flight, AltitudeSignal signal, const AnalysisParams& params) {
+std::vector<Detection> detect_thermals(const Flight& flight, AltitudeSignal signal, const AnalysisParams& params,
+                                       std::optional<Vec2> wind_mps) {
   thermals::ThermalDetector detector(params.detector);
   std::vector<Detection> out;
   double previous_s = -1e300;
-  for (const thermals::AltitudeSample& s : detector_input(flight, signal, params)) {
+  for (const thermals::AltitudeSample& s : detector_input(flight, signal, params, wind_mps)) {
     if (s.t_s - previous_s > params.max_gap_s) detector.reset();
     previous_s = s.t_s;
     if (const std::optional<thermals::Pass> pass = detector.step(s)) {
       out.push_back(estimate(*pass, params));
-      out.back().position_m.z() = altitude_at(flight, out.back().t_s);  // not the energy signal
+      // the glider's altitude, not the energy signal
+      out.back().position_m.z() =
+          interpolated(flight.samples, out.back().t_s, [&](std::size_t k) { return flight.samples[k].position_m.z(); });
     }
   }
   return out;
@@ -173,8 +166,10 @@ FlightAnalysis analyse_flight(Flight flight, const AnalysisParams& params) {
   FlightAnalysis a;
   a.climbs = find_climbs(flight, params.circling);
   a.wind_mps = wind_from_climbs(a.climbs);
-  a.plain = detect_thermals(flight, AltitudeSignal::plain, params);
-  a.total_energy = detect_thermals(flight, AltitudeSignal::total_energy, params);
+  // The wind is the climbs' (none known: still air), found once for both signals.
+  const Vec2 wind = a.wind_mps.value_or(Vec2::Zero());
+  a.plain = detect_thermals(flight, AltitudeSignal::plain, params, wind);
+  a.total_energy = detect_thermals(flight, AltitudeSignal::total_energy, params, wind);
   a.plain_scores = score(a.climbs, a.plain, flight.duration_s(), params.scores);
   a.total_energy_scores = score(a.climbs, a.total_energy, flight.duration_s(), params.scores);
   a.flight = std::move(flight);

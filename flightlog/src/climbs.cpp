@@ -15,16 +15,6 @@ std::vector<double> unwrapped_track(const std::vector<FlightSample>& s) {
   return out;
 }
 
-/// Linear interpolation of v (sampled at the flight's times) at t.
-double at_time(const std::vector<FlightSample>& s, const std::vector<double>& v, double t) {
-  const auto it = std::lower_bound(s.begin(), s.end(), t, [](const FlightSample& a, double x) { return a.t_s < x; });
-  if (it == s.begin()) return v.front();
-  if (it == s.end()) return v.back();
-  const auto k = static_cast<std::size_t>(it - s.begin());
-  const double f = (t - s[k - 1].t_s) / (s[k].t_s - s[k - 1].t_s);
-  return v[k - 1] + f * (v[k] - v[k - 1]);
-}
-
 /// [begin, end) sample ranges where the windowed turn rate is circling.
 std::vector<std::pair<std::size_t, std::size_t>> circling_pieces(const Flight& f, const CirclingParams& p) {
   const std::vector<FlightSample>& s = f.samples;
@@ -33,7 +23,8 @@ std::vector<std::pair<std::size_t, std::size_t>> circling_pieces(const Flight& f
   std::size_t i = 0;
   while (i < s.size()) {
     const double t = s[i].t_s, h = 0.5 * p.window_s;
-    const double rate = (at_time(s, track, t + h) - at_time(s, track, t - h)) / p.window_s;
+    const auto turned = [&](std::size_t k) { return track[k]; };
+    const double rate = (interpolated(s, t + h, turned) - interpolated(s, t - h, turned)) / p.window_s;
     const bool circling = std::abs(rate) >= p.min_turn_rate_radps;
     if (circling && (pieces.empty() || pieces.back().second != i)) pieces.emplace_back(i, i + 1);
     if (circling) pieces.back().second = i + 1;

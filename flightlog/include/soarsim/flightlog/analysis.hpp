@@ -76,12 +76,15 @@ struct Scores {
   double unconfirmed_per_hour = 0.0;
 };
 
-/// The signal Algorithm 1 reads, sample by sample (resampled if asked).
+/// The signal Algorithm 1 reads, sample by sample (resampled if asked). The total
+/// energy without TAS needs the wind: found from the flight's climbs if not given.
 std::vector<thermals::AltitudeSample> detector_input(const Flight& flight, AltitudeSignal signal,
-                                                     const AnalysisParams& params);
+                                                     const AnalysisParams& params,
+                                                     std::optional<Vec2> wind_mps = std::nullopt);
 
 /// Algorithm 1 along the flight, each detection estimated both ways.
-std::vector<Detection> detect_thermals(const Flight& flight, AltitudeSignal signal, const AnalysisParams& params);
+std::vector<Detection> detect_thermals(const Flight& flight, AltitudeSignal signal, const AnalysisParams& params,
+                                       std::optional<Vec2> wind_mps = std::nullopt);
 
 /// Scores detections against climbs over a flight of duration_s.
 Scores score(const std::vector<Climb>& climbs, const std::vector<Detection>& detections, double duration_s,

@@ -10,6 +10,7 @@
 /// least min_stop_s. A pilot hovering in strong wind at almost no ground speed for
 /// that long would be split too (not seen in the data; raise min_stop_s then).
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -83,6 +84,19 @@ struct Flight {
   std::vector<FlightSample> samples;
   double duration_s() const { return samples.empty() ? 0.0 : samples.back().t_s - samples.front().t_s; }
 };
+
+/// A per-sample quantity, value(i), linear in time between samples at t (held
+/// beyond the ends). @pre !samples.empty()
+template <class Value>
+double interpolated(const std::vector<FlightSample>& samples, double t, Value value) {
+  const auto it = std::lower_bound(samples.begin(), samples.end(), t,
+                                   [](const FlightSample& a, double x) { return a.t_s < x; });
+  if (it == samples.begin()) return value(std::size_t{0});
+  if (it == samples.end()) return value(samples.size() - 1);
+  const auto k = static_cast<std::size_t>(it - samples.begin());
+  const double f = (t - samples[k - 1].t_s) / (samples[k].t_s - samples[k - 1].t_s);
+  return value(k - 1) + f * (value(k) - value(k - 1));
+}
 
 /// Every fix of the file as a sample in the frame of its first fix. @pre !file.fixes.empty()
 std::vector<FlightSample> samples_of(const IgcFile& file, const LocalFrame& frame);

@@ -18,6 +18,7 @@
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/arc.hpp"
 #include "soarsim/common/random.hpp"
+#include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
 #include "soarsim/planner/dubins_glide.hpp"
 #include "soarsim/thermals/updraft.hpp"
@@ -40,7 +41,6 @@ double believed_vertical_wind(const std::vector<BelievedThermal>& thermals, cons
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // OMPL's view of the problem: a compound space of (x, y, z) and heading per UAV,
 // plus time (weight 0: distance is spatial).

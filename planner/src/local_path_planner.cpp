@@ -6,13 +6,13 @@
 #include <limits>
 #include <optional>
 
+#include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
 namespace soarsim::planner {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// A PoI, or the open thermal points of one believed thermal in flying order.
 struct Task {

@@ -10,13 +10,13 @@
 
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/random.hpp"
+#include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
 #include "soarsim/planner/dubins_glide.hpp"
 
 namespace soarsim::planner {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct StarNode {
   TimedState state;  ///< the arrival, as flown from the parent

@@ -6,11 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "soarsim/common/angles.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::flightlog {
 namespace {
 
-const std::string kData = std::string(SOARSIM_SOURCE_DIR) + "/tests/data/igc/";
+using test::igc_data;
 
 /// A straight glide at 30 m/s with one pull-up: 25 m gained by slowing to 20 m/s
 /// (energy conserved), then back down to speed.
@@ -85,7 +86,7 @@ TEST(Analysis, ScoresOnExactCases) {
 }
 
 TEST(Analysis, EveryDetectionIsEstimatedBothWays) {
-  const FlightAnalysis a = analyse_flight(read_flight(read_igc(kData + "napret.igc"), 0));
+  const FlightAnalysis a = analyse_flight(read_flight(read_igc(igc_data("napret.igc")), 0));
   ASSERT_FALSE(a.total_energy.empty());
   for (const Detection& d : a.total_energy) {
     EXPECT_TRUE(d.centroid.centre_m.allFinite());
@@ -98,7 +99,7 @@ TEST(Analysis, EveryDetectionIsEstimatedBothWays) {
 // total-energy Algorithm 1 detects at least 80 % of the scored climbs.
 TEST(Analysis, TotalEnergyDetectsFourInFiveClimbsOnTheDenseLogs) {
   for (const char* name : {"new_zealand.igc", "napret.igc", "flight_with_middle_landing.igc"}) {
-    const FlightAnalysis a = analyse_flight(read_flight(read_igc(kData + name), 0));
+    const FlightAnalysis a = analyse_flight(read_flight(read_igc(igc_data(name)), 0));
     EXPECT_GE(a.total_energy_scores.recall, 0.8) << name;
     EXPECT_GT(a.total_energy_scores.climbs, 5) << name;
   }

@@ -2,6 +2,7 @@
 // file at a landing.
 
 #include "soarsim/flightlog/flight.hpp"
+#include "support/paths.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,7 @@
 namespace soarsim::flightlog {
 namespace {
 
-const std::string kData = std::string(SOARSIM_SOURCE_DIR) + "/tests/data/igc/";
+using test::igc_data;
 
 TEST(LocalFrame, RoundTripsAndMeasuresDistances) {
   const LocalFrame frame(46.2097, 12.8284);
@@ -69,7 +70,7 @@ TEST(SplitFlights, AStopEndsAFlightAndShortMovementsAreNotFlights) {
 }
 
 TEST(ReadFlight, TheFileWithALandingInTheMiddleHoldsTwoFlights) {
-  const IgcFile file = read_igc(kData + "flight_with_middle_landing.igc");
+  const IgcFile file = read_igc(igc_data("flight_with_middle_landing.igc"));
   const Flight first = read_flight(file, 0);
   const Flight second = read_flight(file, 1);
   EXPECT_GT(first.duration_s(), 3600.0);
@@ -85,7 +86,7 @@ TEST(ReadFlight, TheFileWithALandingInTheMiddleHoldsTwoFlights) {
 }
 
 TEST(ReadFlight, UsesTheLoggedAirspeed) {
-  const Flight f = read_flight(read_igc(kData + "olsztyn.igc"), 0);
+  const Flight f = read_flight(read_igc(igc_data("olsztyn.igc")), 0);
   double sum = 0.0;
   int n = 0;
   for (const FlightSample& s : f.samples) {

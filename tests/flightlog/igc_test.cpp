@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "soarsim/flightlog/analysis.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::flightlog {
 namespace {
@@ -126,7 +127,7 @@ TEST(Igc, AnUnreadableFileIsAnError) {
 }
 
 TEST(Igc, ReadsTheRealFilesQuirks) {
-  const std::string dir = std::string(SOARSIM_SOURCE_DIR) + "/tests/data/igc/";
+  const std::string dir = test::source_path("tests/data/igc/");
   const IgcFile repeated = read_igc(dir + "no_time_increment.igc");
   EXPECT_GT(repeated.stats.repeated_timestamps, 0u);
   const IgcFile newer = read_igc(dir + "new_date_format.igc");
@@ -141,7 +142,7 @@ TEST(Igc, ReadsTheRealFilesQuirks) {
 // Hostile input: a real file with bytes changed or cut short is either read or
 // refused with an IgcError, never anything else; what is read can be analysed.
 TEST(Igc, MutatedFilesAreReadOrRefusedCleanly) {
-  std::ifstream in(std::string(SOARSIM_SOURCE_DIR) + "/tests/data/igc/no_time_increment.igc", std::ios::binary);
+  std::ifstream in(test::source_path("tests/data/igc/no_time_increment.igc"), std::ios::binary);
   const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::mt19937_64 rng(12);
   int read = 0, refused = 0;

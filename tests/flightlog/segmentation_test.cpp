@@ -10,18 +10,19 @@
 #include <sstream>
 
 #include "soarsim/flightlog/climbs.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::flightlog {
 namespace {
 
-const std::string kData = std::string(SOARSIM_SOURCE_DIR) + "/tests/data/igc/";
+using test::igc_data;
 
 struct Reference {
   double start_s, end_s, climb_mps;
 };
 
 std::vector<Reference> references(const std::string& name, double first_fix_utc_s) {
-  std::ifstream in(kData + name + ".thermals.csv");
+  std::ifstream in(igc_data(name + ".thermals.csv"));
   std::string line;
   std::getline(in, line);  // header
   std::vector<Reference> out;
@@ -36,7 +37,7 @@ std::vector<Reference> references(const std::string& name, double first_fix_utc_
 
 /// Scored reference climbs that one of ours overlaps by half of it or more.
 std::pair<int, int> found(const std::string& name) {
-  const IgcFile file = read_igc(kData + name + ".igc");
+  const IgcFile file = read_igc(igc_data(name + ".igc"));
   std::vector<Climb> ours;
   for (int k = 0; k < 2; ++k) {
     try {

@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim {
 namespace {
@@ -15,14 +16,13 @@ namespace {
 using test::run_command;
 using test::TempDir;
 
-std::string exe() { return SOARSIM_EXE; }
 
 TEST(Cli, HelpExitsZero) {
   TempDir dir;
-  const auto top = run_command(exe() + " --help", dir.path());
+  const auto top = run_command(test::soarsim_exe() + " --help", dir.path());
   EXPECT_EQ(top.status, 0);
   EXPECT_NE(top.out.find("run"), std::string::npos);
-  const auto run = run_command(exe() + " run --help", dir.path());
+  const auto run = run_command(test::soarsim_exe() + " run --help", dir.path());
   EXPECT_EQ(run.status, 0);
   EXPECT_NE(run.out.find("--seed"), std::string::npos);
   EXPECT_NE(run.out.find("--uavs"), std::string::npos);
@@ -31,10 +31,10 @@ TEST(Cli, HelpExitsZero) {
 
 TEST(Cli, UsageErrorsExitTwo) {
   TempDir dir;
-  EXPECT_EQ(run_command(exe(), dir.path()).status, 2);
-  EXPECT_EQ(run_command(exe() + " frobnicate", dir.path()).status, 2);
+  EXPECT_EQ(run_command(test::soarsim_exe(), dir.path()).status, 2);
+  EXPECT_EQ(run_command(test::soarsim_exe() + " frobnicate", dir.path()).status, 2);
   dir.write("ok.yaml", "uavs: {count: 1}\n");
-  const auto bad_number = run_command(exe() + " run ok.yaml --uavs many", dir.path());
+  const auto bad_number = run_command(test::soarsim_exe() + " run ok.yaml --uavs many", dir.path());
   EXPECT_EQ(bad_number.status, 2);
   EXPECT_EQ(bad_number.err.rfind("soarsim: error: ", 0), 0u) << bad_number.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "results"));
@@ -54,7 +54,7 @@ TEST_P(CliBadInput, ExitsTwoWithOneErrorLineAndNoOutput) {
   TempDir dir;
   const BadInput& c = GetParam();
   if (c.yaml != nullptr) dir.write("s.yaml", c.yaml);
-  const auto r = run_command(exe() + " run s.yaml --out out.h5", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " run s.yaml --out out.h5", dir.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(test::line_count(r.err), 1) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex(c.expected_line))) << r.err;
@@ -89,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Cli, RunWritesItsFileAndPrintsJson) {
   TempDir dir;
   dir.write("s.yaml", "uavs: {count: 2, z_m: 900}\npois: {count: 4}\n");
-  const auto r = run_command(exe() + " run s.yaml --seed 3 --uavs 3 --json", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " run s.yaml --seed 3 --uavs 3 --json", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"mission_complete", "elapsed_s", "pois_total", "pois_visited",
@@ -104,7 +104,7 @@ TEST(Cli, RunWritesItsFileAndPrintsJson) {
 TEST(Cli, RunPrintsAReadableSummary) {
   TempDir dir;
   dir.write("s.yaml", "uavs: {count: 1, z_m: 900}\npois: {count: 2}\n");
-  const auto r = run_command(exe() + " run s.yaml --out o.h5", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " run s.yaml --out o.h5", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("PoIs"), std::string::npos);
   EXPECT_NE(r.out.find("o.h5"), std::string::npos);
@@ -114,7 +114,7 @@ TEST(Cli, RunPrintsAReadableSummary) {
 TEST(Cli, FieldWritesTheWindMapAndTheTruth) {
   TempDir dir;
   dir.write("s.yaml", "thermals: {count: 5, birth_probability: 0}\n");
-  const auto r = run_command(exe() + " field s.yaml --time 600 --out f.h5", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " field s.yaml --time 600 --out f.h5", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("5 thermals alive"), std::string::npos) << r.out;
   const auto dump = run_command("h5ls -r f.h5", dir.path());
@@ -131,7 +131,7 @@ TEST(Cli, AnOutputPathThatIsAFolderIsBadInput) {
   dir.write("s.yaml", "simulation: {duration_limit_s: 60}\nuavs: {count: 1}\n");
   std::filesystem::create_directory(dir.path() / "folder");
   for (const std::string cmd : {" run s.yaml --out folder", " field s.yaml --time 10 --out folder"}) {
-    const auto r = run_command(exe() + cmd, dir.path());
+    const auto r = run_command(test::soarsim_exe() + cmd, dir.path());
     EXPECT_EQ(r.status, 2) << cmd;
     EXPECT_EQ(r.err, "soarsim: error: --out: folder is a folder, not a file\n") << cmd;
   }
@@ -141,13 +141,13 @@ TEST(Cli, AnOutputPathThatIsAFolderIsBadInput) {
 TEST(Cli, FieldBadInputExitsTwo) {
   TempDir dir;
   dir.write("s.yaml", "thermals: {birth_probability: 2}\n");
-  const auto r = run_command(exe() + " field s.yaml --time 10 --out f.h5", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " field s.yaml --time 10 --out f.h5", dir.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err,
             "soarsim: error: s.yaml:1:12: thermals.birth_probability: must be <= 1 (got 2)\n");
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "f.h5"));
-  EXPECT_EQ(run_command(exe() + " field s.yaml", dir.path()).status, 2);  // --time is required
-  EXPECT_EQ(run_command(exe() + " field s.yaml --time -5", dir.path()).status, 2);
+  EXPECT_EQ(run_command(test::soarsim_exe() + " field s.yaml", dir.path()).status, 2);  // --time is required
+  EXPECT_EQ(run_command(test::soarsim_exe() + " field s.yaml --time -5", dir.path()).status, 2);
 }
 
 TEST(Cli, ResolveSolvesTheHeadOnCaseAsJson) {
@@ -157,12 +157,12 @@ TEST(Cli, ResolveSolvesTheHeadOnCaseAsJson) {
   - {id: 1, x_m: 2000, y_m: 0, z_m: 300, heading_rad: -3.14159, goal_x_m: 0, goal_y_m: 0}
 )");
   for (const char* algorithm : {"rrt_star", "rrt_shortcut"}) {
-    const auto a = run_command(exe() + " resolve case.yaml --json --algorithm " + algorithm, dir.path());
+    const auto a = run_command(test::soarsim_exe() + " resolve case.yaml --json --algorithm " + algorithm, dir.path());
     ASSERT_EQ(a.status, 0) << a.err;
     EXPECT_TRUE(nlohmann::json::parse(a.out)["solved"].get<bool>()) << algorithm;
   }
-  EXPECT_EQ(run_command(exe() + " resolve case.yaml --algorithm rrt", dir.path()).status, 2);
-  const auto r = run_command(exe() + " resolve case.yaml --json", dir.path());
+  EXPECT_EQ(run_command(test::soarsim_exe() + " resolve case.yaml --algorithm rrt", dir.path()).status, 2);
+  const auto r = run_command(test::soarsim_exe() + " resolve case.yaml --json", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["solved"].get<bool>());
@@ -190,18 +190,18 @@ TEST(Cli, ResolveSolvesTheHeadOnCaseAsJson) {
 TEST(Cli, ResolveBadCaseExitsTwoNamingTheKey) {
   TempDir dir;
   dir.write("case.yaml", "uavs:\n  - {id: 0, x_m: 0, y_m: 0, z_m: 300, heading_rad: 0, goal_x_m: 20}\n");
-  const auto r = run_command(exe() + " resolve case.yaml", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " resolve case.yaml", dir.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(test::line_count(r.err), 1);
   EXPECT_NE(r.err.find("case.yaml:2:5: uavs[0]: missing required value uavs[0].goal_y_m"),
             std::string::npos)
       << r.err;
   dir.write("case.yaml", "uavs: []\nplanner: {strategy: fastest}\n");
-  const auto e = run_command(exe() + " resolve case.yaml", dir.path());
+  const auto e = run_command(test::soarsim_exe() + " resolve case.yaml", dir.path());
   EXPECT_EQ(e.status, 2);
   EXPECT_NE(e.err.find("uavs: the list is empty"), std::string::npos) << e.err;
   dir.write("case.yaml", "uavs:\n  - {id: 0, x_m: 0, y_m: 0, z_m: 300, heading_rad: 0, goal_x_m: 20, goal_y_m: 0}\nplanner: {strategy: fastest}\n");
-  const auto s = run_command(exe() + " resolve case.yaml", dir.path());
+  const auto s = run_command(test::soarsim_exe() + " resolve case.yaml", dir.path());
   EXPECT_EQ(s.status, 2);
   EXPECT_NE(s.err.find("planner.strategy: unknown value"), std::string::npos) << s.err;
 }
@@ -209,44 +209,44 @@ TEST(Cli, ResolveBadCaseExitsTwoNamingTheKey) {
 TEST(Cli, DigestComparesARunWithASavedDigest) {
   TempDir dir;
   dir.write("s.yaml", "simulation: {duration_limit_s: 120}\nuavs: {count: 2}\npois: {count: 3}\n");
-  ASSERT_EQ(run_command(exe() + " run s.yaml --out a.h5", dir.path()).status, 0);
-  ASSERT_EQ(run_command(exe() + " run s.yaml --out b.h5", dir.path()).status, 0);
-  ASSERT_EQ(run_command(exe() + " run s.yaml --seed 2 --out c.h5", dir.path()).status, 0);
-  const auto d = run_command(exe() + " digest a.h5", dir.path());
+  ASSERT_EQ(run_command(test::soarsim_exe() + " run s.yaml --out a.h5", dir.path()).status, 0);
+  ASSERT_EQ(run_command(test::soarsim_exe() + " run s.yaml --out b.h5", dir.path()).status, 0);
+  ASSERT_EQ(run_command(test::soarsim_exe() + " run s.yaml --seed 2 --out c.h5", dir.path()).status, 0);
+  const auto d = run_command(test::soarsim_exe() + " digest a.h5", dir.path());
   ASSERT_EQ(d.status, 0);
   EXPECT_TRUE(std::regex_search(d.out, std::regex("^/uavs/0/z_m [0-9a-f]{16}$", std::regex::multiline)))
       << d.out;
   dir.write("a.digest", d.out);
   // The same scenario and seed again: the same digest, though wall times differ.
-  const auto same = run_command(exe() + " digest b.h5 --against a.digest", dir.path());
+  const auto same = run_command(test::soarsim_exe() + " digest b.h5 --against a.digest", dir.path());
   EXPECT_EQ(same.status, 0) << same.out;
   // Another seed: exit 1, naming what changed.
-  const auto other = run_command(exe() + " digest c.h5 --against a.digest", dir.path());
+  const auto other = run_command(test::soarsim_exe() + " digest c.h5 --against a.digest", dir.path());
   EXPECT_EQ(other.status, 1);
   EXPECT_NE(other.out.find("changed  /uavs/0/x_m"), std::string::npos) << other.out;
   // Bad input: exit 2 with one error line.
-  const auto missing = run_command(exe() + " digest nothing.h5", dir.path());
+  const auto missing = run_command(test::soarsim_exe() + " digest nothing.h5", dir.path());
   EXPECT_EQ(missing.status, 2);
   EXPECT_EQ(missing.err.rfind("soarsim: error: nothing.h5", 0), 0u) << missing.err;
   dir.write("text.h5", "not HDF5\n");
-  EXPECT_EQ(run_command(exe() + " digest text.h5", dir.path()).status, 2);
+  EXPECT_EQ(run_command(test::soarsim_exe() + " digest text.h5", dir.path()).status, 2);
   dir.write("bad.digest", "not a digest\n");
-  EXPECT_EQ(run_command(exe() + " digest a.h5 --against bad.digest", dir.path()).status, 2);
+  EXPECT_EQ(run_command(test::soarsim_exe() + " digest a.h5 --against bad.digest", dir.path()).status, 2);
 }
 
 TEST(Cli, ACrowdedRunWithConflictsHasOneDigestInTwoProcesses) {
   // Eight UAVs on the golden mission's small field: conflicts the RRT resolves.
   // Each process seeds OMPL afresh; their run files must not differ.
   TempDir dir;
-  const std::string scenario = std::string(SOARSIM_SOURCE_DIR) + "/tests/golden/short_mission.yaml";
+  const std::string scenario = test::source_path("tests/golden/short_mission.yaml");
   std::string digests[2];
   for (int k = 0; k < 2; ++k) {
     const std::string out = k == 0 ? "a.h5" : "b.h5";
-    const auto r = run_command(exe() + " run " + scenario + " --uavs 8 --json --out " + out, dir.path());
+    const auto r = run_command(test::soarsim_exe() + " run " + scenario + " --uavs 8 --json --out " + out, dir.path());
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_GT(j["rrt_calls"].get<int>(), 0) << "the scenario must exercise the deconfliction";
-    const auto d = run_command(exe() + " digest " + out, dir.path());
+    const auto d = run_command(test::soarsim_exe() + " digest " + out, dir.path());
     ASSERT_EQ(d.status, 0) << d.err;
     digests[k] = d.out;
   }
@@ -258,7 +258,7 @@ TEST(Cli, ARuntimeFailureExitsOneAndWritesNothing) {
   TempDir dir;
   dir.write("s.yaml", "uavs: {count: 1, z_m: 900}\npois: {count: 2}\n");
   dir.write("blocker", "a file where a folder should be");
-  const auto r = run_command(exe() + " run s.yaml --out blocker/o.h5", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " run s.yaml --out blocker/o.h5", dir.path());
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err.rfind("soarsim: error: ", 0), 0u) << r.err;
   EXPECT_EQ(test::line_count(r.err), 1);
@@ -273,7 +273,7 @@ TEST(Cli, SweepWritesOneFilePerRunAndASummaryAndResumes) {
             "pois: {count: 8, seed: 1}\n"
             "thermals: {count: 3, seed: 1}\n"
             "sweep: {uavs: [1, 2], runs: 2}\n");
-  const auto r = run_command(exe() + " sweep s.yaml --jobs 2 --out sw", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " sweep s.yaml --jobs 2 --out sw", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("4 runs"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("4/4 runs done"), std::string::npos) << r.err;  // plain lines off a terminal
@@ -285,7 +285,7 @@ TEST(Cli, SweepWritesOneFilePerRunAndASummaryAndResumes) {
                                          std::to_string(i % 2) + ".h5")));
   }
   // Options override the file; a rerun skips what is done and adds the rest.
-  const auto more = run_command(exe() + " sweep s.yaml --uavs 1,2 --runs 3 --jobs 1 --out sw", dir.path());
+  const auto more = run_command(test::soarsim_exe() + " sweep s.yaml --uavs 1,2 --runs 3 --jobs 1 --out sw", dir.path());
   ASSERT_EQ(more.status, 0) << more.err;
   EXPECT_EQ(test::line_count(run_command("cat sw/summary.csv", dir.path()).out), 7);
 }
@@ -293,16 +293,16 @@ TEST(Cli, SweepWritesOneFilePerRunAndASummaryAndResumes) {
 TEST(Cli, SweepBadInputExitsTwo) {
   TempDir dir;
   dir.write("s.yaml", "sweep: {uavs: [1, 0], runs: 2}\n");
-  const auto r = run_command(exe() + " sweep s.yaml --out sw", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " sweep s.yaml --out sw", dir.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("s.yaml:1"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("uavs"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "sw"));
-  EXPECT_EQ(run_command(exe() + " sweep s.yaml", dir.path()).status, 2);  // --out is required
+  EXPECT_EQ(run_command(test::soarsim_exe() + " sweep s.yaml", dir.path()).status, 2);  // --out is required
   dir.write("ok.yaml", "uavs: {count: 1}\n");
-  EXPECT_EQ(run_command(exe() + " sweep ok.yaml --runs 0 --out sw", dir.path()).status, 2);
+  EXPECT_EQ(run_command(test::soarsim_exe() + " sweep ok.yaml --runs 0 --out sw", dir.path()).status, 2);
   dir.write("taken", "a file where the folder would go\n");
-  const auto taken = run_command(exe() + " sweep ok.yaml --runs 1 --out taken", dir.path());
+  const auto taken = run_command(test::soarsim_exe() + " sweep ok.yaml --runs 1 --out taken", dir.path());
   EXPECT_EQ(taken.status, 2);
   EXPECT_EQ(taken.err.rfind("soarsim: error: --out: taken exists and is not a folder", 0), 0u) << taken.err;
 }
@@ -317,12 +317,12 @@ TEST(CliSweepGrid, SetSweepsAGridAndTableSummarisesItWithPairedDifferences) {
   test::TempDir dir;
   dir.write("s.yaml", "simulation: {duration_limit_s: 300}\nuavs: {count: 1, z_m: 600}\npois: {count: 3, seed: 1}\n"
                       "thermals: {seed: 1}\n");
-  const auto sweep = test::run_command(std::string(SOARSIM_EXE) +
+  const auto sweep = test::run_command(test::soarsim_exe() +
                                            " sweep s.yaml --set thermals.radius_m=80,150 --runs 2 --jobs 2 --out out",
                                        dir.path());
   ASSERT_EQ(sweep.status, 0) << sweep.err;
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / "p001_uavs1_run0001.h5"));
-  const auto table = test::run_command(std::string(SOARSIM_EXE) +
+  const auto table = test::run_command(test::soarsim_exe() +
                                            " table out --by thermals.radius_m --metrics elapsed_s"
                                            " --against thermals.radius_m=80 --format json",
                                        dir.path());
@@ -331,12 +331,12 @@ TEST(CliSweepGrid, SetSweepsAGridAndTableSummarisesItWithPairedDifferences) {
   EXPECT_EQ(j["groups"].size(), 2u);
   EXPECT_EQ(j["differences"][0]["n"], 2);
   // A value the file would refuse: exit 2 before any run, naming the setting.
-  const auto bad = test::run_command(std::string(SOARSIM_EXE) + " sweep s.yaml --set thermals.radius_m=80,-1 --out bad",
+  const auto bad = test::run_command(test::soarsim_exe() + " sweep s.yaml --set thermals.radius_m=80,-1 --out bad",
                                      dir.path());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--set thermals.radius_m=-1: thermals.radius_m: must be > 0"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad"));
-  EXPECT_EQ(test::run_command(std::string(SOARSIM_EXE) + " table bad", dir.path()).status, 2);
+  EXPECT_EQ(test::run_command(test::soarsim_exe() + " table bad", dir.path()).status, 2);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ const char* const kUavs =
 ConflictCase parse(const std::string& more) { return parse_conflict_case("c.yaml", kUavs + more); }
 
 /// The error parse gives: "LINE:COL KEY: message".
-std::string error_of(const std::string& more) {
+std::string case_error_of(const std::string& more) {
   try {
     parse(more);
   } catch (const ScenarioError& e) {
@@ -32,8 +32,8 @@ std::string error_of(const std::string& more) {
 TEST(ConflictCase, TheClassIsReadAndUnclassifiedWithout) {
   EXPECT_EQ(parse("").case_class, "unclassified");
   EXPECT_EQ(parse("class: area-edge\n").case_class, "area-edge");
-  EXPECT_NE(error_of("class: ''\n").find("4:1 class: is empty"), std::string::npos) << error_of("class: ''\n");
-  EXPECT_NE(error_of("class: [a]\n").find("class"), std::string::npos);
+  EXPECT_NE(case_error_of("class: ''\n").find("4:1 class: is empty"), std::string::npos) << case_error_of("class: ''\n");
+  EXPECT_NE(case_error_of("class: [a]\n").find("class"), std::string::npos);
 }
 
 TEST(ConflictCase, TheAreaIsReadIntoTheProblem) {
@@ -45,19 +45,19 @@ TEST(ConflictCase, TheAreaIsReadIntoTheProblem) {
 }
 
 TEST(ConflictCase, ABadAreaNamesItsKey) {
-  EXPECT_NE(error_of("area: {x_min_m: 0, y_min_m: -1200, x_max_m: 0, y_max_m: 1200}\n").find("area.x_max_m:"),
+  EXPECT_NE(case_error_of("area: {x_min_m: 0, y_min_m: -1200, x_max_m: 0, y_max_m: 1200}\n").find("area.x_max_m:"),
             std::string::npos);
-  EXPECT_NE(error_of("area: {x_min_m: 0, y_min_m: 10, x_max_m: 3000, y_max_m: -5}\n").find("area.y_max_m:"),
+  EXPECT_NE(case_error_of("area: {x_min_m: 0, y_min_m: 10, x_max_m: 3000, y_max_m: -5}\n").find("area.y_max_m:"),
             std::string::npos);
-  EXPECT_NE(error_of("area: {x_min_m: 0, y_min_m: -1, x_max_m: 3000}\n").find("missing required value area.y_max_m"),
+  EXPECT_NE(case_error_of("area: {x_min_m: 0, y_min_m: -1, x_max_m: 3000}\n").find("missing required value area.y_max_m"),
             std::string::npos);
-  const std::string unknown = error_of("area: {x_min_m: 0, y_min_m: -1, x_max_m: 3, y_max_m: 3, z_max_m: 9}\n");
+  const std::string unknown = case_error_of("area: {x_min_m: 0, y_min_m: -1, x_max_m: 3, y_max_m: 3, z_max_m: 9}\n");
   EXPECT_NE(unknown.find("4:"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("area.z_max_m"), std::string::npos) << unknown;
   // UAV 0's goal (2000, 0) is outside.
-  const std::string goal = error_of("area: {x_min_m: -100, y_min_m: -1200, x_max_m: 1900, y_max_m: 1200}\n");
+  const std::string goal = case_error_of("area: {x_min_m: -100, y_min_m: -1200, x_max_m: 1900, y_max_m: 1200}\n");
   EXPECT_NE(goal.find("area: the goal of UAV 0 lies outside the area"), std::string::npos) << goal;
-  EXPECT_NE(error_of("area: [0, 1]\n").find("area"), std::string::npos);
+  EXPECT_NE(case_error_of("area: [0, 1]\n").find("area"), std::string::npos);
 }
 
 const char* const kTraffic =
@@ -82,25 +82,25 @@ TEST(ConflictCase, TrafficIsPredictedIntoTheOthersAsTheDirectPathsAre) {
 }
 
 TEST(ConflictCase, BadTrafficNamesItsKey) {
-  EXPECT_NE(error_of("traffic: []\n").find("traffic: the list is empty"), std::string::npos);
-  const std::string clash = error_of(
+  EXPECT_NE(case_error_of("traffic: []\n").find("traffic: the list is empty"), std::string::npos);
+  const std::string clash = case_error_of(
       "traffic:\n  - {id: 1, x_m: 0, y_m: 500, z_m: 405, heading_rad: 0, goal_x_m: 20, goal_y_m: 0}\n");
   EXPECT_NE(clash.find("5:"), std::string::npos) << clash;
   EXPECT_NE(clash.find("traffic[0].id: is used by another UAV"), std::string::npos) << clash;
-  EXPECT_NE(error_of("traffic:\n  - {id: 5, x_m: 0, y_m: 500, z_m: 405, heading_rad: 0, goal_x_m: 20}\n")
+  EXPECT_NE(case_error_of("traffic:\n  - {id: 5, x_m: 0, y_m: 500, z_m: 405, heading_rad: 0, goal_x_m: 20}\n")
                 .find("missing required value traffic[0].goal_y_m"),
             std::string::npos);
-  EXPECT_NE(error_of("traffic:\n  - {id: 5, x_m: 0, y_m: 5, z_m: 400, heading_rad: 0, goal_x_m: 20, goal_y_m: 0, v: 1}\n")
+  EXPECT_NE(case_error_of("traffic:\n  - {id: 5, x_m: 0, y_m: 5, z_m: 400, heading_rad: 0, goal_x_m: 20, goal_y_m: 0, v: 1}\n")
                 .find("traffic[0].v"),
             std::string::npos);
-  EXPECT_NE(error_of("traffic:\n  - {id: 5, x_m: 0, y_m: 5, z_m: 400, heading_rad: 0, goal_x_m: 2, goal_y_m: 0, t_s: 3}\n")
+  EXPECT_NE(case_error_of("traffic:\n  - {id: 5, x_m: 0, y_m: 5, z_m: 400, heading_rad: 0, goal_x_m: 2, goal_y_m: 0, t_s: 3}\n")
                 .find("traffic: every UAV must start at the t_s of the uavs"),
             std::string::npos);
-  EXPECT_NE(error_of("traffic: {id: 5}\n").find("traffic: expected a list"), std::string::npos);
+  EXPECT_NE(case_error_of("traffic: {id: 5}\n").find("traffic: expected a list"), std::string::npos);
 }
 
 TEST(ConflictCase, AnUnknownTopLevelKeyIsStillAnError) {
-  EXPECT_NE(error_of("traffics: []\n").find("traffics"), std::string::npos);
+  EXPECT_NE(case_error_of("traffics: []\n").find("traffics"), std::string::npos);
 }
 
 }  // namespace

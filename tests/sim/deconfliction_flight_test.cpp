@@ -12,6 +12,7 @@
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/glider_integrator.hpp"
 #include "soarsim/sim/scenario.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::sim {
 namespace {
@@ -70,7 +71,7 @@ TEST(DeconflictionFlight, ReplayedManeuversStayOnThePlanAndKeepSeparation) {
 }
 
 TEST(DeconflictionFlight, MissionsResolveTheirConflictsWithoutLosingSeparation) {
-  const std::string path = std::string(SOARSIM_SOURCE_DIR) + "/scenarios/default.yaml";
+  const std::string path = test::source_path("scenarios/default.yaml");
   for (const std::uint64_t seed : {1u, 3u}) {
     const RunResult r = Engine(load_scenario(path, {.seed = seed, .uav_count = 5})).run();
     EXPECT_TRUE(r.summary.mission_complete) << seed;
@@ -108,7 +109,7 @@ thermals: {count: 5, seed: 5, radius_m: 80, peak_mps: 3.0, max_altitude_m: [800,
 TEST(DeconflictionFlight, WithoutDeconflictionTheSameMissionLosesSeparation) {
   // Five UAVs starting at one altitude (seed 5): with the deconfliction off one
   // pair loses separation, and it is counted; with it on, none does.
-  const std::string path = std::string(SOARSIM_SOURCE_DIR) + "/scenarios/default.yaml";
+  const std::string path = test::source_path("scenarios/default.yaml");
   Scenario off = load_scenario(path, {.seed = 5, .uav_count = 5});
   off.deconfliction.enabled = false;
   const RunResult r = Engine(off).run();

@@ -7,13 +7,13 @@
 #include <cmath>
 
 #include "soarsim/sim/engine.hpp"
+#include "support/scenario_text.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::sim {
 namespace {
 
-Scenario scenario(const std::string& text) {
-  return resolve_scenario(parse_scenario_text("detection_test.yaml", text), {});
-}
+using test::scenario;
 
 EventTable table(const RunResult& r, const char* name) { return r.log.table(name); }
 double at(const EventTable& t, std::size_t row, const char* column) {
@@ -206,7 +206,7 @@ pois: {list: [{x_m: 1900, y_m: 1000}]}
 
 TEST(Detection, DefaultMissionDetectsAndIdentifiesThermals) {
   const RunResult r =
-      Engine(load_scenario(std::string(SOARSIM_SOURCE_DIR) + "/scenarios/default.yaml")).run();
+      Engine(load_scenario(test::source_path("scenarios/default.yaml"))).run();
   EXPECT_GT(r.summary.thermals_detected, 0);
   EXPECT_GT(r.summary.thermals_identified, 0);
   EXPECT_EQ(r.summary.false_detections, 0);

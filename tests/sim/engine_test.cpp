@@ -1,4 +1,5 @@
 #include "soarsim/sim/engine.hpp"
+#include "support/scenario_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +10,7 @@
 namespace soarsim::sim {
 namespace {
 
-Scenario scenario(const std::string& text, ScenarioOverrides o = {}) {
-  return resolve_scenario(parse_scenario_text("engine_test.yaml", text), o);
-}
+using test::scenario;
 
 const std::string kThreeUavs = R"(
 simulation: {seed: 5, duration_limit_s: 3000}

@@ -17,11 +17,12 @@
 #include "soarsim/sim/run_output.hpp"
 #include "soarsim/sim/scenario.hpp"
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::sim {
 namespace {
 
-const std::string kGolden = std::string(SOARSIM_SOURCE_DIR) + "/tests/golden/";
+const std::string kGolden = test::source_path("tests/golden/");
 
 std::string read(const std::string& path) {
   std::ifstream in(path);

@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim {
 namespace {
@@ -17,12 +18,10 @@ namespace {
 using test::run_command;
 using test::TempDir;
 
-std::string exe() { return SOARSIM_EXE; }
-std::string data(const std::string& name) { return std::string(SOARSIM_SOURCE_DIR) + "/tests/data/igc/" + name; }
 
 TEST(CliIgc, JsonHasTheDocumentedObject) {
   TempDir dir;
-  const auto r = run_command(exe() + " igc " + data("napret.igc") + " --json", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " igc " + test::igc_data("napret.igc") + " --json", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"fixes", "duration_s", "origin_lat_deg", "origin_lon_deg", "altitude_source"}) {
@@ -50,11 +49,11 @@ TEST(CliIgc, JsonHasTheDocumentedObject) {
 
 TEST(CliIgc, TheSecondFlightOfAFileAndOneThatIsNotThere) {
   TempDir dir;
-  const auto second = run_command(exe() + " igc " + data("flight_with_middle_landing.igc") + " --flight 2 --json",
+  const auto second = run_command(test::soarsim_exe() + " igc " + test::igc_data("flight_with_middle_landing.igc") + " --flight 2 --json",
                                   dir.path());
   ASSERT_EQ(second.status, 0) << second.err;
   EXPECT_GT(nlohmann::json::parse(second.out)["flight"]["start_s"].get<double>(), 3600.0);
-  const auto third = run_command(exe() + " igc " + data("flight_with_middle_landing.igc") + " --flight 3 --out f.h5",
+  const auto third = run_command(test::soarsim_exe() + " igc " + test::igc_data("flight_with_middle_landing.igc") + " --flight 3 --out f.h5",
                                  dir.path());
   EXPECT_EQ(third.status, 2);
   EXPECT_NE(third.err.find("no flight 3 (the file holds 2 flights)"), std::string::npos) << third.err;
@@ -65,17 +64,17 @@ TEST(CliIgc, MalformedFileExitsTwoNamingTheLineAndWritesNothing) {
   TempDir dir;
   dir.write("bad.igc",
             "AXXX\nHFDTE090319\nB1200004612584N01249706EA0098801046\nB12000146125\n");
-  const auto r = run_command(exe() + " igc bad.igc --out f.h5 --scenario s.yaml", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " igc bad.igc --out f.h5 --scenario s.yaml", dir.path());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(test::line_count(r.err), 1) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("^soarsim: error: bad\\.igc:4: B record is 12 characters long")))
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "f.h5"));
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "s.yaml"));
-  const auto missing = run_command(exe() + " igc nowhere.igc", dir.path());
+  const auto missing = run_command(test::soarsim_exe() + " igc nowhere.igc", dir.path());
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("nowhere.igc: cannot be read"), std::string::npos) << missing.err;
-  const auto signal = run_command(exe() + " igc " + data("napret.igc") + " --signal vario", dir.path());
+  const auto signal = run_command(test::soarsim_exe() + " igc " + test::igc_data("napret.igc") + " --signal vario", dir.path());
   EXPECT_EQ(signal.status, 2);
 }
 
@@ -83,7 +82,7 @@ bool has(hid_t file, const char* path) { return H5Lexists(file, path, H5P_DEFAUL
 
 TEST(CliIgc, WritesAFlightFileInTheRunLayout) {
   TempDir dir;
-  const auto r = run_command(exe() + " igc " + data("olsztyn.igc") + " --out f.h5", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " igc " + test::igc_data("olsztyn.igc") + " --out f.h5", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const hid_t file = H5Fopen(dir.file("f.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
@@ -97,20 +96,20 @@ TEST(CliIgc, WritesAFlightFileInTheRunLayout) {
 
 TEST(CliIgc, TheScenarioOfTheDayLoadsAndRuns) {
   TempDir dir;
-  const auto r = run_command(exe() + " igc " + data("napret.igc") + " --scenario day.yaml", dir.path());
+  const auto r = run_command(test::soarsim_exe() + " igc " + test::igc_data("napret.igc") + " --scenario day.yaml", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string yaml = test::read_text(dir.path() / "day.yaml");
   EXPECT_NE(yaml.find("origin: {latitude_deg:"), std::string::npos);
   EXPECT_GT(std::count(yaml.begin(), yaml.end(), '\n'), 20);
-  const auto run = run_command(exe() + " run day.yaml --out run.h5 --json", dir.path());
+  const auto run = run_command(test::soarsim_exe() + " run day.yaml --out run.h5 --json", dir.path());
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "run.h5"));
 }
 
 TEST(CliIgc, RealFlightsTabulatesEveryFlight) {
   TempDir dir;
-  const auto r = run_command(exe() + " real-flights " + data("napret.igc") + " " +
-                                 data("flight_with_middle_landing.igc") + " --out t.md",
+  const auto r = run_command(test::soarsim_exe() + " real-flights " + test::igc_data("napret.igc") + " " +
+                                 test::igc_data("flight_with_middle_landing.igc") + " --out t.md",
                              dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string table = test::read_text(dir.path() / "t.md");

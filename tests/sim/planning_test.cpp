@@ -6,13 +6,13 @@
 #include <set>
 
 #include "soarsim/sim/engine.hpp"
+#include "support/scenario_text.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::sim {
 namespace {
 
-Scenario scenario(const std::string& text, ScenarioOverrides o = {}) {
-  return resolve_scenario(parse_scenario_text("planning_test.yaml", text), o);
-}
+using test::scenario;
 
 // A tour of about 4.5 km (about 360 m of height at the glide slope) from 350 m
 // (270 m above the minimum): impossible without climbing. The only thermal lies
@@ -67,7 +67,7 @@ pois: {count: 30}
 }
 
 TEST(Planning, DefaultScenarioWithThreeUavsFinishesWellUnderOne) {
-  const std::string path = std::string(SOARSIM_SOURCE_DIR) + "/scenarios/default.yaml";
+  const std::string path = test::source_path("scenarios/default.yaml");
   const RunResult one = Engine(load_scenario(path, {.uav_count = 1})).run();
   const RunResult three = Engine(load_scenario(path, {.uav_count = 3})).run();
   ASSERT_TRUE(one.summary.mission_complete) << name_of(one.summary.end_reason);

@@ -11,13 +11,14 @@
 #include "soarsim/sim/run_digest.hpp"
 #include "soarsim/sim/summary.hpp"
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::sim {
 namespace {
 
 /// The text between README's markers around the run-file table.
 std::string readme_table() {
-  const std::string text = test::read_text(std::string(SOARSIM_SOURCE_DIR) + "/README.md");
+  const std::string text = test::read_text(test::source_path("README.md"));
   const std::string begin = "<!-- soarsim schema --markdown: begin -->\n";
   const std::string end = "<!-- soarsim schema --markdown: end -->";
   const std::size_t b = text.find(begin);

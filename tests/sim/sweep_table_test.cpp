@@ -34,8 +34,9 @@ std::string sweep_folder(const test::TempDir& dir) {
     for (const char* uavs : {"1", "2"}) {
       for (int run = 0; run < 2; ++run) {
         const double elapsed = (std::string(radius) == "80" ? 100.0 : 90.0) + 10.0 * run + (std::string(uavs) == "2" ? -50.0 : 0.0);
-        csv += std::to_string(index++) + "," + radius + ",\"[2, 3]\",1," + std::to_string(elapsed) + "," + uavs +
-               ",p00" + std::to_string(index / 4) + "_uavs" + uavs + "_run000" + std::to_string(run) + ".h5\n";
+        const int i = index++;
+        csv += std::to_string(i) + "," + radius + ",\"[2, 3]\",1," + std::to_string(elapsed) + "," + uavs +
+               ",p00" + std::to_string(i / 4) + "_uavs" + uavs + "_run000" + std::to_string(run) + ".h5\n";
       }
     }
   }

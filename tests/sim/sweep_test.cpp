@@ -13,6 +13,7 @@
 
 #include "soarsim/sim/run_output.hpp"
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::sim {
 namespace {
@@ -132,11 +133,11 @@ TEST(Sweep, ARerunRedoesFilesFromAnotherScenarioOrSeed) {
   const Scenario s = parsed();
   const auto plan = plan_sweep(s, {1}, 2, dir.path().string());
   execute_sweep({s}, plan, 1, 0, 1, nullptr);
-  EXPECT_TRUE(run_file_matches(plan[0].file, {plan[0].seed, 1, s.source_text}));
-  EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed + 1, 1, s.source_text}));
-  EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed, 2, s.source_text}));
-  EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed, 1, s.source_text + "#"}));
-  EXPECT_FALSE(run_file_matches(dir.file("none.h5"), {plan[0].seed, 1, s.source_text}));
+  EXPECT_TRUE(run_file_matches(plan[0].file, {plan[0].seed, 1, s.source_text, {}}));
+  EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed + 1, 1, s.source_text, {}}));
+  EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed, 2, s.source_text, {}}));
+  EXPECT_FALSE(run_file_matches(plan[0].file, {plan[0].seed, 1, s.source_text + "#", {}}));
+  EXPECT_FALSE(run_file_matches(dir.file("none.h5"), {plan[0].seed, 1, s.source_text, {}}));
   // A file from another build of soarsim is not reused either.
   {
     std::lock_guard<std::mutex> lock(hdf5_mutex());
@@ -156,7 +157,7 @@ TEST(Sweep, ARerunRedoesFilesFromAnotherScenarioOrSeed) {
     H5Gclose(meta);
     H5Fclose(f);
   }
-  EXPECT_FALSE(run_file_matches(plan[1].file, {plan[1].seed, 1, s.source_text}));
+  EXPECT_FALSE(run_file_matches(plan[1].file, {plan[1].seed, 1, s.source_text, {}}));
   EXPECT_TRUE(read_run_summary(plan[1].file).has_value());  // complete, but not ours
   // The full 64-bit seed survives the file (a double would round most of them).
   EXPECT_EQ(read_run_summary(plan[0].file)->seed, plan[0].seed);
@@ -169,7 +170,7 @@ TEST(Sweep, ARerunRedoesFilesFromAnotherScenarioOrSeed) {
   const auto records = execute_sweep({edited}, redo, 1, 0, 1, nullptr);
   for (const SweepRecord& r : records) {
     EXPECT_EQ(r.summary.pois_total, 10);
-    EXPECT_TRUE(run_file_matches(r.run.file, {r.run.seed, 1, edited.source_text}));
+    EXPECT_TRUE(run_file_matches(r.run.file, {r.run.seed, 1, edited.source_text, {}}));
   }
 }
 
@@ -183,7 +184,7 @@ TEST(Sweep, SummaryRefusesAMissingRun) {
 TEST(Sweep, PaperTableThreeSubsetKeepsSeparationAndCompletes) {
   // The CI subset of the paper's Table III: 2 runs for each of 1 to 5 UAVs.
   test::TempDir dir;
-  const Scenario s = parse_scenario_file(std::string(SOARSIM_SOURCE_DIR) + "/scenarios/paper_table3.yaml");
+  const Scenario s = parse_scenario_file(test::source_path("scenarios/paper_table3.yaml"));
   const auto plan = plan_sweep(s, s.sweep.uav_counts, 2, dir.path().string());
   ASSERT_EQ(plan.size(), 10u);
   const auto records = execute_sweep({s}, plan, 2, 0, 1, nullptr);

@@ -15,6 +15,7 @@
 
 #include "soarsim/sim/glider.hpp"
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 namespace soarsim::sim::experiments {
 namespace {
@@ -29,7 +30,7 @@ ConflictCase parsed(const GeneratedCase& c) { return parse_conflict_case(c.file_
 TEST(ConflictCases, GeneratesEveryCheckedInCaseFromItsSeed) {
   ASSERT_EQ(all_cases().size(), 180u);
   for (const GeneratedCase& c : all_cases()) {
-    const std::string path = std::string(SOARSIM_SOURCE_DIR) + "/scenarios/rrt_cases/" + c.file_name;
+    const std::string path = test::source_path("scenarios/rrt_cases/") + c.file_name;
     EXPECT_EQ(c.text, test::read_text(path)) << path << ": regenerate with soarsim make-rrt-cases";
     EXPECT_EQ(parsed(c).case_class, to_string(c.kind));
     EXPECT_TRUE(direct_paths_conflict(parsed(c))) << c.file_name;

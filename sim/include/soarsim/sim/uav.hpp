@@ -23,9 +23,9 @@
 namespace soarsim::sim {
 
 struct Uav {
-  Uav(UavId id, const Autopilot& autopilot, const thermals::ThermalDetector& detector,
-      const Schedule& planner_schedule)
-      : id(id), autopilot(autopilot), detector(detector), planner_schedule(planner_schedule) {}
+  Uav(UavId uav_id, const Autopilot& uav_autopilot, const thermals::ThermalDetector& uav_detector,
+      const Schedule& uav_planner_schedule)
+      : id(uav_id), autopilot(uav_autopilot), detector(uav_detector), planner_schedule(uav_planner_schedule) {}
 
   UavId id;
   bool failed = false;            ///< below its minimum altitude: out of the mission

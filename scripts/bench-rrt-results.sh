@@ -10,7 +10,10 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-command=(./build/soarsim bench-rrt --dir scenarios/rrt_cases --baseline-iterations 2000 --ompl-log results/bench_rrt.log)
+# Two cases at once (the cases' outcomes do not depend on it; a fixed count, so
+# that the OMPL logs' command line is the same on any machine).
+command=(./build/soarsim bench-rrt --dir scenarios/rrt_cases --baseline-iterations 2000 --jobs 2
+         --ompl-log results/bench_rrt.log)
 tables=$("${command[@]}")
 cpu=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo)
 ompl=$(dpkg-query -W -f '${Version}' libompl-dev 2>/dev/null || pkg-config --modversion ompl 2>/dev/null || echo unknown)

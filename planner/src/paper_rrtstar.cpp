@@ -19,9 +19,12 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <string_view>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/common/random.hpp"
 #include "soarsim/common/tuning.hpp"
 #include "soarsim/planner/dubins_glide.hpp"
 #include "space_time_check.hpp"
@@ -233,10 +236,11 @@ class GlideStateValidity : public ob::StateValidityChecker {
 /// start-goal bearing (a Dubins path onto an arbitrary heading loops).
 class GoalDisc : public ob::GoalSampleableRegion {
  public:
-  GoalDisc(const ob::SpaceInformationPtr& si, const DeconflictionUav& u, double radius_m)
+  GoalDisc(const ob::SpaceInformationPtr& si, const DeconflictionUav& u, double radius_m, std::uint32_t seed)
       : ob::GoalSampleableRegion(si), goal_(u.goal_m), radius_m_(radius_m),
         bearing_(std::atan2(u.goal_m.y() - u.start.position_m.y(), u.goal_m.x() - u.start.position_m.x())) {
     setThreshold(1e-6);  // OMPL's test is strict: inside the disc
+    rng_.setLocalSeed(seed);
   }
   double distanceGoal(const ob::State* s) const override {
     return std::max(0.0, (GlideSpace::pose(s).position_m - goal_).norm() - radius_m_);
@@ -254,15 +258,17 @@ class GoalDisc : public ob::GoalSampleableRegion {
   mutable ompl::RNG rng_;
 };
 
-/// Uniform in the plane box, or (thermal_bias) near a believed thermal close to
-/// the start-goal segment: the paper's local bias. Altitude and time are zero:
-/// the validator computes them.
+/// Uniform in the plane box (position and heading, as OMPL's SE2 sampler), or
+/// (thermal_bias) near a believed thermal close to the start-goal segment: the
+/// paper's local bias. Altitude and time are zero: the validator computes them.
 class GlideSampler : public ob::StateSampler {
  public:
   GlideSampler(const ob::StateSpace* space, const DeconflictionProblem& p, const DeconflictionUav& u,
-               double thermal_bias)
-      : ob::StateSampler(space), plane_(space->as<ob::CompoundStateSpace>()->getSubspace(0)->allocStateSampler()),
+               double thermal_bias, std::uint32_t seed)
+      : ob::StateSampler(space),
+        bounds_(space->as<ob::CompoundStateSpace>()->getSubspace(0)->as<ob::SE2StateSpace>()->getBounds()),
         bias_(thermal_bias) {
+    rng_.setLocalSeed(seed);
     const Vec2 a = horizontal(u.start.position_m), ab = u.goal_m - a;
     for (const BelievedThermal& t : p.thermals) {
       const Vec2 c = t.centre_at(u.start.t_s);
@@ -273,12 +279,14 @@ class GlideSampler : public ob::StateSampler {
 
   void sampleUniform(ob::State* s) override {
     auto* c = s->as<ob::CompoundState>();
-    plane_->sampleUniform(c->components[0]);
+    auto* plane = c->as<ob::SE2StateSpace::StateType>(0);
+    plane->setXY(rng_.uniformReal(bounds_.low[0], bounds_.high[0]), rng_.uniformReal(bounds_.low[1], bounds_.high[1]));
+    plane->setYaw(rng_.uniformReal(-kPi, kPi));
     if (!near_.empty() && rng_.uniform01() < bias_) {
       const auto& [centre, radius_m] = near_[static_cast<std::size_t>(rng_.uniformInt(0, int(near_.size()) - 1))];
       const double angle = rng_.uniformReal(-kPi, kPi);
       const double r = rng_.uniformReal(0.0, tuning::kThermalBiasSpread * radius_m);
-      c->as<ob::SE2StateSpace::StateType>(0)->setXY(centre.x() + r * std::cos(angle), centre.y() + r * std::sin(angle));
+      plane->setXY(centre.x() + r * std::cos(angle), centre.y() + r * std::sin(angle));
     }
     c->as<ob::RealVectorStateSpace::StateType>(1)->values[0] = 0.0;
     c->as<ob::RealVectorStateSpace::StateType>(2)->values[0] = 0.0;
@@ -287,9 +295,15 @@ class GlideSampler : public ob::StateSampler {
   void sampleGaussian(ob::State* s, const ob::State*, double) override { sampleUniform(s); }
 
  private:
-  ob::StateSamplerPtr plane_;
+  ob::RealVectorBounds bounds_;
   double bias_;
   std::vector<std::pair<Vec2, double>> near_;
+};
+
+/// OMPL's RRTstar, unchanged, but for the seed of its own random stream (goal bias).
+class SeededRrtStar : public og::RRTstar {
+ public:
+  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::RRTstar(si) { rng_.setLocalSeed(seed); }
 };
 
 /// One UAV's solution, re-timed from the start along its Dubins paths.
@@ -354,9 +368,13 @@ SingleRun plan_one(const DeconflictionProblem& p, const PaperRrtStarParams& para
   const DeconflictionUav& u = p.uavs[a];
   const bool area = check.area_applies(a);
   const auto [lo, hi] = sample_box(u, params.sample_margin_m, p, area);
+  // UAV a's own random streams (PaperRrtStarParams::seed); OMPL's RNG takes 32 bits.
+  const auto seed = [&](std::string_view consumer) {
+    return static_cast<std::uint32_t>(stream_key(params.seed, consumer, a).value);
+  };
   auto space = std::make_shared<GlideSpace>(p, lo, hi);
-  space->setStateSamplerAllocator([&p, &u, &params](const ob::StateSpace* s) {
-    return std::make_shared<GlideSampler>(s, p, u, params.thermal_bias);
+  space->setStateSamplerAllocator([&p, &u, &params, s = seed("paper_rrtstar.sampler")](const ob::StateSpace* sp) {
+    return std::make_shared<GlideSampler>(sp, p, u, params.thermal_bias, s);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<GlideStateValidity>(si, check, area));
@@ -369,11 +387,11 @@ SingleRun plan_one(const DeconflictionProblem& p, const PaperRrtStarParams& para
   s0.heading_rad = wrap_pi(s0.heading_rad);  // OMPL's SO2 bounds are [-pi, pi)
   GlideSpace::set(start.get(), s0);
   pdef->addStartState(start);
-  pdef->setGoal(std::make_shared<GoalDisc>(si, u, p.goal_radius_m));
+  pdef->setGoal(std::make_shared<GoalDisc>(si, u, p.goal_radius_m, seed("paper_rrtstar.goal")));
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
   objective->setCostToGoHeuristic(&ob::goalRegionCostToGo);  // node rejection's lower bound
   pdef->setOptimizationObjective(objective);
-  auto planner = std::make_shared<og::RRTstar>(si);
+  auto planner = std::make_shared<SeededRrtStar>(si, seed("paper_rrtstar.planner"));
   planner->setNearestNeighbors<DubinsNearest>();
   planner->setRange(params.range_m);
   planner->setGoalBias(params.goal_bias);

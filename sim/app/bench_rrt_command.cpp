@@ -1,6 +1,6 @@
 // soarsim make-rrt-cases --out DIR [--count N] [--seed S]
 // soarsim bench-rrt [--cases N] [--dir DIR] [--json] [--baseline-iterations N]
-//                   [--baseline-time S] [--ompl-log FILE]
+//                   [--baseline-time S] [--ompl-log FILE] [--jobs J]
 //
 // The deconfliction benchmark (sim/experiments/deconfliction_benchmark.hpp):
 // parse the options, make the cases or run the benchmark, print, and write the
@@ -51,7 +51,8 @@ struct BenchRrtOptions {
   std::string ompl_log;  ///< empty: none
 };
 
-/// OMPL's seed for bench-rrt: paper_rrtstar's samples.
+/// OMPL's global seed for bench-rrt, as every command that plans sets one (no
+/// planner draws from it: each draws its case's own random numbers).
 constexpr std::uint64_t kBenchRrtOmplSeed = 1;
 
 /// The command line that gives these options, for the log's setup.
@@ -61,6 +62,7 @@ std::string command_line(const BenchRrtOptions& options) {
   s << "soarsim bench-rrt --dir " << o.dir << " --baseline-iterations " << o.baseline_iterations
     << " --baseline-time " << o.baseline_time_s;
   if (o.cases > 0) s << " --cases " << o.cases;
+  if (o.jobs > 1) s << " --jobs " << o.jobs;
   s << " --ompl-log " << options.ompl_log;
   return s.str();
 }
@@ -124,8 +126,6 @@ int bench_rrt(const BenchRrtOptions& options) {
     print_error("--ompl-log: " + options.ompl_log + " is a folder");
     return kExitBadInput;
   }
-  // Every case has its own planner seed; OMPL's, which paper_rrtstar draws from,
-  // is the benchmark's.
   planner::seed_ompl(kBenchRrtOmplSeed);
   const std::time_t started = std::time(nullptr);
   const std::vector<ex::BenchmarkPlanner> planners = ex::benchmark_planners(o);
@@ -172,6 +172,9 @@ Command add_bench_rrt_command(CLI::App& app) {
                   "paper_rrtstar: also stop at this wall time per UAV, as the paper did (not reproducible; "
                   "default 0: no budget)")
       ->check(CLI::Range(0.0, 3600.0));
+  cmd->add_option("--jobs", d.jobs,
+                  "Cases solved at once, on this many threads (default 1); only the times depend on it")
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--ompl-log", options->ompl_log,
                   "Also write OMPL benchmark logs, one per case class: FILE's stem, _CLASS, FILE's extension");
   return [options] { return bench_rrt(*options); };

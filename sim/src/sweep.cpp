@@ -1,7 +1,6 @@
 #include "soarsim/sim/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdlib>
 #include <optional>
 #include <cstdio>
@@ -10,12 +9,12 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 #include <type_traits>
 
 #include "csv.hpp"
 #include "hdf5_file.hpp"
 #include "soarsim/common/enum_names.hpp"
+#include "soarsim/common/parallel.hpp"
 #include "soarsim/sim/record.hpp"
 #include "soarsim/common/random.hpp"
 #include "soarsim/sim/engine.hpp"
@@ -81,38 +80,23 @@ std::vector<SweepRecord> execute_sweep(
     if (r.index % stride == offset) mine.push_back(&r);
   }
   std::vector<SweepRecord> records(mine.size());
-  std::atomic<std::size_t> next{0};
   std::mutex report;
   int done = 0;
-  std::exception_ptr error;
-  const auto worker = [&] {
-    for (std::size_t k = next++; k < mine.size(); k = next++) {
-      try {
-        const SweepRun& run = *mine[k];
-        const Scenario& parsed = points.at(static_cast<std::size_t>(run.point));
-        // A complete file from an earlier sweep of this same scenario text and
-        // settings, seed, UAV count and soarsim version stands; anything else is run again.
-        std::optional<RunSummary> summary;
-        if (run_file_matches(run.file, {run.seed, run.uavs, parsed.source_text, settings_text(parsed.settings)})) {
-          summary = read_run_summary(run.file);
-        }
-        if (!summary) summary = run_sweep_run(parsed, run);
-        records[k] = SweepRecord{run, *summary};
-        std::lock_guard<std::mutex> lock(report);
-        ++done;
-        if (progress) progress(done, static_cast<int>(mine.size()), records[k]);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(report);
-        if (!error) error = std::current_exception();
-        next = mine.size();
-      }
+  parallel_for(mine.size(), jobs, [&](std::size_t k) {
+    const SweepRun& run = *mine[k];
+    const Scenario& parsed = points.at(static_cast<std::size_t>(run.point));
+    // A complete file from an earlier sweep of this same scenario text and
+    // settings, seed, UAV count and soarsim version stands; anything else is run again.
+    std::optional<RunSummary> summary;
+    if (run_file_matches(run.file, {run.seed, run.uavs, parsed.source_text, settings_text(parsed.settings)})) {
+      summary = read_run_summary(run.file);
     }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 1; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
-  worker();
-  for (std::thread& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+    if (!summary) summary = run_sweep_run(parsed, run);
+    records[k] = SweepRecord{run, *summary};
+    std::lock_guard<std::mutex> lock(report);
+    ++done;
+    if (progress) progress(done, static_cast<int>(mine.size()), records[k]);
+  });
   return records;
 }
 

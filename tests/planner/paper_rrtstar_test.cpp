@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "soarsim/common/angles.hpp"
 
@@ -79,6 +80,26 @@ TEST(PaperRrtStar, PlansStayInsideTheArea) {
   const PaperRrtStarResult r = paper_rrtstar(p, params);
   ASSERT_TRUE(r.solved);
   for (const TimedState& s : r.trajectories[0]) EXPECT_TRUE(p.area->contains(horizontal(s.position_m)));
+}
+
+TEST(PaperRrtStar, APlanDependsOnItsSeedOnlyNotOnWhatRanBeforeOrBeside) {
+  DeconflictionProblem p;
+  p.uavs = {{UavId{0}, at(0, 0, 400, kPi / 2), Vec2(800, 0)}};
+  PaperRrtStarParams params;
+  params.iterations = 300;
+  params.seed = 11;
+  const PaperRrtStarResult first = paper_rrtstar(p, params);
+  PaperRrtStarParams other = params;
+  other.seed = 12;
+  const PaperRrtStarResult reseeded = paper_rrtstar(p, other);  // OMPL drawn in between
+  PaperRrtStarResult beside;
+  std::thread t([&] { beside = paper_rrtstar(p, other); });    // and on another thread at once
+  const PaperRrtStarResult again = paper_rrtstar(p, params);
+  t.join();
+  ASSERT_TRUE(first.solved && again.solved && reseeded.solved);
+  EXPECT_EQ(again.path_length_m, first.path_length_m);
+  EXPECT_EQ(beside.path_length_m, reseeded.path_length_m);
+  EXPECT_NE(reseeded.path_length_m, first.path_length_m);  // another seed, other samples
 }
 
 }  // namespace

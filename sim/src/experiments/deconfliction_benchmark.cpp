@@ -8,6 +8,7 @@
 #include <map>
 
 #include "soarsim/common/enum_names.hpp"
+#include "soarsim/common/parallel.hpp"
 #include "soarsim/common/statistics.hpp"
 #include "soarsim/planner/paper_rrtstar.hpp"
 
@@ -48,7 +49,8 @@ PlannerRun run_ours(ConflictCase c, planner::DeconflictionStrategy strategy, pla
   return {r.status == planner::DeconflictionStatus::solved, r.trajectories, r.iterations, r.progress, {}, {}};
 }
 
-PlannerRun run_paper(const ConflictCase& c, const planner::PaperRrtStarParams& params) {
+PlannerRun run_paper(const ConflictCase& c, planner::PaperRrtStarParams params) {
+  params.seed = c.seed;  // the case's own random numbers, as ours
   planner::PaperRrtStarResult r = planner::paper_rrtstar(c.problem, params);
   PlannerRun run{r.solved, std::move(r.trajectories), r.iterations, {}, {}, {}};
   char text[320];
@@ -246,8 +248,8 @@ std::vector<CaseRecord> run_deconfliction_benchmark(const DeconflictionBenchmark
   for (const std::string& file : conflict_case_files(params.dir, params.cases)) {
     cases.push_back(load_conflict_case(file));
   }
-  std::vector<CaseRecord> records;
-  for (const ConflictCase& c : cases) records.push_back(benchmark_case(c, planners));
+  std::vector<CaseRecord> records(cases.size());
+  parallel_for(cases.size(), params.jobs, [&](std::size_t i) { records[i] = benchmark_case(cases[i], planners); });
   return records;
 }
 

@@ -4,6 +4,7 @@
 
 #include "soarsim/sim/experiments/deconfliction_benchmark.hpp"
 #include "support/temp_dir.hpp"
+#include "support/paths.hpp"
 
 #include <gtest/gtest.h>
 
@@ -58,6 +59,32 @@ TEST(DeconflictionBenchmark, EveryPlannerIsCheckedTheSameWay) {
       EXPECT_EQ(o.solved, o.path_overhead.has_value()) << r.file;
       EXPECT_EQ(o.solved, o.length_m.has_value()) << r.file;
       EXPECT_GE(o.wall_s, 0.0);
+    }
+  }
+}
+
+TEST(DeconflictionBenchmark, OnTwoThreadsOnlyTheTimesChange) {
+  DeconflictionBenchmarkParams params;
+  params.dir = test::source_path("scenarios/rrt_cases");
+  params.cases = 6;
+  params.baseline_iterations = 100;
+  const std::vector<BenchmarkPlanner> planners = benchmark_planners(params);
+  const std::vector<CaseRecord> one = run_deconfliction_benchmark(params, planners);
+  params.jobs = 2;
+  const std::vector<CaseRecord> two = run_deconfliction_benchmark(params, planners);
+  ASSERT_EQ(one.size(), 6u);
+  ASSERT_EQ(two.size(), one.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(two[i].file, one[i].file);
+    ASSERT_EQ(two[i].outcomes.size(), one[i].outcomes.size());
+    for (std::size_t k = 0; k < one[i].outcomes.size(); ++k) {
+      const PlannerOutcome &a = one[i].outcomes[k], &b = two[i].outcomes[k];
+      EXPECT_EQ(b.solved, a.solved) << one[i].file << " " << planners[k].name;
+      EXPECT_EQ(b.separated, a.separated);
+      EXPECT_EQ(b.flyable, a.flyable);
+      EXPECT_EQ(b.path_overhead, a.path_overhead) << one[i].file << " " << planners[k].name;
+      EXPECT_EQ(b.iterations, a.iterations);
+      EXPECT_EQ(b.failure, a.failure);
     }
   }
 }
@@ -213,9 +240,9 @@ std::string overall_block(const std::string& text) {
 }
 
 TEST(DeconflictionBenchmark, ReadmeFiguresAreResultsBenchRrt) {
-  const std::string results = overall_block(test::read_text(std::string(SOARSIM_SOURCE_DIR) + "/results/bench_rrt.md"));
+  const std::string results = overall_block(test::read_text(test::source_path("results/bench_rrt.md")));
   EXPECT_NE(results, "(markers not found)");
-  EXPECT_EQ(overall_block(test::read_text(std::string(SOARSIM_SOURCE_DIR) + "/README.md")), results)
+  EXPECT_EQ(overall_block(test::read_text(test::source_path("README.md"))), results)
       << "README.md's bench-rrt table differs from results/bench_rrt.md's; copy it with "
          "scripts/update-readme-results.sh (scripts/reproduce.sh does)";
 }

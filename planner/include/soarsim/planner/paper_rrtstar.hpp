@@ -51,6 +51,10 @@ struct PaperRrtStarParams {
   double check_step_s = 0.25;
   double margin_m = 4.0;           ///< added to the minima, as ours
   double sample_margin_m = 400.0;  ///< samples in the start-goal box grown by this
+  /// The seed of every random number OMPL draws for it: UAV a's planner, sampler
+  /// and goal each get a stream of (seed, a) and nothing from OMPL's global seed,
+  /// so a problem gives the same plan whatever was planned before it, on any thread.
+  std::uint64_t seed = 1;
 };
 
 /// Edges the extend procedure refused, by the first limit they broke.

@@ -32,6 +32,9 @@ struct DeconflictionBenchmarkParams {
   std::int64_t baseline_iterations = 2000;
   /// paper_rrtstar's wall-time budget per UAV, as the paper's (not reproducible); 0: none.
   double baseline_time_s = 0.0;
+  /// Cases solved at once, on this many threads. Every outcome but the times is
+  /// the same for any count: each planner draws its case's own random numbers.
+  int jobs = 1;
 };
 
 /// What a planner gives for one case, before it is checked.
@@ -105,7 +108,8 @@ std::vector<std::string> conflict_case_files(const std::string& dir, int limit);
 ///      paper_rrtstar's results must be reproducible.
 CaseRecord benchmark_case(const ConflictCase& conflict, std::span<const BenchmarkPlanner> planners);
 
-/// Every case of params.dir, all loaded before the first is solved.
+/// Every case of params.dir, all loaded before the first is solved, then solved
+/// on params.jobs threads; the records in the files' order.
 /// @throws ScenarioError naming a malformed case file. @pre as benchmark_case.
 std::vector<CaseRecord> run_deconfliction_benchmark(const DeconflictionBenchmarkParams& params,
                                                     std::span<const BenchmarkPlanner> planners);

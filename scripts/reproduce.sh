@@ -29,7 +29,14 @@ runs=results/runs
 sweep=results/sweeps/table3
 mkdir -p "$runs"
 
-step() { echo "== $*" >&2; }
+# Each step is announced with the wall time the previous one took.
+step_start=""
+step() {
+  local now; now=$(date +%s.%N)
+  [[ -n "$step_start" ]] && awk -v a="$step_start" -v b="$now" 'BEGIN { printf "   (%.1f s)\n", b - a }' >&2
+  step_start=$now
+  echo "== $*" >&2
+}
 
 step "single UAV (Table II, Figs. 6 and 7)"
 "$soarsim" run scenarios/paper_single_uav.yaml --out "$runs/paper_single_uav.h5"

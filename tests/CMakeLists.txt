@@ -116,3 +116,9 @@ add_test(NAME Readme.ResultTablesAreTheResultsFiles
 add_test(NAME OmplLog.ReadsAsOmplBenchmarkStatisticsDoes
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sim/experiments/ompl_log_check.py
           $<TARGET_FILE:soarsim> ${PROJECT_SOURCE_DIR})
+
+# The rules of the CI scripts (scripts/bench_compare.py's gate, scripts/results_fresh.py's
+# freshness), with Python's unittest on reports and folders made by hand.
+foreach(script bench_compare results_fresh)
+  add_test(NAME Scripts.${script} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script}_test.py)
+endforeach()

@@ -12,7 +12,7 @@ endif()
 
 # Unity builds: each target's sources compiled sixteen to a unit, so that the
 # heavy headers (Eigen, OMPL, HDF5, GoogleTest) are parsed once per sixteen files;
-# a build from clean takes 2.4 times less. -DCMAKE_UNITY_BUILD=OFF builds file by
+# the libraries build from clean in less than half the time. -DCMAKE_UNITY_BUILD=OFF builds file by
 # file. (A helper in an anonymous namespace is then visible to its batch: two
 # files may not define the same name in one.)
 set(CMAKE_UNITY_BUILD ON CACHE BOOL "Build each target in batches of sources")

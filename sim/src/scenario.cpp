@@ -196,6 +196,12 @@ void read_thermals(Map m, const EnvironmentParams& env, ThermalsSpec& spec) {
     m.fail("initial_age_s", "must be below lifetime_s (" + std::to_string(f.draw.lifetime_s) +
                                 ") or the thermals are dead at the start");
   }
+  using thermals::truth::UpdraftModel;
+  if (f.sink == thermals::truth::EnvironmentalSink::mass_balance && f.model != UpdraftModel::paper &&
+      f.model != UpdraftModel::allen) {
+    m.fail("environmental_sink", "mass_balance is for the paper and allen models (model is " +
+                                     std::string(to_string(f.model)) + ")");
+  }
   if (2.0 * f.area.margin_m >= std::min(env.width_m, env.height_m)) {
     m.fail("margin_m", "leaves no room in the environment for the thermals");
   }

@@ -215,6 +215,29 @@ TEST(Scenario, ThermalsSection) {
   EXPECT_EQ(s.initial_thermals[4].id, ThermalId{4});
 }
 
+TEST(Scenario, EveryThermalModelByName) {
+  using thermals::truth::UpdraftModel;
+  for (const auto& [name, model] :
+       {std::pair{"paper", UpdraftModel::paper}, std::pair{"allen", UpdraftModel::allen},
+        std::pair{"gaussian", UpdraftModel::gaussian}, std::pair{"lenschow", UpdraftModel::lenschow},
+        std::pair{"bubble", UpdraftModel::bubble}}) {
+    const Scenario s = resolve_scenario(
+        parse_scenario_text("m.yaml", std::string("thermals: {model: ") + name + "}\n"), {});
+    EXPECT_EQ(s.thermals.field.model, model) << name;
+  }
+  const Scenario b = resolve_scenario(
+      parse_scenario_text("b.yaml", "thermals:\n  model: bubble\n  bubble_elongation: 2\n"
+                                    "  bubble_rise_fraction: 0.8\n"), {});
+  EXPECT_DOUBLE_EQ(b.thermals.field.bubble_elongation, 2.0);
+  EXPECT_DOUBLE_EQ(b.thermals.field.bubble_rise_fraction, 0.8);
+  expect_error("thermals: {model: bubble, bubble_elongation: 0}\n", "thermals.bubble_elongation", 1,
+               27, ">= 0.1");
+  expect_error("thermals: {model: plume}\n", "thermals.model", 1, 12, "gaussian");
+  // Allen's mass balance is defined for the paper and allen models only.
+  expect_error("thermals:\n  model: lenschow\n  environmental_sink: mass_balance\n",
+               "thermals.environmental_sink", 3, 3, "paper and allen");
+}
+
 TEST(Scenario, DefaultThermalsAreThePapersWindMap) {
   const Scenario s = resolve_scenario(parse_scenario_text("d.yaml", "uavs: {count: 1}\n"), {});
   EXPECT_EQ(s.initial_thermals.size(), 12u);

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+
+#include "soarsim/common/angles.hpp"
 
 namespace soarsim::thermals {
 namespace {
@@ -120,6 +123,63 @@ TEST(Decay, ProfilesOverALifetime) {
   EXPECT_NEAR(decay_factor(DecayProfile::half_sine, 750.0, 1500.0), 1.0, 1e-12);
   EXPECT_NEAR(decay_factor(DecayProfile::half_sine, 250.0, 1500.0), 0.5, 1e-12);
   EXPECT_EQ(decay_factor(DecayProfile::linear, -1.0, 1500.0), 0.0);  // not born yet
+}
+
+// ArduPilot SITL's thermal: w = W exp(-r^2 / R^2).
+TEST(Gaussian, ArduPilotsFormula) {
+  EXPECT_DOUBLE_EQ(gaussian_updraft(2.0, 80.0, 0.0), 2.0);
+  EXPECT_NEAR(gaussian_updraft(2.0, 80.0, 80.0), 2.0 / std::exp(1.0), 1e-15);
+  EXPECT_NEAR(gaussian_updraft(2.0, 80.0, 160.0), 2.0 * std::exp(-4.0), 1e-15);
+  EXPECT_NEAR(gaussian_updraft(4.0, 30.0, 15.0), 4.0 * std::exp(-0.25), 1e-15);
+}
+
+// Lenschow and Stephens' profile worked by hand for zi = 1000 m, w* = 3 m/s, z = 500 m:
+// (z/zi)^(1/3) = 0.7937005, d = 0.16 x 0.7937005 x 0.875 x 1000 = 111.1181 m and
+// w_peak = 3 x 0.7937005 x 0.45 = 1.0714957 m/s.
+TEST(Lenschow, PublishedProfileByHand) {
+  const LenschowProfile p = lenschow_profile(500.0, 1000.0, 3.0);
+  EXPECT_NEAR(p.diameter_m, 111.1181, 1e-4);
+  EXPECT_NEAR(p.peak_mps, 1.0714957, 1e-7);
+  EXPECT_DOUBLE_EQ(lenschow_updraft(p, 0.0), p.peak_mps);
+  EXPECT_NEAR(lenschow_updraft(p, p.diameter_m / 2.0), p.peak_mps / std::exp(1.0), 1e-12);
+  EXPECT_NEAR(lenschow_updraft(p, p.diameter_m), p.peak_mps * std::exp(-4.0), 1e-12);
+}
+
+TEST(Lenschow, WidensWithHeightAndStopsAtTheMixingLayer) {
+  double last_m = 0.0;
+  for (double z = 50.0; z < 1000.0; z += 50.0) {
+    const double d = lenschow_profile(z, 1000.0, 3.0).diameter_m;
+    EXPECT_GT(d, last_m) << z;
+    last_m = d;
+  }
+  EXPECT_NEAR(last_m / 2.0, kLenschowWidestRadiusOverZi * 1000.0, 1.0);  // the widest, near zi
+  EXPECT_EQ(lenschow_updraft(lenschow_profile(1000.0, 1000.0, 3.0), 0.0), 0.0);
+  EXPECT_EQ(lenschow_updraft(lenschow_profile(1500.0, 1000.0, 3.0), 0.0), 0.0);
+  EXPECT_EQ(lenschow_updraft(lenschow_profile(0.0, 1000.0, 3.0), 0.0), 0.0);
+  // Measured: the mean updraft turns to sinking air just below zi (1 - 1.1 z/zi < 0).
+  EXPECT_LT(lenschow_profile(950.0, 1000.0, 3.0).peak_mps, 0.0);
+  EXPECT_THROW(lenschow_profile(500.0, 0.0, 3.0), std::invalid_argument);
+}
+
+// Lawrance and Sukkarieh's bubble: w = core (rT / (pi dH)) sin(pi dH / rT) (1 + cos(pi dz / (k rT))) / 2.
+TEST(Bubble, LawranceAndSukkariehsToroid) {
+  const BubbleShape b{3.0, 100.0, 3.0};
+  EXPECT_DOUBLE_EQ(bubble_updraft(b, 0.0, 0.0), 3.0);                                // the core
+  EXPECT_NEAR(bubble_updraft(b, 50.0, 0.0), 3.0 * 2.0 / kPi, 1e-12);                 // sin(pi/2) / (pi/2)
+  EXPECT_NEAR(bubble_updraft(b, 0.0, 150.0), 1.5, 1e-12);                            // (1 + cos(pi/2)) / 2
+  EXPECT_NEAR(bubble_updraft(b, 0.0, -150.0), 1.5, 1e-12);                           // symmetric
+  EXPECT_NEAR(bubble_updraft(b, 100.0, 0.0), 0.0, 1e-12);                            // the edge of the lift
+  EXPECT_NEAR(bubble_updraft(b, 150.0, 0.0), -3.0 / (1.5 * kPi), 1e-12);             // the sinking ring
+  EXPECT_NEAR(bubble_updraft(b, 50.0, 150.0), 3.0 * 2.0 / kPi * 0.5, 1e-12);         // separable
+  EXPECT_EQ(bubble_updraft(b, 201.0, 0.0), 0.0);                                     // beyond the ring
+  EXPECT_EQ(bubble_updraft(b, 0.0, 301.0), 0.0);                                     // above the bubble
+  EXPECT_NEAR(bubble_updraft(b, 0.0, 300.0), 0.0, 1e-12);                            // its top
+}
+
+TEST(Bubble, FormsOnTheGroundAndRises) {
+  const BubbleShape b{3.0, 100.0, 3.0};
+  EXPECT_DOUBLE_EQ(bubble_centre_altitude_m(b, 1.5, 0.0), 300.0);  // its bottom on the ground
+  EXPECT_DOUBLE_EQ(bubble_centre_altitude_m(b, 1.5, 200.0), 600.0);
 }
 
 }  // namespace

@@ -119,6 +119,42 @@ double mean_over_peak(double radius_m) {
   return (r2 * r2 * r2 - r1 * r1 * r1) / (3.0 * (r2 * r2 * r2 - r2 * r2 * r1));
 }
 
+double gaussian_updraft(double peak_mps, double radius_m, double r_m) {
+  const double u = r_m / radius_m;
+  return peak_mps * std::exp(-u * u);
+}
+
+LenschowProfile lenschow_profile(double z_m, double mixing_layer_m, double convective_velocity_mps) {
+  if (!(mixing_layer_m > 0.0) || !(convective_velocity_mps >= 0.0)) {
+    throw std::invalid_argument("lenschow_profile: zi must be positive and w* non-negative");
+  }
+  LenschowProfile p;
+  p.zzi = z_m / mixing_layer_m;
+  if (!(p.zzi > 0.0) || p.zzi >= 1.0) return LenschowProfile{p.zzi, 0.0, 0.0};
+  const double cube_root = std::cbrt(p.zzi);
+  p.diameter_m = 0.16 * cube_root * (1.0 - 0.25 * p.zzi) * mixing_layer_m;
+  p.peak_mps = convective_velocity_mps * cube_root * (1.0 - 1.1 * p.zzi);
+  return p;
+}
+
+double lenschow_updraft(const LenschowProfile& p, double r_m) {
+  if (!(p.diameter_m > 0.0)) return 0.0;
+  const double u = 2.0 * r_m / p.diameter_m;
+  return p.peak_mps * std::exp(-u * u);
+}
+
+double bubble_updraft(const BubbleShape& b, double horizontal_m, double above_centre_m) {
+  const double half_height_m = b.elongation * b.radius_m;
+  if (!(horizontal_m <= 2.0 * b.radius_m) || !(std::abs(above_centre_m) <= half_height_m)) {
+    return 0.0;
+  }
+  // sin(pi x) / (pi x), with its limit 1 on the axis
+  const double x = horizontal_m / b.radius_m;
+  const double radial = x < 1e-9 ? 1.0 : std::sin(kPi * x) / (kPi * x);
+  const double vertical = 0.5 * (1.0 + std::cos(kPi * above_centre_m / half_height_m));
+  return b.core_mps * radial * vertical;
+}
+
 std::string_view to_string(DecayProfile profile) {
   switch (profile) {
     case DecayProfile::linear: return "linear";

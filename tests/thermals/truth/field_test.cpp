@@ -101,32 +101,6 @@ TEST(ThermalField, NearestThermalInUnitsOfItsRadiusApplies) {
   EXPECT_NEAR(s.updraft_mps, paper_updraft(1.0, 200.0, 100.0), 1e-4);
 }
 
-TEST(ThermalField, IndexAgreesWithBruteForceEverywhere) {
-  FieldParams p;
-  p.birth_probability = 0.05;
-  std::vector<Thermal> ts;
-  RandomStream placement(3, "test");
-  for (int i = 0; i < 20; ++i) {
-    Thermal t = thermal(i, placement.uniform(0, 2000), placement.uniform(0, 2000), 3.0,
-                        placement.uniform(40, 150));
-    t.drift_mps = Vec2(placement.uniform(-1, 1), placement.uniform(-1, 1));
-    ts.push_back(t);
-  }
-  ThermalField f(p, ts, 7);
-  RandomStream rng(4, "points");
-  for (double t = 0.0; t < 600.0; t += 7.3) {
-    f.advance_to(t);
-    for (int k = 0; k < 500; ++k) {
-      const double x = rng.uniform(-300, 2300), y = rng.uniform(-300, 2300);
-      const double z = rng.uniform(0, 1500), tq = t + rng.uniform(0, 0.1);
-      const AirSample a = f.sample(x, y, z, tq);
-      const AirSample b = f.sample_brute_force(x, y, z, tq);
-      ASSERT_EQ(a.w_mps, b.w_mps) << x << " " << y << " " << tq;
-      ASSERT_EQ(a.thermal, b.thermal);
-    }
-  }
-}
-
 TEST(ThermalField, NoiseHasTheConfiguredMeanAndStdAndIsReproducible) {
   FieldParams p;
   p.birth_probability = 0.0;
@@ -232,6 +206,117 @@ TEST(ThermalField, AllenModeIsAllensModelWithTheThermalsZiAndWstar) {
   EXPECT_NEAR(f.sample(1000, 1000, 280.0, 0).w_mps, 2.7390, 1e-3);
 }
 
+// Each model's field is its published formula around the thermal's moving centre, with
+// the thermal's own numbers (zi = max altitude and w* = peak where the model has them).
+class EveryModel : public ::testing::TestWithParam<UpdraftModel> {};
+
+double formula(UpdraftModel model, const Thermal& t, double r_m, double z_m, double age_s,
+               const FieldParams& p) {
+  if (z_m >= t.max_altitude_m) return 0.0;
+  switch (model) {
+    case UpdraftModel::paper: return paper_updraft(t.peak_mps, t.radius_m, r_m);
+    case UpdraftModel::allen: {
+      AllenInputs in;
+      in.z_m = z_m;
+      in.mixing_layer_m = t.max_altitude_m;
+      in.convective_velocity_mps = t.peak_mps;
+      return allen_vertical_velocity(allen_profile(in), r_m);
+    }
+    case UpdraftModel::gaussian:
+      return r_m < 3.0 * t.radius_m ? gaussian_updraft(t.peak_mps, t.radius_m, r_m) : 0.0;
+    case UpdraftModel::lenschow: {
+      const LenschowProfile profile = lenschow_profile(z_m, t.max_altitude_m, t.peak_mps);
+      return r_m < 1.5 * profile.diameter_m ? lenschow_updraft(profile, r_m) : 0.0;
+    }
+    case UpdraftModel::bubble: {
+      const BubbleShape b{t.peak_mps, t.radius_m, p.bubble_elongation};
+      return bubble_updraft(b, r_m, z_m - bubble_centre_altitude_m(b, p.bubble_rise_fraction * t.peak_mps, age_s));
+    }
+  }
+  return 0.0;
+}
+
+TEST_P(EveryModel, TheFieldIsTheModelsFormula) {
+  FieldParams p = quiet();
+  p.model = GetParam();
+  p.decay = DecayProfile::constant;
+  Thermal t = thermal(0, 1000, 1000, 2.5, 90.0);
+  t.max_altitude_m = 1400.0;
+  t.drift_mps = Vec2(0.4, -0.3);
+  ThermalField f(p, {t}, 1);
+  RandomStream rng(11, "points");
+  int lifted = 0;
+  for (double when = 0.0; when < 400.0; when += 19.0) {
+    f.advance_to(when);
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 c = t.centre_at(when);
+      const double r = rng.uniform(0.0, 400.0), a = rng.uniform(0.0, 2.0 * kPi);
+      const double z = rng.uniform(1.0, 1600.0);
+      const double expected = formula(GetParam(), t, r, z, when, p);
+      const AirSample s = f.sample(c.x() + r * std::cos(a), c.y() + r * std::sin(a), z, when);
+      const double tolerance = GetParam() == UpdraftModel::paper ? 2e-4 : 1e-9;  // its shape is tabulated
+      ASSERT_NEAR(s.w_mps, expected, tolerance) << "r " << r << " z " << z << " t " << when;
+      EXPECT_NEAR(s.updraft_mps, std::max(0.0, expected), tolerance);
+      lifted += expected > 0.1;
+    }
+  }
+  EXPECT_GT(lifted, 100);  // the points reach the lift
+}
+
+TEST_P(EveryModel, TheIndexAgreesWithBruteForce) {
+  FieldParams p;
+  p.model = GetParam();
+  p.birth_probability = 0.05;
+  std::vector<Thermal> ts;
+  RandomStream placement(5, "test");
+  for (int i = 0; i < 15; ++i) {
+    Thermal t = thermal(i, placement.uniform(0, 2000), placement.uniform(0, 2000), 3.0,
+                        placement.uniform(40, 150));
+    t.max_altitude_m = placement.uniform(900, 1600);
+    t.drift_mps = Vec2(placement.uniform(-1, 1), placement.uniform(-1, 1));
+    ts.push_back(t);
+  }
+  ThermalField f(p, ts, 9);
+  RandomStream rng(6, "points");
+  for (double t = 0.0; t < 300.0; t += 11.3) {
+    f.advance_to(t);
+    for (int k = 0; k < 300; ++k) {
+      const double x = rng.uniform(-300, 2300), y = rng.uniform(-300, 2300);
+      const double z = rng.uniform(0, 1500), tq = t + rng.uniform(0, 0.1);
+      const AirSample a = f.sample(x, y, z, tq);
+      const AirSample b = f.sample_brute_force(x, y, z, tq);
+      ASSERT_EQ(a.w_mps, b.w_mps) << x << " " << y << " " << tq;
+      ASSERT_EQ(a.thermal, b.thermal);
+    }
+  }
+}
+
+std::string model_name(const ::testing::TestParamInfo<UpdraftModel>& model) {
+  return std::string(to_string(model.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, EveryModel,
+                         ::testing::Values(UpdraftModel::paper, UpdraftModel::allen,
+                                           UpdraftModel::gaussian, UpdraftModel::lenschow,
+                                           UpdraftModel::bubble),
+                         model_name);
+
+TEST(ThermalField, ABubbleRisesThroughTheAirAndIsGoneAboveItsTop) {
+  FieldParams p = quiet();
+  p.model = UpdraftModel::bubble;
+  p.decay = DecayProfile::constant;
+  Thermal t = thermal(0, 1000, 1000, 3.0, 80.0);  // k rT = 240 m; it rises at 1.5 m/s
+  t.max_altitude_m = 1000.0;
+  ThermalField f(p, {t}, 1);
+  EXPECT_DOUBLE_EQ(f.sample(1000, 1000, 240, 0).w_mps, 3.0);  // its centre at birth
+  EXPECT_EQ(f.sample(1000, 1000, 600, 0).w_mps, 0.0);         // still below
+  f.advance_to(200.0);
+  EXPECT_DOUBLE_EQ(f.sample(1000, 1000, 540, 200).w_mps, 3.0);
+  EXPECT_EQ(f.sample(1000, 1000, 240, 200).w_mps, 0.0);       // it has left the ground
+  f.advance_to(700.0);                                         // centre at 1290 m
+  for (double z = 0.0; z < 1400.0; z += 10.0) EXPECT_EQ(f.sample(1000, 1000, z, 700).w_mps, 0.0);
+}
+
 TEST(ThermalField, RejectsBadParameters) {
   FieldParams p;
   p.birth_probability = 1.5;
@@ -243,6 +328,10 @@ TEST(ThermalField, RejectsBadParameters) {
                std::invalid_argument);
   EXPECT_THROW(ThermalField(FieldParams{}, {thermal(0, 0, 0, 3.0, -5.0)}, 1),
                std::invalid_argument);
+  p = FieldParams{};
+  p.model = UpdraftModel::gaussian;
+  p.sink = EnvironmentalSink::mass_balance;  // a balance only the paper and allen models have
+  EXPECT_THROW(ThermalField(p, {}, 1), std::invalid_argument);
 }
 
 TEST(ThermalField, WindMapCoversTheAreaAtCellCentres) {

@@ -15,6 +15,9 @@ namespace {
 
 constexpr double kIndexWindow_s = 20.0;  // the index stays valid this long after a rebuild
 constexpr int kBirthPlacementAttempts = 200;
+// A Gaussian's lift is cut off at this many 1/e radii, where it is exp(-9), about
+// 1e-4 of the peak: below the field's noise, and it bounds the spatial index.
+constexpr double kGaussianReach = 3.0;
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
 
@@ -30,6 +33,11 @@ void check_params(const FieldParams& p) {
   if (!(p.sink_mps <= 0.0)) fail("a sink is negative");
   if (!finite_positive(p.draw.lifetime_s)) fail("lifetime");
   if (!(p.draw.radius_m.min > 0.0)) fail("radius");
+  if (p.sink == EnvironmentalSink::mass_balance && p.model != UpdraftModel::paper &&
+      p.model != UpdraftModel::allen) {
+    fail("a mass-balance sink is for the paper and allen models");
+  }
+  if (!(p.bubble_elongation > 0.0) || !(p.bubble_rise_fraction >= 0.0)) fail("bubble shape");
 }
 
 // Allen's combination of an updraft w2 (centre velocity wc, inner radius r1) with
@@ -50,7 +58,7 @@ inline std::int64_t floor_to_int(double v) {
 }  // namespace
 
 std::string_view to_string(UpdraftModel model) {
-  return model == UpdraftModel::paper ? "paper" : "allen";
+  return kUpdraftModelNames.at(static_cast<std::size_t>(model));
 }
 
 std::string_view to_string(EnvironmentalSink sink) {
@@ -178,11 +186,20 @@ void ThermalField::update_sink() {
 }
 
 double ThermalField::influence_radius_m(const Thermal& t) const {
-  if (params_.model == UpdraftModel::paper) {
-    return shape_table(inner_radius_ratio(t.radius_m)).cutoff() * t.radius_m;
+  switch (params_.model) {
+    case UpdraftModel::paper:
+      return shape_table(inner_radius_ratio(t.radius_m)).cutoff() * t.radius_m;
+    case UpdraftModel::allen:
+      // r2 peaks at the top of the mixing layer; the downdraft ring reaches 2 r2.
+      return 2.0 * std::max(0.102 * 0.75 * t.max_altitude_m, 10.0);
+    case UpdraftModel::gaussian:
+      return kGaussianReach * t.radius_m;
+    case UpdraftModel::lenschow:
+      return kGaussianReach * kLenschowWidestRadiusOverZi * t.max_altitude_m;
+    case UpdraftModel::bubble:
+      return 2.0 * t.radius_m;  // the sinking ring's outer edge
   }
-  // Allen: r2 peaks at the top of the mixing layer; the downdraft ring reaches 2 r2.
-  return 2.0 * std::max(0.102 * 0.75 * t.max_altitude_m, 10.0);
+  return 0.0;
 }
 
 void ThermalField::rebuild_index() {
@@ -320,18 +337,53 @@ template <class Indices>
     }
   }
   AirSample s;
-  double sink = environmental_sink_mps_;
   if (best != nullptr) {
-    const double peak = decayed_peak(*best, t_s);
-    const double r = std::sqrt(best_r2);
-    s.thermal = best->id;
-    if (params_.model == UpdraftModel::paper) {
-      s.updraft_mps = peak * (*best->shape)(r * best->inv_radius);
-      s.w_mps = with_sink(s.updraft_mps, peak, best_r2, best->r1_m, sink);
-    } else {
+    s = updraft_of(*best, best_r2, z_m, t_s);
+  } else {
+    s.w_mps = environmental_sink_mps_;
+  }
+  s.w_mps += noise_at(x_m, y_m, t_s);
+  return s;
+}
+
+[[gnu::always_inline]] inline AirSample ThermalField::updraft_of(const Live& t, double r2_m2,
+                                                                  double z_m, double t_s) const {
+  AirSample s;
+  const double sink = environmental_sink_mps_;
+  const double peak = decayed_peak(t, t_s);
+  const double r = std::sqrt(r2_m2);
+  s.thermal = t.id;
+  switch (params_.model) {
+    case UpdraftModel::paper:
+      s.updraft_mps = peak * (*t.shape)(r * t.inv_radius);
+      s.w_mps = with_sink(s.updraft_mps, peak, r2_m2, t.r1_m, sink);
+      break;
+    case UpdraftModel::gaussian:
+      s.updraft_mps = r < kGaussianReach * t.radius_m ? gaussian_updraft(peak, t.radius_m, r) : 0.0;
+      s.w_mps = s.updraft_mps + sink;
+      break;
+    case UpdraftModel::lenschow: {
+      const LenschowProfile profile = lenschow_profile(z_m, t.max_altitude_m, peak);
+      const double w = r < kGaussianReach * 0.5 * profile.diameter_m ? lenschow_updraft(profile, r) : 0.0;
+      s.updraft_mps = std::max(0.0, w);
+      s.w_mps = w + sink;
+      break;
+    }
+    case UpdraftModel::bubble: {
+      const BubbleShape bubble{peak, t.radius_m, params_.bubble_elongation};
+      // it rises at a constant speed, its core's at birth times the rise fraction; the
+      // caller has skipped it at and above max_altitude_m
+      const double centre_m = bubble_centre_altitude_m(
+          bubble, params_.bubble_rise_fraction * t.peak_mps, t_s - t.birth_s);
+      const double w = bubble_updraft(bubble, r, z_m - centre_m);
+      s.updraft_mps = std::max(0.0, w);
+      s.w_mps = w + sink;
+      break;
+    }
+    case UpdraftModel::allen: {
       AllenInputs in;
       in.z_m = std::max(z_m, 1e-3);
-      in.mixing_layer_m = best->max_altitude_m;
+      in.mixing_layer_m = t.max_altitude_m;
       in.convective_velocity_mps = peak;
       if (params_.sink == EnvironmentalSink::mass_balance) {
         in.area_m2 = params_.area.width_m * params_.area.height_m;
@@ -343,12 +395,10 @@ template <class Indices>
       AllenProfile no_sink = profile;
       no_sink.sink_mps = 0.0;
       s.updraft_mps = std::max(0.0, allen_vertical_velocity(no_sink, r));
+      break;
     }
-    if (s.updraft_mps <= 0.0) s.thermal = ThermalId::none();
-  } else {
-    s.w_mps = sink;
   }
-  s.w_mps += noise_at(x_m, y_m, t_s);
+  if (s.updraft_mps <= 0.0) s.thermal = ThermalId::none();
   return s;
 }
 

@@ -104,6 +104,50 @@ double paper_updraft(double peak_mps, double radius_m, double r_m);
 /// Allen's relation wc = 3 wbar (r2^3 - r2^2 r1) / (r2^3 - r1^3) solved for wbar.
 double mean_over_peak(double radius_m);
 
+/// A Gaussian updraft, as ArduPilot's SITL models thermals: peak exp(-(r/R)^2),
+/// with R the radius where the lift has fallen to 1/e of the peak.
+double gaussian_updraft(double peak_mps, double radius_m, double r_m);
+
+/// Lenschow's model at one altitude (Lenschow and Stephens 1980, the measurements
+/// Allen's model is built on): a Gaussian of diameter d = 0.16 (z/zi)^(1/3)
+/// (1 - 0.25 z/zi) zi around a centre velocity w* (z/zi)^(1/3) (1 - 1.1 z/zi), so
+/// the thermal widens with height up to the top of the mixing layer.
+struct LenschowProfile {
+  double zzi = 0.0;          ///< z / zi
+  double diameter_m = 0.0;   ///< d; the Gaussian's 1/e radius is d / 2
+  double peak_mps = 0.0;     ///< the centre velocity (negative just below zi, as measured)
+};
+
+/// The profile at height z_m above ground (all zero at and above zi, and at z <= 0).
+/// @throws std::invalid_argument unless zi > 0 and w* >= 0.
+LenschowProfile lenschow_profile(double z_m, double mixing_layer_m, double convective_velocity_mps);
+
+/// Lenschow's vertical velocity at distance r_m from the centre: peak exp(-(2r/d)^2).
+double lenschow_updraft(const LenschowProfile& profile, double r_m);
+
+/// The widest Lenschow thermal, in units of zi: d / 2 peaks at z = zi, where it is 0.06 zi.
+inline constexpr double kLenschowWidestRadiusOverZi = 0.06;
+
+/// A thermal bubble (Lawrance and Sukkarieh's toroidal bubble): a blob of rising air
+/// of radius rT and half-height k rT whose vertical velocity, at horizontal distance
+/// dH from its axis and height dz above its centre, is
+///   w = core (rT / (pi dH)) sin(pi dH / rT) (1 + cos(pi dz / (k rT))) / 2
+/// for dH <= 2 rT and |dz| <= k rT, else 0: the core at the centre, falling to 0 at
+/// dH = rT and a sinking ring out to 2 rT, where the toroid's air comes down again.
+struct BubbleShape {
+  double core_mps = 0.0;   ///< the velocity at its centre
+  double radius_m = 0.0;   ///< rT
+  double elongation = 3.0; ///< k: half-height over radius
+};
+
+double bubble_updraft(const BubbleShape& bubble, double horizontal_m, double above_centre_m);
+
+/// Where a bubble's centre is at age_s: it forms on the ground (its bottom there,
+/// the centre k rT up) and rises at rise_mps.
+inline double bubble_centre_altitude_m(const BubbleShape& bubble, double rise_mps, double age_s) {
+  return bubble.elongation * bubble.radius_m + rise_mps * age_s;
+}
+
 /// How a thermal's strength changes over its life.
 enum class DecayProfile : std::uint8_t {
   linear,     ///< w0 (1 - age / lifetime): the authors' simulator

@@ -35,10 +35,14 @@ namespace soarsim::thermals::truth {
 
 /// How a thermal's vertical velocity depends on position (models.md §1).
 enum class UpdraftModel : std::uint8_t {
-  paper,  ///< peak x Allen's radial shape with r2 = radius; 0 at and above max altitude
-  allen,  ///< Allen's full height-dependent model: zi = max altitude, w* = peak
+  paper,     ///< peak x Allen's radial shape with r2 = radius; 0 at and above max altitude
+  allen,     ///< Allen's full height-dependent model: zi = max altitude, w* = peak
+  gaussian,  ///< peak exp(-(r/R)^2), R = radius (ArduPilot SITL's); 0 at and above max altitude
+  lenschow,  ///< Lenschow's Gaussian that widens with height: zi = max altitude, w* = peak
+  bubble,    ///< a bubble of radius R rising from the ground (Lawrance and Sukkarieh's toroid)
 };
-inline constexpr std::array<std::string_view, 2> kUpdraftModelNames = {"paper", "allen"};
+inline constexpr std::array<std::string_view, 5> kUpdraftModelNames = {"paper", "allen", "gaussian",
+                                                                       "lenschow", "bubble"};
 constexpr std::span<const std::string_view> enum_names(UpdraftModel) { return kUpdraftModelNames; }
 
 /// The sink of the air between thermals.
@@ -114,6 +118,8 @@ struct FieldParams {
   double birth_period_s = 1.0;
   double min_separation_m = 300.0;    ///< between a new thermal's centre and every living one
   ThermalDraw draw;
+  double bubble_elongation = 3.0;     ///< bubble: half-height over radius (k)
+  double bubble_rise_fraction = 0.5;  ///< bubble: rises at this part of its core velocity at birth
 
   static constexpr auto params() {
     using P = FieldParams;
@@ -122,7 +128,19 @@ struct FieldParams {
         param("model", &P::model, "", R::any(),
               "`paper`: peak x Allen's radial shape with r2 = `radius_m`, 0 at and above "
               "`max_altitude_m`; `allen`: Allen's full height-dependent model with zi = "
-              "`max_altitude_m` and w* = `peak_mps` (radius from the model)"),
+              "`max_altitude_m` and w* = `peak_mps` (radius from the model); `gaussian`: "
+              "peak x exp(-(r/`radius_m`)^2), as ArduPilot's SITL, 0 at and above "
+              "`max_altitude_m`; `lenschow`: Lenschow's Gaussian of diameter 0.16 (z/zi)^(1/3) "
+              "(1 - 0.25 z/zi) zi around w* (z/zi)^(1/3) (1 - 1.1 z/zi), zi = `max_altitude_m`, "
+              "w* = `peak_mps` (it widens with height); `bubble`: a bubble of radius "
+              "`radius_m` and core `peak_mps` that forms on the ground at birth and rises "
+              "(Lawrance and Sukkarieh's toroid, with a sinking ring out to 2 `radius_m`), "
+              "lifting nothing once it has risen through `max_altitude_m`"),
+        param("bubble_elongation", &P::bubble_elongation, "", R::closed(0.1, 100.0),
+              "ours, for `bubble`: the bubble's half-height over its radius (Lawrance and "
+              "Sukkarieh's k)"),
+        param("bubble_rise_fraction", &P::bubble_rise_fraction, "", R::closed(0.0, 10.0),
+              "ours, for `bubble`: it rises at this part of its core velocity at birth"),
         param("decay", &P::decay, "", R::any(),
               "strength over the lifetime: `linear` (the authors'), `constant`, `half_sine`"),
         flatten(&P::draw),
@@ -216,6 +234,8 @@ class ThermalField {
   template <class Indices>
   AirSample sample_over(const Indices& candidates, double x_m, double y_m, double z_m,
                         double t_s) const;
+  /// The chosen thermal's air at squared distance r2_m2 from its centre, by the model.
+  AirSample updraft_of(const Live& t, double r2_m2, double z_m, double t_s) const;
   double decayed_peak(const Live& t, double t_s) const;
   double noise_at(double x_m, double y_m, double t_s) const;
   double influence_radius_m(const Thermal& thermal) const;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <cmath>
@@ -124,6 +125,31 @@ TEST(Cli, FieldWritesTheWindMapAndTheTruth) {
     EXPECT_NE(dump.out.find("/thermals/truth"), std::string::npos);
   }
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "f.h5"));
+}
+
+TEST(Cli, FieldWritesEveryThermalModel) {
+  const auto dump_available = run_command("h5dump --version", ".").status == 0;
+  for (const std::string model : {"paper", "allen", "gaussian", "lenschow", "bubble"}) {
+    TempDir dir;
+    dir.write("s.yaml", "thermals: {model: " + model +
+                            ", count: 5, birth_probability: 0, decay: constant, "
+                            "max_altitude_m: 1500, noise_std_mps: 0}\n");
+    const auto r = run_command(
+        test::soarsim_exe() + " field s.yaml --time 100 --altitude 500 --out f.h5", dir.path());
+    ASSERT_EQ(r.status, 0) << model << ": " << r.err;
+    ASSERT_TRUE(std::filesystem::exists(dir.path() / "f.h5")) << model;
+    if (!dump_available) continue;
+    // The map holds the model's lift: its strongest cell is well above the still air.
+    const auto dump = run_command("h5dump -d /wind_map/w -m %.3f f.h5", dir.path());
+    ASSERT_EQ(dump.status, 0) << dump.err;
+    double strongest = 0.0;
+    const std::regex number(R"((-?[0-9]+\.[0-9]+))");
+    for (auto it = std::sregex_iterator(dump.out.begin(), dump.out.end(), number);
+         it != std::sregex_iterator(); ++it) {
+      strongest = std::max(strongest, std::stod((*it)[1]));
+    }
+    EXPECT_GT(strongest, 0.5) << model;
+  }
 }
 
 TEST(Cli, AnOutputPathThatIsAFolderIsBadInput) {

@@ -57,7 +57,7 @@ cp "$sweep/summary.csv" results/table3_runs.csv.tmp && mv results/table3_runs.cs
 "${py[@]}" trajectory "$sweep/uavs3_run0000.h5" "$runs/paper_table3_field_t450.h5" \
   results/fig8_three_uavs.png --title "Three UAVs (run 0), wind map at t = 450 s (cf. Fig. 8)"
 
-step "calibration of the open values against Table III (216 grid points; results/calibration.md, sensitivity.md)"
+step "calibration of the open values against Table III (216 grid points, then half steps around the best; results/calibration.md, sensitivity.md)"
 "$root/scripts/calibrate.sh" --jobs "$jobs"
 
 step "La Cartuja (two UAVs; KML)"
@@ -98,7 +98,7 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | fig8_three_uavs.png | three-UAV trajectories, run 0 (Fig. 8) | results/sweeps/table3/uavs3_run0000.h5 |
 | la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
 | detection_quality.md | detection rate and estimate errors over seeded passes, both estimators; swath and false detections with the altimeter model off and on | \`soarsim bench-detect --passes 200 --seed 1\` |
-| calibration.md | the open values calibrated against Table III: grid, criterion, best points, residual per UAV count, Table II held out | \`scripts/calibrate.sh\` (a 216-point \`soarsim sweep --set\` grid) |
+| calibration.md | the open values calibrated against Table III: grid, criterion, best points, residual per UAV count, Table II held out | \`scripts/calibrate.sh\` (a 216-point \`soarsim sweep --set\` grid, then half steps around its best) |
 | sensitivity.md | how each headline result moves per unit change of each open value around the calibrated point | the same sweep |
 | real_flights.md | every real flight: climbs, Algorithm 1's recall (plain, total energy), unconfirmed detections, centre scatter, wind | \`soarsim real-flights tests/data/igc/*.igc\` |
 | real_flight_olsztyn.png | one real flight: track, climbs, detections, vertical profile | \`soarsim igc tests/data/igc/olsztyn.igc --out\` |

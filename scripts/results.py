@@ -10,6 +10,9 @@ output, atomically (a temporary file renamed into place):
   results.py trajectory RUN.h5 FIELD.h5 OUT.png [--title T]   Figs. 6 and 8
   results.py profile RUN.h5 OUT.png         vertical profile, detections marked (Fig. 7)
   results.py kml RUN.h5 OUT.kml             trajectories for Google Earth (Fig. 10)
+  results.py calibration SWEEP_DIR OUT.md SENSITIVITY.md --scenario F --single-uav RUN.h5
+             [--refine DIR...]              the calibration against Table III and its sensitivity
+  results.py refine SWEEP_DIR               the second stage's sweep arguments (to stdout)
 """
 
 import argparse
@@ -488,9 +491,8 @@ def residual_table(fit):
     return lines
 
 
-def calibration(sweep, out_path, sensitivity_path, command, scenario, single_uav):
-    rows = read_sweep(sweep)
-    keys, points = grid_of(rows)
+def rank_points(points):
+    """Every (fit, point, counting rule) that qualifies, best first (the criterion)."""
     ranked = []
     for counting in ("thermals_detected", "detections"):
         for point, rs in points.items():
@@ -498,29 +500,123 @@ def calibration(sweep, out_path, sensitivity_path, command, scenario, single_uav
             if fit:
                 ranked.append((fit, point, counting))
     ranked.sort(key=lambda x: (x[0]["worst"], x[0]["rms"]))
+    return ranked
+
+
+def _format_number(x):
+    return "%d" % x if float(x).is_integer() else "%g" % x
+
+
+def _numbers(v):
+    """A swept value as numbers: a float, or a dict of floats for a mapping (an area
+    given as {width_m: .., height_m: ..}); None for a name."""
+    import yaml
+    x = yaml.safe_load(v)
+    if isinstance(x, dict) and all(isinstance(y, (int, float)) and not isinstance(y, bool) for y in x.values()):
+        return {k: float(y) for k, y in x.items()}
+    if isinstance(x, (int, float)) and not isinstance(x, bool):
+        return float(x)
+    return None
+
+
+def _step(best, other, times):
+    """best + times * (other - best), in best's notation (element by element for a mapping)."""
+    b, o = _numbers(best), _numbers(other)
+    if isinstance(b, dict):
+        return "{" + ", ".join("%s: %s" % (k, _format_number(b[k] + times * (o[k] - b[k]))) for k in b) + "}"
+    return _format_number(b + times * (o - b))
+
+
+def refine(sweep):
+    """Prints one line per numeric open value: the sweep arguments (tab separated,
+    the value's key first) that hold every other value at the rank-1 point and try
+    this one half a grid step on either side (the step to the nearer neighbour;
+    at the grid's end the half step inside it, mirrored)."""
+    keys, points = grid_of(read_sweep(sweep))
+    _, best, _ = rank_points(points)[0]
+    for i, k in enumerate(keys):
+        values = sorted({p[i] for p in points}, key=_value_order)
+        if len(values) < 2 or _numbers(best[i]) is None:
+            continue
+        at = values.index(best[i])
+        neighbour = values[at - 1] if at > 0 else values[at + 1]
+        tried = sorted([_step(best[i], neighbour, 0.5), _step(best[i], neighbour, -0.5)], key=_value_order)
+        args = [k]
+        for j, other in enumerate(keys):
+            args += ["--set", "%s=%s" % (other, ",".join(tried) if j == i else best[j])]
+        print("\t".join(args))
+
+
+def refinement_table(keys, coarse_best, counting, refined):
+    """One row per refined point: the value it changes, and its fit under the rank-1 rule."""
+    lines = ["| open value | tried (rank 1 of the grid: %s) | worst | log RMS | 1 UAV time / paper | 4 UAVs time / paper |"
+             % "; ".join(coarse_best), "|---|---|---|---|---|---|"]
+    for point, rs in sorted(refined.items(), key=lambda kv: [_value_order(v) for v in kv[0]]):
+        changed = [i for i in range(len(keys)) if point[i] != coarse_best[i]]
+        fit = point_fit(rs, counting)
+        lines.append("| %s | %s | %s | %s | %s | %s |" % (
+            ", ".join("`%s`" % keys[i] for i in changed), ", ".join(point[i] for i in changed),
+            "%.1f %%" % (100 * fit["worst"]) if fit else "does not qualify",
+            "%.3f" % fit["rms"] if fit else "-", "%.2f" % fit["time"][1] if fit else "-",
+            "%.2f" % fit["time"][4] if fit else "-"))
+    return lines
+
+
+def grid_text(keys, points):
+    return "; ".join("`%s` in {%s}" % (k, ", ".join(sorted({p[i] for p in points}, key=_value_order)))
+                     for i, k in enumerate(keys))
+
+
+def calibration(sweep, out_path, sensitivity_path, command, scenario, single_uav, refine_sweeps=(),
+                refine_command=""):
+    """The grid's points ranked by the criterion; with refine_sweeps (scripts/calibrate.sh's
+    second stage, from `refine`), their points ranked with the grid's. The sensitivity
+    is the grid's, around its own rank 1 (the wider steps average the runs' noise)."""
+    rows = read_sweep(sweep)
+    keys, coarse = grid_of(rows)
+    coarse_fit, coarse_best, coarse_counting = rank_points(coarse)[0]
+    refined = {}
+    for folder in refine_sweeps:
+        refine_keys, more = grid_of(read_sweep(folder))
+        if refine_keys != keys:
+            sys.exit("results.py: %s swept %s, not the calibration's %s" % (folder, refine_keys, keys))
+        refined.update({p: rs for p, rs in more.items() if p not in coarse})
+    points = {**coarse, **refined}
+    ranked = rank_points(points)
     fit, best, counting = ranked[0]
     held = scenario_values(scenario, keys)
     holds = all(same_value(f, b) for f, b in zip(held, best))
     within = sum(abs(r - 1) <= 0.15 for d in (fit["time"], fit["det"]) for r in d.values())
     lines = ["# Calibration of the values the paper leaves open (Table III)", "", "    " + command, "",
              "The grid: %s; %d points, ten runs of 1 to 5 UAVs each (the runs, and seeds, of Table III), "
-             "%d missions." % ("; ".join("`%s` in {%s}" % (k, ", ".join(sorted({p[i] for p in points}, key=_value_order)))
-                                        for i, k in enumerate(keys)), len(points), len(rows)),
+             "%d missions." % (grid_text(keys, coarse), len(coarse), len(rows)),
              "Two counting rules for the paper's \"thermals detected\": distinct true thermals detected "
-             "(`thermals_detected`) or detection events (`detections`).", "",
-             "Criterion: among the points where every mission is complete and no separation is lost, the "
-             "smallest worst relative error over the ten means of Table III (mission time and thermals "
-             "detected, 1 to 5 UAVs: the target is every one within 15 %%), ties broken by the RMS of the "
-             "log ratios. %d of the %d point-and-rule pairs qualify." % (len(ranked), 2 * len(points)), "",
-             "## The best points", ""] + calibration_table(keys, ranked) + [
-             "", "## The fit's residual per UAV count (rank 1: %s; counting `%s`)" % (
-                 ", ".join("`%s` = %s" % kv for kv in zip(keys, best)), counting), ""] + residual_table(fit) + [
-             "", "%d of the 10 means are within 15 %% of the paper's; the worst is %.1f %% off. "
-             "`%s` %s the rank-1 values." % (within, 100 * fit["worst"], scenario,
-                                             "holds" if holds else "does NOT hold"),
-             "", "## Table II, held out of the fit", ""] + held_out_table2(single_uav) + [""]
+             "(`thermals_detected`) or detection events (`detections`).", ""]
+    if refined:
+        lines += ["Then a second stage around the grid's rank 1 (`scripts/results.py refine`): each "
+                  "numeric value moved half a grid step to either side, the others held; %d points, "
+                  "%d missions:" % (len(refined), sum(len(rs) for rs in refined.values())), "",
+                  "    " + refine_command, ""]
+    lines += ["Criterion: among the points where every mission is complete and no separation is lost, the "
+              "smallest worst relative error over the ten means of Table III (mission time and thermals "
+              "detected, 1 to 5 UAVs: the target is every one within 15 %%), ties broken by the RMS of the "
+              "log ratios. %d of the %d point-and-rule pairs qualify." % (len(ranked), 2 * len(points)), "",
+              "## The best points", ""] + calibration_table(keys, ranked)
+    if refined:
+        lines += ["", "## The second stage: half a step around the grid's rank 1 (counting `%s`)" % coarse_counting,
+                  ""] + refinement_table(keys, coarse_best, coarse_counting, refined) + [
+                  "", "The grid's rank 1 (worst %.1f %%) %s." % (
+                      100 * coarse_fit["worst"],
+                      "stays the best point" if best == coarse_best else
+                      "is beaten by a point of the second stage")]
+    lines += ["", "## The fit's residual per UAV count (rank 1: %s; counting `%s`)" % (
+                  ", ".join("`%s` = %s" % kv for kv in zip(keys, best)), counting), ""] + residual_table(fit) + [
+              "", "%d of the 10 means are within 15 %% of the paper's; the worst is %.1f %% off. "
+              "`%s` %s the rank-1 values." % (within, 100 * fit["worst"], scenario,
+                                              "holds" if holds else "does NOT hold"),
+              "", "## Table II, held out of the fit", ""] + held_out_table2(single_uav) + [""]
     write_text(out_path, "\n".join(lines))
-    sensitivity(keys, points, best, counting, sensitivity_path, command)
+    sensitivity(keys, coarse, coarse_best, coarse_counting, sensitivity_path, command)
 
 
 def headline(rows, counting):
@@ -576,7 +672,12 @@ def sensitivity(keys, points, best, counting, out_path, command):
 
 
 def _value_order(v):
-    return (0, float(v), "") if _is_number(v) else (1, 0.0, v)
+    n = _numbers(v)
+    if isinstance(n, float):
+        return (0, (n,), "")
+    if isinstance(n, dict):
+        return (1, tuple(n.values()), "")
+    return (2, (), v)
 
 
 def _is_number(v):
@@ -658,6 +759,9 @@ def main():
     p = sub.add_parser("calibration"); p.add_argument("sweep"); p.add_argument("out"); p.add_argument("sensitivity")
     p.add_argument("--made-by", default=""); p.add_argument("--scenario", required=True)
     p.add_argument("--single-uav", required=True)
+    p.add_argument("--refine", nargs="*", default=[], help="the second stage's sweeps")
+    p.add_argument("--refine-made-by", default="")
+    p = sub.add_parser("refine"); p.add_argument("sweep")
     p = sub.add_parser("flight"); p.add_argument("run"); p.add_argument("out")
     p.add_argument("--title", default="A real flight: circling climbs and Algorithm 1's detections")
     a = parser.parse_args()
@@ -670,7 +774,10 @@ def main():
     elif a.command == "profile":
         profile(a.run, a.out)
     elif a.command == "calibration":
-        calibration(a.sweep, a.out, a.sensitivity, a.made_by, a.scenario, a.single_uav)
+        calibration(a.sweep, a.out, a.sensitivity, a.made_by, a.scenario, a.single_uav, a.refine,
+                    a.refine_made_by)
+    elif a.command == "refine":
+        refine(a.sweep)
     elif a.command == "flight":
         flight(a.run, a.out, a.title)
     else:

@@ -16,12 +16,12 @@ namespace {
 using namespace soarsim::sim;
 
 /// A mission that cannot end before its duration limit: 50 PoIs on a large area.
-Scenario mission(int uavs, double duration_s) {
+Scenario mission(int uavs, double duration_s, const std::string& more = "") {
   const std::string text = "simulation: {duration_limit_s: " + std::to_string(duration_s) +
                            "}\n"
                            "environment: {width_m: 20000, height_m: 20000}\n"
                            "uavs: {count: " + std::to_string(uavs) + ", z_m: 5000, min_spacing_m: 100}\n"
-                           "pois: {count: 50}\n";
+                           "pois: {count: 50}\n" + more;
   return resolve_scenario(parse_scenario_text("bench.yaml", text), {});
 }
 
@@ -52,6 +52,21 @@ void BM_Mission24Min(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Mission24Min)->Unit(benchmark::kMillisecond);
+
+// The same mission in a 6 m/s wind with 1 m/s gusts (issue 14's target: at most 15 %
+// above BM_Mission24Min in the same run).
+void BM_Mission24MinWindy(benchmark::State& state) {
+  const Scenario s = mission(1, 24 * 60,
+                             "atmosphere: {wind: {speed_mps: 6, direction_rad: 0.7, "
+                             "profile: power_law, turbulence: {std_mps: 1}}}\n");
+  for (auto _ : state) {
+    Engine engine(s);
+    RunResult r = engine.run();
+    benchmark::DoNotOptimize(r.summary.elapsed_s);
+    if (r.summary.steps != 14400) state.SkipWithError("mission did not last 24 minutes");
+  }
+}
+BENCHMARK(BM_Mission24MinWindy)->Unit(benchmark::kMillisecond);
 
 void BM_Mission24MinWithFile(benchmark::State& state) {
   const Scenario s = mission(1, 24 * 60);

@@ -32,6 +32,7 @@ soarsim_add_test(NAME thermals_tests
     thermals/ekf_test.cpp
     thermals/centre_track_test.cpp
     thermals/truth/field_test.cpp
+    thermals/truth/wind_test.cpp
     thermals/truth/generator_test.cpp
   LIBS soarsim::thermals_truth)
 

@@ -17,4 +17,5 @@ soarsim_add_library(NAME thermals_truth DIR ${CMAKE_CURRENT_SOURCE_DIR}/truth
   SOURCES
     truth/src/field.cpp
     truth/src/generator.cpp
+    truth/src/wind.cpp
   PUBLIC_DEPS soarsim::thermals soarsim::common)

@@ -13,12 +13,12 @@ double turn_rate_radps(const GliderParams& params, double bank_rad) {
 }
 
 GliderRates glider_rates(const GliderParams& params, const GliderState& state,
-                         double turn_rate, VerticalMode vertical, const VerticalAir& air) {
+                         double turn_rate, VerticalMode vertical, const LocalAir& air) {
   if (vertical == VerticalMode::frozen) return {};
   const double v = params.airspeed_mps;
   GliderRates rates;
-  rates.x_mps = v * std::cos(state.heading_rad);
-  rates.y_mps = v * std::sin(state.heading_rad);
+  rates.x_mps = v * std::cos(state.heading_rad) + air.wind_x_mps;
+  rates.y_mps = v * std::sin(state.heading_rad) + air.wind_y_mps;
   rates.heading_radps = turn_rate;
   const bool climbing = vertical == VerticalMode::thermal_climb || vertical == VerticalMode::held_climb;
   const bool fixed_climb =
@@ -29,7 +29,7 @@ GliderRates glider_rates(const GliderParams& params, const GliderState& state,
 }
 
 GliderRates glider_rates(const GliderParams& params, const GliderState& state,
-                         const GliderCommand& command, const VerticalAir& air) {
+                         const GliderCommand& command, const LocalAir& air) {
   return glider_rates(params, state, turn_rate_radps(params, command.bank_rad), command.vertical,
                       air);
 }

@@ -46,8 +46,8 @@ struct GliderIntegrator::Impl {
       const double* s = y + kStatesPerUav * i;
       const GliderState state{s[0], s[1], s[2], s[3]};
       const VerticalMode vertical = self.commands[i].vertical;
-      const VerticalAir air = vertical == VerticalMode::frozen
-                                  ? VerticalAir{}
+      const LocalAir air = vertical == VerticalMode::frozen
+                                  ? LocalAir{}
                                   : self.air->at(state.x_m, state.y_m, state.z_m, t);
       const GliderRates r = glider_rates(self.params, state, self.turn_rates[i], vertical, air);
       double* d = ydot + kStatesPerUav * i;

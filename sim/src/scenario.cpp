@@ -212,6 +212,18 @@ void read_thermals(Map m, const EnvironmentParams& env, ThermalsSpec& spec) {
   m.finish();
 }
 
+void read_atmosphere(Map m, thermals::truth::AtmosphereParams& a) {
+  Map wind = m.map("wind");
+  yaml::read_params(wind, a.wind);
+  if (a.wind.profile == thermals::truth::WindProfile::logarithmic &&
+      !(a.wind.reference_height_m > a.wind.roughness_length_m)) {
+    wind.fail("reference_height_m", "must be above roughness_length_m (" +
+                                        yaml::format_number(a.wind.roughness_length_m) + ")");
+  }
+  wind.finish();
+  m.finish();
+}
+
 void read_detection(Map m, double lifetime_s, DetectionConfig& d) {
   d.manager.belief_lifetime_s = lifetime_s;  // belief ages like the thermals do
   yaml::read_params(m, d);
@@ -459,6 +471,8 @@ Scenario parse_applied(const std::string& file, const std::string& text, const s
   read_planner(root.map("planner"), s.simulation.dt_s, s.planner);
   s.planner.local.exit_tolerance_m = s.autopilot.exit_altitude_tolerance_m;
   read_thermals(root.map("thermals"), s.environment, s.thermals);
+  read_atmosphere(root.map("atmosphere"), s.atmosphere);
+  s.thermals.field.wind = s.atmosphere.wind;
   read_detection(root.map("detection"), s.thermals.field.draw.lifetime_s, s.detection);
   s.planner.local.drift_sigma_mps = s.detection.manager.drift_sigma_mps;
   read_sensors(root.map("sensors"), s.simulation.dt_s, s.sensors);

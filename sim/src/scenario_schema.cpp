@@ -221,6 +221,16 @@ void add_model_sections(const Scenario& s, std::vector<SectionDoc>& out) {
        "naming `thermals.min_separation_m` (or `thermals.count`), never an endless loop. A\n"
        "birth with no room is skipped (logged as `thermal_birth_skipped`).\n"});
   out.push_back(
+      {"atmosphere",
+       "The horizontal wind (`thermals/truth/wind.hpp`), beyond the paper, which has none: a\n"
+       "mean wind that may vary with height and an optional seeded gust field. Calm by default.\n",
+       keys("atmosphere", {}, {}, s.atmosphere),
+       "The glider flies in the air mass: its ground velocity is its air velocity plus the\n"
+       "wind at its position. Gusts are value noise on a lattice of `length_scale_m` and\n"
+       "`time_scale_s`, carried with the mean wind at `reference_height_m`, exactly\n"
+       "N(0, `std_mps`^2) per component everywhere, from the stream\n"
+       "\"atmosphere.turbulence\" of the field's seed (`thermals.seed`, else the run's).\n"});
+  out.push_back(
       {"detection",
        "Thermal detection and identification (paper §IV-B, C; `thermals/detector.hpp`,\n"
        "`planner/thermal_manager.hpp`).\n",

@@ -22,7 +22,7 @@ class DiscThermal final : public AirSource {
  public:
   DiscThermal(Vec2 centre, double radius_m, double w_mps, Vec2 drift = Vec2::Zero())
       : centre_(centre), radius_(radius_m), w_(w_mps), drift_(drift) {}
-  VerticalAir at(double x, double y, double, double t) const override {
+  LocalAir at(double x, double y, double, double t) const override {
     const Vec2 c = centre_ + drift_ * t;
     if (std::hypot(x - c.x(), y - c.y()) > radius_) return {};
     return {w_, w_};

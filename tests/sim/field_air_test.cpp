@@ -11,6 +11,8 @@ namespace {
 using thermals::truth::FieldParams;
 using thermals::truth::Thermal;
 using thermals::truth::ThermalField;
+using thermals::truth::WindField;
+using thermals::truth::WindParams;
 
 TEST(FieldAir, GliderCirclingInASteadyThermalClimbsAtTheLocalWMinusItsSink) {
   FieldParams p;
@@ -24,7 +26,8 @@ TEST(FieldAir, GliderCirclingInASteadyThermalClimbsAtTheLocalWMinusItsSink) {
   t.radius_m = 80.0;
   t.max_altitude_m = 5000.0;
   const ThermalField field(p, {t}, 1);
-  const FieldAir air(field);
+  const WindField calm(WindParams{}, 1);
+  const FieldAir air(field, calm);
 
   GliderParams glider;
   glider.climb_model = ClimbModel::physical;
@@ -64,12 +67,31 @@ TEST(FieldAir, FixedRateClimbNeedsARealThermal) {
   p.noise_std_mps = 0.0;
   p.birth_probability = 0.0;
   const ThermalField empty(p, {}, 1);
-  const FieldAir air(empty);
+  const WindField calm(WindParams{}, 1);
+  const FieldAir air(empty, calm);
   const GliderParams glider;  // fixed_rate
   const GliderCommand climb{glider.max_bank_rad, VerticalMode::thermal_climb};
   const GliderRates r = glider_rates(glider, GliderState{500, 500, 300, 0}, climb,
                                      air.at(500, 500, 300, 0));
   EXPECT_NEAR(r.z_mps, -glider.sink_rate_mps(), 1e-12);
+}
+
+TEST(FieldAir, CarriesTheTrueWind) {
+  FieldParams p;
+  p.noise_std_mps = 0.0;
+  p.birth_probability = 0.0;
+  const ThermalField empty(p, {}, 1);
+  WindParams w;
+  w.speed_mps = 5.0;
+  w.direction_rad = kPi;  // toward -x
+  w.turbulence.std_mps = 1.0;
+  const WindField wind(w, 3);
+  const FieldAir air(empty, wind);
+  const LocalAir a = air.at(400.0, 700.0, 900.0, 50.0);
+  const Vec2 truth = wind.at(400.0, 700.0, 900.0, 50.0);
+  EXPECT_EQ(a.wind_x_mps, truth.x());
+  EXPECT_EQ(a.wind_y_mps, truth.y());
+  EXPECT_NE(truth, wind.mean_at(900.0));  // gusts included
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ namespace {
 class UniformAir final : public AirSource {
  public:
   UniformAir(double w_mps, bool thermal) : w_(w_mps), thermal_(thermal) {}
-  VerticalAir at(double, double, double, double) const override {
+  LocalAir at(double, double, double, double) const override {
     return {w_, thermal_ ? w_ : 0.0};
   }
 
@@ -55,6 +55,36 @@ TEST(GliderModel, StillAirGlideLosesHeightAtTheDescentAngle) {
   // The model's glide slope is sin(gamma) per metre flown (glider.hpp); within 0.1 %.
   EXPECT_NEAR(lost / distance, std::sin(p.descent_angle_rad), 1e-3 * std::sin(p.descent_angle_rad));
   EXPECT_NEAR(end.heading_rad, 0.3, 1e-12);
+}
+
+/// A steady horizontal wind and still air otherwise.
+class SteadyWind final : public AirSource {
+ public:
+  SteadyWind(double wx_mps, double wy_mps) : wx_(wx_mps), wy_(wy_mps) {}
+  LocalAir at(double, double, double, double) const override { return {0.0, 0.0, wx_, wy_}; }
+
+ private:
+  double wx_, wy_;
+};
+
+TEST(GliderModel, TheWindCarriesTheGliderOverTheGround) {
+  const GliderParams p;
+  const SteadyWind wind(3.0, -4.0);
+  // Straight: ground velocity = air velocity + wind; the glide slope is per metre
+  // flown through the air, whatever the ground speed.
+  const GliderState straight = fly(p, GliderState{0.0, 0.0, 1000.0, 0.3}, GliderCommand{}, wind, 0.1, 3000);
+  EXPECT_NEAR(straight.x_m, 300.0 * (p.airspeed_mps * std::cos(0.3) + 3.0), 1e-6);
+  EXPECT_NEAR(straight.y_m, 300.0 * (p.airspeed_mps * std::sin(0.3) - 4.0), 1e-6);
+  EXPECT_NEAR(1000.0 - straight.z_m, 300.0 * p.sink_rate_mps(), 1e-6);
+  // Circling: after whole turns the glider is back where it started in the air
+  // mass, which has moved by the wind: the circles drift downwind.
+  const double turn_s = 2.0 * kPi / p.max_turn_rate_radps();
+  const int steps = static_cast<int>(std::round(3.0 * turn_s / 0.001));
+  GliderCommand circle;
+  circle.bank_rad = p.max_bank_rad;
+  const GliderState circled = fly(p, GliderState{0.0, 0.0, 1000.0, 0.0}, circle, wind, 3.0 * turn_s / steps, steps);
+  EXPECT_NEAR(circled.x_m, 3.0 * turn_s * 3.0, 1e-6);
+  EXPECT_NEAR(circled.y_m, -4.0 * 3.0 * turn_s, 1e-6);
 }
 
 TEST(GliderModel, TurnRadiusAtMaxBankIsVSquaredOverGTanBank) {

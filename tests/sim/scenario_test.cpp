@@ -238,6 +238,33 @@ TEST(Scenario, EveryThermalModelByName) {
                "thermals.environmental_sink", 3, 3, "paper and allen");
 }
 
+TEST(Scenario, AtmosphereSection) {
+  const Scenario calm = resolve_scenario(parse_scenario_text("c.yaml", "uavs: {count: 1}\n"), {});
+  EXPECT_TRUE(calm.atmosphere.wind.calm());
+  const Scenario s = resolve_scenario(
+      parse_scenario_text("w.yaml",
+                          "atmosphere:\n  wind:\n    speed_mps: 6\n    direction_rad: 1.2\n"
+                          "    profile: logarithmic\n    reference_height_m: 50\n"
+                          "    roughness_length_m: 0.5\n    thermals_drift: false\n"
+                          "    turbulence: {std_mps: 1.5, length_scale_m: 150, time_scale_s: 12}\n"),
+      {});
+  const thermals::truth::WindParams& w = s.atmosphere.wind;
+  EXPECT_DOUBLE_EQ(w.speed_mps, 6.0);
+  EXPECT_DOUBLE_EQ(w.direction_rad, 1.2);
+  EXPECT_EQ(w.profile, thermals::truth::WindProfile::logarithmic);
+  EXPECT_DOUBLE_EQ(w.reference_height_m, 50.0);
+  EXPECT_DOUBLE_EQ(w.roughness_length_m, 0.5);
+  EXPECT_FALSE(w.thermals_drift);
+  EXPECT_DOUBLE_EQ(w.turbulence.std_mps, 1.5);
+  EXPECT_DOUBLE_EQ(w.turbulence.length_scale_m, 150.0);
+  EXPECT_DOUBLE_EQ(w.turbulence.time_scale_s, 12.0);
+  EXPECT_DOUBLE_EQ(s.thermals.field.wind.speed_mps, 6.0);  // the field drifts its thermals by it
+  expect_error("atmosphere: {wind: {speed_mps: -2}}\n", "atmosphere.wind.speed_mps", 1, 21, ">= 0");
+  expect_error("atmosphere: {wind: {gust_mps: 2}}\n", "atmosphere.wind.gust_mps", 1, 21, "unknown");
+  expect_error("atmosphere:\n  wind: {profile: logarithmic, reference_height_m: 0.05}\n",
+               "atmosphere.wind.reference_height_m", 2, 32, "roughness_length_m (0.1)");
+}
+
 TEST(Scenario, DefaultThermalsAreThePapersWindMap) {
   const Scenario s = resolve_scenario(parse_scenario_text("d.yaml", "uavs: {count: 1}\n"), {});
   EXPECT_EQ(s.initial_thermals.size(), 12u);

@@ -75,6 +75,7 @@ ThermalField::ThermalField(FieldParams params, std::vector<Thermal> thermals, st
       birth_rng_(seed, "thermals.births"),
       noise_key_(stream_key(seed, "thermals.noise")) {
   check_params(params_);
+  check_wind(params_.wind);
   inv_cell_size_ = 1.0 / params_.area.cell_size_m;
   inv_noise_period_ = params_.noise_period_s > 0.0 ? 1.0 / params_.noise_period_s : 0.0;
   std::set<std::int64_t> ids;
@@ -91,6 +92,7 @@ ThermalField::ThermalField(FieldParams params, std::vector<Thermal> thermals, st
   while (ids_.issued() <= max_id) ids_.next();
   std::sort(thermals.begin(), thermals.end(),
             [](const Thermal& a, const Thermal& b) { return a.id < b.id; });
+  for (Thermal& t : thermals) t.drift_mps += wind_drift_mps(t);
   ever_ = thermals;
   for (const Thermal& t : thermals) {
     if (t.alive_at(0.0)) {
@@ -105,6 +107,11 @@ ThermalField::ThermalField(FieldParams params, std::vector<Thermal> thermals, st
   rebuild_index();
 }
 
+Vec2 ThermalField::wind_drift_mps(const Thermal& t) const {
+  if (!params_.wind.thermals_drift) return Vec2::Zero();
+  return column_mean_wind_mps(params_.wind, t.max_altitude_m);
+}
+
 double ThermalField::peak_at(const Thermal& thermal, double t_s) const {
   return thermal.peak_mps * decay_factor(params_.decay, thermal.age_s(t_s), thermal.lifetime_s);
 }
@@ -113,7 +120,9 @@ std::optional<Thermal> ThermalField::draw_birth(double t_s) {
   const std::optional<Vec2> p = place_thermal(params_.area, params_.min_separation_m, living_, t_s,
                                               birth_rng_, kBirthPlacementAttempts);
   if (!p) return std::nullopt;
-  return draw_thermal(params_.draw, birth_rng_, ids_.next(), *p, t_s, t_s);
+  Thermal born = draw_thermal(params_.draw, birth_rng_, ids_.next(), *p, t_s, t_s);
+  born.drift_mps += wind_drift_mps(born);
+  return born;
 }
 
 std::vector<FieldEvent> ThermalField::advance_to(double t_s) {

@@ -109,6 +109,7 @@ class Engine {
   const RunLog& log() const { return recorder_.log(); }
   /// The true field (for tests and tools; nothing UAV-side reads it).
   const thermals::truth::ThermalField& field() const { return field_; }
+  const thermals::truth::WindField& wind() const { return wind_; }
 
  private:
   void sense();
@@ -130,8 +131,9 @@ class Engine {
 
   Scenario scenario_;
   std::unique_ptr<CycleClock> clock_;  ///< profiling only
-  thermals::truth::ThermalField field_;  ///< truth: the atmosphere
-  std::unique_ptr<AirSource> air_;       ///< the glider model's view of field_
+  thermals::truth::ThermalField field_;  ///< truth: the thermals
+  thermals::truth::WindField wind_;      ///< truth: the horizontal wind
+  std::unique_ptr<AirSource> air_;       ///< the glider model's view of field_ and wind_
   GliderIntegrator integrator_;
 
   std::int64_t tick_ = 0;

@@ -2,9 +2,10 @@
 /// @file
 /// The gliding UAV: parameters, state and the kinematic model (paper §V, after
 /// its ref. [22]; models.md §2). Constant airspeed, constant descent angle,
-/// bank-limited turns, plus the vertical velocity of the air.
+/// bank-limited turns, plus the motion of the air: the glider flies in the air
+/// mass, so the wind (wx, wy) carries it over the ground.
 ///
-///   xdot = V cos(heading)        ydot = V sin(heading)
+///   xdot = V cos(heading) + wx   ydot = V sin(heading) + wy
 ///   zdot = -V sin(gamma) + w     headingdot = (g / V) tan(bank),  |bank| <= bank_max
 ///
 /// V is the horizontal speed (models.md §2), so the still-air glide loses
@@ -105,24 +106,26 @@ struct GliderCommand {
   VerticalMode vertical = VerticalMode::glide;
 };
 
-/// The vertical motion of the air at one point and time.
-struct VerticalAir {
-  double total_mps = 0.0;         ///< everything: thermals, sink, noise
+/// The motion of the air at one point and time.
+struct LocalAir {
+  double total_mps = 0.0;         ///< vertical, everything: thermals, sink, noise
   double thermal_lift_mps = 0.0;  ///< the thermal updraft alone (no noise), 0 outside thermals
+  double wind_x_mps = 0.0;        ///< the horizontal wind, mean and gusts
+  double wind_y_mps = 0.0;
 };
 
-/// Where the glider model reads the vertical air from. The engine gives it the
-/// true field; tests give it analytic air.
+/// Where the glider model reads the air from. The engine gives it the true field
+/// and wind; tests give it analytic air.
 class AirSource {
  public:
   virtual ~AirSource() = default;
-  virtual VerticalAir at(double x_m, double y_m, double z_m, double t_s) const = 0;
+  virtual LocalAir at(double x_m, double y_m, double z_m, double t_s) const = 0;
 };
 
 /// Still air everywhere.
 class StillAir final : public AirSource {
  public:
-  VerticalAir at(double, double, double, double) const override { return {}; }
+  LocalAir at(double, double, double, double) const override { return {}; }
 };
 
 /// Bank angle limited to +-max_bank_rad.
@@ -134,10 +137,10 @@ double turn_rate_radps(const GliderParams& params, double bank_rad);
 /// The model's time derivative for one glider, its turn rate already known
 /// (constant over a step: the integrator computes it once, not at every stage).
 GliderRates glider_rates(const GliderParams& params, const GliderState& state,
-                         double turn_rate_radps, VerticalMode vertical, const VerticalAir& air);
+                         double turn_rate_radps, VerticalMode vertical, const LocalAir& air);
 
 /// The model's time derivative for one glider. A bank beyond the limit is clamped.
 GliderRates glider_rates(const GliderParams& params, const GliderState& state,
-                         const GliderCommand& command, const VerticalAir& air);
+                         const GliderCommand& command, const LocalAir& air);
 
 }  // namespace soarsim::sim

@@ -309,6 +309,7 @@ struct Scenario {
   SeparationParams separation;
   PlannerConfig planner;
   ThermalsSpec thermals;
+  thermals::truth::AtmosphereParams atmosphere;  ///< the wind (thermals.field.wind is a copy)
   DetectionConfig detection;
   SensorParams sensors;  ///< what the detectors read (sim/altimeter.hpp)
   DeconflictionConfig deconfliction;

@@ -29,6 +29,7 @@
 #include "soarsim/common/param.hpp"
 #include "soarsim/common/random.hpp"
 #include "soarsim/thermals/truth/thermal.hpp"
+#include "soarsim/thermals/truth/wind.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
 namespace soarsim::thermals::truth {
@@ -118,6 +119,10 @@ struct FieldParams {
   double birth_period_s = 1.0;
   double min_separation_m = 300.0;    ///< between a new thermal's centre and every living one
   ThermalDraw draw;
+  /// The mean wind: with `thermals_drift`, every thermal (given, generated or born)
+  /// drifts with its column's mean wind besides its own drift (not a scenario key
+  /// of this section: the scenario's atmosphere.wind).
+  WindParams wind;
   double bubble_elongation = 3.0;     ///< bubble: half-height over radius (k)
   double bubble_rise_fraction = 0.5;  ///< bubble: rises at this part of its core velocity at birth
 
@@ -188,7 +193,8 @@ struct WindMap {
 
 class ThermalField {
  public:
-  /// @param thermals the field at t = 0 (and explicit thermals born later), ids set.
+  /// @param thermals the field at t = 0 (and explicit thermals born later), ids set,
+  ///        with their own drift: the field adds the wind's (params.wind).
   /// @param seed the run's seed (births and noise streams derive from it).
   /// @throws std::invalid_argument on a parameter out of range or a repeated id.
   ThermalField(FieldParams params, std::vector<Thermal> thermals, std::uint64_t seed);
@@ -254,6 +260,8 @@ class ThermalField {
   void fill_buckets(const std::vector<Extent>& extents);
   void update_sink();
   std::optional<Thermal> draw_birth(double t_s);
+  /// What the mean wind adds to a thermal's own drift.
+  Vec2 wind_drift_mps(const Thermal& t) const;
 
   FieldParams params_;
   RandomStream birth_rng_;

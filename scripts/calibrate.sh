@@ -31,12 +31,14 @@ shown() {  # arguments as one would type them
 ./build/soarsim sweep scenarios/paper_table3.yaml "${grid[@]}" --jobs "$jobs" --out "$sweep"
 
 refined=()
+stage_two=$(/usr/bin/python3 scripts/results.py refine "$sweep")  # fails the script if refine does
 while IFS=$'\t' read -r -a line; do
+  [[ ${#line[@]} -eq 0 ]] && continue
   key="${line[0]}"
   out="results/sweeps/calibration_refine/$key"
   ./build/soarsim sweep scenarios/paper_table3.yaml "${line[@]:1}" --jobs "$jobs" --out "$out"
   refined+=("$out")
-done < <(/usr/bin/python3 scripts/results.py refine "$sweep")
+done <<< "$stage_two"
 
 /usr/bin/python3 scripts/results.py calibration "$sweep" results/calibration.md results/sensitivity.md \
   --made-by "scripts/calibrate.sh: soarsim sweep scenarios/paper_table3.yaml $(shown "${grid[@]}")" \

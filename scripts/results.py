@@ -504,18 +504,21 @@ def rank_points(points):
 
 
 def _format_number(x):
-    return "%d" % x if float(x).is_integer() else "%g" % x
+    return "%d" % x if float(x).is_integer() else "%.15g" % x
 
 
 def _numbers(v):
     """A swept value as numbers: a float, or a dict of floats for a mapping (an area
     given as {width_m: .., height_m: ..}); None for a name."""
+    try:
+        return float(v)  # YAML 1.1 would read 1e3 as a string
+    except ValueError:
+        pass
     import yaml
     x = yaml.safe_load(v)
-    if isinstance(x, dict) and all(isinstance(y, (int, float)) and not isinstance(y, bool) for y in x.values()):
+    if isinstance(x, dict) and x and all(isinstance(y, (int, float)) and not isinstance(y, bool)
+                                         for y in x.values()):
         return {k: float(y) for k, y in x.items()}
-    if isinstance(x, (int, float)) and not isinstance(x, bool):
-        return float(x)
     return None
 
 
@@ -525,6 +528,14 @@ def _step(best, other, times):
     if isinstance(b, dict):
         return "{" + ", ".join("%s: %s" % (k, _format_number(b[k] + times * (o[k] - b[k]))) for k in b) + "}"
     return _format_number(b + times * (o - b))
+
+
+def _distance(a, b):
+    """How far apart two swept values are (the largest difference, element by element)."""
+    na, nb = _numbers(a), _numbers(b)
+    if isinstance(na, dict):
+        return max(abs(na[k] - nb[k]) for k in na)
+    return abs(na - nb)
 
 
 def refine(sweep):
@@ -539,7 +550,8 @@ def refine(sweep):
         if len(values) < 2 or _numbers(best[i]) is None:
             continue
         at = values.index(best[i])
-        neighbour = values[at - 1] if at > 0 else values[at + 1]
+        around = [values[j] for j in (at - 1, at + 1) if 0 <= j < len(values)]
+        neighbour = min(around, key=lambda v: _distance(best[i], v))
         tried = sorted([_step(best[i], neighbour, 0.5), _step(best[i], neighbour, -0.5)], key=_value_order)
         args = [k]
         for j, other in enumerate(keys):

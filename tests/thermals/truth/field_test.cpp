@@ -317,6 +317,34 @@ TEST(ThermalField, ABubbleRisesThroughTheAirAndIsGoneAboveItsTop) {
   for (double z = 0.0; z < 1400.0; z += 10.0) EXPECT_EQ(f.sample(1000, 1000, z, 700).w_mps, 0.0);
 }
 
+TEST(ThermalField, TheNearestBubbleIsOneThatSpansTheHeight) {
+  FieldParams p = quiet();
+  p.model = UpdraftModel::bubble;
+  p.decay = DecayProfile::constant;
+  const Thermal young = thermal(0, 1000, 1000);  // its bubble spans 0 to 480 m at t = 0
+  Thermal old = thermal(1, 1100, 1000);           // 600 to 1080 m: it has risen for 400 s
+  old.birth_s = -400.0;
+  const ThermalField f(p, {young, old}, 1);
+  // 40 m from the young one's axis, 60 m from the old one's, at the old one's centre.
+  const AirSample s = f.sample(1040, 1000, 840, 0);
+  EXPECT_EQ(s.thermal, ThermalId{1});
+  EXPECT_NEAR(s.w_mps, bubble_updraft(BubbleShape{3.0, 80.0, 3.0}, 60.0, 0.0), 1e-12);
+}
+
+TEST(ThermalField, TheNearestLenschowThermalIsMeasuredInItsWidthAtThatHeight) {
+  FieldParams p = quiet();
+  p.model = UpdraftModel::lenschow;
+  p.decay = DecayProfile::constant;
+  Thermal shallow = thermal(0, 1000, 1000);  // zi 400 m: 47 m wide at 300 m
+  shallow.max_altitude_m = 400.0;
+  Thermal deep = thermal(1, 1090, 1000);     // zi 1600 m: 140 m wide at 300 m
+  deep.max_altitude_m = 1600.0;
+  const ThermalField f(p, {shallow, deep}, 1);
+  const AirSample s = f.sample(1030, 1000, 300, 0);  // 1.27 of the first's half width, 0.86 of the second's
+  EXPECT_EQ(s.thermal, ThermalId{1});
+  EXPECT_NEAR(s.w_mps, lenschow_updraft(lenschow_profile(300.0, 1600.0, 3.0), 60.0), 1e-12);
+}
+
 TEST(ThermalField, RejectsBadParameters) {
   FieldParams p;
   p.birth_probability = 1.5;
@@ -328,6 +356,9 @@ TEST(ThermalField, RejectsBadParameters) {
                std::invalid_argument);
   EXPECT_THROW(ThermalField(FieldParams{}, {thermal(0, 0, 0, 3.0, -5.0)}, 1),
                std::invalid_argument);
+  Thermal no_top = thermal(0, 0, 0);
+  no_top.max_altitude_m = 0.0;
+  EXPECT_THROW(ThermalField(FieldParams{}, {no_top}, 1), std::invalid_argument);
   p = FieldParams{};
   p.model = UpdraftModel::gaussian;
   p.sink = EnvironmentalSink::mass_balance;  // a balance only the paper and allen models have

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/common/random.hpp"
 #include "soarsim/thermals/truth/field.hpp"
 
 namespace soarsim::thermals::truth {
@@ -120,6 +121,18 @@ TEST(Gusts, CorrelatedNearbyInSpaceAndTimeAndNotFarAway) {
   EXPECT_LT(std::abs(correlation(f, 0.0, 100.0)), 0.1);
 }
 
+TEST(Gusts, TheCellCacheChangesNoValue) {
+  // One field asked everywhere in turn (its cache evicting and refilling) gives what
+  // a fresh field gives for each question alone.
+  const WindField shared(gusty(1.0), 21);
+  RandomStream rng(2, "points");
+  for (int k = 0; k < 3000; ++k) {
+    const double x = rng.uniform(-5000, 5000), y = rng.uniform(-5000, 5000), t = rng.uniform(0, 3000);
+    const WindField fresh(gusty(1.0), 21);
+    ASSERT_EQ(shared.gust_at(x, y, t), fresh.gust_at(x, y, t)) << k;
+  }
+}
+
 TEST(Gusts, AreSeededAndCarriedWithTheMeanWind) {
   const WindField a(gusty(1.0), 7), b(gusty(1.0), 7), c(gusty(1.0), 8);
   EXPECT_EQ(a.gust_at(10, 20, 30), b.gust_at(10, 20, 30));
@@ -153,6 +166,24 @@ TEST(Wind, ThermalsDriftWithTheirColumnsMeanWind) {
   p.wind.thermals_drift = false;
   const ThermalField anchored(p, {t}, 1);
   EXPECT_EQ(anchored.ever_lived()[0].drift_mps, Vec2(0.5, 0.0));
+}
+
+TEST(Wind, AThermalAliveAtTheStartKeepsItsPlaceThenAndDriftsFromThere) {
+  // The generator places a thermal of initial age a where it is at t = 0; the wind
+  // must not move it there (it would leave the area or its neighbours' separation).
+  FieldParams p;
+  p.noise_std_mps = 0.0;
+  p.birth_probability = 0.0;
+  Thermal t;
+  t.id = ThermalId{0};
+  t.birth_s = -800.0;
+  t.drift_mps = Vec2(0.3, 0.1);
+  t.centre_at_birth_m = Vec2(1000, 1000) - t.drift_mps * 800.0;  // at (1000, 1000) at t = 0
+  p.wind = blowing(5.0);
+  const ThermalField f(p, {t}, 1);
+  const Thermal& windy = f.ever_lived()[0];
+  EXPECT_NEAR((windy.centre_at(0.0) - Vec2(1000, 1000)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((windy.centre_at(100.0) - Vec2(1030, 1510)).norm(), 0.0, 1e-9);  // (0.3, 0.1 + 5) x 100 s
 }
 
 }  // namespace

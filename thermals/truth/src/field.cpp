@@ -33,6 +33,7 @@ void check_params(const FieldParams& p) {
   if (!(p.sink_mps <= 0.0)) fail("a sink is negative");
   if (!finite_positive(p.draw.lifetime_s)) fail("lifetime");
   if (!(p.draw.radius_m.min > 0.0)) fail("radius");
+  if (!(p.draw.max_altitude_m.min > 0.0)) fail("maximum altitude");
   if (p.sink == EnvironmentalSink::mass_balance && p.model != UpdraftModel::paper &&
       p.model != UpdraftModel::allen) {
     fail("a mass-balance sink is for the paper and allen models");
@@ -84,15 +85,17 @@ ThermalField::ThermalField(FieldParams params, std::vector<Thermal> thermals, st
     if (!t.id.valid() || !ids.insert(t.id.value()).second) {
       throw std::invalid_argument("ThermalField: thermal ids must be distinct and valid");
     }
-    if (!finite_positive(t.radius_m) || !finite_positive(t.lifetime_s) || !(t.peak_mps >= 0.0)) {
-      throw std::invalid_argument("ThermalField: a thermal's radius, lifetime or peak is invalid");
+    if (!finite_positive(t.radius_m) || !finite_positive(t.lifetime_s) || !(t.peak_mps >= 0.0) ||
+        !finite_positive(t.max_altitude_m)) {
+      throw std::invalid_argument(
+          "ThermalField: a thermal's radius, lifetime, peak or maximum altitude is invalid");
     }
     max_id = std::max(max_id, t.id.value());
   }
   while (ids_.issued() <= max_id) ids_.next();
   std::sort(thermals.begin(), thermals.end(),
             [](const Thermal& a, const Thermal& b) { return a.id < b.id; });
-  for (Thermal& t : thermals) t.drift_mps += wind_drift_mps(t);
+  for (Thermal& t : thermals) add_wind_drift(t);
   ever_ = thermals;
   for (const Thermal& t : thermals) {
     if (t.alive_at(0.0)) {
@@ -107,9 +110,13 @@ ThermalField::ThermalField(FieldParams params, std::vector<Thermal> thermals, st
   rebuild_index();
 }
 
-Vec2 ThermalField::wind_drift_mps(const Thermal& t) const {
-  if (!params_.wind.thermals_drift) return Vec2::Zero();
-  return column_mean_wind_mps(params_.wind, t.max_altitude_m);
+void ThermalField::add_wind_drift(Thermal& t) const {
+  if (!params_.wind.thermals_drift) return;
+  const Vec2 wind = column_mean_wind_mps(params_.wind, t.max_altitude_m);
+  t.drift_mps += wind;
+  // The wind carries it from max(birth, 0) on: one alive at the start stays where it
+  // was placed (or given) at t = 0, inside the area and clear of the others.
+  if (t.birth_s < 0.0) t.centre_at_birth_m += wind * t.birth_s;
 }
 
 double ThermalField::peak_at(const Thermal& thermal, double t_s) const {
@@ -121,7 +128,7 @@ std::optional<Thermal> ThermalField::draw_birth(double t_s) {
                                               birth_rng_, kBirthPlacementAttempts);
   if (!p) return std::nullopt;
   Thermal born = draw_thermal(params_.draw, birth_rng_, ids_.next(), *p, t_s, t_s);
-  born.drift_mps += wind_drift_mps(born);
+  add_wind_drift(born);
   return born;
 }
 
@@ -338,7 +345,8 @@ template <class Indices>
     const double dy = y_m - (t.y0_m + t.vy_mps * (t_s - t.birth_s));
     const double r2 = dx * dx + dy * dy;
     if (r2 >= t.reach2_m2) continue;
-    const double ratio2 = r2 * t.inv_radius2;
+    if (!reaches(t, z_m, t_s)) continue;
+    const double ratio2 = r2 * inv_radius2_at(t, z_m);
     if (ratio2 < best_ratio2) {
       best_ratio2 = ratio2;
       best = &t;
@@ -353,6 +361,23 @@ template <class Indices>
   }
   s.w_mps += noise_at(x_m, y_m, t_s);
   return s;
+}
+
+// A bubble reaches only the heights its body spans; a column reaches every height
+// below its top (checked by the caller).
+[[gnu::always_inline]] inline bool ThermalField::reaches(const Live& t, double z_m, double t_s) const {
+  if (params_.model != UpdraftModel::bubble) return true;
+  const double half_height_m = params_.bubble_elongation * t.radius_m;
+  const double centre_m = half_height_m + params_.bubble_rise_fraction * t.peak_mps * (t_s - t.birth_s);
+  return std::abs(z_m - centre_m) <= half_height_m;
+}
+
+// The radius the nearest-thermal rule measures in: Lenschow's width at this height
+// (its radius_m plays no part), else the thermal's radius.
+[[gnu::always_inline]] inline double ThermalField::inv_radius2_at(const Live& t, double z_m) const {
+  if (params_.model != UpdraftModel::lenschow) return t.inv_radius2;
+  const double half_width_m = 0.5 * lenschow_profile(z_m, t.max_altitude_m, 1.0).diameter_m;
+  return half_width_m > 0.0 ? 1.0 / (half_width_m * half_width_m) : std::numeric_limits<double>::infinity();
 }
 
 [[gnu::always_inline]] inline AirSample ThermalField::updraft_of(const Live& t, double r2_m2,

@@ -194,7 +194,8 @@ struct WindMap {
 class ThermalField {
  public:
   /// @param thermals the field at t = 0 (and explicit thermals born later), ids set,
-  ///        with their own drift: the field adds the wind's (params.wind).
+  ///        with their own drift: the field adds the wind's (params.wind) from
+  ///        max(birth, 0) on, so a thermal keeps its position at that time.
   /// @param seed the run's seed (births and noise streams derive from it).
   /// @throws std::invalid_argument on a parameter out of range or a repeated id.
   ThermalField(FieldParams params, std::vector<Thermal> thermals, std::uint64_t seed);
@@ -260,8 +261,10 @@ class ThermalField {
   void fill_buckets(const std::vector<Extent>& extents);
   void update_sink();
   std::optional<Thermal> draw_birth(double t_s);
-  /// What the mean wind adds to a thermal's own drift.
-  Vec2 wind_drift_mps(const Thermal& t) const;
+  /// With thermals_drift: the column's mean wind added to the thermal's drift.
+  void add_wind_drift(Thermal& t) const;
+  bool reaches(const Live& t, double z_m, double t_s) const;
+  double inv_radius2_at(const Live& t, double z_m) const;
 
   FieldParams params_;
   RandomStream birth_rng_;

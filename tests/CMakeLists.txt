@@ -33,6 +33,7 @@ soarsim_add_test(NAME thermals_tests
     thermals/centre_track_test.cpp
     thermals/truth/field_test.cpp
     thermals/truth/wind_test.cpp
+    thermals/wind_estimator_test.cpp
     thermals/truth/generator_test.cpp
   LIBS soarsim::thermals_truth)
 

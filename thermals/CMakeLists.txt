@@ -11,6 +11,7 @@ soarsim_add_library(NAME thermals DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/ekf.cpp
     src/pass_estimate.cpp
     src/updraft.cpp
+    src/wind_estimator.cpp
   PUBLIC_DEPS soarsim::common)
 
 soarsim_add_library(NAME thermals_truth DIR ${CMAKE_CURRENT_SOURCE_DIR}/truth

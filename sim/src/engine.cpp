@@ -98,6 +98,7 @@ Engine::Engine(Scenario scenario)
   for (std::size_t i = 0; i < gliders_.size(); ++i) {
     Uav& u = uavs_.emplace_back(UavId{static_cast<std::int64_t>(i)}, autopilot, detector,
                                 planner_schedule(scenario_, i));
+    u.wind_estimator.emplace(scenario_.detection.wind, scenario_.glider.airspeed_mps);
     if (scenario_.sensors.barometer.enabled) {
       u.barometer.emplace(scenario_.sensors.barometer, scenario_.simulation.dt_s,
                           barometer_stream(scenario_.simulation.seed, i));
@@ -161,8 +162,16 @@ void Engine::sense() {
   const double t = time_s();
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
     const GliderState& g = gliders_[i];
-    uavs_[i].report = planner::UavReport{uavs_[i].id, t, Vec3(g.x_m, g.y_m, g.z_m), g.heading_rad,
-                                         !uavs_[i].failed};
+    Uav& u = uavs_[i];
+    u.report = planner::UavReport{u.id, t, Vec3(g.x_m, g.y_m, g.z_m), g.heading_rad, !u.failed};
+    if (u.failed) continue;
+    // Its own circles give it the wind (belief), logged against the truth.
+    const bool circling = u.autopilot.mode() == FlightMode::climb || u.autopilot.mode() == FlightMode::hold;
+    if (const auto w = u.wind_estimator->add({t, Vec2(g.x_m, g.y_m), g.heading_rad}, circling)) {
+      const Vec2 truth = wind_.mean_at(g.z_m);
+      recorder_.add(WindEstimatedEvent{t, u.id, w->wind_mps.x(), w->wind_mps.y(), w->circles,
+                                       truth.x(), truth.y(), (w->wind_mps - truth).norm()});
+    }
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "soarsim/common/random.hpp"
 #include "soarsim/sim/glider_integrator.hpp"
+#include "soarsim/thermals/wind_estimator.hpp"
 
 namespace soarsim::sim {
 namespace {
@@ -272,6 +273,41 @@ TEST(Autopilot, HoldsUntilItsTimeThenGoesOn) {
   EXPECT_LT(std::hypot(f.state.x_m, f.state.y_m), f.params.orbit_radius_m + 10.0);
   f.fly(120.0, StillAir{});
   EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 2);
+}
+
+/// A steady horizontal wind, still air otherwise.
+class WindOnlyAir final : public AirSource {
+ public:
+  explicit WindOnlyAir(Vec2 wind_mps) : wind_(wind_mps) {}
+  LocalAir at(double, double, double, double) const override { return {0.0, 0.0, wind_.x(), wind_.y()}; }
+
+ private:
+  Vec2 wind_;
+};
+
+TEST(Autopilot, ItsHoldingCirclesInASteadyWindGiveTheWindWithinHalfAMetrePerSecondAfterThree) {
+  // Issue 14's target, with the autopilot's own orbit (a ground-referenced vector
+  // field, whose circles do not close in the air) and the glider model.
+  for (const Vec2 wind : {Vec2(3.0, 0.0), Vec2(-4.0, 4.0), Vec2(0.0, -6.0)}) {
+    Flight f(GliderState{0.0, 0.0, 900.0, 0.0});
+    Waypoint hold;
+    hold.kind = WaypointKind::hold;
+    hold.position_m = Vec3(0.0, 0.0, 0.0);
+    hold.hold_until_s = 1e6;
+    f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), hold}}, f.state);
+    const WindOnlyAir air(wind);
+    thermals::WindEstimator estimator(thermals::WindEstimatorParams{}, f.glider.airspeed_mps);
+    std::optional<thermals::WindEstimate> third;
+    for (int k = 0; k < 3000 && !third; ++k) {
+      const bool circling = f.autopilot.mode() == FlightMode::hold;
+      const auto w = estimator.add({f.t_s, Vec2(f.state.x_m, f.state.y_m), f.state.heading_rad}, circling);
+      if (w && w->circles == 3) third = w;
+      f.fly(0.1, air);
+    }
+    ASSERT_TRUE(third.has_value()) << wind.transpose();
+    EXPECT_LT((third->wind_mps - wind).norm(), 0.5) << wind.transpose();
+    EXPECT_LT((third->wind_mps - wind).norm(), 0.05) << wind.transpose();  // measured: far inside
+  }
 }
 
 TEST(Autopilot, FailedAutopilotFreezesTheGlider) {

@@ -201,6 +201,28 @@ struct ClimbHeldEvent {
   }
 };
 
+struct WindEstimatedEvent {
+  double t_s = 0.0;
+  UavId uav;
+  double wind_x_mps = 0.0, wind_y_mps = 0.0;
+  std::int64_t circles = 0;
+  double true_x_mps = 0.0, true_y_mps = 0.0;
+  double error_mps = 0.0;
+  static constexpr RecordInfo info{
+      "wind_estimated", "a UAV's wind estimate after each whole circle (thermals/wind_estimator.hpp), "
+                        "against the true mean wind at its altitude"};
+  static constexpr auto fields() {
+    using R = WindEstimatedEvent;
+    return std::tuple{time_field<R>(), field("uav", &R::uav, "", "the circling UAV"),
+                      field("wind_x_mps", &R::wind_x_mps, "m/s", "its estimate: the mean drift of its last circles"),
+                      field("wind_y_mps", &R::wind_y_mps, "m/s", ""),
+                      field("circles", &R::circles, "", "circles averaged"),
+                      field("true_x_mps", &R::true_x_mps, "m/s", "the true mean wind at its altitude (no gusts)"),
+                      field("true_y_mps", &R::true_y_mps, "m/s", ""),
+                      field("error_mps", &R::error_mps, "m/s", "the estimate's distance from the truth")};
+  }
+};
+
 struct ThermalEnteredEvent {
   double t_s = 0.0;
   UavId uav;
@@ -421,7 +443,7 @@ class RecordTables {
 using EventLog = RecordTables<
     PoiVisitedEvent, UavFailedEvent, WaypointReachedEvent, ThermalPointVisitedEvent,
     ThermalDetectedEvent, ThermalIdentifiedEvent, AssignmentEvent, ThermalWaitEvent,
-    ClimbHeldEvent, ThermalEnteredEvent, ThermalExitedEvent, NoFeasiblePlanEvent,
+    ClimbHeldEvent, WindEstimatedEvent, ThermalEnteredEvent, ThermalExitedEvent, NoFeasiblePlanEvent,
     RrtResolutionEvent, SeparationLossEvent, ThermalForgottenEvent, ThermalPointsExpiredEvent,
     PlanDeferredEvent, ThermalBornEvent, ThermalDiedEvent, ThermalBirthSkippedEvent,
     FlightPlanEvent, FlightPlanWaypointEvent>;

@@ -32,6 +32,7 @@
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/scenario_error.hpp"
 #include "soarsim/thermals/truth/field.hpp"
+#include "soarsim/thermals/wind_estimator.hpp"
 #include "soarsim/thermals/truth/generator.hpp"
 #include "soarsim/thermals/truth/thermal.hpp"
 
@@ -232,6 +233,7 @@ struct DetectionConfig {
   thermals::DetectorParams detector;
   planner::ThermalManagerParams manager;
   planner::MissionPlannerParams mission;
+  thermals::WindEstimatorParams wind;  ///< each UAV's wind estimate from its circles
 
   static constexpr auto params() {
     using P = DetectionConfig;
@@ -239,6 +241,7 @@ struct DetectionConfig {
         flatten(&P::detector),
         flatten(&P::manager),
         flatten(&P::mission),
+        group("wind", &P::wind, "each UAV's estimate of the wind from its circles' drift"),
         param("centring_sigma_m", &P::centring_sigma_m, "m", ParamRange::open_closed(0.0, 1e4),
               "a circle centred on a thermal's lift is a measurement of its centre with this "
               "error"),

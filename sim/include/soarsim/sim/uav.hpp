@@ -19,6 +19,7 @@
 #include "soarsim/sim/autopilot.hpp"
 #include "soarsim/sim/schedule.hpp"
 #include "soarsim/thermals/detector.hpp"
+#include "soarsim/thermals/wind_estimator.hpp"
 
 namespace soarsim::sim {
 
@@ -33,6 +34,7 @@ struct Uav {
   Autopilot autopilot;
   thermals::ThermalDetector detector;
   std::optional<Barometer> barometer;  ///< what the detector reads, if enabled (else the truth)
+  std::optional<thermals::WindEstimator> wind_estimator;  ///< the wind from its own circles
   std::optional<planner::CooperativePlanner> planner;  ///< BRHS; none with the nearest-first baseline
   Schedule planner_schedule;
   bool infeasible = false;        ///< its last plan was infeasible (logged once per episode)

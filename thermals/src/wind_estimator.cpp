@@ -1,0 +1,65 @@
+#include "soarsim/thermals/wind_estimator.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "soarsim/common/angles.hpp"
+
+namespace soarsim::thermals {
+namespace {
+
+Vec2 along(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad)}; }
+
+}  // namespace
+
+WindEstimator::WindEstimator(const WindEstimatorParams& params, double airspeed_mps)
+    : params_(params), airspeed_mps_(airspeed_mps) {
+  if (!(airspeed_mps_ > 0.0) || params_.circles < 1) {
+    throw std::invalid_argument("WindEstimator: airspeed must be > 0 and circles >= 1");
+  }
+}
+
+std::optional<WindEstimate> WindEstimator::add(const OwnSample& s, bool circling) {
+  if (!circling) {
+    in_circle_ = false;
+    return std::nullopt;
+  }
+  if (!in_circle_) {
+    in_circle_ = true;
+    start_ = last_ = s;
+    turned_rad_ = 0.0;
+    air_path_m_ = Vec2::Zero();
+    return std::nullopt;
+  }
+  const double dt_s = s.t_s - last_.t_s;
+  // The air path over the step, the heading turning at a constant rate: the exact
+  // integral of V (cos h, sin h) (the trapezoid where the turn is negligible).
+  const double dh = wrap_pi(s.heading_rad - last_.heading_rad);
+  if (std::abs(dh) > 1e-9) {
+    const double rate = dh / dt_s;
+    air_path_m_ += airspeed_mps_ / rate *
+                   Vec2(std::sin(s.heading_rad) - std::sin(last_.heading_rad),
+                        std::cos(last_.heading_rad) - std::cos(s.heading_rad));
+  } else {
+    air_path_m_ += airspeed_mps_ * dt_s * 0.5 * (along(s.heading_rad) + along(last_.heading_rad));
+  }
+  turned_rad_ += dh;
+  last_ = s;
+  if (std::abs(turned_rad_) < kTwoPi) return std::nullopt;
+
+  const double duration_s = s.t_s - start_.t_s;
+  const Vec2 drift = (s.position_m - start_.position_m - air_path_m_) / duration_s;
+  drifts_.push_back(drift);
+  while (drifts_.size() > static_cast<std::size_t>(params_.circles)) drifts_.pop_front();
+  Vec2 mean = Vec2::Zero();
+  for (const Vec2& d : drifts_) mean += d;
+  mean /= static_cast<double>(drifts_.size());
+  estimate_ = WindEstimate{s.t_s, mean, static_cast<int>(drifts_.size()), drift};
+  // The next circle starts here.
+  start_ = s;
+  turned_rad_ = 0.0;
+  air_path_m_ = Vec2::Zero();
+  return estimate_;
+}
+
+}  // namespace soarsim::thermals

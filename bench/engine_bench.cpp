@@ -42,8 +42,8 @@ void BM_EngineSteps(benchmark::State& state) {
 }
 BENCHMARK(BM_EngineSteps)->Arg(1)->Arg(5)->Arg(50);
 
-void BM_Mission24Min(benchmark::State& state) {
-  const Scenario s = mission(1, 24 * 60);
+/// The whole mission of s, once per iteration; it must last its 24 minutes.
+void run_24_minutes(benchmark::State& state, const Scenario& s) {
   for (auto _ : state) {
     Engine engine(s);
     RunResult r = engine.run();
@@ -51,20 +51,16 @@ void BM_Mission24Min(benchmark::State& state) {
     if (r.summary.steps != 14400) state.SkipWithError("mission did not last 24 minutes");
   }
 }
+
+void BM_Mission24Min(benchmark::State& state) { run_24_minutes(state, mission(1, 24 * 60)); }
 BENCHMARK(BM_Mission24Min)->Unit(benchmark::kMillisecond);
 
 // The same mission in a 6 m/s wind with 1 m/s gusts (issue 14's target: at most 15 %
 // above BM_Mission24Min in the same run).
 void BM_Mission24MinWindy(benchmark::State& state) {
-  const Scenario s = mission(1, 24 * 60,
-                             "atmosphere: {wind: {speed_mps: 6, direction_rad: 0.7, "
-                             "profile: power_law, turbulence: {std_mps: 1}}}\n");
-  for (auto _ : state) {
-    Engine engine(s);
-    RunResult r = engine.run();
-    benchmark::DoNotOptimize(r.summary.elapsed_s);
-    if (r.summary.steps != 14400) state.SkipWithError("mission did not last 24 minutes");
-  }
+  run_24_minutes(state, mission(1, 24 * 60,
+                                "atmosphere: {wind: {speed_mps: 6, direction_rad: 0.7, "
+                                "profile: power_law, turbulence: {std_mps: 1}}}\n"));
 }
 BENCHMARK(BM_Mission24MinWindy)->Unit(benchmark::kMillisecond);
 

@@ -155,7 +155,7 @@ double Autopilot::bank_for_turn_rate(double turn_rate_radps) const {
 
 double Autopilot::turn_rate_to(const GliderState& state, const Vec2& target) const {
   const Vec2 here = position_of(state);
-  const double error = wrap_pi(course_along_leg(state, target) - state.heading_rad);
+  const double error = wrap_pi(heading_for_course(course_along_leg(state, target)) - state.heading_rad);
   // The circle flown at full bank toward the target: a target inside it cannot be
   // reached by turning, so fly straight until it is outside.
   const double side = error >= 0.0 ? 1.0 : -1.0;
@@ -176,7 +176,14 @@ double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre,
   const double course =
       phi + lambda * (0.5 * kPi + std::atan(params_.orbit_gain * (d - rho) / rho));
   const double feed_forward = lambda * glider_.airspeed_mps / rho;
-  return feed_forward + params_.heading_gain_per_s * wrap_pi(course - state.heading_rad);
+  return feed_forward + params_.heading_gain_per_s * wrap_pi(heading_for_course(course) - state.heading_rad);
+}
+
+double Autopilot::heading_for_course(double course_rad) const {
+  if (wind_mps_.x() == 0.0 && wind_mps_.y() == 0.0) return course_rad;  // still air: exactly
+  // Across the course, the air velocity must cancel the wind: V sin(h - course) = -crosswind.
+  const double crosswind = wind_mps_.dot(Vec2(-std::sin(course_rad), std::cos(course_rad)));
+  return course_rad - std::asin(std::clamp(crosswind / glider_.airspeed_mps, -1.0, 1.0));
 }
 
 double Autopilot::measure_climb_rate(double t_s, const GliderState& state) {

@@ -168,6 +168,7 @@ void Engine::sense() {
     // Its own circles give it the wind (belief), logged against the truth.
     const bool circling = u.autopilot.mode() == FlightMode::climb || u.autopilot.mode() == FlightMode::hold;
     if (const auto w = u.wind_estimator->add({t, Vec2(g.x_m, g.y_m), g.heading_rad}, circling)) {
+      u.autopilot.set_wind_estimate(w->wind_mps);
       const Vec2 truth = wind_.mean_at(g.z_m);
       recorder_.add(WindEstimatedEvent{t, u.id, w->wind_mps.x(), w->wind_mps.y(), w->circles,
                                        truth.x(), truth.y(), (w->wind_mps - truth).norm()});

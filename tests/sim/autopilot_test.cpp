@@ -310,6 +310,40 @@ TEST(Autopilot, ItsHoldingCirclesInASteadyWindGiveTheWindWithinHalfAMetrePerSeco
   }
 }
 
+TEST(Autopilot, WithAWindEstimateItFliesTheGroundTrackAcrossTheWind) {
+  // A 2 km leg along x in a 6 m/s wind from the south: crabbing at its wind
+  // correction angle it stays on the line; without the estimate it is blown off it
+  // until the line-following field has turned it enough.
+  const auto worst_offset = [](bool estimated) {
+    Flight f(GliderState{0.0, 0.0, 900.0, 0.0});
+    f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), point(2000.0, 0.0, 1)}},
+                         f.state);
+    if (estimated) f.autopilot.set_wind_estimate(Vec2(0.0, 6.0));
+    const WindOnlyAir air(Vec2(0.0, 6.0));
+    double worst = 0.0;
+    for (int k = 0; k < 2000 && f.count(AutopilotEventKind::waypoint_reached) == 0; ++k) {
+      f.fly(0.1, air);
+      if (k >= 300) worst = std::max(worst, std::abs(f.state.y_m));  // after the first 30 s
+    }
+    EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 1);
+    return worst;
+  };
+  const double with = worst_offset(true), without = worst_offset(false);
+  EXPECT_LT(with, 1.0);
+  EXPECT_GT(without, 5.0);
+  // A small estimate is still air: the guidance is exactly the still-air one.
+  Flight a(GliderState{0.0, 0.0, 900.0, 0.2}), b(GliderState{0.0, 0.0, 900.0, 0.2});
+  for (Flight* f : {&a, &b}) {
+    f->autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f->state), point(800.0, 300.0, 1)}},
+                          f->state);
+  }
+  b.autopilot.set_wind_estimate(Vec2(0.1, -0.2));
+  a.fly(60.0, StillAir{});
+  b.fly(60.0, StillAir{});
+  EXPECT_EQ(a.state.x_m, b.state.x_m);
+  EXPECT_EQ(a.state.y_m, b.state.y_m);
+}
+
 TEST(Autopilot, FailedAutopilotFreezesTheGlider) {
   Flight f(GliderState{0.0, 0.0, 500.0, 0.0});
   f.autopilot.fail();

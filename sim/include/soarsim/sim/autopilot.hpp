@@ -117,6 +117,15 @@ class Autopilot {
   /// The UAV is out of the mission: the command is frozen from now on.
   void fail() { mode_ = FlightMode::failed; }
 
+  /// The UAV's own wind estimate (belief, thermals/wind_estimator.hpp): from then on
+  /// every desired ground course, along a leg or round an orbit, is flown with its
+  /// wind correction angle. An estimate below kWindCorrectionMin_mps is taken as
+  /// still air (so still air stays exactly the paper's guidance).
+  void set_wind_estimate(const Vec2& wind_mps) {
+    wind_mps_ = wind_mps.norm() >= kWindCorrectionMin_mps ? wind_mps : Vec2::Zero();
+  }
+  static constexpr double kWindCorrectionMin_mps = 0.3;
+
   /// The guidance it flies with (what predictions of its path read).
   const AutopilotParams& params() const { return params_; }
   FlightMode mode() const { return mode_; }
@@ -131,6 +140,9 @@ class Autopilot {
   std::optional<planner::Circling> circling(double t_s) const;
 
  private:
+  /// The heading whose air velocity plus the believed wind points along course_rad.
+  double heading_for_course(double course_rad) const;
+  Vec2 wind_mps_ = Vec2::Zero();
   /// This step's time, state and climb rate, as the handlers read them.
   struct Tick {
     double t_s = 0.0;

@@ -9,6 +9,7 @@
 #include "soarsim/common/random.hpp"
 #include "soarsim/sim/glider_integrator.hpp"
 #include "soarsim/thermals/wind_estimator.hpp"
+#include "support/air.hpp"
 
 namespace soarsim::sim {
 namespace {
@@ -275,27 +276,17 @@ TEST(Autopilot, HoldsUntilItsTimeThenGoesOn) {
   EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 2);
 }
 
-/// A steady horizontal wind, still air otherwise.
-class WindOnlyAir final : public AirSource {
- public:
-  explicit WindOnlyAir(Vec2 wind_mps) : wind_(wind_mps) {}
-  LocalAir at(double, double, double, double) const override { return {0.0, 0.0, wind_.x(), wind_.y()}; }
-
- private:
-  Vec2 wind_;
-};
-
 TEST(Autopilot, ItsHoldingCirclesInASteadyWindGiveTheWindWithinHalfAMetrePerSecondAfterThree) {
   // Issue 14's target, with the autopilot's own orbit (a ground-referenced vector
   // field, whose circles do not close in the air) and the glider model.
-  for (const Vec2 wind : {Vec2(3.0, 0.0), Vec2(-4.0, 4.0), Vec2(0.0, -6.0)}) {
+  for (const Vec2& wind : {Vec2(3.0, 0.0), Vec2(-4.0, 4.0), Vec2(0.0, -6.0)}) {
     Flight f(GliderState{0.0, 0.0, 900.0, 0.0});
     Waypoint hold;
     hold.kind = WaypointKind::hold;
     hold.position_m = Vec3(0.0, 0.0, 0.0);
     hold.hold_until_s = 1e6;
     f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), hold}}, f.state);
-    const WindOnlyAir air(wind);
+    const test::SteadyWindAir air(wind);
     thermals::WindEstimator estimator(thermals::WindEstimatorParams{}, f.glider.airspeed_mps);
     std::optional<thermals::WindEstimate> third;
     for (int k = 0; k < 3000 && !third; ++k) {
@@ -319,7 +310,7 @@ TEST(Autopilot, WithAWindEstimateItFliesTheGroundTrackAcrossTheWind) {
     f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), point(2000.0, 0.0, 1)}},
                          f.state);
     if (estimated) f.autopilot.set_wind_estimate(Vec2(0.0, 6.0));
-    const WindOnlyAir air(Vec2(0.0, 6.0));
+    const test::SteadyWindAir air(Vec2(0.0, 6.0));
     double worst = 0.0;
     for (int k = 0; k < 2000 && f.count(AutopilotEventKind::waypoint_reached) == 0; ++k) {
       f.fly(0.1, air);

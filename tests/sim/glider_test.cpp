@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "soarsim/sim/glider_integrator.hpp"
+#include "support/air.hpp"
 
 namespace soarsim::sim {
 namespace {
@@ -57,19 +58,9 @@ TEST(GliderModel, StillAirGlideLosesHeightAtTheDescentAngle) {
   EXPECT_NEAR(end.heading_rad, 0.3, 1e-12);
 }
 
-/// A steady horizontal wind and still air otherwise.
-class SteadyWind final : public AirSource {
- public:
-  SteadyWind(double wx_mps, double wy_mps) : wx_(wx_mps), wy_(wy_mps) {}
-  LocalAir at(double, double, double, double) const override { return {0.0, 0.0, wx_, wy_}; }
-
- private:
-  double wx_, wy_;
-};
-
 TEST(GliderModel, TheWindCarriesTheGliderOverTheGround) {
   const GliderParams p;
-  const SteadyWind wind(3.0, -4.0);
+  const test::SteadyWindAir wind(Vec2(3.0, -4.0));
   // Straight: ground velocity = air velocity + wind; the glide slope is per metre
   // flown through the air, whatever the ground speed.
   const GliderState straight = fly(p, GliderState{0.0, 0.0, 1000.0, 0.3}, GliderCommand{}, wind, 0.1, 3000);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "soarsim/common/angles.hpp"
+#include "floor_to_int.hpp"
 #include "soarsim/thermals/truth/generator.hpp"
 
 namespace soarsim::thermals::truth {
@@ -49,12 +50,6 @@ double with_sink(double w2, double wc, double r2, double r1, double we) {
   return w2 * (1.0 - we / wc) + we;
 }
 
-// floor() as an inline integer operation: on baseline x86-64 std::floor is a
-// library call, and a sample needs five. Exact for |v| < 2^62.
-inline std::int64_t floor_to_int(double v) {
-  const auto i = static_cast<std::int64_t>(v);
-  return i - (v < static_cast<double>(i));
-}
 
 }  // namespace
 
@@ -367,9 +362,13 @@ template <class Indices>
 // below its top (checked by the caller).
 [[gnu::always_inline]] inline bool ThermalField::reaches(const Live& t, double z_m, double t_s) const {
   if (params_.model != UpdraftModel::bubble) return true;
-  const double half_height_m = params_.bubble_elongation * t.radius_m;
-  const double centre_m = half_height_m + params_.bubble_rise_fraction * t.peak_mps * (t_s - t.birth_s);
-  return std::abs(z_m - centre_m) <= half_height_m;
+  return std::abs(z_m - bubble_centre_m(t, t_s)) <= params_.bubble_elongation * t.radius_m;
+}
+
+// It rises at a constant speed: its core's at birth times the rise fraction.
+[[gnu::always_inline]] inline double ThermalField::bubble_centre_m(const Live& t, double t_s) const {
+  const BubbleShape shape{t.peak_mps, t.radius_m, params_.bubble_elongation};
+  return bubble_centre_altitude_m(shape, params_.bubble_rise_fraction * t.peak_mps, t_s - t.birth_s);
 }
 
 // The radius the nearest-thermal rule measures in: Lenschow's width at this height
@@ -404,12 +403,9 @@ template <class Indices>
       break;
     }
     case UpdraftModel::bubble: {
+      // the caller has skipped it at and above max_altitude_m
       const BubbleShape bubble{peak, t.radius_m, params_.bubble_elongation};
-      // it rises at a constant speed, its core's at birth times the rise fraction; the
-      // caller has skipped it at and above max_altitude_m
-      const double centre_m = bubble_centre_altitude_m(
-          bubble, params_.bubble_rise_fraction * t.peak_mps, t_s - t.birth_s);
-      const double w = bubble_updraft(bubble, r, z_m - centre_m);
+      const double w = bubble_updraft(bubble, r, z_m - bubble_centre_m(t, t_s));
       s.updraft_mps = std::max(0.0, w);
       s.w_mps = w + sink;
       break;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "floor_to_int.hpp"
+
 namespace soarsim::thermals::truth {
 
 void check_wind(const WindParams& p) {
@@ -25,11 +27,6 @@ void check_wind(const WindParams& p) {
 namespace {
 
 Vec2 toward(double direction_rad) { return {std::cos(direction_rad), std::sin(direction_rad)}; }
-
-inline std::int64_t lattice_index(double v) {
-  const auto i = static_cast<std::int64_t>(v);
-  return i - (v < static_cast<double>(i));
-}
 
 // 3 s^2 - 2 s^3: weights whose derivative vanishes at the nodes.
 inline double smoothstep(double s) { return s * s * (3.0 - 2.0 * s); }
@@ -126,7 +123,7 @@ Vec2 WindField::gust_at(double x_m, double y_m, double t_s) const {
   const double u = (x_m - advection_mps_.x() * t_s) * inv_length_;
   const double v = (y_m - advection_mps_.y() * t_s) * inv_length_;
   const double s = t_s * inv_time_;
-  const std::int64_t i = lattice_index(u), j = lattice_index(v), k = lattice_index(s);
+  const std::int64_t i = floor_to_int(u), j = floor_to_int(v), k = floor_to_int(s);
   const double wu = smoothstep(u - static_cast<double>(i));
   const double wv = smoothstep(v - static_cast<double>(j));
   const double ws = smoothstep(s - static_cast<double>(k));

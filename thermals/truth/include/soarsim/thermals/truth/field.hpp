@@ -264,6 +264,7 @@ class ThermalField {
   /// With thermals_drift: the column's mean wind added to the thermal's drift.
   void add_wind_drift(Thermal& t) const;
   bool reaches(const Live& t, double z_m, double t_s) const;
+  double bubble_centre_m(const Live& t, double t_s) const;
   double inv_radius2_at(const Live& t, double z_m) const;
 
   FieldParams params_;

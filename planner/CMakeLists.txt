@@ -5,6 +5,7 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/conflict.cpp
     src/conflict_resolver.cpp
     src/flight_plan.cpp
+    src/ground_glide.cpp
     src/cooperative_planner.cpp
     src/deconfliction.cpp
     src/dubins_glide.cpp
@@ -19,5 +20,6 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/points.cpp
     src/shared_belief.cpp
     src/thermal_manager.cpp
+    src/wind_belief.cpp
   PUBLIC_DEPS soarsim::thermals soarsim::common
   PRIVATE_DEPS soarsim::ompl)

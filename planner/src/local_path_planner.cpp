@@ -8,6 +8,7 @@
 
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
+#include "soarsim/planner/ground_glide.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
 namespace soarsim::planner {
@@ -19,11 +20,11 @@ struct Task {
   std::array<std::size_t, 3> points{};  ///< indices into the view's points
   int count = 0;
   Vec2 entry = Vec2::Zero();
-  double line_m = 0.0;       ///< length flown from the entry to the last point
+  double line_m = 0.0;       ///< air distance flown from the entry to the last point
   PointId key;               ///< its first point: what the assigner holds
   mutable double limit_eta_s = -1.0;  ///< beat this ETA to take it from its holder; < 0: not yet known
   Vec2 last = Vec2::Zero();  ///< its last point
-  mutable double onward_m = -1.0;  ///< to the nearest usable thermal from last; < 0: not yet known
+  mutable double onward_m = -1.0;  ///< air distance to the nearest usable thermal from last; < 0: not yet known
   bool thermal_points = false;     ///< a thermal's points, not a PoI
 };
 
@@ -59,7 +60,8 @@ class Search {
   Search(const LocalPlannerParams& params, const GlidePerformance& glider, const PlannerView& view,
          std::vector<Task> tasks, std::vector<Usable> usable, double altitude_value_s_per_m,
          double thermal_point_bonus_s)
-      : params_(params), glider_(glider), view_(view), tasks_(std::move(tasks)),
+      : params_(params), glider_(glider), view_(view), ground_(glider.airspeed_mps, view.wind_mps),
+        tasks_(std::move(tasks)),
         usable_(std::move(usable)), altitude_value_(altitude_value_s_per_m),
         thermal_point_bonus_s_(thermal_point_bonus_s) {
     // Each thermal's nearest task now, for bounds (drift allowed for where used).
@@ -74,7 +76,7 @@ class Search {
     // Go to a task: the nearest feasible by ETA.
     for (std::size_t i = 0; i < tasks_.size(); ++i) {
       const Task& task = tasks_[i];
-      const double d = (task.entry - s.position).norm();
+      const double d = ground_.air_m(s.position, task.entry);  // through the air mass
       const double eta = s.t_s + d / glider_.airspeed_mps;
       const double cost = eta - altitude_value_ * (s.z_m - slope * d) -
                           (task.thermal_points ? thermal_point_bonus_s_ : 0.0);
@@ -99,13 +101,14 @@ class Search {
       if (static_cast<int>(j) == last) continue;
       // A bound before any work: glide there and climb, no waiting, then the nearest task.
       const Usable& cand = usable_[j];
-      const double to_centre = (cand.thermal->centre_at(s.t_s) - s.position).norm();
+      const double to_centre = ground_.air_m(s.position, cand.thermal->centre_at(s.t_s));
       const double earliest_top_s = s.t_s + to_centre / glider_.airspeed_mps +
                                     std::max(0.0, cand.exit_m - s.z_m) / cand.climb_rate_mps;
       const double nearest_after =
           std::max(0.0, nearest_task_from_[j] - 2.0 * cand.thermal->drift_mps.norm() *
                                                     (earliest_top_s - view_.now_s));
-      if (earliest_top_s + nearest_after / glider_.airspeed_mps - altitude_value_ * cand.exit_m >=
+      if (earliest_top_s + ground_.least_air_m(nearest_after) / glider_.airspeed_mps -
+                  altitude_value_ * cand.exit_m >=
               best_.cost &&
           !climb_only_wanted()) {
         continue;
@@ -116,7 +119,7 @@ class Search {
       const Usable& u = usable_[j];
       const State top{u.thermal->centre_at(climb->slot.exit_s()), u.exit_m, climb->slot.exit_s()};
       // Bound: nothing after this climb arrives sooner (or higher) than this.
-      const double bound = top.t_s + nearest_task_m(top.position) / glider_.airspeed_mps -
+      const double bound = top.t_s + ground_.least_air_m(nearest_task_m(top.position)) / glider_.airspeed_mps -
                            altitude_value_ * top.z_m;
       if (bound >= best_.cost) continue;
       chain_.push_back(*climb);
@@ -134,10 +137,12 @@ class Search {
   std::optional<Climb> try_climb(const State& s, int j) const {
     const Usable& u = usable_[static_cast<std::size_t>(j)];
     const double v = glider_.airspeed_mps;
-    // Where its centre will be when the UAV gets there (one fixed-point step).
-    double arrival = s.t_s + (u.thermal->centre_at(s.t_s) - s.position).norm() / v;
-    const double d = std::max(0.0, (u.thermal->centre_at(arrival) - s.position).norm() -
-                                       glider_.orbit_radius_m);
+    // Where its centre will be when the UAV gets there (one fixed-point step); d is
+    // the air distance to its circle.
+    double arrival = s.t_s + ground_.air_m(s.position, u.thermal->centre_at(s.t_s)) / v;
+    if (!std::isfinite(arrival)) return std::nullopt;  // straight into a wind it cannot beat
+    const Vec2 to_centre = u.thermal->centre_at(arrival) - s.position;
+    const double d = ground_.air_m(to_centre, std::max(0.0, to_centre.norm() - glider_.orbit_radius_m));
     arrival = s.t_s + d / v;
     const double slope = glider_.glide_slope();
     if (s.z_m - params_.safety_coefficient * slope * d < glider_.min_altitude_m) return std::nullopt;
@@ -199,7 +204,7 @@ class Search {
     if (task.onward_m < 0.0) {
       double best = usable_.empty() ? 0.0 : kInf;
       for (const Usable& u : usable_) {
-        best = std::min(best, (u.thermal->centre_at(view_.now_s) - task.last).norm());
+        best = std::min(best, ground_.air_m(task.last, u.thermal->centre_at(view_.now_s)));
       }
       task.onward_m = best;
     }
@@ -215,6 +220,7 @@ class Search {
   const LocalPlannerParams& params_;
   const GlidePerformance& glider_;
   const PlannerView& view_;
+  GroundGlide ground_;  ///< legs' air distances in the believed wind
   std::vector<Task> tasks_;
   std::vector<Usable> usable_;
   std::vector<Climb> chain_;
@@ -249,7 +255,8 @@ Task poi_task(const MissionPoint& p, std::size_t index) {
 
 /// A thermal's open points as one line, in sequence; a group not started may be
 /// flown from either end: the nearer.
-Task thermal_points_task(const PlannerView& view, std::vector<std::size_t> group, const Vec2& here) {
+Task thermal_points_task(const PlannerView& view, std::vector<std::size_t> group, const Vec2& here,
+                         const GroundGlide& ground) {
   std::sort(group.begin(), group.end(), [&](std::size_t a, std::size_t b) {
     return view.points[a].sequence < view.points[b].sequence;
   });
@@ -263,7 +270,7 @@ Task thermal_points_task(const PlannerView& view, std::vector<std::size_t> group
   for (int k = 0; k < t.count; ++k) t.points[static_cast<std::size_t>(k)] = group[static_cast<std::size_t>(k)];
   t.entry = view.points[group.front()].position_m;
   for (std::size_t k = 1; k < group.size(); ++k) {
-    t.line_m += (view.points[group[k]].position_m - view.points[group[k - 1]].position_m).norm();
+    t.line_m += ground.air_m(view.points[group[k - 1]].position_m, view.points[group[k]].position_m);
   }
   t.key = view.points[group.front()].id;
   t.last = view.points[group.back()].position_m;
@@ -273,7 +280,7 @@ Task thermal_points_task(const PlannerView& view, std::vector<std::size_t> group
 
 /// Tasks: every open PoI; every believed thermal's open thermal points as one line.
 std::vector<Task> open_tasks(const PlannerView& view, std::span<const PointId> excluded,
-                             const Vec2& here) {
+                             const Vec2& here, const GroundGlide& ground) {
   const auto is_excluded = [&](PointId id) {
     return std::find(excluded.begin(), excluded.end(), id) != excluded.end();
   };
@@ -291,7 +298,7 @@ std::vector<Task> open_tasks(const PlannerView& view, std::span<const PointId> e
     if (g == groups.end()) g = groups.insert(groups.end(), {p.thermal, {}});
     g->second.push_back(i);
   }
-  for (auto& [thermal, group] : groups) tasks.push_back(thermal_points_task(view, std::move(group), here));
+  for (auto& [thermal, group] : groups) tasks.push_back(thermal_points_task(view, std::move(group), here, ground));
   return tasks;
 }
 
@@ -321,11 +328,12 @@ double team_share_of_tour_glide_m(const std::vector<Task>& tasks, const Vec2& he
 /// allowed) and not so old a belief that it may be anywhere by its arrival. The
 /// thermal of a climb in progress always is: the climb carries on.
 bool reachable_belief(const BelievedThermal& t, const PlannerView& view, const Vec2& here,
-                      const LocalPlannerParams& params, const GlidePerformance& glider) {
+                      const LocalPlannerParams& params, const GlidePerformance& glider,
+                      const GroundGlide& ground) {
   if (t.id == view.climbing_in) return true;
   const double now = view.now_s;
   if (!t.usable_at(now) || (!t.identified && !params.climb_in_unidentified)) return false;
-  const double arrival = now + (t.centre_at(now) - here).norm() / glider.airspeed_mps;
+  const double arrival = now + ground.air_m(here, t.centre_at(now)) / glider.airspeed_mps;
   if (params.drift_sigma_mps * (arrival - t.last_observed_s) > params.max_centre_uncertainty_m) {
     return false;  // it may be anywhere by now
   }
@@ -335,11 +343,12 @@ bool reachable_belief(const BelievedThermal& t, const PlannerView& view, const V
 /// The thermals it may climb in, and how: nearest first, so that good climbs are
 /// found early and bound the rest.
 std::vector<Usable> usable_thermals(const PlannerView& view, const Vec2& here, double need_m,
-                                    const LocalPlannerParams& params, const GlidePerformance& glider) {
+                                    const LocalPlannerParams& params, const GlidePerformance& glider,
+                                    const GroundGlide& ground) {
   const double now = view.now_s;
   std::vector<Usable> usable;
   for (const BelievedThermal& t : view.thermals) {
-    if (!reachable_belief(t, view, here, params, glider)) continue;
+    if (!reachable_belief(t, view, here, params, glider, ground)) continue;
     const double rate =
         glider.physical_climb
             ? thermals::paper_updraft(t.strength_mps, t.radius_m, glider.orbit_radius_m) -
@@ -388,11 +397,11 @@ std::optional<Climb> climb_in_progress(const PlannerView& view, const std::vecto
 
 /// Nothing reachable within the margins: the nearest task anyway.
 void head_for_nearest_task(const std::vector<Task>& tasks, const PlannerView& view,
-                           const GlidePerformance& glider, Candidate& chosen) {
+                           const GlidePerformance& glider, const GroundGlide& ground, Candidate& chosen) {
   const Vec2 here = view.self.position_m.head<2>();
   double nearest = kInf;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const double d = (tasks[i].entry - here).norm();
+    const double d = ground.air_m(here, tasks[i].entry);
     if (d < nearest) {
       nearest = d;
       chosen.task = static_cast<int>(i);
@@ -433,13 +442,13 @@ void append_climb(const Climb& c, const BelievedThermal& t, const LocalPlannerPa
 /// A task's points in flying order, each with its ETA and altitude along the
 /// glide, and the proposals for the assigner.
 void append_task(const Task& task, const Candidate& chosen, const PlannerView& view,
-                 const GlidePerformance& glider, LocalPlan& out) {
+                 const GlidePerformance& glider, const GroundGlide& ground, LocalPlan& out) {
   double eta = chosen.eta_s;
   double z = chosen.arrival_z_m;
   Vec2 previous = task.entry;
   for (int k = 0; k < task.count; ++k) {
     const MissionPoint& p = view.points[task.points[static_cast<std::size_t>(k)]];
-    const double d = (p.position_m - previous).norm();
+    const double d = ground.air_m(previous, p.position_m);
     eta += d / glider.airspeed_mps;
     z -= glider.glide_slope() * d;
     previous = p.position_m;
@@ -469,9 +478,10 @@ LocalPathPlanner::LocalPathPlanner(const LocalPlannerParams& params, const Glide
 LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointId> excluded) const {
   const Vec2 here = view.self.position_m.head<2>();
   const double now = view.now_s;
-  std::vector<Task> tasks = open_tasks(view, excluded, here);
+  const GroundGlide ground(glider_.airspeed_mps, view.wind_mps);
+  std::vector<Task> tasks = open_tasks(view, excluded, here, ground);
   const double need_m = team_share_of_tour_glide_m(tasks, here, view.team_size, params_, glider_);
-  std::vector<Usable> usable = usable_thermals(view, here, need_m, params_, glider_);
+  std::vector<Usable> usable = usable_thermals(view, here, need_m, params_, glider_, ground);
 
   // Altitude is scarce when the rest of the mission needs more than the UAV has:
   // then height gained is worth time, and so is identifying a thermal.
@@ -502,14 +512,14 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
     out.feasible = true;
   }
   if (forced) chosen.climbs.insert(chosen.climbs.begin(), *forced);
-  if (!out.feasible && chosen.climbs.empty()) head_for_nearest_task(search.tasks(), view, glider_, chosen);
+  if (!out.feasible && chosen.climbs.empty()) head_for_nearest_task(search.tasks(), view, glider_, ground, chosen);
 
   // Waypoints: for each climb an optional hold, the entry and the exit; then the task.
   for (const Climb& c : chosen.climbs) {
     append_climb(c, *search.usable()[static_cast<std::size_t>(c.thermal)].thermal, params_, out);
   }
   if (chosen.task >= 0) {
-    append_task(search.tasks()[static_cast<std::size_t>(chosen.task)], chosen, view, glider_, out);
+    append_task(search.tasks()[static_cast<std::size_t>(chosen.task)], chosen, view, glider_, ground, out);
   }
   // Nothing to fly to: hold where it is.
   if (out.plan.waypoints.size() == 1) {

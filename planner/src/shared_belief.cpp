@@ -83,6 +83,11 @@ std::vector<MissionPoint> SharedBelief::visit(double t_s, UavId uav, const Vec2&
   return visited;
 }
 
+void SharedBelief::wind_estimated(UavId uav, double t_s, const Vec2& wind_mps) {
+  wind_.report(uav, t_s, wind_mps);
+  thermal_manager_.set_drift_prior(wind_.team_mps().value_or(Vec2::Zero()));
+}
+
 void SharedBelief::release(UavId uav) {
   assigner_.release(uav);
   thermal_manager_.access().clear(uav);

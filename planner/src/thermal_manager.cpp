@@ -53,6 +53,7 @@ BelievedThermal& ThermalManager::believe_new(const DetectionReport& report, cons
   t.strength_mps = pass.strength_mps;
   t.radius_m = pass.radius_m;
   Track track{thermals::CentreTrack(params_.drift_sigma_mps), {}};
+  track.centre.set_drift_prior(drift_prior_mps_);
   track.centre.add(pass);
   track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m), pass.centre_m};
   t.reference_time_s = track.centre.reference_time_s();
@@ -83,11 +84,34 @@ ThermalUpdate::Kind ThermalManager::pass_again(std::size_t index, const PassEsti
   return kind;
 }
 
-std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport> reports) {
+void ThermalManager::set_drift_prior(const Vec2& wind_mps) {
+  drift_prior_mps_ = wind_mps;
+  for (std::size_t i = 0; i < thermals_.size(); ++i) {
+    Track& track = tracks_[i];
+    track.centre.set_drift_prior(wind_mps);
+    BelievedThermal& t = thermals_[i];
+    t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
+    t.drift_mps = track.centre.drift_mps();
+  }
+}
+
+std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport> in) {
   std::vector<ThermalUpdate> updates;
-  for (const DetectionReport& report : reports) {
-    const PassEstimate centroid =
-        thermals::estimate_by_centroid(report.pass, report.sink_rate_mps, params_.centroid);
+  for (const DetectionReport& given : in) {
+    PassEstimate centroid =
+        thermals::estimate_by_centroid(given.pass, given.sink_rate_mps, params_.centroid);
+    // In a believed wind, the pass in the air mass: each sample moved back by the
+    // wind's drift since the centroid's time, so the centroid is the centre then.
+    DetectionReport air_mass;
+    const bool windy = given.wind_mps.x() != 0.0 || given.wind_mps.y() != 0.0;
+    if (windy) {
+      air_mass = given;
+      for (thermals::PassSample& s : air_mass.pass.samples) {
+        s.position_m.head<2>() -= given.wind_mps * (s.t_s - centroid.t_s);
+      }
+      centroid = thermals::estimate_by_centroid(air_mass.pass, given.sink_rate_mps, params_.centroid);
+    }
+    const DetectionReport& report = windy ? air_mass : given;
     // The believed thermal nearest the pass, if near enough: a pass through it again.
     const std::size_t nearest = associate(centroid);
     const bool known = nearest < thermals_.size();

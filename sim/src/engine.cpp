@@ -165,14 +165,20 @@ void Engine::sense() {
     Uav& u = uavs_[i];
     u.report = planner::UavReport{u.id, t, Vec3(g.x_m, g.y_m, g.z_m), g.heading_rad, !u.failed};
     if (u.failed) continue;
-    // Its own circles give it the wind (belief), logged against the truth.
+    // Its own circles give it the wind (belief, shared), logged against the truth.
     const bool circling = u.autopilot.mode() == FlightMode::climb || u.autopilot.mode() == FlightMode::hold;
     if (const auto w = u.wind_estimator->add({t, Vec2(g.x_m, g.y_m), g.heading_rad}, circling)) {
-      u.autopilot.set_wind_estimate(w->wind_mps);
+      belief_.wind_estimated(u.id, t, w->wind_mps);
+      wind_believed_ = true;
       const Vec2 truth = wind_.mean_at(g.z_m);
       recorder_.add(WindEstimatedEvent{t, u.id, w->wind_mps.x(), w->wind_mps.y(), w->circles,
                                        truth.x(), truth.y(), (w->wind_mps - truth).norm()});
     }
+  }
+  // Each UAV flies with its own estimate, or the team's before it has one.
+  if (!wind_believed_) return;
+  for (Uav& u : uavs_) {
+    if (!u.failed) u.autopilot.set_wind_estimate(belief_.wind().for_uav(u.id));
   }
 }
 
@@ -190,7 +196,7 @@ void Engine::detect() {
     }
     if (!sample) continue;
     if (std::optional<thermals::Pass> pass = u.detector.step(*sample)) {
-      detections_.push_back({u.id, std::move(*pass), sink});
+      detections_.push_back({u.id, std::move(*pass), sink, belief_.wind().for_uav(u.id)});
     }
   }
 }

@@ -78,6 +78,7 @@ planner::PlannerView PlanningRound::view_of(double t_s, std::size_t uav) const {
   v.access = &belief_->thermal_manager().access();
   v.d_safety_m = scenario_->separation.d_safety_m;
   v.team_size = static_cast<int>(active_count(uavs()));
+  v.wind_mps = belief_->wind().for_uav(v.self.id);
   return v;
 }
 

@@ -202,5 +202,37 @@ TEST(LocalPathPlanner, AClimbInProgressCarriesOn) {
   EXPECT_EQ(p.plan.waypoints[2].kind, WaypointKind::thermal_exit);
 }
 
+TEST(LocalPathPlanner, InAWindTheDownwindPoiIsNearerAndItsEtaIsAtGroundSpeed) {
+  // Two PoIs 500 m away either side; 4 m/s toward +x: the downwind one is reached
+  // at 13.89 + 4 m/s, and its altitude loss is the sink over that shorter time.
+  World w;
+  w.points.add_poi(Vec2(-500, 0));
+  w.points.add_poi(Vec2(500, 0));
+  PlannerView v = w.view(Vec3(0, 0, 500));
+  v.wind_mps = Vec2(4.0, 0.0);
+  const LocalPlan p = LocalPathPlanner{LocalPlannerParams{}, GlidePerformance{}}.plan(v);
+  ASSERT_EQ(p.plan.waypoints.size(), 2u);
+  EXPECT_EQ(p.plan.waypoints[1].point, PointId{1});
+  EXPECT_NEAR(p.proposals.at(0).eta_s, 500.0 / 17.89, 1e-9);
+  EXPECT_NEAR(p.plan.waypoints[1].position_m.z(), 500.0 - 1.11 * 500.0 / 17.89, 1e-9);
+  // Against the wind it would be the other one.
+  v.wind_mps = Vec2(-4.0, 0.0);
+  const LocalPlan q = LocalPathPlanner{LocalPlannerParams{}, GlidePerformance{}}.plan(v);
+  EXPECT_EQ(q.plan.waypoints.at(1).point, PointId{0});
+}
+
+TEST(LocalPathPlanner, AHeadwindLegThatStillAirWouldReachIsOutOfReach) {
+  // 2 km needs 1.1 x 160 m in still air: 200 m above the minimum is enough. Into
+  // 6 m/s it needs 1.1 x 1.11 x 2000 / 7.89 = 310 m: out of reach.
+  World w;
+  w.points.add_poi(Vec2(2000, 0));
+  PlannerView v = w.view(Vec3(0, 0, 300));
+  ASSERT_TRUE(LocalPathPlanner(LocalPlannerParams{}, GlidePerformance{}).plan(v).feasible);
+  v.wind_mps = Vec2(-6.0, 0.0);
+  EXPECT_FALSE(LocalPathPlanner(LocalPlannerParams{}, GlidePerformance{}).plan(v).feasible);
+  v.wind_mps = Vec2(6.0, 0.0);  // with it: easily
+  EXPECT_TRUE(LocalPathPlanner(LocalPlannerParams{}, GlidePerformance{}).plan(v).feasible);
+}
+
 }  // namespace
 }  // namespace soarsim::planner

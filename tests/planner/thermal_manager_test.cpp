@@ -52,6 +52,44 @@ TEST(ThermalManager, FirstPassCreatesABeliefSecondIdentifiesLaterRefine) {
   EXPECT_EQ(tm.learn(third).at(0).kind, ThermalUpdate::Kind::refinement);
 }
 
+/// The same pass through a thermal that a steady wind carries, as the UAV (carried
+/// too) records it over the ground.
+DetectionReport pass_in_wind(Vec2 centre, double heading, const Vec2& wind, bool believed) {
+  const Vec2 u(std::cos(heading), std::sin(heading));
+  thermals::ThermalDetector d(thermals::DetectorParams{1.0, 15.0});
+  double z = 500.0;
+  for (int k = 0; k <= 400; ++k) {
+    const double t = 0.1 * k;
+    const Vec2 air = centre + (-280.0 + 1.389 * k) * u;  // relative to the air mass
+    const Vec2 ground = air + wind * t;
+    z += 0.1 * (thermals::paper_updraft(3.0, 80.0, (air - centre).norm()) - kSink);
+    if (auto pass = d.step({t, Vec3(ground.x(), ground.y(), z), heading})) {
+      return DetectionReport{UavId{0}, *pass, kSink, believed ? wind : Vec2::Zero()};
+    }
+  }
+  ADD_FAILURE() << "no detection";
+  return {};
+}
+
+TEST(ThermalManager, InABelievedWindAPassIsEstimatedInTheAirMass) {
+  // 6 m/s behind a pass stretches its chord over the ground by (V + W) / V: taken
+  // over the ground the radius comes out far too large; in the air mass right.
+  const Vec2 wind(6.0, 0.0);
+  ThermalManager ground(ThermalManagerParams{}), air(ThermalManagerParams{});
+  const std::vector<DetectionReport> g = {pass_in_wind(Vec2(1000, 1000), 0.0, wind, false)};
+  const std::vector<DetectionReport> a = {pass_in_wind(Vec2(1000, 1000), 0.0, wind, true)};
+  const ThermalUpdate over_ground = ground.learn(g).at(0);
+  const ThermalUpdate in_air = air.learn(a).at(0);
+  EXPECT_GT(over_ground.pass.radius_m, 95.0);
+  EXPECT_NEAR(in_air.pass.radius_m, 80.0, 5.0);
+  // The centre at the centroid's time is where the thermal was then, either way.
+  const Vec2 truth = Vec2(1000, 1000) + wind * in_air.pass.t_s;
+  EXPECT_LT((in_air.pass.centre_m - truth).norm(), 3.0);
+  // With the wind as the drift prior, the one-pass belief drifts with it.
+  air.set_drift_prior(wind);
+  EXPECT_LT((air.thermals().at(0).drift_mps - wind).norm(), 1e-9);
+}
+
 TEST(ThermalManager, FarPassesAreOtherThermalsWithNewIds) {
   ThermalManager tm(ThermalManagerParams{});
   const std::vector<DetectionReport> two = {pass_through(Vec2(500, 500), 0.0, 0.0, 0),

@@ -30,6 +30,27 @@ TEST(CentreTrack, OnePassGivesItsCentreAndNoDrift) {
   EXPECT_EQ(track.drift_mps(), Vec2::Zero());
 }
 
+TEST(CentreTrack, InABelievedWindOnePassDriftsWithItAndLaterPassesStillDecide) {
+  CentreTrack track;
+  track.set_drift_prior(Vec2(4.0, -2.0));
+  track.add(pass_at(Vec2(100, 200), 0.0, 0.0, 50.0));
+  EXPECT_LT((track.drift_mps() - Vec2(4.0, -2.0)).norm(), 1e-9);
+  EXPECT_LT((track.centre_at(60.0) - Vec2(140, 180)).norm(), 1e-6);
+  // Two crossing passes of a thermal drifting at 3 m/s east outweigh the prior
+  // along the second pass (north) and leave the prior's part along the first.
+  const Vec2 c0(500, 500), v(0.0, 3.0);
+  CentreTrack seen(1.0);
+  seen.set_drift_prior(Vec2(3.0, 0.0));
+  seen.add(pass_at(c0, 0.0, 0.0, 100.0));
+  seen.add(pass_at(c0 + v * 40.0, kPi / 2.0, 0.0, 140.0));
+  EXPECT_NEAR(seen.drift_mps().y(), 3.0, 0.3);
+  // A prior set after the passes refits them.
+  CentreTrack later;
+  later.add(pass_at(Vec2(100, 200), 0.0, 0.0, 50.0));
+  later.set_drift_prior(Vec2(1.0, 1.0));
+  EXPECT_LT((later.drift_mps() - Vec2(1.0, 1.0)).norm(), 1e-9);
+}
+
 TEST(CentreTrack, TwoPerpendicularCentralPassesGiveTheDriftAlongTheSecond) {
   // Drifting north at 0.5 m/s; first pass east through the centre, second pass
   // north (the paper's perpendicular TP line) 40 s later.

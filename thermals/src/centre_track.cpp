@@ -11,16 +11,22 @@ void CentreTrack::add(const PassEstimate& pass) {
   refit();
 }
 
+void CentreTrack::set_drift_prior(const Vec2& mean_mps) {
+  drift_prior_mps_ = mean_mps;
+  if (!passes_.empty()) refit();
+}
+
 void CentreTrack::refit() {
   // Unknowns z = (c0x, c0y, vx, vy) at t0 = the first pass's time: each pass k
   // says c0 + v (t_k - t0) = centre_k with information I_k; the prior says v = 0
-  // with information 1 / drift_sigma^2. Normal equations A z = b.
+  // v = drift_prior with information 1 / drift_sigma^2. Normal equations A z = b.
   t0_s_ = passes_.front().t_s;
   Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
   Eigen::Vector4d b = Eigen::Vector4d::Zero();
   const double prior = 1.0 / (drift_sigma_mps_ * drift_sigma_mps_);
   a(2, 2) += prior;
   a(3, 3) += prior;
+  b.tail<2>() += prior * drift_prior_mps_;
   for (const Measurement& m : passes_) {
     Eigen::Matrix<double, 2, 4> h;
     const double dt = m.t_s - t0_s_;

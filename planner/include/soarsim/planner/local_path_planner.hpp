@@ -146,6 +146,9 @@ struct PlannerView {
   const ThermalAccess* access = nullptr;
   double d_safety_m = 25.0;
   int team_size = 1;  ///< active UAVs sharing the remaining PoIs
+  /// The wind the UAV believes (WindBelief::for_uav): legs are costed by their air
+  /// distance (ground_glide.hpp), so headwind legs take longer and lose more height.
+  Vec2 wind_mps = Vec2::Zero();
 };
 
 struct LocalPlan {

@@ -2,7 +2,8 @@
 /// @file
 /// What the team knows and shares (paper §III, Fig. 2's shared blocks): the
 /// Thermal Manager's believed thermals and climb slots, the Mission Planner's
-/// points (PoIs and thermal points) and the Point Assigner's holdings. The learn
+/// points (PoIs and thermal points), the Point Assigner's holdings and the
+/// team's wind (each UAV's latest estimate from its circles). The learn
 /// stage feeds it the tick's detections, the account stage the visits; a UAV out
 /// of the mission is released. Every UAV reads the same belief.
 
@@ -16,6 +17,7 @@
 #include "soarsim/planner/point_assigner.hpp"
 #include "soarsim/planner/points.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
+#include "soarsim/planner/wind_belief.hpp"
 
 namespace soarsim::planner {
 
@@ -57,6 +59,10 @@ class SharedBelief {
   ThermalManager& thermal_manager() { return thermal_manager_; }
   const MissionPoints& points() const { return points_; }
   PointAssigner& assigner() { return assigner_; }
+  const WindBelief& wind() const { return wind_; }
+  /// A UAV's new wind estimate: shared, and the prior of every drift the Thermal
+  /// Manager fits from then on (thermals drift with the wind).
+  void wind_estimated(UavId uav, double t_s, const Vec2& wind_mps);
 
  private:
   void share(double t_s, const ThermalUpdate& u, std::span<const UavReport> reports);
@@ -67,6 +73,7 @@ class SharedBelief {
   ThermalManager thermal_manager_;
   MissionPoints points_;
   PointAssigner assigner_;
+  WindBelief wind_;
   std::vector<std::size_t> open_;  ///< indices of open points, ascending
   bool points_changed_ = true;
   double next_tp_expiry_s_ = std::numeric_limits<double>::infinity();  ///< of the open thermal points

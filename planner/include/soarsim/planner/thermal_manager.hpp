@@ -88,6 +88,9 @@ struct DetectionReport {
   UavId uav;
   thermals::Pass pass;
   double sink_rate_mps = 0.0;  ///< the detecting UAV's own sink
+  /// The wind it believes: its pass is estimated in the air mass, which the
+  /// thermal drifts with (zero: over the ground, as in still air).
+  Vec2 wind_mps = Vec2::Zero();
 };
 
 /// What one detection did to the belief.
@@ -124,6 +127,10 @@ class ThermalManager {
   /// Believed thermals created so far (ids issued).
   std::int64_t created() const { return ids_.issued(); }
 
+  /// The team's wind: the prior drift of every centre track from now on, the
+  /// tracks refitted (a thermal seen once drifts with the wind).
+  void set_drift_prior(const Vec2& wind_mps);
+
   /// Forgets the thermals whose belief has expired at t_s; returns their ids.
   std::vector<ThermalId> expire(double t_s);
 
@@ -158,6 +165,7 @@ class ThermalManager {
   std::vector<BelievedThermal> thermals_;
   std::vector<Track> tracks_;  ///< parallel to thermals_
   ThermalAccess access_;
+  Vec2 drift_prior_mps_ = Vec2::Zero();
 };
 
 }  // namespace soarsim::planner

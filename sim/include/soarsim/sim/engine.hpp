@@ -138,6 +138,7 @@ class Engine {
 
   std::int64_t tick_ = 0;
   bool finished_ = false;
+  bool wind_believed_ = false;  ///< some UAV has estimated the wind
   EndReason end_reason_ = EndReason::running;
 
   // Truth, hot: every glider's state and this step's command, integrated together.

@@ -4,8 +4,9 @@
 /// centres its passes measured (paper §IV-B: "the drift is computed ... by
 /// considering the center estimated in each pass"). Each pass gives a 2-D centre
 /// with a covariance; the track is their weighted least-squares fit, with a
-/// zero-mean prior on the drift (drift_sigma_mps) so that one pass gives a
-/// centre and no drift.
+/// prior on the drift (mean drift_prior_mps, zero until the wind is believed, and
+/// scale drift_sigma_mps) so that one pass gives a centre and the prior's drift:
+/// a thermal drifts with the wind.
 ///
 /// Observability: a straight pass fixes the centre along its track only (the
 /// centroid lies on the pass line). Two perpendicular passes, as the paper flies
@@ -29,6 +30,8 @@ class CentreTrack {
 
   /// Adds one pass's centre and refits.
   void add(const PassEstimate& pass);
+  /// The drift believed before passes show it (the believed wind); refits.
+  void set_drift_prior(const Vec2& mean_mps);
 
   std::size_t passes() const { return passes_.size(); }
   /// @pre passes() > 0
@@ -45,6 +48,7 @@ class CentreTrack {
   void refit();
 
   double drift_sigma_mps_;
+  Vec2 drift_prior_mps_ = Vec2::Zero();
   std::vector<Measurement> passes_;
   double t0_s_ = 0.0;
   Vec2 centre0_ = Vec2::Zero();

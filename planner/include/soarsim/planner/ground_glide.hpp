@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// A straight glide over the ground in a believed steady horizontal wind W, flown
+/// as the autopilot flies its legs: heading into the crosswind (the wind
+/// correction angle) so that air velocity plus wind points along the track. Along
+/// a unit track u the ground speed is
+///
+///   Vg = u.W + sqrt(V^2 - (u x W)^2),
+///
+/// and the track can be flown only when the crosswind is below the airspeed and
+/// Vg > 0. The planners read a leg's *air distance*, the distance flown through
+/// the air mass to cover it, d V / Vg: its time is air / V and its altitude loss
+/// (sink / V) air, so every still-air formula keeps its form, and a headwind leg
+/// costs more than a tailwind one. In still air the air distance is d exactly.
+
+#include <limits>
+
+#include "soarsim/common/geometry.hpp"
+
+namespace soarsim::planner {
+
+class GroundGlide {
+ public:
+  GroundGlide(double airspeed_mps, const Vec2& wind_mps);
+
+  /// Ground speed along track (any nonzero vector); 0 when it cannot be flown.
+  double ground_speed_mps(const Vec2& track) const;
+  /// The air distance of ground_m along track (d in still air exactly);
+  /// infinity when the track cannot be flown.
+  double air_m(const Vec2& track, double ground_m) const;
+  /// The air distance from `from` to `to`.
+  double air_m(const Vec2& from, const Vec2& to) const { return air_m(to - from, (to - from).norm()); }
+  /// A lower bound of the air distance of ground_m in any direction (tailwind).
+  double least_air_m(double ground_m) const;
+
+  bool still() const { return still_; }
+  const Vec2& wind_mps() const { return wind_mps_; }
+
+ private:
+  double airspeed_mps_;
+  Vec2 wind_mps_;
+  bool still_;
+};
+
+}  // namespace soarsim::planner

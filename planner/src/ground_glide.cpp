@@ -1,0 +1,34 @@
+#include "soarsim/planner/ground_glide.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace soarsim::planner {
+
+GroundGlide::GroundGlide(double airspeed_mps, const Vec2& wind_mps)
+    : airspeed_mps_(airspeed_mps), wind_mps_(wind_mps), still_(wind_mps.x() == 0.0 && wind_mps.y() == 0.0) {}
+
+double GroundGlide::ground_speed_mps(const Vec2& track) const {
+  const double n = track.norm();
+  if (still_) return airspeed_mps_;
+  if (n == 0.0) return airspeed_mps_ - wind_mps_.norm();  // no direction: the worst case
+  const Vec2 u = track / n;
+  const double along = u.dot(wind_mps_);
+  const double across = u.x() * wind_mps_.y() - u.y() * wind_mps_.x();
+  const double v2 = airspeed_mps_ * airspeed_mps_ - across * across;
+  if (v2 <= 0.0) return 0.0;
+  return std::max(0.0, along + std::sqrt(v2));
+}
+
+double GroundGlide::air_m(const Vec2& track, double ground_m) const {
+  if (still_ || ground_m == 0.0) return ground_m;
+  const double vg = ground_speed_mps(track);
+  return vg > 0.0 ? ground_m * airspeed_mps_ / vg : std::numeric_limits<double>::infinity();
+}
+
+double GroundGlide::least_air_m(double ground_m) const {
+  if (still_) return ground_m;
+  return ground_m * airspeed_mps_ / (airspeed_mps_ + wind_mps_.norm());
+}
+
+}  // namespace soarsim::planner

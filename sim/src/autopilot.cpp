@@ -64,6 +64,7 @@ std::optional<planner::Circling> Autopilot::circling(double t_s) const {
   }
   if (mode_ == FlightMode::hold) {
     c.centre_m = hold_centre_;
+    c.radius_m = hold_radius_m();
     if (w != nullptr && w->kind == WaypointKind::hold) c.drift_mps = w->drift_mps;
     return c;
   }
@@ -155,7 +156,8 @@ double Autopilot::bank_for_turn_rate(double turn_rate_radps) const {
 
 double Autopilot::turn_rate_to(const GliderState& state, const Vec2& target) const {
   const Vec2 here = position_of(state);
-  const double error = wrap_pi(heading_for_course(course_along_leg(state, target)) - state.heading_rad);
+  const double error =
+      wrap_pi(heading_for_course(course_along_leg(state, target), wind_mps_) - state.heading_rad);
   // The circle flown at full bank toward the target: a target inside it cannot be
   // reached by turning, so fly straight until it is outside.
   const double side = error >= 0.0 ? 1.0 : -1.0;
@@ -166,8 +168,8 @@ double Autopilot::turn_rate_to(const GliderState& state, const Vec2& target) con
   return params_.heading_gain_per_s * error;
 }
 
-double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre,
-                                  double radius_m) const {
+double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre, double radius_m,
+                                  const Vec2& centre_drift_mps) const {
   const Vec2 offset = position_of(state) - centre;
   const double d = offset.norm();
   const double rho = radius_m;
@@ -176,14 +178,24 @@ double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre,
   const double course =
       phi + lambda * (0.5 * kPi + std::atan(params_.orbit_gain * (d - rho) / rho));
   const double feed_forward = lambda * glider_.airspeed_mps / rho;
-  return feed_forward + params_.heading_gain_per_s * wrap_pi(heading_for_course(course) - state.heading_rad);
+  // Still air is the paper's guidance exactly; in a wind, the wind relative to the centre.
+  const Vec2 relative = wind_mps_.isZero(0.0) ? wind_mps_ : Vec2(wind_mps_ - centre_drift_mps);
+  return feed_forward +
+         params_.heading_gain_per_s * wrap_pi(heading_for_course(course, relative) - state.heading_rad);
 }
 
-double Autopilot::heading_for_course(double course_rad) const {
-  if (wind_mps_.x() == 0.0 && wind_mps_.y() == 0.0) return course_rad;  // still air: exactly
+double Autopilot::heading_for_course(double course_rad, const Vec2& wind_mps) const {
+  if (wind_mps.x() == 0.0 && wind_mps.y() == 0.0) return course_rad;  // still air: exactly
   // Across the course, the air velocity must cancel the wind: V sin(h - course) = -crosswind.
-  const double crosswind = wind_mps_.dot(Vec2(-std::sin(course_rad), std::cos(course_rad)));
+  const double crosswind = wind_mps.dot(Vec2(-std::sin(course_rad), std::cos(course_rad)));
   return course_rad - std::asin(std::clamp(crosswind / glider_.airspeed_mps, -1.0, 1.0));
+}
+
+double Autopilot::hold_radius_m() const {
+  if (wind_mps_.isZero(0.0)) return params_.orbit_radius_m;
+  const double fastest = glider_.airspeed_mps + wind_mps_.norm();
+  return std::max(params_.orbit_radius_m,
+                  1.2 * fastest * fastest / (kGravity_mps2 * std::tan(glider_.max_bank_rad)));
 }
 
 double Autopilot::measure_climb_rate(double t_s, const GliderState& state) {
@@ -241,7 +253,8 @@ void Autopilot::fly_maneuver(const Tick& tick, AutopilotOutput& out) {
 
 void Autopilot::circle_at_end_of_plan(const Tick& tick, AutopilotOutput& out) {
   if (mode_ != FlightMode::hold) begin_orbit(tick.state, tick.here_m, tick.t_s);
-  out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(tick.state, hold_centre_));
+  out.command.bank_rad =
+      bank_for_turn_rate(orbit_turn_rate(tick.state, hold_centre_, hold_radius_m(), Vec2::Zero()));
 }
 
 bool Autopilot::fly_to_point(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {
@@ -288,7 +301,7 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
     return false;
   }
   if (held_) {
-    circle_held(tick, believed, out);
+    circle_held(tick, wp, out);
     return true;
   }
   // Search until lift is felt; then circle where it was felt, and centre.
@@ -302,8 +315,7 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
         return false;
       }
       case SearchStep::searching:
-        command_climbing_circle(tick, believed + centring_.offset_m(),
-                                centring_.radius_m(tick.t_s), out);
+        command_climbing_circle(tick, wp, centring_.radius_m(tick.t_s), out);
         return true;
     }
   }
@@ -317,16 +329,16 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
   if (centring_.circle(tick.t_s, tick.step_s, tick.here_m, climb_rate_mps_)) {
     restart_stall_window(tick);  // still moving toward the core: not a stall
   }
-  command_climbing_circle(tick, believed + centring_.offset_m(), params_.orbit_radius_m, out);
+  command_climbing_circle(tick, wp, params_.orbit_radius_m, out);
   return true;
 }
 
-void Autopilot::circle_held(const Tick& tick, const Vec2& believed, AutopilotOutput& out) {
+void Autopilot::circle_held(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {
   // Held level below another UAV (planner::held_climbs): circle on where we
   // were, and learn nothing about the lift from a climb we are not making.
   restart_stall_window(tick);
   centring_.hold(tick.step_s);
-  command_climbing_circle(tick, believed + centring_.offset_m(), centring_.radius_m(tick.t_s), out);
+  command_climbing_circle(tick, wp, centring_.radius_m(tick.t_s), out);
 }
 
 bool Autopilot::stalled(const Tick& tick) {
@@ -349,9 +361,12 @@ void Autopilot::restart_stall_window(const Tick& tick) {
   stall_window_start_z_m_ = tick.state.z_m;
 }
 
-void Autopilot::command_climbing_circle(const Tick& tick, const Vec2& centre, double radius_m,
+void Autopilot::command_climbing_circle(const Tick& tick, const Waypoint& wp, double radius_m,
                                         AutopilotOutput& out) const {
-  out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(tick.state, centre, radius_m));
+  // Round the believed thermal, moved by the centring, drifting as both do.
+  const Vec2 centre = wp.horizontal_at(tick.t_s) + centring_.offset_m();
+  out.command.bank_rad = bank_for_turn_rate(
+      orbit_turn_rate(tick.state, centre, radius_m, wp.drift_mps + centring_.drift_mps()));
   out.command.vertical = VerticalMode::thermal_climb;
 }
 
@@ -367,7 +382,8 @@ bool Autopilot::hold_at(const Tick& tick, const Waypoint& wp, AutopilotOutput& o
     orbit_direction_ = 1.0;
   }
   hold_centre_ = wp.horizontal_at(tick.t_s);
-  out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(tick.state, hold_centre_));
+  out.command.bank_rad =
+      bank_for_turn_rate(orbit_turn_rate(tick.state, hold_centre_, hold_radius_m(), wp.drift_mps));
   return true;
 }
 

@@ -31,6 +31,7 @@
 #include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/planner/guidance.hpp"
+#include "soarsim/planner/wind_belief.hpp"
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/thermal_centring.hpp"
 
@@ -117,14 +118,15 @@ class Autopilot {
   /// The UAV is out of the mission: the command is frozen from now on.
   void fail() { mode_ = FlightMode::failed; }
 
-  /// The UAV's own wind estimate (belief, thermals/wind_estimator.hpp): from then on
-  /// every desired ground course, along a leg or round an orbit, is flown with its
-  /// wind correction angle. An estimate below kWindCorrectionMin_mps is taken as
-  /// still air (so still air stays exactly the paper's guidance).
+  /// The wind it believes (planner::WindBelief::for_uav): from then on every
+  /// desired ground course along a leg is flown with its wind correction angle,
+  /// and every orbit with that of the wind relative to the orbit's centre (a
+  /// circle round a thermal drifting with the wind is flown in the air mass).
+  /// Below planner::WindBelief::kStillAir_mps it is still air (so still air stays
+  /// exactly the paper's guidance).
   void set_wind_estimate(const Vec2& wind_mps) {
-    wind_mps_ = wind_mps.norm() >= kWindCorrectionMin_mps ? wind_mps : Vec2::Zero();
+    wind_mps_ = wind_mps.norm() >= planner::WindBelief::kStillAir_mps ? wind_mps : Vec2::Zero();
   }
-  static constexpr double kWindCorrectionMin_mps = 0.3;
 
   /// The guidance it flies with (what predictions of its path read).
   const AutopilotParams& params() const { return params_; }
@@ -140,8 +142,12 @@ class Autopilot {
   std::optional<planner::Circling> circling(double t_s) const;
 
  private:
-  /// The heading whose air velocity plus the believed wind points along course_rad.
-  double heading_for_course(double course_rad) const;
+  /// The heading whose air velocity plus wind_mps points along course_rad.
+  double heading_for_course(double course_rad, const Vec2& wind_mps) const;
+  /// A hold's circle, fixed over the ground: the orbit radius, or in a believed
+  /// wind the smallest circle the bank limit can fly over the ground downwind,
+  /// (V + W)^2 / (g tan(max bank)), with 20 % to spare for the guidance.
+  double hold_radius_m() const;
   Vec2 wind_mps_ = Vec2::Zero();
   /// This step's time, state and climb rate, as the handlers read them.
   struct Tick {
@@ -163,22 +169,21 @@ class Autopilot {
   void glide_toward(const Tick& tick, const Vec2& target, AutopilotOutput& out);
 
   // The climb's parts.
-  void circle_held(const Tick& tick, const Vec2& centre, AutopilotOutput& out);
+  void circle_held(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
   bool stalled(const Tick& tick);
   void end_climb(AutopilotEvent event, const Tick& tick, AutopilotOutput& out);
   void restart_stall_window(const Tick& tick);
-  void command_climbing_circle(const Tick& tick, const Vec2& centre, double radius_m,
+  void command_climbing_circle(const Tick& tick, const planner::Waypoint& wp, double radius_m,
                                AutopilotOutput& out) const;
 
   double measure_climb_rate(double t_s, const GliderState& state);
   double turn_rate_to(const GliderState& state, const Vec2& target) const;
   double course_along_leg(const GliderState& state, const Vec2& target) const;
   void start_leg(const Vec2& from);
-  double orbit_turn_rate(const GliderState& state, const Vec2& centre,
-                         double radius_m) const;
-  double orbit_turn_rate(const GliderState& state, const Vec2& centre) const {
-    return orbit_turn_rate(state, centre, params_.orbit_radius_m);
-  }
+  /// Round a centre moving at centre_drift_mps: the vector field in the centre's
+  /// frame, so the wind it corrects for is the wind relative to the centre.
+  double orbit_turn_rate(const GliderState& state, const Vec2& centre, double radius_m,
+                         const Vec2& centre_drift_mps) const;
   double bank_for_turn_rate(double turn_rate_radps) const;
   void begin_orbit(const GliderState& state, const Vec2& centre, double t_s);
   void start_climb(const GliderState& state, double t_s);

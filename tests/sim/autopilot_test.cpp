@@ -335,6 +335,81 @@ TEST(Autopilot, WithAWindEstimateItFliesTheGroundTrackAcrossTheWind) {
   EXPECT_EQ(a.state.y_m, b.state.y_m);
 }
 
+/// A disc thermal carried by a steady wind, which blows everywhere.
+class WindyDisc final : public AirSource {
+ public:
+  WindyDisc(double radius_m, double w_mps, Vec2 wind_mps) : radius_(radius_m), w_(w_mps), wind_(wind_mps) {}
+  LocalAir at(double x, double y, double, double t) const override {
+    const Vec2 c = wind_ * t;
+    const double lift = std::hypot(x - c.x(), y - c.y()) > radius_ ? 0.0 : w_;
+    return {lift, lift, wind_.x(), wind_.y()};
+  }
+
+ private:
+  double radius_, w_;
+  Vec2 wind_;
+};
+
+TEST(Autopilot, InAWindItCirclesAThermalDriftingWithItInTheAirMass) {
+  // The thermal and its belief drift with the 5 m/s wind the UAV believes: the
+  // wind relative to the circle's centre is nil, so it flies the circle at the
+  // orbit radius round the moving centre, as in still air.
+  const Vec2 wind(4.0, 3.0);
+  Flight f(GliderState{-300.0, 50.0, 300.0, 0.0});
+  f.autopilot.set_wind_estimate(wind);
+  Waypoint entry;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{1};
+  entry.drift_mps = wind;
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 100000.0;
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  const WindyDisc air(100.0, 3.0, wind);
+  f.fly(120.0, air);
+  ASSERT_EQ(f.autopilot.mode(), FlightMode::climb);
+  double worst = 0.0;
+  const double z0 = f.state.z_m;
+  for (int k = 0; k < 600; ++k) {
+    f.fly(0.1, air);
+    const Vec2 c = wind * f.t_s;
+    worst = std::max(worst, std::abs(std::hypot(f.state.x_m - c.x(), f.state.y_m - c.y()) -
+                                     f.params.orbit_radius_m));
+  }
+  EXPECT_LT(worst, 2.0);
+  EXPECT_GT(f.state.z_m - z0, 60.0 * (3.0 - f.glider.sink_rate_mps()) - 1.0);  // in the lift throughout
+}
+
+TEST(Autopilot, InAWindItsHoldIsACircleTheBankLimitCanFlyOverTheGround) {
+  // 6 m/s: the orbit radius (40 m) would need more than 30 degrees of bank
+  // downwind; the hold widens to 1.2 (V + W)^2 / (g tan 30) and stays on it.
+  const Vec2 wind(0.0, -6.0);
+  Flight f(GliderState{0.0, 0.0, 900.0, 0.0});
+  f.autopilot.set_wind_estimate(wind);
+  Waypoint hold;
+  hold.kind = WaypointKind::hold;
+  hold.position_m = Vec3(0.0, 0.0, 0.0);
+  hold.hold_until_s = 1e6;
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), hold}}, f.state);
+  const test::SteadyWindAir air(wind);
+  f.fly(120.0, air);
+  ASSERT_EQ(f.autopilot.mode(), FlightMode::hold);
+  const double v = f.glider.airspeed_mps + 6.0;
+  const double expected = 1.2 * v * v / (kGravity_mps2 * std::tan(f.glider.max_bank_rad));
+  ASSERT_TRUE(f.autopilot.circling(f.t_s).has_value());
+  EXPECT_NEAR(f.autopilot.circling(f.t_s)->radius_m, expected, 1e-9);
+  double lo = 1e9, hi = 0.0;
+  for (int k = 0; k < 1200; ++k) {
+    f.fly(0.1, air);
+    const double r = std::hypot(f.state.x_m, f.state.y_m);
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  EXPECT_GT(lo, expected - 10.0);
+  EXPECT_LT(hi, expected + 10.0);
+}
+
 TEST(Autopilot, FailedAutopilotFreezesTheGlider) {
   Flight f(GliderState{0.0, 0.0, 500.0, 0.0});
   f.autopilot.fail();

@@ -387,6 +387,12 @@ RunSummary Engine::summarize(double wall_s) const {
   s.rrt_calls = planning.rrt_calls;
   s.rrt_failures = planning.rrt_failures;
   s.separation_losses = separation_.losses();
+  const auto& winds = recorder_.log().events.of<WindEstimatedEvent>();
+  s.wind_estimates = static_cast<std::int64_t>(winds.size());
+  double error_sum = 0.0;
+  for (const WindEstimatedEvent& w : winds) error_sum += w.error_mps;
+  s.wind_estimate_error_mps =
+      winds.empty() ? std::numeric_limits<double>::quiet_NaN() : error_sum / static_cast<double>(winds.size());
   s.planner_calls = static_cast<std::int64_t>(planning.planner_us.size());
   if (!planning.planner_us.empty()) {
     s.planner_median_us = median(planning.planner_us);

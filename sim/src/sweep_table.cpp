@@ -85,7 +85,8 @@ std::vector<GroupRow> differences(const SweepTable& t, const TableRequest& q, co
     auto& per_metric = diffs[at->second].second;
     per_metric.resize(metrics.size());
     for (std::size_t m = 0; m < metrics.size(); ++m) {
-      per_metric[m].push_back(metric_value(t, r, metrics[m]) - metric_value(t, it->second, metrics[m]));
+      const double d = metric_value(t, r, metrics[m]) - metric_value(t, it->second, metrics[m]);
+      if (!std::isnan(d)) per_metric[m].push_back(d);
     }
   }
   std::vector<GroupRow> out;
@@ -180,7 +181,10 @@ TableResult tabulate(const SweepTable& t, TableRequest q) {
   for (const auto& [group, rows] : groups) {
     for (const std::size_t m : metrics) {
       std::vector<double> v;
-      for (const std::size_t r : rows) v.push_back(metric_value(t, r, m));
+      for (const std::size_t r : rows) {
+        const double x = metric_value(t, r, m);
+        if (!std::isnan(x)) v.push_back(x);  // a run that has no value for it (NaN) is left out
+      }
       out.groups.push_back({group, t.columns[m], statistic_of(v)});
     }
   }

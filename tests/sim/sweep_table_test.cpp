@@ -77,6 +77,20 @@ TEST(SweepTable, DefaultsAreTheSweptKeysAndUavs) {
   EXPECT_EQ(r.by, (std::vector<std::string>{"thermals.radius_m", "thermals.peak_mps", "uavs"}));
 }
 
+TEST(SweepTable, RunsWithoutAValueAreLeftOutOfItsStatistics) {
+  // wind_estimate_error_mps is NaN in a run that made no estimate.
+  test::TempDir dir;
+  dir.write("summary.csv",
+            "run,atmosphere.wind.speed_mps,wind_estimate_error_mps,uavs,file\n"
+            "0,3,0.5,1,a.h5\n1,3,nan,1,b.h5\n2,3,0.25,1,c.h5\n");
+  TableRequest q;
+  q.metrics = {"wind_estimate_error_mps"};
+  const TableResult r = tabulate(read_sweep_table(dir.path().string()), q);
+  ASSERT_EQ(r.groups.size(), 1u);
+  EXPECT_EQ(r.groups[0].stat.n, 2u);
+  EXPECT_DOUBLE_EQ(r.groups[0].stat.mean, 0.375);
+}
+
 TEST(SweepTable, BadRequestsAreErrors) {
   test::TempDir dir;
   const SweepTable t = read_sweep_table(sweep_folder(dir));

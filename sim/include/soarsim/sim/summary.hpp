@@ -77,6 +77,8 @@ struct RunSummary {
   std::int64_t rrt_calls = 0;
   std::int64_t rrt_failures = 0;
   std::int64_t separation_losses = 0;
+  std::int64_t wind_estimates = 0;
+  double wind_estimate_error_mps = 0.0;
   std::vector<UavSummary> per_uav;
 
   static constexpr RecordInfo info{"summary", "what the run did, in one place"};
@@ -109,7 +111,10 @@ struct RunSummary {
         field("rrt_calls", &R::rrt_calls, "", "deconfliction planner calls"),
         field("rrt_failures", &R::rrt_failures, "", "resolutions that found no plan (fallbacks included)"),
         field("separation_losses", &R::separation_losses, "",
-              "losses in the simulated flight (pairs, each episode once)")};
+              "losses in the simulated flight (pairs, each episode once)"),
+        field("wind_estimates", &R::wind_estimates, "", "wind estimates the UAVs made from their circles"),
+        field("wind_estimate_error_mps", &R::wind_estimate_error_mps, "m/s",
+              "their mean error against the true mean wind at the UAV's altitude (NaN: none made)")};
   }
 };
 

@@ -81,8 +81,8 @@ TEST(SweepTable, RunsWithoutAValueAreLeftOutOfItsStatistics) {
   // wind_estimate_error_mps is NaN in a run that made no estimate.
   test::TempDir dir;
   dir.write("summary.csv",
-            "run,atmosphere.wind.speed_mps,wind_estimate_error_mps,uavs,file\n"
-            "0,3,0.5,1,a.h5\n1,3,nan,1,b.h5\n2,3,0.25,1,c.h5\n");
+            "run,atmosphere.wind.speed_mps,mission_complete,wind_estimate_error_mps,uavs,file\n"
+            "0,3,1,0.5,1,a.h5\n1,3,1,nan,1,b.h5\n2,3,0,0.25,1,c.h5\n");
   TableRequest q;
   q.metrics = {"wind_estimate_error_mps"};
   const TableResult r = tabulate(read_sweep_table(dir.path().string()), q);

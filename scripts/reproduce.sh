@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces everything checked in under results/ from the paper's scenarios
 # (paper section VI): Tables II and III, Figures 6 to 8, the calibration of the
-# open values (scripts/calibrate.sh), the La Cartuja KML, and
+# open values (scripts/calibrate.sh), Table III in wind and with each thermal
+# model (scripts/wind-results.sh: results/wind.md), the La Cartuja KML, and
 # the detection quality table (soarsim bench-detect), the real flights' table and
 # figure (soarsim real-flights, soarsim igc), and the deconfliction
 # benchmark (soarsim bench-rrt: results/bench_rrt.md, its OMPL logs, README's table).
@@ -60,6 +61,9 @@ cp "$sweep/summary.csv" results/table3_runs.csv.tmp && mv results/table3_runs.cs
 step "calibration of the open values against Table III (216 grid points, then half steps around the best; results/calibration.md, sensitivity.md)"
 "$root/scripts/calibrate.sh" --jobs "$jobs"
 
+step "wind, turbulence and thermal models (Table III's scenario swept; results/wind.md)"
+"$root/scripts/wind-results.sh" --jobs "$jobs"
+
 step "La Cartuja (two UAVs; KML)"
 "$soarsim" run scenarios/la_cartuja.yaml --out "$runs/la_cartuja.h5"
 "${py[@]}" kml "$runs/la_cartuja.h5" results/la_cartuja.kml
@@ -99,6 +103,7 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
 | detection_quality.md | detection rate and estimate errors over seeded passes, both estimators; swath and false detections with the altimeter model off and on | \`soarsim bench-detect --passes 200 --seed 1\` |
 | calibration.md | the open values calibrated against Table III: grid, criterion, best points, residual per UAV count, Table II held out | \`scripts/calibrate.sh\` (a 216-point \`soarsim sweep --set\` grid, then half steps around its best) |
+| wind.md | Table III's scenario at wind 0, 3 and 6 m/s, with thermals held still, in turbulence, and with each thermal model: mission time, completion, thermals detected, wind-estimate error, losses of separation, land-outs | \`scripts/wind-results.sh\` (four \`soarsim sweep --set\` sweeps, \`soarsim table\`) |
 | sensitivity.md | how each headline result moves per unit change of each open value around the calibrated point | the same sweep |
 | real_flights.md | every real flight: climbs, Algorithm 1's recall (plain, total energy), unconfirmed detections, centre scatter, wind | \`soarsim real-flights tests/data/igc/*.igc\` |
 | real_flight_olsztyn.png | one real flight: track, climbs, detections, vertical profile | \`soarsim igc tests/data/igc/olsztyn.igc --out\` |

@@ -276,16 +276,21 @@ TEST(Autopilot, HoldsUntilItsTimeThenGoesOn) {
   EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 2);
 }
 
+/// A plan that holds over the origin for good.
+void hold_over_origin(Flight& f) {
+  Waypoint hold;
+  hold.kind = WaypointKind::hold;
+  hold.position_m = Vec3(0.0, 0.0, 0.0);
+  hold.hold_until_s = 1e6;
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), hold}}, f.state);
+}
+
 TEST(Autopilot, ItsHoldingCirclesInASteadyWindGiveTheWindWithinHalfAMetrePerSecondAfterThree) {
   // Issue 14's target, with the autopilot's own orbit (a ground-referenced vector
   // field, whose circles do not close in the air) and the glider model.
   for (const Vec2& wind : {Vec2(3.0, 0.0), Vec2(-4.0, 4.0), Vec2(0.0, -6.0)}) {
     Flight f(GliderState{0.0, 0.0, 900.0, 0.0});
-    Waypoint hold;
-    hold.kind = WaypointKind::hold;
-    hold.position_m = Vec3(0.0, 0.0, 0.0);
-    hold.hold_until_s = 1e6;
-    f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), hold}}, f.state);
+    hold_over_origin(f);
     const test::SteadyWindAir air(wind);
     thermals::WindEstimator estimator(thermals::WindEstimatorParams{}, f.glider.airspeed_mps);
     std::optional<thermals::WindEstimate> third;
@@ -387,11 +392,7 @@ TEST(Autopilot, InAWindItsHoldIsACircleTheBankLimitCanFlyOverTheGround) {
   const Vec2 wind(0.0, -6.0);
   Flight f(GliderState{0.0, 0.0, 900.0, 0.0});
   f.autopilot.set_wind_estimate(wind);
-  Waypoint hold;
-  hold.kind = WaypointKind::hold;
-  hold.position_m = Vec3(0.0, 0.0, 0.0);
-  hold.hold_until_s = 1e6;
-  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), hold}}, f.state);
+  hold_over_origin(f);
   const test::SteadyWindAir air(wind);
   f.fly(120.0, air);
   ASSERT_EQ(f.autopilot.mode(), FlightMode::hold);

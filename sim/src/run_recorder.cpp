@@ -29,6 +29,7 @@ void RunRecorder::field_events(const std::vector<thermals::truth::FieldEvent>& e
                              th.drift_mps.x(), th.drift_mps.y(), th.lifetime_s});
         break;
       case Kind::died: add(ThermalDiedEvent{e.t_s, th.id, c.x(), c.y()}); break;
+      case Kind::left: add(ThermalLeftEvent{e.t_s, th.id, c.x(), c.y(), e.reentered_as}); break;
       case Kind::birth_skipped: add(ThermalBirthSkippedEvent{e.t_s}); break;
     }
   }

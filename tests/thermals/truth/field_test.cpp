@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/random.hpp"
@@ -373,6 +375,68 @@ TEST(ThermalField, WindMapCoversTheAreaAtCellCentres) {
   EXPECT_DOUBLE_EQ(m.x_m.front(), 5.0);
   EXPECT_DOUBLE_EQ(m.y_m.back(), 1995.0);
   EXPECT_NEAR(m.w_mps[100 * 200 + 100], 3.0, 1e-3);  // the cell centred on the thermal
+}
+
+TEST(ThermalField, APeriodicBoundaryReplacesAThermalThatLeftByItsImageAtTheOppositeEdge) {
+  FieldParams p = quiet();  // 2000 m x 2000 m; periodic is the default
+  Thermal t = thermal(0, 1800, 1000);
+  t.drift_mps = Vec2(6.0, 1.0);
+  ThermalField f(p, {t}, 1);
+  const std::vector<FieldEvent> events = f.advance_to(200.0);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].kind, FieldEvent::Kind::left);
+  EXPECT_EQ(events[1].kind, FieldEvent::Kind::born);
+  const Thermal& gone = events[0].thermal;
+  const Thermal& image = events[1].thermal;
+  EXPECT_EQ(events[0].reentered_as, image.id);
+  EXPECT_NE(image.id, gone.id);
+  // It left once its reach was out of the area, and re-enters with its reach just
+  // touching the opposite edge, at the same y.
+  const double t_exit = events[0].t_s;
+  const double reach_m = gone.centre_at(t_exit).x() - 2000.0;
+  EXPECT_GT(reach_m, 80.0);
+  EXPECT_NEAR(image.centre_at(t_exit).x(), -reach_m, 1e-9);
+  EXPECT_NEAR(image.centre_at(t_exit).y(), gone.centre_at(t_exit).y(), 1e-9);
+  EXPECT_EQ(f.sample(gone.centre_at(t_exit).x() - reach_m, 1000.0 + t_exit, 300, t_exit).w_mps, 0.0);
+  // The same thermal otherwise: age, lifetime, strength and drift.
+  EXPECT_EQ(image.birth_s, gone.birth_s);
+  EXPECT_EQ(image.death_s(), gone.death_s());
+  EXPECT_EQ(image.peak_mps, gone.peak_mps);
+  EXPECT_EQ(image.drift_mps, gone.drift_mps);
+  ASSERT_EQ(f.living().size(), 1u);
+  const Vec2 c = f.living()[0].centre_at(200.0);
+  EXPECT_NEAR(f.sample(c.x(), c.y(), 300, 200.0).w_mps, f.peak_at(f.living()[0], 200.0), 1e-3);
+  EXPECT_EQ(f.living()[0].id, image.id);
+  EXPECT_EQ(f.ever_lived().size(), 2u);
+}
+
+TEST(ThermalField, APeriodicBoundaryKeepsTheAreasThermalsInAWindAndAnOpenOneLosesThem) {
+  const auto inside_after = [](FieldBoundary boundary) {
+    FieldParams p = quiet();
+    p.boundary = boundary;
+    p.decay = DecayProfile::constant;
+    std::vector<Thermal> ts;
+    for (int k = 0; k < 9; ++k) {
+      Thermal t = thermal(k, 300.0 + 700.0 * (k % 3), 300.0 + 700.0 * (k / 3));
+      t.drift_mps = Vec2(-4.0, 5.0);  // out through a corner, on both axes
+      t.lifetime_s = 1e6;
+      ts.push_back(t);
+    }
+    ThermalField f(p, ts, 1);
+    f.advance_to(3000.0);
+    int inside = 0;
+    for (const Thermal& t : f.living()) {
+      const Vec2 c = t.centre_at(3000.0);
+      inside += c.x() >= 0.0 && c.x() <= 2000.0 && c.y() >= 0.0 && c.y() <= 2000.0;
+    }
+    return std::pair{inside, f.living().size()};
+  };
+  const auto [periodic_inside, periodic_living] = inside_after(FieldBoundary::periodic);
+  EXPECT_EQ(periodic_living, 9u);
+  EXPECT_GE(periodic_inside, 5);  // the period is the area and two reaches: 2000 / 2200 of 9
+  const auto [open_inside, open_living] = inside_after(FieldBoundary::open);
+  EXPECT_EQ(open_living, 9u);
+  EXPECT_EQ(open_inside, 0);
 }
 
 }  // namespace

@@ -131,6 +131,7 @@ std::vector<FieldEvent> ThermalField::advance_to(double t_s) {
   if (t_s < now_s_) throw std::invalid_argument("ThermalField::advance_to: time goes back");
   std::vector<FieldEvent> events;
   bool changed = false;
+  double cursor_s = now_s_;  // the last moment of change walked
   // Walk the moments of change (deaths, explicit births, birth draws) in time order.
   for (;;) {
     double next_death = std::numeric_limits<double>::infinity();
@@ -139,13 +140,21 @@ std::vector<FieldEvent> ThermalField::advance_to(double t_s) {
         pending_.empty() ? std::numeric_limits<double>::infinity() : pending_.front().birth_s;
     const double next_draw =
         static_cast<double>(birth_epochs_done_ + 1) * params_.birth_period_s;
-    const double next = std::min({next_death, next_pending, next_draw});
+    double next_exit = std::numeric_limits<double>::infinity();
+    if (params_.boundary == FieldBoundary::periodic) {
+      for (const Thermal& t : living_) next_exit = std::min(next_exit, exit_s(t, cursor_s));
+    }
+    const double next = std::min({next_death, next_pending, next_draw, next_exit});
     if (next > t_s) break;
-    if (next == next_death) {
+    cursor_s = next;
+    if (next == next_exit) {
+      changed = true;
+      reenter_leaving(next, cursor_s, events);
+    } else if (next == next_death) {
       changed = true;
       for (auto it = living_.begin(); it != living_.end();) {
         if (it->death_s() <= next) {
-          events.push_back({FieldEvent::Kind::died, it->death_s(), *it});
+          events.push_back({FieldEvent::Kind::died, it->death_s(), *it, ThermalId::none()});
           it = living_.erase(it);
         } else {
           ++it;
@@ -154,7 +163,7 @@ std::vector<FieldEvent> ThermalField::advance_to(double t_s) {
     } else if (next == next_pending) {
       changed = true;
       living_.push_back(pending_.front());
-      events.push_back({FieldEvent::Kind::born, next, pending_.front()});
+      events.push_back({FieldEvent::Kind::born, next, pending_.front(), ThermalId::none()});
       pending_.erase(pending_.begin());
     } else {
       ++birth_epochs_done_;
@@ -163,9 +172,9 @@ std::vector<FieldEvent> ThermalField::advance_to(double t_s) {
           changed = true;
           living_.push_back(*born);
           ever_.push_back(*born);
-          events.push_back({FieldEvent::Kind::born, next, *born});
+          events.push_back({FieldEvent::Kind::born, next, *born, ThermalId::none()});
         } else {
-          events.push_back({FieldEvent::Kind::birth_skipped, next, Thermal{}});
+          events.push_back({FieldEvent::Kind::birth_skipped, next, Thermal{}, ThermalId::none()});
         }
       }
     }
@@ -176,6 +185,64 @@ std::vector<FieldEvent> ThermalField::advance_to(double t_s) {
   if (params_.sink == EnvironmentalSink::mass_balance) update_sink();
   if (changed || now_s_ >= index_built_s_ + 0.5 * kIndexWindow_s) rebuild_index();
   return events;
+}
+
+void ThermalField::reenter_leaving(double t_s, double from_s, std::vector<FieldEvent>& events) {
+  // Every thermal leaving now is replaced by its image at the opposite edge.
+  std::vector<Thermal> entering;
+  for (auto it = living_.begin(); it != living_.end();) {
+    if (exit_s(*it, from_s) <= t_s) {
+      const Thermal image = reentry(*it, t_s);
+      events.push_back({FieldEvent::Kind::left, t_s, *it, image.id});
+      entering.push_back(image);
+      it = living_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  for (const Thermal& image : entering) {
+    living_.push_back(image);
+    ever_.push_back(image);
+    events.push_back({FieldEvent::Kind::born, t_s, image, ThermalId::none()});
+  }
+}
+
+std::array<double, 2> ThermalField::exit_times_s(const Thermal& t, double from_s) const {
+  const double reach_m = influence_radius_m(t);
+  const Vec2 c = t.centre_at(from_s);
+  // Outward through the far edge, or the near one; already beyond it: from_s.
+  const auto axis = [&](double p, double v, double extent_m) {
+    if (v > 0.0) return from_s + std::max(0.0, (extent_m + reach_m - p) / v);
+    if (v < 0.0) return from_s + std::max(0.0, (-reach_m - p) / v);
+    return std::numeric_limits<double>::infinity();
+  };
+  return {axis(c.x(), t.drift_mps.x(), params_.area.width_m),
+          axis(c.y(), t.drift_mps.y(), params_.area.height_m)};
+}
+
+double ThermalField::exit_s(const Thermal& t, double from_s) const {
+  const std::array<double, 2> e = exit_times_s(t, from_s);
+  return std::min(e[0], e[1]);
+}
+
+Thermal ThermalField::reentry(const Thermal& t, double t_s) {
+  // The period is the area grown by the reach on both sides: the image's reach
+  // just touches the opposite edge, so the area sees a seamless stream. The axis
+  // wrapped is the one whose exit is due (not a test of the position, which
+  // round-off could leave a hair inside the edge).
+  const double reach_m = influence_radius_m(t);
+  const std::array<double, 2> exits = exit_times_s(t, t_s);
+  const std::array<double, 2> extent_m = {params_.area.width_m, params_.area.height_m};
+  Vec2 c = t.centre_at(t_s);
+  for (int k = 0; k < 2; ++k) {
+    if (exits[k] > t_s) continue;
+    const double period_m = extent_m[k] + 2.0 * reach_m;
+    c[k] += t.drift_mps[k] > 0.0 ? -period_m : period_m;
+  }
+  Thermal image = t;
+  image.id = ids_.next();
+  image.centre_at_birth_m = c - t.drift_mps * (t_s - t.birth_s);  // the same age and decay
+  return image;
 }
 
 void ThermalField::update_sink() {

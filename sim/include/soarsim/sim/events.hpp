@@ -370,6 +370,25 @@ struct ThermalDiedEvent {
   }
 };
 
+struct ThermalLeftEvent {
+  double t_s = 0.0;
+  ThermalId thermal;
+  double x_m = 0.0, y_m = 0.0;
+  ThermalId reentered_as;
+  static constexpr RecordInfo info{
+      "thermal_left",
+      "a thermal whose reach has drifted out of the area; with a periodic boundary a new "
+      "thermal re-enters in its place at the opposite edge (truth)"};
+  static constexpr auto fields() {
+    using R = ThermalLeftEvent;
+    return std::tuple{time_field<R>(), field("thermal", &R::thermal, "", "true thermal id"),
+                      field("x_m", &R::x_m, "m", "its centre as it left"),
+                      field("y_m", &R::y_m, "m", ""),
+                      field("reentered_as", &R::reentered_as, "",
+                            "the thermal born in its place at the opposite edge (-1: none)")};
+  }
+};
+
 struct ThermalBirthSkippedEvent {
   double t_s = 0.0;
   static constexpr RecordInfo info{"thermal_birth_skipped",
@@ -445,7 +464,7 @@ using EventLog = RecordTables<
     ThermalDetectedEvent, ThermalIdentifiedEvent, AssignmentEvent, ThermalWaitEvent,
     ClimbHeldEvent, WindEstimatedEvent, ThermalEnteredEvent, ThermalExitedEvent, NoFeasiblePlanEvent,
     RrtResolutionEvent, SeparationLossEvent, ThermalForgottenEvent, ThermalPointsExpiredEvent,
-    PlanDeferredEvent, ThermalBornEvent, ThermalDiedEvent, ThermalBirthSkippedEvent,
+    PlanDeferredEvent, ThermalBornEvent, ThermalDiedEvent, ThermalLeftEvent, ThermalBirthSkippedEvent,
     FlightPlanEvent, FlightPlanWaypointEvent>;
 
 }  // namespace soarsim::sim

@@ -67,6 +67,14 @@ struct Range {
   double max = 0.0;
 };
 
+/// What happens to a thermal that drifts out of the area.
+enum class FieldBoundary : std::uint8_t {
+  open,      ///< it drifts on and is gone: the area's thermals thin out downwind
+  periodic,  ///< once its reach has left the area, it re-enters at the opposite edge
+};
+inline constexpr std::array<std::string_view, 2> kFieldBoundaryNames = {"open", "periodic"};
+constexpr std::span<const std::string_view> enum_names(FieldBoundary) { return kFieldBoundaryNames; }
+
 /// How a random thermal is drawn (at the start or when born).
 struct ThermalDraw {
   Range radius_m{80.0, 80.0};
@@ -112,6 +120,7 @@ struct FieldParams {
   UpdraftModel model = UpdraftModel::paper;
   DecayProfile decay = DecayProfile::linear;
   EnvironmentalSink sink = EnvironmentalSink::none;
+  FieldBoundary boundary = FieldBoundary::periodic;
   double sink_mps = 0.0;          ///< for EnvironmentalSink::constant (<= 0)
   double noise_std_mps = paper::kNoiseStd_mps;
   double noise_period_s = 10.0;   ///< 0: the noise never changes
@@ -146,6 +155,11 @@ struct FieldParams {
               "Sukkarieh's k)"),
         param("bubble_rise_fraction", &P::bubble_rise_fraction, "", R::closed(0.0, 10.0),
               "ours, for `bubble`: it rises at this part of its core velocity at birth"),
+        param("boundary", &P::boundary, "", R::any(),
+              "ours: `periodic` (a thermal whose reach has drifted out of the area re-enters "
+              "at the opposite edge as a new thermal, with the same strength, age and "
+              "lifetime: the area keeps its density of thermals in a wind, as the periodic "
+              "domain of a large-eddy simulation does) or `open` (it drifts on and is gone)"),
         param("decay", &P::decay, "", R::any(),
               "strength over the lifetime: `linear` (the authors'), `constant`, `half_sine`"),
         flatten(&P::draw),
@@ -178,10 +192,13 @@ struct AirSample {
 
 /// What happened to the field in advance_to().
 struct FieldEvent {
-  enum class Kind : std::uint8_t { born, died, birth_skipped };
+  enum class Kind : std::uint8_t { born, died, birth_skipped, left };
   Kind kind = Kind::born;
   double t_s = 0.0;
-  Thermal thermal;  ///< the thermal born or dead (empty for birth_skipped)
+  Thermal thermal;  ///< the thermal born, dead or gone (empty for birth_skipped)
+  /// For `left` with a periodic boundary: the thermal that re-enters in its place
+  /// (its own `born` event follows); none with an open boundary.
+  ThermalId reentered_as;
 };
 
 /// The wind map at one time and altitude: w at every cell centre.
@@ -261,6 +278,15 @@ class ThermalField {
   void fill_buckets(const std::vector<Extent>& extents);
   void update_sink();
   std::optional<Thermal> draw_birth(double t_s);
+  /// When the thermal's reach leaves the area, per axis (x, y), from from_s on:
+  /// its centre crosses the area's edge grown by its influence radius while
+  /// drifting outward (infinity if never; from_s if already beyond).
+  std::array<double, 2> exit_times_s(const Thermal& t, double from_s) const;
+  double exit_s(const Thermal& t, double from_s) const;
+  /// Replaces every thermal leaving at t_s (exits walked from from_s) by its image.
+  void reenter_leaving(double t_s, double from_s, std::vector<FieldEvent>& events);
+  /// The thermal that re-enters for `t` at t_s at the opposite edge(s).
+  Thermal reentry(const Thermal& t, double t_s);
   /// With thermals_drift: the column's mean wind added to the thermal's drift.
   void add_wind_drift(Thermal& t) const;
   bool reaches(const Live& t, double z_m, double t_s) const;

@@ -85,6 +85,7 @@ ThermalUpdate::Kind ThermalManager::pass_again(std::size_t index, const PassEsti
 }
 
 void ThermalManager::set_drift_prior(const Vec2& wind_mps) {
+  if (wind_mps == drift_prior_mps_) return;  // the tracks stand as they are
   drift_prior_mps_ = wind_mps;
   for (std::size_t i = 0; i < thermals_.size(); ++i) {
     Track& track = tracks_[i];

@@ -113,5 +113,32 @@ TEST(WindEstimator, NoEstimateBeforeAWholeCircleAndALeftCircleIsDropped) {
   EXPECT_THROW(WindEstimator(WindEstimatorParams{}, 0.0), std::invalid_argument);
 }
 
+TEST(WindEstimator, StraightFlightGivesTheWindEveryWindowAndCirclesOnlyWhenAsked) {
+  // Gliding with gentle heading changes through 5 m/s: every 30 s window of
+  // straight flight gives the wind; with straight_window_s = 0 only circles do.
+  const Vec2 wind(-2.0, 4.6);
+  const auto weave = [](double t, const Vec2&, double) { return 0.05 * std::sin(0.1 * t); };
+  const std::vector<OwnSample> samples = fly(95.0, weave, [&](double) { return wind; });
+  WindEstimator windows(WindEstimatorParams{}, kAirspeed_mps);
+  int estimates = 0;
+  double first_s = -1.0;
+  for (const OwnSample& s : samples) {
+    if (const auto e = windows.add(s, false)) {
+      ++estimates;
+      if (first_s < 0.0) first_s = e->t_s;
+      EXPECT_LT((e->last_circle_mps - wind).norm(), 1e-3);
+    }
+  }
+  EXPECT_EQ(estimates, 3);  // at 30, 60 and 90 s
+  EXPECT_NEAR(first_s, 30.0, 0.11);
+  ASSERT_TRUE(windows.estimate());
+  EXPECT_LT((windows.estimate()->wind_mps - wind).norm(), 1e-3);
+  WindEstimatorParams circles_only;
+  circles_only.straight_window_s = 0.0;
+  WindEstimator circles(circles_only, kAirspeed_mps);
+  for (const OwnSample& s : samples) EXPECT_FALSE(circles.add(s, false));
+  EXPECT_FALSE(circles.estimate());
+}
+
 }  // namespace
 }  // namespace soarsim::thermals

@@ -14,18 +14,22 @@ Vec2 along(double heading_rad) { return {std::cos(heading_rad), std::sin(heading
 
 WindEstimator::WindEstimator(const WindEstimatorParams& params, double airspeed_mps)
     : params_(params), airspeed_mps_(airspeed_mps) {
-  if (!(airspeed_mps_ > 0.0) || params_.circles < 1) {
-    throw std::invalid_argument("WindEstimator: airspeed must be > 0 and circles >= 1");
+  if (!(airspeed_mps_ > 0.0) || params_.circles < 1 || !(params_.straight_window_s >= 0.0)) {
+    throw std::invalid_argument(
+        "WindEstimator: airspeed must be > 0, circles >= 1 and the straight window >= 0");
   }
 }
 
 std::optional<WindEstimate> WindEstimator::add(const OwnSample& s, bool circling) {
-  if (!circling) {
-    in_circle_ = false;
+  const bool straight_windows = params_.straight_window_s > 0.0;
+  if (!circling && !straight_windows) {
+    in_segment_ = false;
     return std::nullopt;
   }
-  if (!in_circle_) {
-    in_circle_ = true;
+  if (!in_segment_ || circling != segment_circling_) {
+    // A new segment; one left before it is whole is dropped.
+    in_segment_ = true;
+    segment_circling_ = circling;
     start_ = last_ = s;
     turned_rad_ = 0.0;
     air_path_m_ = Vec2::Zero();
@@ -45,9 +49,11 @@ std::optional<WindEstimate> WindEstimator::add(const OwnSample& s, bool circling
   }
   turned_rad_ += dh;
   last_ = s;
-  if (std::abs(turned_rad_) < kTwoPi) return std::nullopt;
-
   const double duration_s = s.t_s - start_.t_s;
+  const bool whole = circling ? std::abs(turned_rad_) >= kTwoPi
+                              : duration_s >= params_.straight_window_s;
+  if (!whole) return std::nullopt;
+
   const Vec2 drift = (s.position_m - start_.position_m - air_path_m_) / duration_s;
   drifts_.push_back(drift);
   while (drifts_.size() > static_cast<std::size_t>(params_.circles)) drifts_.pop_front();
@@ -55,7 +61,7 @@ std::optional<WindEstimate> WindEstimator::add(const OwnSample& s, bool circling
   for (const Vec2& d : drifts_) mean += d;
   mean /= static_cast<double>(drifts_.size());
   estimate_ = WindEstimate{s.t_s, mean, static_cast<int>(drifts_.size()), drift};
-  // The next circle starts here.
+  // The next segment starts here.
   start_ = s;
   turned_rad_ = 0.0;
   air_path_m_ = Vec2::Zero();

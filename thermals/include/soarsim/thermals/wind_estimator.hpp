@@ -13,6 +13,13 @@
 /// exact in a steady wind whatever the path, and over whole circles the air path
 /// nearly closes, so errors in the assumed airspeed or heading nearly cancel. The
 /// estimate is the mean over the last `circles` circles; gusts average out over them.
+///
+/// Before its first circle a UAV would know nothing of the wind, and every thermal
+/// it believes in would stand still while the true one drifts away. So, as a
+/// gliding computer with an airspeed sensor also does in straight flight (XCSoar's
+/// "straight wind"), the same difference is taken over windows of straight flight
+/// (`straight_window_s`). A straight window does not cancel an airspeed or heading
+/// error as a circle does; the simulated UAV knows both exactly.
 
 #include <cstddef>
 #include <deque>
@@ -25,11 +32,20 @@
 namespace soarsim::thermals {
 
 struct WindEstimatorParams {
-  int circles = 3;  ///< the estimate is the mean over this many last circles
+  int circles = 3;  ///< the estimate is the mean over this many last circles (or windows)
+  double straight_window_s = 30.0;  ///< 0: from circles only
 
   static constexpr auto params() {
-    return std::tuple{param("circles", &WindEstimatorParams::circles, "", ParamRange::closed(1, 100),
-                            "the wind estimate is the mean drift of this many last circles")};
+    using P = WindEstimatorParams;
+    return std::tuple{
+        param("circles", &P::circles, "", ParamRange::closed(1, 100),
+              "the wind estimate is the mean drift of this many last circles (or straight "
+              "windows)"),
+        param("straight_window_s", &P::straight_window_s, "s", ParamRange::closed(0.0, 1e5),
+              "ours: windows of straight flight this long also give the wind (ground "
+              "displacement less the air path, as in circles; a gliding computer's straight "
+              "wind from its airspeed sensor); 0: circles only"),
+    };
   }
 };
 
@@ -53,8 +69,9 @@ class WindEstimator {
   WindEstimator(const WindEstimatorParams& params, double airspeed_mps);
 
   /// One sample, in time order; circling: the UAV is orbiting (climbing or holding).
-  /// A circle is a run of circling samples whose heading has turned a full turn;
-  /// leaving the circle early drops it. @return the new estimate when a circle closed.
+  /// A circle is a run of circling samples whose heading has turned a full turn, a
+  /// straight window a run of other samples `straight_window_s` long; leaving either
+  /// early drops it. @return the new estimate when a circle closed.
   std::optional<WindEstimate> add(const OwnSample& sample, bool circling);
 
   /// The latest estimate (none before the first whole circle).
@@ -63,7 +80,8 @@ class WindEstimator {
  private:
   WindEstimatorParams params_;
   double airspeed_mps_;
-  bool in_circle_ = false;
+  bool in_segment_ = false;
+  bool segment_circling_ = false;
   OwnSample start_, last_;
   double turned_rad_ = 0.0;
   Vec2 air_path_m_ = Vec2::Zero();

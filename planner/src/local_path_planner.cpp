@@ -14,6 +14,19 @@
 namespace soarsim::planner {
 namespace {
 
+/// When a believed thermal's centre, inside the area at from_s, drifts out of it
+/// (infinity if it never does).
+double leaves_area_s(const BelievedThermal& t, double from_s, const PlanarBounds& area) {
+  const Vec2 p = t.centre_at(from_s);
+  double leaves = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 2; ++k) {
+    const double v = t.drift_mps[k];
+    if (v > 0.0) leaves = std::min(leaves, from_s + (area.max_m[k] - p[k]) / v);
+    if (v < 0.0) leaves = std::min(leaves, from_s + (area.min_m[k] - p[k]) / v);
+  }
+  return leaves;
+}
+
 
 /// A PoI, or the open thermal points of one believed thermal in flying order.
 struct Task {
@@ -117,7 +130,8 @@ class Search {
       if (!climb) continue;
       if (chain_.empty()) note_climb_only(*climb);
       const Usable& u = usable_[j];
-      const State top{u.thermal->centre_at(climb->slot.exit_s()), u.exit_m, climb->slot.exit_s()};
+      const State top{u.thermal->centre_at(climb->slot.exit_s()), climb->slot.top_m,
+                      climb->slot.exit_s()};
       // Bound: nothing after this climb arrives sooner (or higher) than this.
       const double bound = top.t_s + ground_.least_air_m(nearest_task_m(top.position)) / glider_.airspeed_mps -
                            altitude_value_ * top.z_m;
@@ -165,25 +179,38 @@ class Search {
         if (o.thermal == u.thermal->id && o.uav != view_.self.id) others_.push_back(o);
       }
     }
-    const std::optional<ClimbSlot> slot = earliest_safe_slot(request, others_, view_.d_safety_m);
+    std::optional<ClimbSlot> slot = earliest_safe_slot(request, others_, view_.d_safety_m);
     if (!slot || !u.thermal->alive_at(slot->exit_s())) return std::nullopt;
+    if (view_.area) {
+      // A climb stays in the area: in a wind it ends where the thermal drifts out.
+      if (!view_.area->contains(u.thermal->centre_at(slot->entry_s))) return std::nullopt;
+      const double leaves_s = leaves_area_s(*u.thermal, slot->entry_s, *view_.area);
+      if (slot->exit_s() > leaves_s) {
+        request.top_m = slot->entry_z_m + (leaves_s - slot->entry_s) * u.climb_rate_mps;
+        if (request.top_m - z < std::max(params_.exit_tolerance_m, params_.min_climb_gain_m)) {
+          return std::nullopt;
+        }
+        slot = earliest_safe_slot(request, others_, view_.d_safety_m);
+        if (!slot || slot->exit_s() > leaves_s + 1e-6) return std::nullopt;
+      }
+    }
     return Climb{j, arrival, z, *slot};
   }
 
  private:
   void note_climb_only(const Climb& c) {
     // The paper's 3-waypoint plan: the highest exit, then the earliest.
-    const Usable& u = usable_[static_cast<std::size_t>(c.thermal)];
     const double exit_s = c.slot.exit_s();
+    const double top_m = c.slot.top_m;
     const bool better =
         climb_only_.climbs.empty() ||
-        u.exit_m > climb_only_.arrival_z_m + 1e-9 ||
-        (std::abs(u.exit_m - climb_only_.arrival_z_m) <= 1e-9 &&
+        top_m > climb_only_.arrival_z_m + 1e-9 ||
+        (std::abs(top_m - climb_only_.arrival_z_m) <= 1e-9 &&
          exit_s < climb_only_.climbs.front().slot.exit_s());
     if (!better) return;
     climb_only_.climbs = {c};
     climb_only_.task = -1;
-    climb_only_.arrival_z_m = u.exit_m;
+    climb_only_.arrival_z_m = top_m;
   }
 
   double limit_eta_s(const Task& task) const {

@@ -202,6 +202,33 @@ TEST(LocalPathPlanner, AClimbInProgressCarriesOn) {
   EXPECT_EQ(p.plan.waypoints[2].kind, WaypointKind::thermal_exit);
 }
 
+TEST(LocalPathPlanner, AClimbEndsWhereItsThermalDriftsOutOfTheArea) {
+  // The climb to 1000 m would take the drifting thermal 1.3 km east, out of the
+  // area: it ends at the area's edge, lower, and no climb starts outside it.
+  World w;
+  w.points.add_poi(Vec2(30000, 0));
+  BelievedThermal t = thermal(0, Vec2(300, 0));
+  t.drift_mps = Vec2(3.0, 0.0);
+  w.thermals.push_back(t);
+  PlannerView v = w.view(Vec3(0, 0, 180));
+  const LocalPathPlanner planner{LocalPlannerParams{}, GlidePerformance{}};
+  const LocalPlan open = planner.plan(v);
+  ASSERT_EQ(open.plan.kind, PlanKind::thermal);
+  EXPECT_DOUBLE_EQ(open.plan.waypoints[2].position_m.z(), 1000.0);
+  v.area = PlanarBounds{Vec2(-1000, -1000), Vec2(1000, 1000)};
+  const LocalPlan bounded = planner.plan(v);
+  ASSERT_EQ(bounded.plan.kind, PlanKind::thermal);
+  const Waypoint& exit = bounded.plan.waypoints[2];
+  EXPECT_LT(exit.position_m.z(), 700.0);
+  EXPECT_GT(exit.position_m.z(), 400.0);
+  EXPECT_NEAR(exit.horizontal_at(exit.eta_s).x(), 1000.0, 1e-6);
+  ASSERT_EQ(bounded.slots.size(), 1u);
+  EXPECT_DOUBLE_EQ(bounded.slots[0].top_m, exit.position_m.z());
+  // A thermal already drifting out before the UAV gets there is not climbed in.
+  v.area = PlanarBounds{Vec2(-1000, -1000), Vec2(320, 1000)};
+  EXPECT_FALSE(planner.plan(v).feasible);
+}
+
 TEST(LocalPathPlanner, InAWindTheDownwindPoiIsNearerAndItsEtaIsAtGroundSpeed) {
   // Two PoIs 500 m away either side; 4 m/s toward +x: the downwind one is reached
   // at 13.89 + 4 m/s, and its altitude loss is the sink over that shorter time.

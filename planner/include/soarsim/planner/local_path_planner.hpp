@@ -25,6 +25,7 @@
 /// all can be reached, it says so (infeasible) and heads for the nearest task.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <tuple>
 #include <vector>
@@ -33,6 +34,7 @@
 #include "soarsim/common/param.hpp"
 
 #include "soarsim/planner/flight_plan.hpp"
+#include "soarsim/planner/planar_bounds.hpp"
 #include "soarsim/planner/point_assigner.hpp"
 #include "soarsim/planner/points.hpp"
 #include "soarsim/planner/thermal_access.hpp"
@@ -149,6 +151,10 @@ struct PlannerView {
   /// The wind the UAV believes (WindBelief::for_uav): legs are costed by their air
   /// distance (ground_glide.hpp), so headwind legs take longer and lose more height.
   Vec2 wind_mps = Vec2::Zero();
+  /// The mission area: a climb is planned only in a thermal whose centre is inside
+  /// it from the UAV's arrival to its exit (in a wind, thermals drift out of it, and
+  /// a climb there would carry the UAV out). Absent: no boundary.
+  std::optional<PlanarBounds> area;
 };
 
 struct LocalPlan {

@@ -38,6 +38,7 @@ namespace {
 struct StepCommand {
   double turn_rate_radps = 0.0;
   double vertical_mps = 0.0;
+  Vec2 carried_mps = Vec2::Zero();  ///< the air's (or the circled centre's) velocity
 };
 
 /// One UAV's path along its plan, step by step: the autopilot's behaviour at each
@@ -47,8 +48,8 @@ class PathPrediction {
  public:
   PathPrediction(const UavReport& uav, const FlightPlan& plan, const GlidePerformance& glider,
                  const GuidanceParams& guidance, std::size_t first,
-                 const std::optional<Circling>& circling)
-      : plan_(plan), glider_(glider), guidance_(guidance), circling_(circling),
+                 const std::optional<Circling>& circling, const Vec2& wind_mps)
+      : plan_(plan), glider_(glider), guidance_(guidance), circling_(circling), wind_mps_(wind_mps),
         state_{uav.t_s, uav.position_m, uav.heading_rad, ThermalId::none()},
         // No tighter than the orbit: the rate the autopilot circles at.
         max_rate_radps_(glider.airspeed_mps / std::max(guidance.orbit_radius_m, 1.0)),
@@ -100,6 +101,7 @@ class PathPrediction {
     if (w != nullptr && w->kind == WaypointKind::thermal_exit) {
       state_.climbing_in = w->thermal;
       c.vertical_mps = glider_.climb_rate_mps;
+      c.carried_mps = w->drift_mps;
       if (state_.position_m.z() >= w->position_m.z()) ++active_;
     } else if (w != nullptr && w->kind == WaypointKind::hold) {
       if (state_.t_s >= w->hold_until_s) ++active_;
@@ -117,9 +119,16 @@ class PathPrediction {
       ++active_;
       return std::nullopt;
     }
-    const double error = wrap_pi(std::atan2(to.y(), to.x()) - state_.heading_rad);
+    const double error = wrap_pi(heading_for_course(std::atan2(to.y(), to.x())) - state_.heading_rad);
     return StepCommand{std::clamp(error / dt, -max_rate_radps_, max_rate_radps_),
-                       -glider_.sink_rate_mps};
+                       -glider_.sink_rate_mps, wind_mps_};
+  }
+
+  /// The heading that flies a ground course in the wind (the autopilot's).
+  double heading_for_course(double course_rad) const {
+    if (wind_mps_.x() == 0.0 && wind_mps_.y() == 0.0) return course_rad;
+    const double crosswind = wind_mps_.dot(Vec2(-std::sin(course_rad), std::cos(course_rad)));
+    return course_rad - std::asin(std::clamp(crosswind / glider_.airspeed_mps, -1.0, 1.0));
   }
 
   /// Along the autopilot's circle: its centre drifts and a search's radius grows.
@@ -139,8 +148,8 @@ class PathPrediction {
 
   void fly_arc(const StepCommand& c, double dt) {
     const ArcStep arc = arc_step(state_.heading_rad, c.turn_rate_radps, glider_.airspeed_mps, dt);
-    state_.position_m.x() += arc.displacement_m.x();
-    state_.position_m.y() += arc.displacement_m.y();
+    state_.position_m.x() += arc.displacement_m.x() + c.carried_mps.x() * dt;
+    state_.position_m.y() += arc.displacement_m.y() + c.carried_mps.y() * dt;
     state_.heading_rad = wrap_pi(arc.heading_rad);
     state_.position_m.z() += c.vertical_mps * dt;
     state_.t_s += dt;
@@ -150,6 +159,7 @@ class PathPrediction {
   const GlidePerformance& glider_;
   const GuidanceParams& guidance_;
   const std::optional<Circling>& circling_;
+  Vec2 wind_mps_;
   TimedState state_;
   double max_rate_radps_;
   std::size_t active_;
@@ -162,11 +172,11 @@ class PathPrediction {
 PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
                            const GlidePerformance& glider, const GuidanceParams& guidance,
                            double horizon_s, double step_s, std::size_t first,
-                           const std::optional<Circling>& circling) {
+                           const std::optional<Circling>& circling, const Vec2& wind_mps) {
   PredictedPath path;
   path.uav = uav.id;
-  path.samples =
-      PathPrediction(uav, plan, glider, guidance, first, circling).run(horizon_s, step_s);
+  path.samples = PathPrediction(uav, plan, glider, guidance, first, circling, wind_mps)
+                     .run(horizon_s, step_s);
   return path;
 }
 

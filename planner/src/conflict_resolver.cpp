@@ -111,7 +111,10 @@ DeconflictionProblem ConflictResolver::problem_for(double now_s, std::span<const
     d.start = TimedState{now_s, u.now.position_m, u.now.heading_rad, ThermalId::none()};
     d.goal_m = goal_along(u, now_s);
     problem.uavs.push_back(d);
+    problem.wind_mps += u.wind_mps;
   }
+  // One air mass for the problem: the mean of the wind its UAVs fly with.
+  if (!problem.uavs.empty()) problem.wind_mps /= static_cast<double>(problem.uavs.size());
   return problem;
 }
 

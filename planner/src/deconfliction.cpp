@@ -566,11 +566,19 @@ std::vector<AnytimePoint> merge_progress(const std::vector<std::vector<AnytimePo
 
 PredictedPath as_obstacle(UavId id, const Trajectory& t) { return PredictedPath{id, t}; }
 
+/// The heading that flies a ground course in the problem's wind (the autopilot's).
+double heading_for_course(double course_rad, const DeconflictionProblem& p) {
+  const Vec2& w = p.wind_mps;
+  if (w.x() == 0.0 && w.y() == 0.0) return course_rad;
+  const double crosswind = w.dot(Vec2(-std::sin(course_rad), std::cos(course_rad)));
+  return course_rad - std::asin(std::clamp(crosswind / p.glider.airspeed_mps, -1.0, 1.0));
+}
+
 /// One step of dt steered straight for goal: the heading error taken out in
 /// half a second, within the turn-rate limit.
 TimedState steer_for(const TimedState& s, const Vec2& goal, double dt, const DeconflictionProblem& p) {
   const Vec2 to = goal - horizontal(s.position_m);
-  const double error = wrap_pi(std::atan2(to.y(), to.x()) - s.heading_rad);
+  const double error = wrap_pi(heading_for_course(std::atan2(to.y(), to.x()), p) - s.heading_rad);
   return advance_glide(s, std::clamp(error / tuning::kSteeringTimeConstant_s, -p.max_turn_rate_radps, p.max_turn_rate_radps), dt, p);
 }
 
@@ -829,7 +837,9 @@ Flyability check_flyable(const Trajectory& tr, const DeconflictionProblem& p, do
   const double v = p.glider.airspeed_mps;
   for (double t = tr.front().t_s; t + resample_s <= tr.back().t_s + 1e-9; t += resample_s) {
     const TimedState a = state_at(tr, t), b = state_at(tr, t + resample_s);
-    const double speed = horizontal(b.position_m - a.position_m).norm() / resample_s;
+    // In the air mass: the ground displacement less the wind's.
+    const Vec2 moved = horizontal(b.position_m - a.position_m) - p.wind_mps * resample_s;
+    const double speed = moved.norm() / resample_s;
     const double rate = std::abs(wrap_pi(b.heading_rad - a.heading_rad)) / resample_s;
     const Vec2 mid = 0.5 * (horizontal(a.position_m) + horizontal(b.position_m));
     const double expected = believed_vertical_wind(p.thermals, mid, t) - p.glider.sink_rate_mps;
@@ -837,8 +847,8 @@ Flyability check_flyable(const Trajectory& tr, const DeconflictionProblem& p, do
     f.worst_speed_error = std::max(f.worst_speed_error, std::abs(speed - v) / v);
     f.worst_turn_rate_radps = std::max(f.worst_turn_rate_radps, rate);
     f.worst_sink_error_mps = std::max(f.worst_sink_error_mps, std::abs(climb - expected));
-    // The glider moves where it points (no motion at all fails the speed test).
-    const Vec2 moved = horizontal(b.position_m - a.position_m);
+    // The glider moves through the air where it points (no motion at all fails
+    // the speed test).
     if (moved.norm() > 1e-9) {
       const double heading = state_at(tr, t + 0.5 * resample_s).heading_rad;
       const double track_error = std::abs(wrap_pi(std::atan2(moved.y(), moved.x()) - heading));

@@ -24,8 +24,8 @@ double wrap_once(double a) {
 TimedState advance_glide(const TimedState& s, double rate, double dt, const DeconflictionProblem& p) {
   TimedState n = s;
   const ArcStep arc = arc_step(s.heading_rad, rate, p.glider.airspeed_mps, dt);
-  n.position_m.x() += arc.displacement_m.x();
-  n.position_m.y() += arc.displacement_m.y();
+  n.position_m.x() += arc.displacement_m.x() + p.wind_mps.x() * dt;
+  n.position_m.y() += arc.displacement_m.y() + p.wind_mps.y() * dt;
   const Vec2 mid = 0.5 * (horizontal(s.position_m) + horizontal(n.position_m));
   const double w = believed_vertical_wind(p.thermals, mid, s.t_s + 0.5 * dt);
   n.position_m.z() += (w - p.glider.sink_rate_mps) * dt;

@@ -79,6 +79,8 @@ planner::PlannerView PlanningRound::view_of(double t_s, std::size_t uav) const {
   v.d_safety_m = scenario_->separation.d_safety_m;
   v.team_size = static_cast<int>(active_count(uavs()));
   v.wind_mps = belief_->wind().for_uav(v.self.id);
+  v.area = planner::PlanarBounds{Vec2::Zero(), Vec2(scenario_->environment.width_m,
+                                                    scenario_->environment.height_m)};
   return v;
 }
 
@@ -133,8 +135,9 @@ bool PlanningRound::defer(double t_s, std::size_t uav, const planner::FlightPlan
   for (const Uav& o : uavs()) {
     if (o.id != u.id && !o.failed) others.push_back(predicted_path(o, glide_, cfg.plan_check_s));
   }
-  const planner::PredictedPath next = planner::predict_path(u.report, plan, glide_, u.autopilot.params(),
-                                                                  cfg.plan_check_s, 1.0);
+  const planner::PredictedPath next =
+      planner::predict_path(u.report, plan, glide_, u.autopilot.params(), cfg.plan_check_s, 1.0, 1,
+                            std::nullopt, u.autopilot.wind_estimate());
   if (!resolver_.turns_into_traffic(next, predicted_path(u, glide_, cfg.plan_check_s), std::move(others))) {
     u.deferred_since_s = -1.0;
     return false;
@@ -152,7 +155,8 @@ void PlanningRound::resolve_conflicts(std::int64_t tick, double t_s) {
   for (const Uav& u : uavs()) {
     if (u.failed) continue;
     const planner::TimedState now{t, u.report.position_m, u.report.heading_rad, ThermalId::none()};
-    traffic.push_back({u.id, now, predicted_path(u, glide_, scenario_->deconfliction.horizon_s), u.activity(t)});
+    traffic.push_back({u.id, now, predicted_path(u, glide_, scenario_->deconfliction.horizon_s), u.activity(t),
+                       u.autopilot.wind_estimate()});
   }
   const std::uint64_t round_seed = scenario_->simulation.seed ^ mix64(static_cast<std::uint64_t>(tick));
   for (const planner::ConflictGroup& group : resolver_.groups(t, traffic)) {

@@ -23,7 +23,7 @@ planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerfor
   const planner::Trajectory& m = uav.maneuver_path;
   if (!ap.maneuvering(t) || m.empty()) {
     return planner::predict_path(uav.report, ap.plan(), glide, ap.params(), horizon_s, 1.0, ap.active_index(),
-                                 ap.circling(t));
+                                 ap.circling(t), ap.wind_estimate());
   }
   // The rest of the maneuver, then the plan from where it ends, on the same 1 s
   // grid as every other prediction (conflicts compare paths sample by sample).
@@ -31,7 +31,8 @@ planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerfor
   planner::Trajectory rest;
   if (t + horizon_s > end.t_s) {
     const planner::UavReport from{uav.report.id, end.t_s, end.position_m, end.heading_rad, true};
-    rest = planner::predict_path(from, ap.plan(), glide, ap.params(), t + horizon_s - end.t_s, 1.0, ap.active_index())
+    rest = planner::predict_path(from, ap.plan(), glide, ap.params(), t + horizon_s - end.t_s, 1.0,
+                                 ap.active_index(), std::nullopt, ap.wind_estimate())
                .samples;
   }
   planner::PredictedPath p;

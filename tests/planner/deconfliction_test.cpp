@@ -287,6 +287,25 @@ TEST(Deconfliction, TheBaselinesStraightLinesAreNotFlyable) {
   EXPECT_LE((horizontal(flown.back().position_m) - goal1).norm(), 40.0);
 }
 
+TEST(Deconfliction, InAWindHeadOnAndConvergingAreSolvedOverTheGround) {
+  // 6 m/s across the head-on pair and through the converging five: the maneuvers
+  // are flown in the air mass (flyable at the airspeed once the wind is taken out),
+  // they reach the goals over the ground, and separation holds over the ground.
+  for (const auto algorithm : {DeconflictionAlgorithm::rrt_shortcut, DeconflictionAlgorithm::rrt_star}) {
+    for (DeconflictionProblem p : {head_on(), converging(5)}) {
+      p.wind_mps = Vec2(1.5, 5.8);
+      DeconflictionParams params;
+      params.algorithm = algorithm;
+      const DeconflictionResult r = deconflict(p, params, 11);
+      expect_good(p, r);
+      // The same ground trajectory read in still air is not flyable: the wind is in it.
+      DeconflictionProblem still = p;
+      still.wind_mps = Vec2::Zero();
+      EXPECT_FALSE(check_flyable(r.trajectories[0], still).flyable);
+    }
+  }
+}
+
 TEST(Deconfliction, FlyabilityCheckRejectsTeleportsAndBackwardTime) {
   const DeconflictionProblem p = head_on();
   Trajectory t = {TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()},

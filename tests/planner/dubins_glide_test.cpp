@@ -70,5 +70,30 @@ TEST(DubinsGlide, FlownEdgesSinkAtTheGlideSlopeAndTakeLengthOverAirspeed) {
   EXPECT_LT((horizontal(end.position_m) - Vec2(300, 200)).norm(), 1e-6);
 }
 
+TEST(DubinsGlide, InAWindAFlownTurnIsATrochoidCarriedByTheAirMass) {
+  // A whole turn at the bank limit closes in the air: over the ground it ends
+  // displaced by the wind over its duration, and at each moment it is the still-air
+  // arc plus the wind's displacement so far.
+  DeconflictionProblem calm, windy;
+  for (DeconflictionProblem* p : {&calm, &windy}) {
+    p->glider.airspeed_mps = kV;
+    p->max_turn_rate_radps = kRate;
+  }
+  windy.wind_mps = Vec2(-3.0, 4.5);
+  const double turn_s = kTwoPi / kRate;
+  const std::vector<ManeuverSegment> circle = {{turn_s, kRate}};
+  const TimedState start{5.0, Vec3(100, 200, 500), 0.3, ThermalId::none()};
+  TimedState still = start;
+  const TimedState end = fly_segments(start, circle, 0.25, windy, [&](const TimedState& s) {
+    still = advance_glide(still, kRate, s.t_s - still.t_s, calm);
+    const Vec2 carried = windy.wind_mps * (s.t_s - start.t_s);
+    EXPECT_LT((horizontal(s.position_m) - horizontal(still.position_m) - carried).norm(), 1e-9);
+    EXPECT_NEAR(s.heading_rad, still.heading_rad, 1e-12);
+    return true;
+  });
+  EXPECT_LT((horizontal(end.position_m) - (horizontal(start.position_m) + windy.wind_mps * turn_s)).norm(), 1e-6);
+  EXPECT_NEAR(end.position_m.z(), 500.0 - windy.glider.sink_rate_mps * turn_s, 1e-9);
+}
+
 }  // namespace
 }  // namespace soarsim::planner

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "soarsim/common/random.hpp"
+#include "soarsim/planner/conflict.hpp"
+#include "soarsim/planner/local_path_planner.hpp"
 #include "soarsim/sim/glider_integrator.hpp"
 #include "soarsim/thermals/wind_estimator.hpp"
 #include "support/air.hpp"
@@ -19,21 +21,23 @@ using planner::PlanKind;
 using planner::Waypoint;
 using planner::WaypointKind;
 
-/// Air with lift inside a disc (possibly drifting), still outside.
+/// Air with lift inside a disc (possibly drifting), still outside (or blowing
+/// at wind_mps everywhere).
 class DiscThermal final : public AirSource {
  public:
-  DiscThermal(Vec2 centre, double radius_m, double w_mps, Vec2 drift = Vec2::Zero())
-      : centre_(centre), radius_(radius_m), w_(w_mps), drift_(drift) {}
+  DiscThermal(Vec2 centre, double radius_m, double w_mps, Vec2 drift = Vec2::Zero(),
+              Vec2 wind_mps = Vec2::Zero())
+      : centre_(centre), radius_(radius_m), w_(w_mps), drift_(drift), wind_(wind_mps) {}
   LocalAir at(double x, double y, double, double t) const override {
     const Vec2 c = centre_ + drift_ * t;
-    if (std::hypot(x - c.x(), y - c.y()) > radius_) return {};
-    return {w_, w_};
+    const double lift = std::hypot(x - c.x(), y - c.y()) > radius_ ? 0.0 : w_;
+    return {lift, lift, wind_.x(), wind_.y()};
   }
 
  private:
   Vec2 centre_;
   double radius_, w_;
-  Vec2 drift_;
+  Vec2 drift_, wind_;
 };
 
 /// One UAV flown by its autopilot, step by step.
@@ -384,6 +388,87 @@ TEST(Autopilot, InAWindItCirclesAThermalDriftingWithItInTheAirMass) {
   }
   EXPECT_LT(worst, 2.0);
   EXPECT_GT(f.state.z_m - z0, 60.0 * (3.0 - f.glider.sink_rate_mps()) - 1.0);  // in the lift throughout
+}
+
+/// How far predict_path's path for a flight is from it: the largest horizontal
+/// distance while gliding, and how far the predicted circles stray from the
+/// true thermal's centre (`centre_at`) once both climb (on a circle the phase
+/// is the autopilot's centring's, not a prediction's).
+struct PredictionError {
+  double glide_m = 0.0;
+  double climb_from_centre_m = 0.0;
+};
+
+template <class Centre>
+PredictionError prediction_error(Flight& f, const FlightPlan& plan, const Vec2& believed_wind,
+                                 const AirSource& air, double horizon_s, bool predict_in_wind,
+                                 const Centre& centre_at) {
+  f.autopilot.set_plan(plan, f.state);
+  f.autopilot.set_wind_estimate(believed_wind);
+  planner::GlidePerformance g;
+  g.airspeed_mps = f.glider.airspeed_mps;
+  g.sink_rate_mps = f.glider.sink_rate_mps();
+  g.orbit_radius_m = f.params.orbit_radius_m;
+  const planner::UavReport report{UavId{0}, f.t_s, Vec3(f.state.x_m, f.state.y_m, f.state.z_m),
+                                  f.state.heading_rad, true};
+  const Vec2 predicted_wind = predict_in_wind ? f.autopilot.wind_estimate() : Vec2::Zero();
+  const planner::PredictedPath path =
+      planner::predict_path(report, plan, g, f.params, horizon_s, 1.0, 1, std::nullopt, predicted_wind);
+  PredictionError e;
+  for (std::size_t k = 1; k < path.samples.size(); ++k) {
+    f.fly(1.0, air);
+    const planner::TimedState& p = path.samples[k];
+    const bool climbing = f.autopilot.mode() == FlightMode::climb;
+    if (!climbing && !p.climbing_in.valid()) {
+      e.glide_m = std::max(e.glide_m, std::hypot(f.state.x_m - p.position_m.x(), f.state.y_m - p.position_m.y()));
+    } else if (climbing && p.climbing_in.valid()) {
+      e.climb_from_centre_m =
+          std::max(e.climb_from_centre_m, (p.position_m.head<2>() - centre_at(p.t_s)).norm());
+    }
+  }
+  return e;
+}
+
+TEST(Autopilot, InAWindItFliesThePathItsConflictPredictionPredicts) {
+  // A leg, a turn and a leg across a 6 m/s wind, then a climb in a thermal
+  // drifting with it (a trochoid over the ground): the prediction with the wind
+  // the autopilot flies with follows the glide as closely as a prediction in
+  // still air follows a flight in still air (the prediction turns straight for
+  // each waypoint where the autopilot follows its line field: some metres at
+  // each turn), and its circles drift with the thermal; one made in still air
+  // for the windy flight is far off.
+  const auto error = [](const Vec2& wind, bool predict_in_wind) {
+    Waypoint entry;
+    entry.kind = WaypointKind::thermal_entry;
+    entry.thermal = ThermalId{1};
+    entry.position_m = Vec3(900.0, 900.0, 0.0) - Vec3(wind.x(), wind.y(), 0.0) * 190.0;
+    entry.drift_mps = wind;
+    Waypoint exit = entry;
+    exit.kind = WaypointKind::thermal_exit;
+    exit.position_m.z() = 100000.0;
+    const DiscThermal air(entry.position_m.head<2>(), 120.0, 3.0, wind, wind);
+    Flight f(GliderState{0.0, 0.0, 900.0, 0.0});
+    const FlightPlan plan{UavId{0}, 0.0, PlanKind::multi,
+                          {start_at(f.state), point(1500.0, 300.0, 1), entry, exit}};
+    const PredictionError e = prediction_error(f, plan, wind, air, 400.0, predict_in_wind,
+                                               [&](double t) { return entry.horizontal_at(t); });
+    EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 2);  // the PoI and the entry
+    EXPECT_EQ(f.autopilot.mode(), FlightMode::climb);
+    return e;
+  };
+  const Vec2 wind(4.8, 3.6);
+  const PredictionError calm = error(Vec2::Zero(), true);
+  const PredictionError windy = error(wind, true);
+  const PredictionError blind = error(wind, false);
+  // Measured: 11 m calm, 30 m in the wind (its turns), 330 m predicted in still air.
+  EXPECT_LT(calm.glide_m, 20.0);
+  EXPECT_LT(windy.glide_m, 40.0);
+  EXPECT_GT(blind.glide_m, 200.0);
+  // The predicted circles start where the entry is reached (up to an orbit radius
+  // from the centre) and stay with the thermal while it moves 1.2 km.
+  const double orbit_m = AutopilotParams{}.orbit_radius_m;
+  EXPECT_LT(calm.climb_from_centre_m, 3.0 * orbit_m);
+  EXPECT_LT(windy.climb_from_centre_m, 3.0 * orbit_m);
 }
 
 TEST(Autopilot, InAWindItsHoldIsACircleTheBankLimitCanFlyOverTheGround) {

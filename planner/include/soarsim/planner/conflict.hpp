@@ -81,10 +81,17 @@ struct Circling {
 /// waypoint `first` (the autopilot's active one; 1 skips the start). With
 /// `circling`, the circle being flown now is followed (until the climb or hold
 /// ends) instead of one through the UAV's position.
+///
+/// In a wind (`wind_mps`, the wind its autopilot flies with) the path is over the
+/// ground: along a leg it flies each course with its wind correction angle and
+/// moves at its ground velocity; in a climb or a hold near a thermal its circle
+/// is flown in the air carried with the thermal's drift (the waypoint's), a
+/// trochoid over the ground; at the end of the plan it circles where it is.
 PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
                            const GlidePerformance& glider, const GuidanceParams& guidance,
                            double horizon_s, double step_s, std::size_t first = 1,
-                           const std::optional<Circling>& circling = std::nullopt);
+                           const std::optional<Circling>& circling = std::nullopt,
+                           const Vec2& wind_mps = Vec2::Zero());
 
 struct Conflict {
   UavId a, b;             ///< a < b

@@ -90,6 +90,7 @@ struct TrafficUav {
   TimedState now;
   PredictedPath path;  ///< over the horizon, on a 1 s grid from now
   TrafficActivity activity = TrafficActivity::transit;
+  Vec2 wind_mps = Vec2::Zero();  ///< the wind its autopilot flies with
 };
 
 /// UAVs linked by conflicts, and the conflicts among them.

@@ -47,6 +47,7 @@
 #include "soarsim/common/param.hpp"
 #include "soarsim/planner/conflict.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
+#include "soarsim/planner/planar_bounds.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
 
 namespace soarsim::planner {
@@ -56,17 +57,6 @@ struct DeconflictionUav {
   UavId id;
   TimedState start;
   Vec2 goal_m = Vec2::Zero();
-};
-
-/// An axis-aligned rectangle the planned trajectories must stay in (the mission
-/// area): a plan leaving it is invalid, except for a UAV that starts outside it,
-/// for which the area is not a constraint.
-struct PlanarBounds {
-  Vec2 min_m = Vec2::Zero();
-  Vec2 max_m = Vec2::Zero();
-  bool contains(const Vec2& p) const {
-    return p.x() >= min_m.x() && p.y() >= min_m.y() && p.x() <= max_m.x() && p.y() <= max_m.y();
-  }
 };
 
 /// A flyable piece of trajectory: a turn rate held for a duration.
@@ -85,6 +75,10 @@ struct DeconflictionProblem {
   SeparationMinima separation;
   double goal_radius_m = 30.0;
   std::optional<PlanarBounds> area;       ///< absent: no boundary constraint
+  /// The horizontal wind believed: maneuvers are turn rates flown in the air mass,
+  /// carried by it over the ground (arcs become trochoids), and steering to a goal
+  /// flies the course with its wind correction angle.
+  Vec2 wind_mps = Vec2::Zero();
 };
 
 enum class DeconflictionStrategy : std::uint8_t { sequential, joint };

@@ -128,6 +128,9 @@ class Autopilot {
     wind_mps_ = wind_mps.norm() >= planner::WindBelief::kStillAir_mps ? wind_mps : Vec2::Zero();
   }
 
+  /// The wind it flies with (zero in still air): predictions of its path read it.
+  const Vec2& wind_estimate() const { return wind_mps_; }
+
   /// The guidance it flies with (what predictions of its path read).
   const AutopilotParams& params() const { return params_; }
   FlightMode mode() const { return mode_; }

@@ -186,5 +186,55 @@ TEST(Wind, AThermalAliveAtTheStartKeepsItsPlaceThenAndDriftsFromThere) {
   EXPECT_NEAR((windy.centre_at(100.0) - Vec2(1030, 1510)).norm(), 0.0, 1e-9);  // (0.3, 0.1 + 5) x 100 s
 }
 
+TEST(Wind, InAShearThermalsLeanByTheWindTheirRisingAirMeetsAgainstTheColumns) {
+  FieldParams p;
+  p.noise_std_mps = 0.0;
+  p.birth_probability = 0.0;
+  p.decay = DecayProfile::constant;
+  p.wind = blowing(6.0, WindProfile::power_law);
+  p.wind.thermals_lean = true;
+  p.boundary = FieldBoundary::open;  // followed out of the area
+  Thermal t;
+  t.id = ThermalId{0};
+  t.centre_at_birth_m = Vec2(1000, 1000);
+  t.max_altitude_m = 1200.0;
+  t.peak_mps = 3.0;
+  t.drift_mps = Vec2::Zero();
+  const Vec2 column = column_mean_wind_mps(p.wind, 1200.0);
+  for (const double z : {50.0, 300.0, 700.0, 1150.0}) {
+    // The lean from its definition, by the midpoint rule.
+    const int n = 20000;
+    double integral = 0.0;
+    for (int k = 0; k < n; ++k) integral += mean_wind_speed_mps(p.wind, (k + 0.5) * z / n) * z / n;
+    const Vec2 lean = Vec2(0.0, integral - z * column.y()) / 3.0;
+    EXPECT_NEAR((thermal_lean_m(p.wind, 1200.0, 3.0, z) - lean).norm(), 0.0, 1e-3 * (1.0 + lean.norm())) << z;
+    // The field's updraft is centred there, at every time, and the index agrees.
+    ThermalField f(p, {t}, 1);
+    const Thermal& windy = f.ever_lived()[0];
+    for (const double time : {0.0, 300.0}) {
+      f.advance_to(time);
+      const Vec2 c = f.centre_m(windy, time, z);
+      EXPECT_NEAR((c - windy.centre_at(time) - lean).norm(), 0.0, 1e-3 * (1.0 + lean.norm()));
+      EXPECT_NEAR(f.sample(c.x(), c.y(), z, time).updraft_mps, 3.0, 1e-3) << z << " " << time;
+      for (double dx = -400.0; dx <= 400.0; dx += 37.0) {
+        EXPECT_EQ(f.sample(c.x() + dx, c.y() + dx, z, time).w_mps,
+                  f.sample_brute_force(c.x() + dx, c.y() + dx, z, time).w_mps);
+      }
+    }
+  }
+  // Its rising air meets winds slower than the column's mean low down and faster
+  // high up: the middle lags by tens of metres, and at the top the lean is undone.
+  EXPECT_LT(thermal_lean_m(p.wind, 1200.0, 3.0, 500.0).y(), -20.0);
+  EXPECT_NEAR(thermal_lean_m(p.wind, 1200.0, 3.0, 1200.0).y(), 0.0, 1e-9);
+  // A constant wind moves the whole column alike; off, or held still, no lean.
+  EXPECT_EQ(thermal_lean_m(blowing(6.0), 1200.0, 3.0, 600.0), Vec2::Zero());
+  WindParams still = p.wind;
+  still.thermals_drift = false;
+  EXPECT_EQ(thermal_lean_m(still, 1200.0, 3.0, 600.0), Vec2::Zero());
+  WindParams upright = p.wind;
+  upright.thermals_lean = false;
+  EXPECT_EQ(thermal_lean_m(upright, 1200.0, 3.0, 600.0), Vec2::Zero());
+}
+
 }  // namespace
 }  // namespace soarsim::thermals::truth

@@ -19,6 +19,10 @@ constexpr int kBirthPlacementAttempts = 200;
 // A Gaussian's lift is cut off at this many 1/e radii, where it is exp(-9), about
 // 1e-4 of the peak: below the field's noise, and it bounds the spatial index.
 constexpr double kGaussianReach = 3.0;
+// A leaning thermal's reach is its furthest lean at this many heights, grown by
+// the margin (the lean is smooth in height: the samples miss little of it).
+constexpr int kLeanSamples = 32;
+constexpr double kLeanMargin = 1.1;
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
 
@@ -308,14 +312,24 @@ void ThermalField::rebuild_index() {
 std::vector<double> ThermalField::index_live_thermals() {
   live_.clear();
   std::vector<double> reach;
+  const bool lean = params_.wind.thermals_drift && params_.wind.thermals_lean;
   for (const Thermal& t : living_) {
-    const double r = influence_radius_m(t) + t.drift_mps.norm() * kIndexWindow_s;
+    // A leaning column reaches as far as its furthest lean (sampled over its height).
+    double lean_m = 0.0;
+    for (int k = 1; lean && k <= kLeanSamples; ++k) {
+      const double z = t.max_altitude_m * k / kLeanSamples;
+      lean_m = std::max(lean_m, thermal_lean_m(params_.wind, t.max_altitude_m, t.peak_mps, z).norm());
+    }
+    const double r = influence_radius_m(t) + t.drift_mps.norm() * kIndexWindow_s + kLeanMargin * lean_m;
     const double ratio = inner_radius_ratio(t.radius_m);
+    const bool leans = lean && t.peak_mps > 0.0;
     live_.push_back(Live{t.centre_at_birth_m.x(), t.centre_at_birth_m.y(), t.drift_mps.x(),
                          t.drift_mps.y(), t.birth_s, t.death_s(), t.lifetime_s, t.peak_mps,
                          t.max_altitude_m, 1.0 / t.radius_m, 1.0 / (t.radius_m * t.radius_m),
                          r * r, t.radius_m,
-                         ratio * t.radius_m, &shape_table(ratio), t.id});
+                         ratio * t.radius_m, &shape_table(ratio), t.id,
+                         leans ? 1.0 / t.peak_mps : 0.0,
+                         leans ? column_mean_wind_mps(params_.wind, t.max_altitude_m) : Vec2::Zero()});
     reach.push_back(r);
   }
   return reach;
@@ -384,6 +398,10 @@ void ThermalField::fill_buckets(const std::vector<Extent>& extents) {
   return params_.noise_std_mps * hashed_normal(noise_key_, cell(x_m), cell(y_m), epoch);
 }
 
+Vec2 ThermalField::centre_m(const Thermal& thermal, double t_s, double z_m) const {
+  return thermal.centre_at(t_s) + thermal_lean_m(params_.wind, thermal.max_altitude_m, thermal.peak_mps, z_m);
+}
+
 double ThermalField::noise_mps(double x_m, double y_m, double t_s) const {
   return noise_at(x_m, y_m, t_s);
 }
@@ -400,11 +418,20 @@ template <class Indices>
   const Live* best = nullptr;
   double best_ratio2 = std::numeric_limits<double>::infinity();
   double best_r2 = 0.0;
+  // Leaning: the integral of the wind from the ground to z, once for all thermals.
+  const bool leaning = params_.wind.thermals_lean && params_.wind.thermals_drift;
+  const Vec2 shear_m2ps =
+      leaning && z_m > 0.0 ? Vec2(z_m * column_mean_wind_mps(params_.wind, z_m)) : Vec2::Zero();
   for (const std::uint32_t i : candidates) {
     const Live& t = live_[i];
     if (z_m >= t.max_altitude_m || t_s >= t.death_s) continue;
-    const double dx = x_m - (t.x0_m + t.vx_mps * (t_s - t.birth_s));
-    const double dy = y_m - (t.y0_m + t.vy_mps * (t_s - t.birth_s));
+    double dx = x_m - (t.x0_m + t.vx_mps * (t_s - t.birth_s));
+    double dy = y_m - (t.y0_m + t.vy_mps * (t_s - t.birth_s));
+    if (leaning) {
+      const Vec2 lean = (shear_m2ps - z_m * t.column_wind_mps) * t.inv_rise_mps;
+      dx -= lean.x();
+      dy -= lean.y();
+    }
     const double r2 = dx * dx + dy * dy;
     if (r2 >= t.reach2_m2) continue;
     if (!reaches(t, z_m, t_s)) continue;

@@ -237,6 +237,10 @@ class ThermalField {
   const std::vector<Thermal>& ever_lived() const { return ever_; }
   const FieldParams& params() const { return params_; }
 
+  /// A thermal's centre at height z_m and time t_s: centre_at(t_s), and with
+  /// atmosphere.wind.thermals_lean its lean at that height (thermal_lean_m).
+  Vec2 centre_m(const Thermal& thermal, double t_s, double z_m) const;
+
   /// The same sample without the spatial index: for tests of the index.
   AirSample sample_brute_force(double x_m, double y_m, double z_m, double t_s) const;
 
@@ -253,6 +257,8 @@ class ThermalField {
     double radius_m, r1_m;
     const ShapeTable* shape;
     ThermalId id;
+    double inv_rise_mps;      ///< leaning: 1 / its core's rise (0: it does not lean)
+    Vec2 column_wind_mps;     ///< leaning: the column's mean wind it drifts with
   };
 
   template <class Indices>

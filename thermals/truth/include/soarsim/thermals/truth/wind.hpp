@@ -69,6 +69,7 @@ struct WindParams {
   double power_law_exponent = 1.0 / 7.0;
   double roughness_length_m = 0.1;   ///< logarithmic: z0
   bool thermals_drift = true;        ///< thermals drift with the wind over their column
+  bool thermals_lean = false;        ///< ... and lean with its shear (thermal_lean_m)
   TurbulenceParams turbulence;
 
   static constexpr auto params() {
@@ -91,6 +92,11 @@ struct WindParams {
         param("thermals_drift", &P::thermals_drift, "", R::any(),
               "thermals drift with the mean wind over their column (0 to `max_altitude_m`), "
               "besides their own drift"),
+        param("thermals_lean", &P::thermals_lean, "", R::any(),
+              "ours: drifting thermals also lean with the profile's shear: the centre at "
+              "height z is carried (integral from 0 to z of (W(z') - W_column)) / w* from the "
+              "column's, air rising at the core's w* through winds that differ from the "
+              "column's mean W_column it drifts with (a constant wind does not lean it)"),
         group("turbulence", &P::turbulence, "a seeded gust field"),
     };
   }
@@ -120,6 +126,13 @@ Vec2 mean_wind_mps(const WindParams& p, double z_m);
 
 /// Mean of the mean wind over the column from 0 to top_m (a thermal's drift).
 Vec2 column_mean_wind_mps(const WindParams& p, double top_m);
+
+/// How far a thermal rising at rise_mps and drifting with its column's mean wind
+/// (up to top_m) leans at height z_m: (integral from 0 to z of W - z W_column) /
+/// rise_mps (air leaves the ground where the column was z / rise_mps ago and is
+/// carried by the wind at each height on its way up); zero in a constant wind, at
+/// the ground and at the top, and zero unless thermals drift and lean.
+Vec2 thermal_lean_m(const WindParams& p, double top_m, double rise_mps, double z_m);
 
 class WindField {
  public:

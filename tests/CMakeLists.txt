@@ -77,6 +77,7 @@ soarsim_add_test(NAME sim_tests
     sim/field_air_test.cpp
     sim/detection_test.cpp
     sim/planning_test.cpp
+    sim/uav_test.cpp
     sim/deconfliction_flight_test.cpp
     sim/autopilot_test.cpp
     sim/thermal_centring_test.cpp

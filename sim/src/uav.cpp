@@ -27,7 +27,11 @@ planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerfor
   }
   // The rest of the maneuver, then the plan from where it ends, on the same 1 s
   // grid as every other prediction (conflicts compare paths sample by sample).
-  const planner::TimedState& end = m.back();
+  // The maneuver was planned with the lift believed then: where the UAV has met
+  // other air (or another wind), it flies the same turns from where it really is.
+  const Vec3 offset = uav.report.position_m - planner::state_at(m, t).position_m;
+  planner::TimedState end = m.back();
+  end.position_m += offset;
   planner::Trajectory rest;
   if (t + horizon_s > end.t_s) {
     const planner::UavReport from{uav.report.id, end.t_s, end.position_m, end.heading_rad, true};
@@ -40,7 +44,13 @@ planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerfor
   const auto steps = static_cast<std::int64_t>(std::ceil(horizon_s - 1e-9));
   for (std::int64_t k = 0; k <= steps; ++k) {
     const double tk = std::min(t + static_cast<double>(k), t + horizon_s);
-    p.samples.push_back(tk <= end.t_s || rest.empty() ? planner::state_at(m, tk) : planner::state_at(rest, tk));
+    if (tk <= end.t_s || rest.empty()) {
+      planner::TimedState on = planner::state_at(m, tk);
+      on.position_m += offset;
+      p.samples.push_back(on);
+    } else {
+      p.samples.push_back(planner::state_at(rest, tk));
+    }
   }
   return p;
 }

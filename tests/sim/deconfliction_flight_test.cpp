@@ -12,6 +12,7 @@
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/glider_integrator.hpp"
 #include "soarsim/sim/scenario.hpp"
+#include "support/air.hpp"
 #include "support/paths.hpp"
 
 namespace soarsim::sim {
@@ -33,40 +34,45 @@ planner::DeconflictionProblem converging(int n) {
 }
 
 TEST(DeconflictionFlight, ReplayedManeuversStayOnThePlanAndKeepSeparation) {
-  for (const int n : {2, 3, 5}) {
-    const planner::DeconflictionProblem p = converging(n);
-    planner::DeconflictionParams params;
-    params.time_quantum_s = 0.1;
-    const planner::DeconflictionResult r = planner::deconflict(p, params, 21);
-    ASSERT_EQ(r.status, planner::DeconflictionStatus::solved) << n;
-    GliderParams glider;
-    std::vector<planner::Trajectory> flown(static_cast<std::size_t>(n));
-    for (int k = 0; k < n; ++k) {
-      const auto& u = p.uavs[static_cast<std::size_t>(k)];
-      GliderState s{u.start.position_m.x(), u.start.position_m.y(), u.start.position_m.z(),
-                    u.start.heading_rad};
-      Autopilot autopilot(AutopilotParams{}, glider);
-      autopilot.set_maneuver(0.0, r.maneuvers[static_cast<std::size_t>(k)]);
-      GliderIntegrator integrator(glider, 1, 0.1);
-      double t = 0.0;
-      flown[static_cast<std::size_t>(k)].push_back(u.start);
-      while (autopilot.maneuvering(t)) {
-        const GliderCommand c = autopilot.update(t, s).command;
-        integrator.step(t, std::span<GliderState>(&s, 1), std::span<const GliderCommand>(&c, 1),
-                        StillAir{});
-        t += 0.1;
-        flown[static_cast<std::size_t>(k)].push_back(
-            TimedState{t, Vec3(s.x_m, s.y_m, s.z_m), s.heading_rad, ThermalId::none()});
+  // In still air and in 6 m/s: there the maneuvers' arcs are trochoids over the
+  // ground, and the glider flies them in the air mass the wind carries.
+  for (const Vec2 wind : {Vec2(0.0, 0.0), Vec2(-3.6, 4.8)}) {
+    const test::SteadyWindAir air(wind);
+    for (const int n : {2, 3, 5}) {
+      planner::DeconflictionProblem p = converging(n);
+      p.wind_mps = wind;
+      planner::DeconflictionParams params;
+      params.time_quantum_s = 0.1;
+      const planner::DeconflictionResult r = planner::deconflict(p, params, 21);
+      ASSERT_EQ(r.status, planner::DeconflictionStatus::solved) << n;
+      GliderParams glider;
+      std::vector<planner::Trajectory> flown(static_cast<std::size_t>(n));
+      for (int k = 0; k < n; ++k) {
+        const auto& u = p.uavs[static_cast<std::size_t>(k)];
+        GliderState s{u.start.position_m.x(), u.start.position_m.y(), u.start.position_m.z(),
+                      u.start.heading_rad};
+        Autopilot autopilot(AutopilotParams{}, glider);
+        autopilot.set_maneuver(0.0, r.maneuvers[static_cast<std::size_t>(k)]);
+        GliderIntegrator integrator(glider, 1, 0.1);
+        double t = 0.0;
+        flown[static_cast<std::size_t>(k)].push_back(u.start);
+        while (autopilot.maneuvering(t)) {
+          const GliderCommand c = autopilot.update(t, s).command;
+          integrator.step(t, std::span<GliderState>(&s, 1), std::span<const GliderCommand>(&c, 1), air);
+          t += 0.1;
+          flown[static_cast<std::size_t>(k)].push_back(
+              TimedState{t, Vec3(s.x_m, s.y_m, s.z_m), s.heading_rad, ThermalId::none()});
+        }
+        // Within a metre of the plan all along.
+        double worst = 0.0;
+        for (const TimedState& planned : r.trajectories[static_cast<std::size_t>(k)]) {
+          const TimedState real = planner::state_at(flown[static_cast<std::size_t>(k)], planned.t_s);
+          worst = std::max(worst, (real.position_m - planned.position_m).norm());
+        }
+        EXPECT_LT(worst, 1.0) << n << " UAVs, uav " << k << ", wind " << wind.transpose();
       }
-      // Within a metre of the plan all along.
-      double worst = 0.0;
-      for (const TimedState& planned : r.trajectories[static_cast<std::size_t>(k)]) {
-        const TimedState real = planner::state_at(flown[static_cast<std::size_t>(k)], planned.t_s);
-        worst = std::max(worst, (real.position_m - planned.position_m).norm());
-      }
-      EXPECT_LT(worst, 1.0) << n << " UAVs, uav " << k;
+      EXPECT_GE(planner::min_separation(flown, {}, p.separation, 0.1), p.separation.horizontal_m) << n;
     }
-    EXPECT_GE(planner::min_separation(flown, {}, p.separation, 0.1), p.separation.horizontal_m) << n;
   }
 }
 

@@ -3,7 +3,7 @@
 # prediction and deconfliction) in well under a second. Its summary and the digest
 # of its run file are tests/golden/short_mission.summary.json and .digest;
 # regenerate them on purpose with scripts/update-golden.sh.
-simulation: {seed: 6, duration_limit_s: 1500}
+simulation: {seed: 7, duration_limit_s: 1500}
 environment: {width_m: 1400, height_m: 1400}
 uavs: {count: 3, z_m: 350, min_spacing_m: 250}
 pois: {count: 15, seed: 5}

@@ -24,7 +24,7 @@ namespace {
 
 const std::string kGolden = test::source_path("tests/golden/");
 
-std::string read(const std::string& path) {
+std::string read_text(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;
   s << in.rdbuf();
@@ -69,13 +69,13 @@ TEST(Golden, ShortMissionMatchesItsGoldenFiles) {
   }
   const std::string hint = "\nIf the change is intended, regenerate with scripts/update-golden.sh.";
 
-  const nlohmann::json expected = nlohmann::json::parse(read(summary_path));
+  const nlohmann::json expected = nlohmann::json::parse(read_text(summary_path));
   const nlohmann::json actual = deterministic(out.summary);
   EXPECT_EQ(actual, expected) << "summary differs (JSON patch from golden to now): "
                               << nlohmann::json::diff(expected, actual).dump() << hint;
 
   std::map<std::string, std::uint64_t> want, have;
-  for (const DigestEntry& e : parse_digest(read(digest_path))) want[e.path] = e.hash;
+  for (const DigestEntry& e : parse_digest(read_text(digest_path))) want[e.path] = e.hash;
   for (const DigestEntry& e : out.digest) have[e.path] = e.hash;
   std::string changed;
   for (const auto& [path, hash] : want) {
@@ -90,8 +90,9 @@ TEST(Golden, ShortMissionMatchesItsGoldenFiles) {
 
 TEST(Golden, TheGoldenScenarioExercisesEveryBlock) {
   // A golden file only guards what the scenario makes happen.
-  const nlohmann::json golden = nlohmann::json::parse(read(kGolden + "short_mission.summary.json"));
+  const nlohmann::json golden = nlohmann::json::parse(read_text(kGolden + "short_mission.summary.json"));
   EXPECT_TRUE(golden["mission_complete"].get<bool>());
+  EXPECT_EQ(golden["separation_losses"].get<int>(), 0);
   EXPECT_GE(golden["thermals_identified"].get<int>(), 1);
   EXPECT_GE(golden["thermal_climbs"].get<int>(), 1);
   EXPECT_GE(golden["conflicts_detected"].get<int>(), 1);

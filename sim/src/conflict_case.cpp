@@ -115,6 +115,19 @@ void read_area(Map& root, planner::DeconflictionProblem& p) {
   p.area = b;
 }
 
+/// wind: the horizontal wind the UAVs believe (and fly in): maneuvers are flown in
+/// the air mass it carries, traffic flies its courses with their wind correction.
+void read_wind(Map& root, planner::DeconflictionProblem& p) {
+  if (!root.has("wind")) return;
+  Map m = root.map("wind");
+  m.read("x_mps", p.wind_mps.x(), Bounds::closed(-50.0, 50.0));
+  m.read("y_mps", p.wind_mps.y(), Bounds::closed(-50.0, 50.0));
+  m.finish();
+  if (p.wind_mps.norm() >= p.glider.airspeed_mps) {
+    root.fail("wind", "is as fast as the airspeed or faster: no UAV could fly against it");
+  }
+}
+
 /// traffic: UAVs already committed to flying straight for their goals, predicted
 /// as the direct paths are, into problem.others; ids distinct from the uavs'.
 void read_traffic(Map& root, const GliderParams& g, ConflictCase& c, std::set<std::int64_t>& ids) {
@@ -145,7 +158,7 @@ planner::PredictedPath predict_direct_path(const planner::DeconflictionUav& uav,
   plan.waypoints[1].position_m = Vec3(uav.goal_m.x(), uav.goal_m.y(), 0.0);
   const planner::UavReport report{uav.id, uav.start.t_s, uav.start.position_m, uav.start.heading_rad, true};
   return planner::predict_path(report, plan, problem.glider, planner::GuidanceParams{}, kDirectHorizon_s,
-                               params.check_step_s);
+                               params.check_step_s, 1, std::nullopt, problem.wind_mps);
 }
 
 ConflictCase parse_conflict_case(const std::string& file, const std::string& text) {
@@ -163,6 +176,7 @@ ConflictCase parse_conflict_case(const std::string& file, const std::string& tex
   read_thermals(root, c.problem);
   read_planner(root.map("planner"), c);
   read_area(root, c.problem);
+  read_wind(root, c.problem);
   read_traffic(root, glider, c, ids);
   root.read("class", c.case_class);
   if (c.case_class.empty()) root.fail("class", "is empty: name the case's class, or leave the key out");

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 namespace soarsim::sim {
@@ -58,6 +59,25 @@ TEST(ConflictCase, ABadAreaNamesItsKey) {
   const std::string goal = case_error_of("area: {x_min_m: -100, y_min_m: -1200, x_max_m: 1900, y_max_m: 1200}\n");
   EXPECT_NE(goal.find("area: the goal of UAV 0 lies outside the area"), std::string::npos) << goal;
   EXPECT_NE(case_error_of("area: [0, 1]\n").find("area"), std::string::npos);
+}
+
+TEST(ConflictCase, TheWindIsReadIntoTheProblemAndTheTraffic) {
+  EXPECT_EQ(parse("").problem.wind_mps, Vec2::Zero());
+  const ConflictCase c = parse(
+      "wind: {x_mps: 3, y_mps: -4}\n"
+      "traffic:\n"
+      "  - {id: 7, x_m: 0, y_m: 500, z_m: 405, heading_rad: 0, goal_x_m: 2000, goal_y_m: 500}\n");
+  EXPECT_EQ(c.problem.wind_mps, Vec2(3.0, -4.0));
+  // The traffic crabs into the 4 m/s from the north along its course, at 3 m/s
+  // tailwind plus what of the airspeed the crosswind leaves.
+  const planner::Trajectory& t = c.problem.others.at(0).samples;
+  const planner::TimedState s = planner::state_at(t, 60.0);
+  EXPECT_NEAR(s.position_m.y(), 500.0, 1.0);
+  EXPECT_NEAR(s.position_m.x(), 60.0 * (3.0 + std::sqrt(13.89 * 13.89 - 16.0)), 30.0);
+  EXPECT_NE(case_error_of("wind: {x_mps: 60}\n").find("wind.x_mps"), std::string::npos);
+  EXPECT_NE(case_error_of("wind: {x_mps: 10, y_mps: 10}\n").find("wind: is as fast as the airspeed"),
+            std::string::npos);
+  EXPECT_NE(case_error_of("wind: {z_mps: 1}\n").find("wind.z_mps"), std::string::npos);
 }
 
 const char* const kTraffic =

@@ -33,6 +33,10 @@ sweep wind_still_thermals --set atmosphere.wind.speed_mps=6 --set atmosphere.win
   --set atmosphere.wind.thermals_drift=false
 sweep wind_turbulence --set atmosphere.wind.speed_mps=3 --set atmosphere.wind.direction_rad=$direction \
   --set atmosphere.wind.turbulence.std_mps=0,1,2
+sweep wind_boundary --set atmosphere.wind.speed_mps=6 --set atmosphere.wind.direction_rad=$direction \
+  --set thermals.boundary=periodic,open
+sweep wind_lean --set atmosphere.wind.speed_mps=6 --set atmosphere.wind.direction_rad=$direction \
+  --set atmosphere.wind.profile=power_law --set atmosphere.wind.thermals_lean=false,true
 sweep thermal_models --set thermals.model=paper,allen,gaussian,lenschow,bubble
 
 table() { "$soarsim" table "$sweeps/$1" --metrics "$metrics" "${@:2}"; }
@@ -46,13 +50,16 @@ sweeps of \`$scenario\` (1 to 5 UAVs, ten runs each; run seeds depend on the run
 index only, so every setting sees the same starts and thermals: paired
 comparisons), tabulated by \`soarsim table\`. The wind blows toward
 $direction rad (counter-clockwise from east); thermals drift with the mean wind
-of their column unless said otherwise.
+of their column unless said otherwise, and the field's boundary is periodic (a
+thermal that drifts out of the area re-enters at the opposite edge, so the area
+keeps its thermals in a wind).
 
 Metrics: \`elapsed_s\` is the mission time (the time of the last PoI visit, or
 the end of the run when it did not complete); \`mission_complete\` the share of
 runs that visited every PoI with no UAV lost; \`thermals_detected\` distinct true
 thermals detected; \`wind_estimate_error_mps\` the mean error of the UAVs' wind
-estimates from their circles against the true mean wind at their altitude (runs
+estimates (from their circles and from 30 s windows of straight flight) against
+the true mean wind at their altitude (runs
 with no estimate left out: their count is the \`runs\` column); \`separation_losses\`
 losses of separation in the simulated flight; \`uavs_failed\` land-outs (UAVs
 below the minimum altitude).
@@ -66,7 +73,7 @@ MD
 ## 6 m/s with thermals that do not drift
 
 The same wind, the thermals held where they are: what the wind costs the
-gliders' flight alone, without the thermals drifting out of the area.
+gliders' flight alone, without the thermals drifting past them.
 
 MD
   table wind_still_thermals --by uavs
@@ -79,6 +86,25 @@ Gusts of each horizontal component with standard deviation 0, 1 and 2 m/s
 
 MD
   table wind_turbulence --by atmosphere.wind.turbulence.std_mps,uavs --against atmosphere.wind.turbulence.std_mps=0
+  cat <<MD
+
+## 6 m/s: a periodic boundary against an open one
+
+With an open boundary the thermals drift out of the area and only births
+(about five in 24 minutes) replace them.
+
+MD
+  table wind_boundary --by thermals.boundary,uavs --against thermals.boundary=periodic
+  cat <<MD
+
+## 6 m/s in a shear: thermals upright and leaning
+
+A power-law profile (6 m/s at 10 m, exponent 1/7); with
+\`atmosphere.wind.thermals_lean\` the centre at height z is carried
+(integral of W - W_column from 0 to z) / w* from the column's.
+
+MD
+  table wind_lean --by atmosphere.wind.thermals_lean,uavs --against atmosphere.wind.thermals_lean=false
   cat <<MD
 
 ## Each thermal model, in still air

@@ -39,9 +39,9 @@ thermals:
   birth_probability: 0.0035   # about 5 births in 24 minutes (N1-N5)
   min_separation_m: 400
 detection:
-  h_threshold_m: 1.5     # not given: scenarios/README.md measures it; 2 and 3 m tried in the
-                         # calibration's grid (2 m best), then 1.5 and 2.5 m in its second
-                         # stage: 1.5 m fits best (results/calibration.md)
+  h_threshold_m: 2       # not given: scenarios/README.md measures it; 2 and 3 m tried in the
+                         # calibration's grid, then 1.5 and 2.5 m in its second stage: 2 m
+                         # fits best, 1.5 m within half a point (results/calibration.md)
 planner:
   kind: brhs
   climb_ceiling_m: 1200  # not given: the operating ceiling, 100 m above the start; 1200 and

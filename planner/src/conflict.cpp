@@ -6,6 +6,7 @@
 
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/arc.hpp"
+#include "soarsim/planner/ground_glide.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
 
 namespace soarsim::planner {
@@ -119,16 +120,10 @@ class PathPrediction {
       ++active_;
       return std::nullopt;
     }
-    const double error = wrap_pi(heading_for_course(std::atan2(to.y(), to.x())) - state_.heading_rad);
+    const double heading = heading_for_course(std::atan2(to.y(), to.x()), wind_mps_, glider_.airspeed_mps);
+    const double error = wrap_pi(heading - state_.heading_rad);
     return StepCommand{std::clamp(error / dt, -max_rate_radps_, max_rate_radps_),
                        -glider_.sink_rate_mps, wind_mps_};
-  }
-
-  /// The heading that flies a ground course in the wind (the autopilot's).
-  double heading_for_course(double course_rad) const {
-    if (wind_mps_.x() == 0.0 && wind_mps_.y() == 0.0) return course_rad;
-    const double crosswind = wind_mps_.dot(Vec2(-std::sin(course_rad), std::cos(course_rad)));
-    return course_rad - std::asin(std::clamp(crosswind / glider_.airspeed_mps, -1.0, 1.0));
   }
 
   /// Along the autopilot's circle: its centre drifts and a search's radius grows.

@@ -21,6 +21,7 @@
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
 #include "soarsim/planner/dubins_glide.hpp"
+#include "soarsim/planner/ground_glide.hpp"
 #include "soarsim/thermals/updraft.hpp"
 #include "space_time_check.hpp"
 #include "rrt_star.hpp"
@@ -566,19 +567,11 @@ std::vector<AnytimePoint> merge_progress(const std::vector<std::vector<AnytimePo
 
 PredictedPath as_obstacle(UavId id, const Trajectory& t) { return PredictedPath{id, t}; }
 
-/// The heading that flies a ground course in the problem's wind (the autopilot's).
-double heading_for_course(double course_rad, const DeconflictionProblem& p) {
-  const Vec2& w = p.wind_mps;
-  if (w.x() == 0.0 && w.y() == 0.0) return course_rad;
-  const double crosswind = w.dot(Vec2(-std::sin(course_rad), std::cos(course_rad)));
-  return course_rad - std::asin(std::clamp(crosswind / p.glider.airspeed_mps, -1.0, 1.0));
-}
-
 /// One step of dt steered straight for goal: the heading error taken out in
 /// half a second, within the turn-rate limit.
 TimedState steer_for(const TimedState& s, const Vec2& goal, double dt, const DeconflictionProblem& p) {
   const Vec2 to = goal - horizontal(s.position_m);
-  const double error = wrap_pi(heading_for_course(std::atan2(to.y(), to.x()), p) - s.heading_rad);
+  const double error = wrap_pi(heading_for_course(std::atan2(to.y(), to.x()), p.wind_mps, p.glider.airspeed_mps) - s.heading_rad);
   return advance_glide(s, std::clamp(error / tuning::kSteeringTimeConstant_s, -p.max_turn_rate_radps, p.max_turn_rate_radps), dt, p);
 }
 

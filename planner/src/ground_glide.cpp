@@ -31,4 +31,10 @@ double GroundGlide::least_air_m(double ground_m) const {
   return ground_m * airspeed_mps_ / (airspeed_mps_ + wind_mps_.norm());
 }
 
+double heading_for_course(double course_rad, const Vec2& wind_mps, double airspeed_mps) {
+  if (wind_mps.x() == 0.0 && wind_mps.y() == 0.0) return course_rad;  // still air: exactly
+  const double crosswind = wind_mps.dot(Vec2(-std::sin(course_rad), std::cos(course_rad)));
+  return course_rad - std::asin(std::clamp(crosswind / airspeed_mps, -1.0, 1.0));
+}
+
 }  // namespace soarsim::planner

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/planner/ground_glide.hpp"
 
 namespace soarsim::sim {
 
@@ -185,10 +186,7 @@ double Autopilot::orbit_turn_rate(const GliderState& state, const Vec2& centre, 
 }
 
 double Autopilot::heading_for_course(double course_rad, const Vec2& wind_mps) const {
-  if (wind_mps.x() == 0.0 && wind_mps.y() == 0.0) return course_rad;  // still air: exactly
-  // Across the course, the air velocity must cancel the wind: V sin(h - course) = -crosswind.
-  const double crosswind = wind_mps.dot(Vec2(-std::sin(course_rad), std::cos(course_rad)));
-  return course_rad - std::asin(std::clamp(crosswind / glider_.airspeed_mps, -1.0, 1.0));
+  return planner::heading_for_course(course_rad, wind_mps, glider_.airspeed_mps);
 }
 
 double Autopilot::hold_radius_m() const {

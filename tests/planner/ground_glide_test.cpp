@@ -45,5 +45,22 @@ TEST(GroundGlide, TheLeastAirDistanceBoundsEveryDirection) {
   }
 }
 
+TEST(GroundGlide, TheWindCorrectionAngleFliesTheCourse) {
+  // Whatever the course and wind, air velocity plus wind points along the course,
+  // at the ground speed GroundGlide gives; still air is the course exactly.
+  const double v = 13.89;
+  EXPECT_EQ(heading_for_course(0.7, Vec2::Zero(), v), 0.7);
+  EXPECT_NEAR(heading_for_course(0.0, Vec2(0.0, 6.0), v), -std::asin(6.0 / v), 1e-12);
+  for (const Vec2 wind : {Vec2(4.0, -3.0), Vec2(-6.0, 1.0), Vec2(0.5, 5.5)}) {
+    for (double course = -3.0; course < 3.2; course += 0.37) {
+      const double h = heading_for_course(course, wind, v);
+      const Vec2 ground = v * Vec2(std::cos(h), std::sin(h)) + wind;
+      const Vec2 along(std::cos(course), std::sin(course));
+      EXPECT_NEAR(ground.dot(Vec2(-along.y(), along.x())), 0.0, 1e-9);
+      EXPECT_NEAR(ground.dot(along), GroundGlide(v, wind).ground_speed_mps(along), 1e-9);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace soarsim::planner

@@ -19,6 +19,12 @@
 
 namespace soarsim::planner {
 
+/// The heading that flies a ground course in the wind (the wind correction
+/// angle): across the course the air velocity cancels the crosswind,
+/// V sin(h - course) = -crosswind. Exactly the course in still air; a crosswind
+/// at or above the airspeed is flown at the largest correction, 90 degrees.
+double heading_for_course(double course_rad, const Vec2& wind_mps, double airspeed_mps);
+
 class GroundGlide {
  public:
   GroundGlide(double airspeed_mps, const Vec2& wind_mps);

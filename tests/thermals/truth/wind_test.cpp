@@ -148,17 +148,30 @@ TEST(Gusts, AreSeededAndCarriedWithTheMeanWind) {
   }
 }
 
-TEST(Wind, ThermalsDriftWithTheirColumnsMeanWind) {
+/// A field with no noise, no births and thermals of constant strength, in a
+/// 6 m/s power-law wind.
+FieldParams sheared_field() {
   FieldParams p;
   p.noise_std_mps = 0.0;
   p.birth_probability = 0.0;
   p.decay = DecayProfile::constant;
   p.wind = blowing(6.0, WindProfile::power_law);
+  return p;
+}
+
+/// One thermal at (1000, 1000), 1200 m tall, with its own drift.
+Thermal one_thermal(Vec2 drift_mps) {
   Thermal t;
   t.id = ThermalId{0};
   t.centre_at_birth_m = Vec2(1000, 1000);
-  t.drift_mps = Vec2(0.5, 0.0);
+  t.drift_mps = drift_mps;
   t.max_altitude_m = 1200.0;
+  return t;
+}
+
+TEST(Wind, ThermalsDriftWithTheirColumnsMeanWind) {
+  FieldParams p = sheared_field();
+  const Thermal t = one_thermal(Vec2(0.5, 0.0));
   const ThermalField drifting(p, {t}, 1);
   const Vec2 expected = Vec2(0.5, 0.0) + column_mean_wind_mps(p.wind, 1200.0);
   EXPECT_NEAR((drifting.ever_lived()[0].drift_mps - expected).norm(), 0.0, 1e-12);
@@ -187,19 +200,11 @@ TEST(Wind, AThermalAliveAtTheStartKeepsItsPlaceThenAndDriftsFromThere) {
 }
 
 TEST(Wind, InAShearThermalsLeanByTheWindTheirRisingAirMeetsAgainstTheColumns) {
-  FieldParams p;
-  p.noise_std_mps = 0.0;
-  p.birth_probability = 0.0;
-  p.decay = DecayProfile::constant;
-  p.wind = blowing(6.0, WindProfile::power_law);
+  FieldParams p = sheared_field();
   p.wind.thermals_lean = true;
   p.boundary = FieldBoundary::open;  // followed out of the area
-  Thermal t;
-  t.id = ThermalId{0};
-  t.centre_at_birth_m = Vec2(1000, 1000);
-  t.max_altitude_m = 1200.0;
+  Thermal t = one_thermal(Vec2::Zero());
   t.peak_mps = 3.0;
-  t.drift_mps = Vec2::Zero();
   const Vec2 column = column_mean_wind_mps(p.wind, 1200.0);
   for (const double z : {50.0, 300.0, 700.0, 1150.0}) {
     // The lean from its definition, by the midpoint rule.

@@ -312,7 +312,7 @@ void ThermalField::rebuild_index() {
 std::vector<double> ThermalField::index_live_thermals() {
   live_.clear();
   std::vector<double> reach;
-  const bool lean = params_.wind.thermals_drift && params_.wind.thermals_lean;
+  const bool lean = params_.wind.thermals_leaning();
   for (const Thermal& t : living_) {
     // A leaning column reaches as far as its furthest lean (sampled over its height).
     double lean_m = 0.0;
@@ -419,7 +419,7 @@ template <class Indices>
   double best_ratio2 = std::numeric_limits<double>::infinity();
   double best_r2 = 0.0;
   // Leaning: the integral of the wind from the ground to z, once for all thermals.
-  const bool leaning = params_.wind.thermals_lean && params_.wind.thermals_drift;
+  const bool leaning = params_.wind.thermals_leaning();
   const Vec2 shear_m2ps =
       leaning && z_m > 0.0 ? Vec2(z_m * column_mean_wind_mps(params_.wind, z_m)) : Vec2::Zero();
   for (const std::uint32_t i : candidates) {

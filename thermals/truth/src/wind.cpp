@@ -148,7 +148,7 @@ Vec2 WindField::at(double x_m, double y_m, double z_m, double t_s) const {
 }
 
 Vec2 thermal_lean_m(const WindParams& p, double top_m, double rise_mps, double z_m) {
-  if (!p.thermals_drift || !p.thermals_lean || !(rise_mps > 0.0) || !(z_m > 0.0)) return Vec2::Zero();
+  if (!p.thermals_leaning() || !(rise_mps > 0.0) || !(z_m > 0.0)) return Vec2::Zero();
   const double z = std::min(z_m, top_m);
   return (z * column_mean_wind_mps(p, z) - z * column_mean_wind_mps(p, top_m)) / rise_mps;
 }

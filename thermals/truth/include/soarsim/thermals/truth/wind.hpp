@@ -101,6 +101,9 @@ struct WindParams {
     };
   }
 
+  /// Do thermals lean (they drift, and thermals_lean)?
+  bool thermals_leaning() const { return thermals_drift && thermals_lean; }
+
   /// Is there any wind at all?
   bool calm() const { return speed_mps == 0.0 && turbulence.std_mps == 0.0; }
 };

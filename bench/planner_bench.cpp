@@ -42,7 +42,7 @@ struct PlannerWorld {
       thermals.push_back(t);
       if (!t.identified) {
         const Vec2 c = t.reference_centre_m;
-        points.add_thermal_points(t.id, {c + Vec2(0, 150), c, c - Vec2(0, 150)}, UavId::none(), 0.0);
+        points.add_thermal_points(t.id, {c + Vec2(0, 150), c, c - Vec2(0, 150)}, Vec2::Zero(), UavId::none(), 0.0);
       }
     }
     // Four other UAVs hold points and climb slots.

@@ -26,6 +26,26 @@ double GroundGlide::air_m(const Vec2& track, double ground_m) const {
   return vg > 0.0 ? ground_m * airspeed_mps_ / vg : std::numeric_limits<double>::infinity();
 }
 
+double GroundGlide::intercept_air_m(const Vec2& offset_m, const Vec2& target_mps) const {
+  const Vec2 u = target_mps - wind_mps_;  // the target's velocity through the air mass
+  const double c = offset_m.squaredNorm();
+  if (c == 0.0) return 0.0;
+  if (u.x() == 0.0 && u.y() == 0.0) return std::sqrt(c);
+  // (V^2 - |u|^2) T^2 - 2 (offset.u) T - |offset|^2 = 0, the least T > 0.
+  const double a = airspeed_mps_ * airspeed_mps_ - u.squaredNorm();
+  const double b = offset_m.dot(u);
+  const double inf = std::numeric_limits<double>::infinity();
+  double t_s = inf;
+  if (a > 0.0) {
+    t_s = (b + std::sqrt(b * b + a * c)) / a;
+  } else if (b < 0.0) {  // as fast as the UAV through the air: met only head-on
+    const double disc = b * b + a * c;
+    if (a == 0.0) t_s = -c / (2.0 * b);
+    else if (disc >= 0.0) t_s = (b + std::sqrt(disc)) / a;
+  }
+  return t_s == inf ? inf : airspeed_mps_ * t_s;
+}
+
 double GroundGlide::least_air_m(double ground_m) const {
   if (still_) return ground_m;
   return ground_m * airspeed_mps_ / (airspeed_mps_ + wind_mps_.norm());

@@ -29,6 +29,8 @@ double leaves_area_s(const BelievedThermal& t, double from_s, const PlanarBounds
 
 
 /// A PoI, or the open thermal points of one believed thermal in flying order.
+/// Thermal points move with their thermal's believed drift: entry and last are
+/// where they are at the plan's time, drift_mps how they move.
 struct Task {
   std::array<std::size_t, 3> points{};  ///< indices into the view's points
   int count = 0;
@@ -39,6 +41,16 @@ struct Task {
   Vec2 last = Vec2::Zero();  ///< its last point
   mutable double onward_m = -1.0;  ///< air distance to the nearest usable thermal from last; < 0: not yet known
   bool thermal_points = false;     ///< a thermal's points, not a PoI
+  Vec2 drift_mps = Vec2::Zero();   ///< zero for a PoI
+  double now_s = 0.0;              ///< the time entry and last are given at
+
+  Vec2 entry_at(double t_s) const { return entry + drift_mps * (t_s - now_s); }
+  Vec2 last_at(double t_s) const { return last + drift_mps * (t_s - now_s); }
+  /// The air distance from `from` at t_s to its entry (met on the way if it moves).
+  double air_to_entry_m(const GroundGlide& ground, const Vec2& from, double t_s) const {
+    return thermal_points ? ground.intercept_air_m(entry_at(t_s) - from, drift_mps)
+                          : ground.air_m(from, entry);
+  }
 };
 
 /// A believed thermal the UAV could climb in.
@@ -78,7 +90,9 @@ class Search {
         usable_(std::move(usable)), altitude_value_(altitude_value_s_per_m),
         thermal_point_bonus_s_(thermal_point_bonus_s) {
     // Each thermal's nearest task now, for bounds (drift allowed for where used).
-    for (const Usable& u : usable_) nearest_task_from_.push_back(nearest_task_m(u.thermal->centre_at(view_.now_s)));
+    for (const Usable& u : usable_) {
+      nearest_task_from_.push_back(nearest_task_m(u.thermal->centre_at(view_.now_s), view_.now_s));
+    }
   }
 
   /// Depth-first from s with depth_left actions; last = the thermal just climbed in.
@@ -89,11 +103,12 @@ class Search {
     // Go to a task: the nearest feasible by ETA.
     for (std::size_t i = 0; i < tasks_.size(); ++i) {
       const Task& task = tasks_[i];
-      const double d = ground_.air_m(s.position, task.entry);  // through the air mass
+      const double d = task.air_to_entry_m(ground_, s.position, s.t_s);  // through the air mass
       const double eta = s.t_s + d / glider_.airspeed_mps;
       const double cost = eta - altitude_value_ * (s.z_m - slope * d) -
                           (task.thermal_points ? thermal_point_bonus_s_ : 0.0);
       if (cost >= best_.cost || eta >= limit_eta_s(task)) continue;
+      if (task.thermal_points && !line_in_area(task, eta)) continue;
       // Arrive at the next thermal (if any is believed) with the reserve to find its
       // lift; after the last task the mission is over, and nothing is onward.
       const bool last_task = tasks_.size() == 1;
@@ -133,7 +148,7 @@ class Search {
       const State top{u.thermal->centre_at(climb->slot.exit_s()), climb->slot.top_m,
                       climb->slot.exit_s()};
       // Bound: nothing after this climb arrives sooner (or higher) than this.
-      const double bound = top.t_s + ground_.least_air_m(nearest_task_m(top.position)) / glider_.airspeed_mps -
+      const double bound = top.t_s + ground_.least_air_m(nearest_task_m(top.position, top.t_s)) / glider_.airspeed_mps -
                            altitude_value_ * top.z_m;
       if (bound >= best_.cost) continue;
       chain_.push_back(*climb);
@@ -238,10 +253,17 @@ class Search {
     return task.onward_m;
   }
 
-  double nearest_task_m(const Vec2& p) const {
+  double nearest_task_m(const Vec2& p, double t_s) const {
     double best = kInf;
-    for (const Task& t : tasks_) best = std::min(best, (t.entry - p).norm());
+    for (const Task& t : tasks_) best = std::min(best, (t.entry_at(t_s) - p).norm());
     return best;
+  }
+
+  /// Thermal points carried out of the area are not flown: the UAV stays in it.
+  bool line_in_area(const Task& task, double entry_s) const {
+    if (!view_.area) return true;
+    return view_.area->contains(task.entry_at(entry_s)) &&
+           view_.area->contains(task.last_at(entry_s + task.line_m / glider_.airspeed_mps));
   }
 
   const LocalPlannerParams& params_;
@@ -287,20 +309,25 @@ Task thermal_points_task(const PlannerView& view, std::vector<std::size_t> group
   std::sort(group.begin(), group.end(), [&](std::size_t a, std::size_t b) {
     return view.points[a].sequence < view.points[b].sequence;
   });
+  const double now = view.now_s;
+  const auto at = [&](std::size_t i) { return view.points[i].position_at(now); };
   const bool started = group.size() < 3;
-  if (!started && (view.points[group.back()].position_m - here).squaredNorm() <
-                      (view.points[group.front()].position_m - here).squaredNorm()) {
+  if (!started && (at(group.back()) - here).squaredNorm() < (at(group.front()) - here).squaredNorm()) {
     std::reverse(group.begin(), group.end());
   }
   Task t;
   t.count = static_cast<int>(group.size());
   for (int k = 0; k < t.count; ++k) t.points[static_cast<std::size_t>(k)] = group[static_cast<std::size_t>(k)];
-  t.entry = view.points[group.front()].position_m;
+  t.drift_mps = view.points[group.front()].drift_mps;
+  t.now_s = now;
+  t.entry = at(group.front());
+  // The points move together, so the air distance between two is the same
+  // whenever it is flown.
   for (std::size_t k = 1; k < group.size(); ++k) {
-    t.line_m += ground.air_m(view.points[group[k - 1]].position_m, view.points[group[k]].position_m);
+    t.line_m += ground.intercept_air_m(at(group[k]) - at(group[k - 1]), t.drift_mps);
   }
   t.key = view.points[group.front()].id;
-  t.last = view.points[group.back()].position_m;
+  t.last = at(group.back());
   t.thermal_points = true;
   return t;
 }
@@ -428,7 +455,7 @@ void head_for_nearest_task(const std::vector<Task>& tasks, const PlannerView& vi
   const Vec2 here = view.self.position_m.head<2>();
   double nearest = kInf;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const double d = ground.air_m(here, tasks[i].entry);
+    const double d = tasks[i].air_to_entry_m(ground, here, view.now_s);
     if (d < nearest) {
       nearest = d;
       chosen.task = static_cast<int>(i);
@@ -472,15 +499,18 @@ void append_task(const Task& task, const Candidate& chosen, const PlannerView& v
                  const GlidePerformance& glider, const GroundGlide& ground, LocalPlan& out) {
   double eta = chosen.eta_s;
   double z = chosen.arrival_z_m;
-  Vec2 previous = task.entry;
+  const MissionPoint* previous = nullptr;
   for (int k = 0; k < task.count; ++k) {
     const MissionPoint& p = view.points[task.points[static_cast<std::size_t>(k)]];
-    const double d = ground.air_m(previous, p.position_m);
-    eta += d / glider.airspeed_mps;
-    z -= glider.glide_slope() * d;
-    previous = p.position_m;
+    if (previous != nullptr) {  // the points of a line move together
+      const double d = ground.intercept_air_m(p.position_at(eta) - previous->position_at(eta), p.drift_mps);
+      eta += d / glider.airspeed_mps;
+      z -= glider.glide_slope() * d;
+    }
+    previous = &p;
     Waypoint w = make_waypoint(p.kind == PointKind::poi ? WaypointKind::poi : WaypointKind::thermal_point,
-                               p.position_m, z, eta);
+                               p.position_at(eta), z, eta);
+    w.drift_mps = p.drift_mps;  // the autopilot meets it where it has moved to
     w.point = p.id;
     w.thermal = p.thermal;
     out.plan.waypoints.push_back(w);

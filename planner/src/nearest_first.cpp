@@ -42,7 +42,9 @@ std::optional<FlightPlan> own_thermal_points_plan(double now_s, const UavReport&
     w.kind = WaypointKind::thermal_point;
     w.point = p->id;
     w.thermal = p->thermal;
-    w.position_m = Vec3(p->position_m.x(), p->position_m.y(), uav.position_m.z());
+    const Vec2 at = p->position_at(now_s);  // moving with its thermal
+    w.position_m = Vec3(at.x(), at.y(), uav.position_m.z());
+    w.drift_mps = p->drift_mps;
     w.reference_time_s = now_s;
     plan.waypoints.push_back(w);
   }

@@ -17,7 +17,8 @@ PointId MissionPoints::add_poi(const Vec2& position_m) {
 
 std::array<PointId, 3> MissionPoints::add_thermal_points(ThermalId thermal,
                                                         const std::array<Vec2, 3>& points,
-                                                        UavId uav, double t_s) {
+                                                        const Vec2& drift_mps, UavId uav,
+                                                        double t_s) {
   std::array<PointId, 3> ids;
   for (int k = 0; k < 3; ++k) {
     MissionPoint p;
@@ -28,6 +29,7 @@ std::array<PointId, 3> MissionPoints::add_thermal_points(ThermalId thermal,
     p.sequence = k;
     p.assigned_to = uav;
     p.created_s = t_s;
+    p.drift_mps = drift_mps;
     points_.push_back(p);
     ids[static_cast<std::size_t>(k)] = p.id;
   }

@@ -32,15 +32,16 @@ SharedBelief::Learnt SharedBelief::learn(double t_s, std::span<const DetectionRe
   return learnt;
 }
 
-// A first detection gets thermal points on the perpendicular through its centre;
-// any later pass (an identification) drops them.
+// A first detection gets thermal points on the perpendicular through its centre
+// (where the belief has it now), moving with it; any later pass (an
+// identification) drops them.
 void SharedBelief::share(double t_s, const ThermalUpdate& u, std::span<const UavReport> reports) {
   if (u.kind == ThermalUpdate::Kind::first_detection) {
     const Vec2 here = reports[static_cast<std::size_t>(u.uav.value())].position_m.head<2>();
     points_.add_thermal_points(
         u.thermal.id,
-        thermal_points(u.pass.centre_m, u.pass.heading_rad, params_.mission.tp_distance_m, here),
-        params_.assign_thermal_points ? UavId::none() : u.uav, t_s);
+        thermal_points(u.thermal.centre_at(t_s), u.pass.heading_rad, params_.mission.tp_distance_m, here),
+        u.thermal.drift_mps, params_.assign_thermal_points ? UavId::none() : u.uav, t_s);
     next_tp_expiry_s_ = std::min(next_tp_expiry_s_, t_s + params_.mission.tp_max_age_s);
   } else {
     forget_points(points_.drop_thermal_points(u.thermal.id));
@@ -69,8 +70,9 @@ std::vector<MissionPoint> SharedBelief::visit(double t_s, UavId uav, const Vec2&
   const double radius_sq = radius_m * radius_m;
   for (std::size_t k = 0; k < open_.size();) {
     const MissionPoint& p = points_[open_[k]];
-    const double dx = position_m.x() - p.position_m.x();
-    const double dy = position_m.y() - p.position_m.y();
+    const Vec2 at = p.position_at(t_s);
+    const double dx = position_m.x() - at.x();
+    const double dy = position_m.y() - at.y();
     if (dx * dx + dy * dy > radius_sq) {
       ++k;
       continue;

@@ -58,6 +58,7 @@ BelievedThermal& ThermalManager::believe_new(const DetectionReport& report, cons
   track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m), pass.centre_m};
   t.reference_time_s = track.centre.reference_time_s();
   t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
+  t.drift_mps = track.centre.drift_mps();  // the prior (the wind) until a second pass
   thermals_.push_back(t);
   tracks_.push_back(track);
   return thermals_.back();

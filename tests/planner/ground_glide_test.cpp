@@ -36,6 +36,41 @@ TEST(GroundGlide, AWindAtLeastTheAirspeedStopsTheLegsItBlocks) {
   EXPECT_DOUBLE_EQ(g.ground_speed_mps(Vec2(1, 0)), 11.0);  // downwind is fine
 }
 
+TEST(GroundGlide, APointCarriedByTheAirMassIsMetAtItsDistanceNow) {
+  // In the air mass it stands still: the UAV flies straight at it, |offset| of air.
+  const GroundGlide g(13.89, Vec2(4.0, -3.0));
+  EXPECT_EQ(g.intercept_air_m(Vec2(300, 400), Vec2(4.0, -3.0)), 500.0);
+  EXPECT_EQ(g.intercept_air_m(Vec2::Zero(), Vec2(1.0, 1.0)), 0.0);
+  // A fixed ground point is the leg over the ground: the same as air_m.
+  EXPECT_NEAR(g.intercept_air_m(Vec2(-300, 200), Vec2::Zero()), g.air_m(Vec2::Zero(), Vec2(-300, 200)),
+              1e-9);
+}
+
+TEST(GroundGlide, AMovingPointIsMetWhereBothArrive) {
+  // Still air, V = 5. Running away along the offset at 3: met after 100 / (5 - 3)
+  // = 50 s, 250 m of air; coming head-on at 3: 100 / 8 s, 62.5 m.
+  const GroundGlide still(5.0, Vec2::Zero());
+  EXPECT_DOUBLE_EQ(still.intercept_air_m(Vec2(100, 0), Vec2(3, 0)), 250.0);
+  EXPECT_DOUBLE_EQ(still.intercept_air_m(Vec2(100, 0), Vec2(-3, 0)), 62.5);
+  // Across at 3: the 3-4-5 triangle, 100 m ahead at 4 m/s of closing: 125 m.
+  EXPECT_DOUBLE_EQ(still.intercept_air_m(Vec2(100, 0), Vec2(0, 3)), 125.0);
+  // Faster than the UAV and running away: never met; coming head-on: met.
+  EXPECT_TRUE(std::isinf(still.intercept_air_m(Vec2(100, 0), Vec2(6, 0))));
+  EXPECT_DOUBLE_EQ(still.intercept_air_m(Vec2(100, 0), Vec2(-6, 0)), 5.0 * 100.0 / 11.0);
+  // In a wind, the point's motion through the air mass is what counts: a point
+  // 3 m/s faster than a 2 m/s wind is the first case again.
+  const GroundGlide windy(5.0, Vec2(2.0, 0.0));
+  EXPECT_DOUBLE_EQ(windy.intercept_air_m(Vec2(100, 0), Vec2(5, 0)), 250.0);
+  // Where it is met, it is: the meeting point lies V T of air away, for any case.
+  for (const Vec2 target : {Vec2(1.0, 2.0), Vec2(-1.0, 0.5), Vec2(0.0, -4.0)}) {
+    const Vec2 offset(-120.0, 70.0);
+    const double air = windy.intercept_air_m(offset, target);
+    const double t = air / 5.0;
+    const Vec2 met = offset + (target - Vec2(2.0, 0.0)) * t;  // in the air mass
+    EXPECT_NEAR(met.norm(), air, 1e-9);
+  }
+}
+
 TEST(GroundGlide, TheLeastAirDistanceBoundsEveryDirection) {
   const GroundGlide g(13.89, Vec2(4.0, -2.5));
   for (int k = 0; k < 360; ++k) {

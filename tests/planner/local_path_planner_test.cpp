@@ -129,7 +129,7 @@ TEST(LocalPathPlanner, PointsHeldByOthersNeedABetterEta) {
 
 TEST(LocalPathPlanner, ThermalPointsAreOneLineFromTheNearerEnd) {
   World w;
-  w.points.add_thermal_points(ThermalId{4}, {Vec2(500, 300), Vec2(500, 150), Vec2(500, 0)},
+  w.points.add_thermal_points(ThermalId{4}, {Vec2(500, 300), Vec2(500, 150), Vec2(500, 0)}, Vec2::Zero(),
                               UavId::none(), 0.0);
   const LocalPlan p = plan(w, Vec3(0, 0, 500));
   ASSERT_EQ(p.plan.waypoints.size(), 4u);
@@ -142,7 +142,7 @@ TEST(LocalPathPlanner, WhenAltitudeIsScarceAThermalsPointsComeFirst) {
   World w;
   w.points.add_poi(Vec2(200, 0));  // nearer than the thermal points
   for (int k = 0; k < 10; ++k) w.points.add_poi(Vec2(2000 + 100 * k, 2000 - 150 * k));
-  w.points.add_thermal_points(ThermalId{4}, {Vec2(0, 300), Vec2(0, 450), Vec2(0, 600)},
+  w.points.add_thermal_points(ThermalId{4}, {Vec2(0, 300), Vec2(0, 450), Vec2(0, 600)}, Vec2::Zero(),
                               UavId::none(), 0.0);
   // Plenty of height: the nearest task.
   const LocalPlan high = plan(w, Vec3(0, 0, 5000));
@@ -259,6 +259,57 @@ TEST(LocalPathPlanner, AHeadwindLegThatStillAirWouldReachIsOutOfReach) {
   EXPECT_FALSE(LocalPathPlanner(LocalPlannerParams{}, GlidePerformance{}).plan(v).feasible);
   v.wind_mps = Vec2(6.0, 0.0);  // with it: easily
   EXPECT_TRUE(LocalPathPlanner(LocalPlannerParams{}, GlidePerformance{}).plan(v).feasible);
+}
+
+TEST(LocalPathPlanner, InAWindThermalPointsAreMetWhereTheyHaveDrifted) {
+  // Points made at t = 0 moving with a 6 m/s wind: planned at 20 s, they are 120 m
+  // downwind; carried by the air mass, each is met after its distance now (air),
+  // and each waypoint is where its point will be then, moving with it.
+  World w;
+  const Vec2 wind(6.0, 0.0);
+  w.points.add_thermal_points(ThermalId{4}, {Vec2(500, -150), Vec2(500, 0), Vec2(500, 150)}, wind,
+                              UavId::none(), 0.0);
+  PlannerView v = w.view(Vec3(0, 0, 500), 20.0);
+  v.wind_mps = wind;
+  const LocalPathPlanner planner{LocalPlannerParams{}, GlidePerformance{}};
+  const LocalPlan p = planner.plan(v);
+  ASSERT_EQ(p.plan.waypoints.size(), 4u);
+  const double v_air = GlidePerformance{}.airspeed_mps;
+  const double eta1 = 20.0 + Vec2(620, -150).norm() / v_air;
+  const Waypoint& tp1 = p.plan.waypoints[1];
+  EXPECT_EQ(tp1.kind, WaypointKind::thermal_point);
+  EXPECT_NEAR(tp1.eta_s, eta1, 1e-9);
+  EXPECT_NEAR((tp1.horizontal_at(eta1) - Vec2(500 + 6.0 * eta1, -150)).norm(), 0.0, 1e-9);
+  EXPECT_EQ(tp1.drift_mps, wind);
+  // Along the line: 150 m of air each, as in still air.
+  EXPECT_NEAR(p.plan.waypoints[2].eta_s - eta1, 150.0 / v_air, 1e-9);
+  EXPECT_NEAR(p.plan.waypoints[3].eta_s - eta1, 300.0 / v_air, 1e-9);
+  const Waypoint& tp2 = p.plan.waypoints[3];
+  EXPECT_NEAR(tp2.horizontal_at(tp2.eta_s).x(), 500.0 + 6.0 * tp2.eta_s, 1e-9);
+  // Fixed over the ground instead, they would be met upwind of that.
+  World fixed;
+  fixed.points.add_thermal_points(ThermalId{4}, {Vec2(500, -150), Vec2(500, 0), Vec2(500, 150)},
+                                  Vec2::Zero(), UavId::none(), 0.0);
+  PlannerView f = fixed.view(Vec3(0, 0, 500), 20.0);
+  f.wind_mps = wind;
+  EXPECT_DOUBLE_EQ(planner.plan(f).plan.waypoints[1].horizontal_at(eta1).x(), 500.0);
+}
+
+TEST(LocalPathPlanner, ThermalPointsCarriedOutOfTheAreaAreNotFlown) {
+  // The line would be met east of x = 700: outside the area, so the PoI instead.
+  World w;
+  const Vec2 wind(6.0, 0.0);
+  w.points.add_poi(Vec2(-600, 0));
+  w.points.add_thermal_points(ThermalId{4}, {Vec2(500, -150), Vec2(500, 0), Vec2(500, 150)}, wind,
+                              UavId::none(), 0.0);
+  PlannerView v = w.view(Vec3(0, 0, 500), 20.0);
+  v.wind_mps = wind;
+  const LocalPathPlanner planner{LocalPlannerParams{}, GlidePerformance{}};
+  ASSERT_EQ(planner.plan(v).plan.waypoints.at(1).kind, WaypointKind::thermal_point);
+  v.area = PlanarBounds{Vec2(-1000, -1000), Vec2(700, 1000)};
+  const LocalPlan p = planner.plan(v);
+  ASSERT_EQ(p.plan.waypoints.size(), 2u);
+  EXPECT_EQ(p.plan.waypoints[1].kind, WaypointKind::poi);
 }
 
 }  // namespace

@@ -90,6 +90,21 @@ TEST(ThermalManager, InABelievedWindAPassIsEstimatedInTheAirMass) {
   EXPECT_LT((air.thermals().at(0).drift_mps - wind).norm(), 1e-9);
 }
 
+TEST(ThermalManager, AThermalFirstSeenInAKnownWindDriftsWithItAtOnce) {
+  // The wind already believed when a thermal is first seen is its drift from that
+  // pass on: its centre, and the thermal points made from it, move with the air.
+  const Vec2 wind(4.0, -3.0);
+  ThermalManager m(ThermalManagerParams{});
+  m.set_drift_prior(wind);
+  const std::vector<DetectionReport> a = {pass_in_wind(Vec2(1000, 1000), 0.0, wind, true)};
+  const ThermalUpdate u = m.learn(a).at(0);
+  ASSERT_EQ(u.kind, ThermalUpdate::Kind::first_detection);
+  EXPECT_LT((u.thermal.drift_mps - wind).norm(), 1e-9);
+  EXPECT_LT((m.thermals().at(0).drift_mps - wind).norm(), 1e-9);
+  const Vec2 truth_later = Vec2(1000, 1000) + wind * (u.pass.t_s + 60.0);
+  EXPECT_LT((m.thermals().at(0).centre_at(u.pass.t_s + 60.0) - truth_later).norm(), 3.0);
+}
+
 TEST(ThermalManager, FarPassesAreOtherThermalsWithNewIds) {
   ThermalManager tm(ThermalManagerParams{});
   const std::vector<DetectionReport> two = {pass_through(Vec2(500, 500), 0.0, 0.0, 0),
@@ -128,7 +143,7 @@ TEST(ThermalManager, EkfEstimatorIsSelectable) {
 TEST(MissionPoints, ThermalPointsAreAddedAssignedAndDropped) {
   MissionPoints points;
   points.add_poi(Vec2(0, 0));
-  const auto ids = points.add_thermal_points(ThermalId{3}, {Vec2(1, 1), Vec2(2, 2), Vec2(3, 3)},
+  const auto ids = points.add_thermal_points(ThermalId{3}, {Vec2(1, 1), Vec2(2, 2), Vec2(3, 3)}, Vec2::Zero(),
                                              UavId{2}, 0.0);
   EXPECT_EQ(ids[0], PointId{1});
   EXPECT_EQ(points.size(), 4u);
@@ -141,10 +156,21 @@ TEST(MissionPoints, ThermalPointsAreAddedAssignedAndDropped) {
   EXPECT_EQ(points.unvisited_pois(), 1u);
 }
 
+TEST(MissionPoints, ThermalPointsMoveWithTheirDriftAndPoisStay) {
+  MissionPoints points;
+  points.add_poi(Vec2(7, 8));
+  points.add_thermal_points(ThermalId{1}, {Vec2(0, 0), Vec2(0, 150), Vec2(0, 300)}, Vec2(6, -2),
+                            UavId::none(), 100.0);
+  EXPECT_EQ(points[0].position_at(500.0), Vec2(7, 8));
+  EXPECT_EQ(points[1].position_at(100.0), Vec2(0, 0));  // where they were made
+  EXPECT_EQ(points[2].position_at(110.0), Vec2(60, 130));
+  EXPECT_EQ(points[3].position_at(90.0), Vec2(-60, 320));
+}
+
 TEST(MissionPoints, ThermalPointsExpireAtTheirAgeUnlessFlownOrDropped) {
   MissionPoints points;
-  points.add_thermal_points(ThermalId{1}, {Vec2(1, 1), Vec2(2, 2), Vec2(3, 3)}, UavId::none(), 10.0);
-  points.add_thermal_points(ThermalId{2}, {Vec2(4, 4), Vec2(5, 5), Vec2(6, 6)}, UavId::none(), 50.0);
+  points.add_thermal_points(ThermalId{1}, {Vec2(1, 1), Vec2(2, 2), Vec2(3, 3)}, Vec2::Zero(), UavId::none(), 10.0);
+  points.add_thermal_points(ThermalId{2}, {Vec2(4, 4), Vec2(5, 5), Vec2(6, 6)}, Vec2::Zero(), UavId::none(), 50.0);
   points.visit(0, 20.0, UavId{0});  // TP1 of thermal 1 flown
   EXPECT_EQ(points.next_thermal_point_expiry_s(300.0), 310.0);
   EXPECT_TRUE(points.expire_thermal_points(309.9, 300.0).points.empty());

@@ -36,6 +36,11 @@ class GroundGlide {
   double air_m(const Vec2& track, double ground_m) const;
   /// The air distance from `from` to `to`.
   double air_m(const Vec2& from, const Vec2& to) const { return air_m(to - from, (to - from).norm()); }
+  /// The air distance to meet a point offset_m away now that moves over the
+  /// ground at target_mps. Through the air mass it moves at target - W, and the
+  /// meeting time T solves |offset + (target - W) T| = V T: a point carried by the
+  /// air mass itself is met after |offset| exactly. Infinity when it cannot be met.
+  double intercept_air_m(const Vec2& offset_m, const Vec2& target_mps) const;
   /// A lower bound of the air distance of ground_m in any direction (tailwind).
   double least_air_m(double ground_m) const;
 

@@ -153,7 +153,8 @@ struct PlannerView {
   Vec2 wind_mps = Vec2::Zero();
   /// The mission area: a climb is planned only in a thermal whose centre is inside
   /// it from the UAV's arrival to its exit (in a wind, thermals drift out of it, and
-  /// a climb there would carry the UAV out). Absent: no boundary.
+  /// a climb there would carry the UAV out), and thermal points are flown only
+  /// while their drift keeps them inside. Absent: no boundary.
   std::optional<PlanarBounds> area;
 };
 

@@ -3,6 +3,11 @@
 /// Points to visit (paper §III, Mission Planner and Point Assigner): PoIs set by
 /// the operator and TPs generated from detections. Their positions and whether
 /// they have been visited are shared knowledge of the whole team.
+///
+/// PoIs are fixed over the ground. Thermal points explore a thermal, which drifts
+/// with the air mass, so they move with the drift believed for it at their
+/// creation: in a wind the second pass meets the thermal the first one found,
+/// not the ground it was over (in still air they are fixed).
 
 #include <array>
 #include <cstdint>
@@ -28,7 +33,7 @@ constexpr std::string_view to_string(PointKind kind) { return name_of(kind); }
 struct MissionPoint {
   PointId id;
   PointKind kind = PointKind::poi;
-  Vec2 position_m = Vec2::Zero();
+  Vec2 position_m = Vec2::Zero();  ///< where it is at created_s
   bool visited = false;
   double visited_s = 0.0;
   UavId visitor;
@@ -37,9 +42,12 @@ struct MissionPoint {
   int sequence = 0;      ///< 0, 1, 2 for TP1, TPc, TP2
   UavId assigned_to;     ///< the UAV that flies them (the detecting one, for now)
   double created_s = 0.0;  ///< when the first detection made them
+  Vec2 drift_mps = Vec2::Zero();  ///< their thermal's believed drift then
   bool dropped = false;  ///< no longer to visit (its thermal was identified or forgotten)
 
   bool open() const { return !visited && !dropped; }
+  /// Where it is at t_s over the ground (a PoI: always position_m).
+  Vec2 position_at(double t_s) const { return position_m + drift_mps * (t_s - created_s); }
 };
 
 /// The points still to visit and those visited: PoIs set at the start, thermal
@@ -48,9 +56,10 @@ struct MissionPoint {
 class MissionPoints {
  public:
   PointId add_poi(const Vec2& position_m);
-  /// Adds (TP1, TPc, TP2) of a believed thermal at t_s, assigned to uav.
+  /// Adds (TP1, TPc, TP2) of a believed thermal, where they are at t_s and
+  /// moving at drift_mps, assigned to uav.
   std::array<PointId, 3> add_thermal_points(ThermalId thermal, const std::array<Vec2, 3>& points,
-                                            UavId uav, double t_s);
+                                            const Vec2& drift_mps, UavId uav, double t_s);
   /// Drops the unvisited thermal points of a thermal (they stay listed, marked
   /// dropped); returns their ids.
   std::vector<PointId> drop_thermal_points(ThermalId thermal);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace soarsim::planner {
 
@@ -44,6 +45,13 @@ double GroundGlide::intercept_air_m(const Vec2& offset_m, const Vec2& target_mps
     else if (disc >= 0.0) t_s = (b + std::sqrt(disc)) / a;
   }
   return t_s == inf ? inf : airspeed_mps_ * t_s;
+}
+
+double GroundGlide::mean_air_factor() const {
+  if (still_) return 1.0;
+  const double k = wind_mps_.norm() / airspeed_mps_;
+  if (k >= 1.0) return std::numeric_limits<double>::infinity();
+  return 2.0 / std::numbers::pi * std::comp_ellint_2(k) / (1.0 - k * k);
 }
 
 double GroundGlide::least_air_m(double ground_m) const {

@@ -359,9 +359,11 @@ std::vector<Task> open_tasks(const PlannerView& view, std::span<const PointId> e
 /// The glide the remaining PoIs need, shared among the team: the tour through
 /// them as the UAV flies them, nearest first. Beardwood-Halton-Hammersley gives
 /// an optimal tour of n points spread over A as about 0.7124 sqrt(n A), and
-/// nearest-first tours run about 25 % longer (Johnson and McGeoch).
+/// nearest-first tours run about 25 % longer (Johnson and McGeoch). In a wind its
+/// legs, in every direction, are flown through the air at the mean air factor.
 double team_share_of_tour_glide_m(const std::vector<Task>& tasks, const Vec2& here, int team_size,
-                                  const LocalPlannerParams& params, const GlidePerformance& glider) {
+                                  const LocalPlannerParams& params, const GlidePerformance& glider,
+                                  const GroundGlide& ground) {
   int n = 0;
   double lines_m = 0.0;
   Vec2 lo = here, hi = here;
@@ -375,7 +377,26 @@ double team_share_of_tour_glide_m(const std::vector<Task>& tasks, const Vec2& he
   const double tour_m =
       (tuning::kNearestFirstTourFactor * tuning::kBhhTourConstant * std::sqrt(n * span.x() * span.y()) +
        lines_m) / std::max(1, team_size);
-  return params.safety_coefficient * glider.glide_slope() * tour_m;
+  return params.safety_coefficient * glider.glide_slope() * ground.mean_air_factor() * tour_m;
+}
+
+/// What a metre of height costs in time when climbed at rate_mps: the climb, and
+/// in a wind flying back upwind the W / rate metres the thermal carried the UAV,
+/// whose glide also takes back part of the metre. 1 / rate in still air; when the
+/// way back loses all the climb gives, just 1 / rate (climbing cannot pay then).
+double seconds_per_net_metre(double rate_mps, const GroundGlide& ground, const GlidePerformance& glider) {
+  if (ground.still()) return 1.0 / rate_mps;
+  const Vec2& w = ground.wind_mps();
+  const double back_air_m = ground.air_m(-w, w.norm() / rate_mps);  // per metre climbed
+  const double net_m = 1.0 - glider.glide_slope() * back_air_m;
+  if (!(net_m > 0.0)) return 1.0 / rate_mps;
+  return (1.0 / rate_mps + back_air_m / glider.airspeed_mps) / net_m;
+}
+
+/// What a metre gained is worth when altitude is scarce.
+double scarce_altitude_weight_s_per_m(const LocalPlannerParams& params, const GlidePerformance& glider,
+                                      const GroundGlide& ground) {
+  return params.scarce_altitude_weight * seconds_per_net_metre(glider.climb_rate_mps, ground, glider);
 }
 
 /// A thermal it could fly to now: alive, identified (unless unidentified ones are
@@ -537,14 +558,13 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
   const double now = view.now_s;
   const GroundGlide ground(glider_.airspeed_mps, view.wind_mps);
   std::vector<Task> tasks = open_tasks(view, excluded, here, ground);
-  const double need_m = team_share_of_tour_glide_m(tasks, here, view.team_size, params_, glider_);
+  const double need_m = team_share_of_tour_glide_m(tasks, here, view.team_size, params_, glider_, ground);
   std::vector<Usable> usable = usable_thermals(view, here, need_m, params_, glider_, ground);
 
   // Altitude is scarce when the rest of the mission needs more than the UAV has:
   // then height gained is worth time, and so is identifying a thermal.
   const bool scarce = view.self.position_m.z() - glider_.min_altitude_m < need_m;
-  const double altitude_value =
-      scarce && !usable.empty() ? params_.scarce_altitude_weight / glider_.climb_rate_mps : 0.0;
+  const double altitude_value = scarce && !usable.empty() ? scarce_altitude_weight_s_per_m(params_, glider_, ground) : 0.0;
   const double thermal_point_bonus_s = scarce ? params_.scarce_thermal_point_bonus_s : 0.0;
   Search search(params_, glider_, view, std::move(tasks), std::move(usable), altitude_value,
                 thermal_point_bonus_s);

@@ -71,6 +71,21 @@ TEST(GroundGlide, AMovingPointIsMetWhereBothArrive) {
   }
 }
 
+TEST(GroundGlide, TheMeanAirFactorIsTheAverageOverDirections) {
+  EXPECT_EQ(GroundGlide(13.89, Vec2::Zero()).mean_air_factor(), 1.0);
+  for (const Vec2 wind : {Vec2(3.0, 0.0), Vec2(-3.6, 4.8), Vec2(0.0, 11.0)}) {
+    const GroundGlide g(13.89, wind);
+    double sum = 0.0;
+    const int n = 20000;
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * 3.14159265358979 * (k + 0.5) / n;
+      sum += g.air_m(Vec2::Zero(), Vec2(std::cos(a), std::sin(a)));
+    }
+    EXPECT_NEAR(g.mean_air_factor(), sum / n, 1e-6) << wind.transpose();
+  }
+  EXPECT_TRUE(std::isinf(GroundGlide(5.0, Vec2(0.0, 5.0)).mean_air_factor()));
+}
+
 TEST(GroundGlide, TheLeastAirDistanceBoundsEveryDirection) {
   const GroundGlide g(13.89, Vec2(4.0, -2.5));
   for (int k = 0; k < 360; ++k) {

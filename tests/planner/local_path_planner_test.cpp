@@ -295,6 +295,32 @@ TEST(LocalPathPlanner, InAWindThermalPointsAreMetWhereTheyHaveDrifted) {
   EXPECT_DOUBLE_EQ(planner.plan(f).plan.waypoints[1].horizontal_at(eta1).x(), 500.0);
 }
 
+TEST(LocalPathPlanner, InAWindAScarceUavClimbsThoughTheThermalCarriesItFromItsPoints) {
+  // Thirty PoIs upwind need more height than the UAV has. A climb in a thermal
+  // drifting at 6 m/s carries the UAV downwind, and it must fly that back into the
+  // wind: at 6 m/s a net metre costs 3.17 times its still-air 1 / climb rate, and a
+  // metre gained is worth that (times the weight), so it climbs. Valued at the
+  // still-air 1 / climb rate (a weight of 1.2 / 3.17 here), it would pass the
+  // thermal by.
+  World w;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 6; ++j) w.points.add_poi(Vec2(-1500.0 - 500.0 * i, -1000.0 + 400.0 * j));
+  }
+  BelievedThermal t = thermal(0, Vec2(-300, 200));
+  t.drift_mps = Vec2(6.0, 0.0);
+  w.thermals.push_back(t);
+  PlannerView v = w.view(Vec3(0, 0, 600));
+  v.wind_mps = Vec2(6.0, 0.0);
+  const LocalPlan p = LocalPathPlanner{LocalPlannerParams{}, GlidePerformance{}}.plan(v);
+  ASSERT_TRUE(p.feasible);
+  EXPECT_EQ(p.plan.kind, PlanKind::thermal_to_point);
+  EXPECT_EQ(p.plan.waypoints.at(1).kind, WaypointKind::thermal_entry);
+  LocalPlannerParams still_air_value;
+  still_air_value.scarce_altitude_weight = 1.2 / 3.17;
+  const LocalPlan q = LocalPathPlanner{still_air_value, GlidePerformance{}}.plan(v);
+  EXPECT_EQ(q.plan.kind, PlanKind::to_point);
+}
+
 TEST(LocalPathPlanner, ThermalPointsCarriedOutOfTheAreaAreNotFlown) {
   // The line would be met east of x = 700: outside the area, so the PoI instead.
   World w;

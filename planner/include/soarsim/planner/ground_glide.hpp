@@ -41,6 +41,12 @@ class GroundGlide {
   /// meeting time T solves |offset + (target - W) T| = V T: a point carried by the
   /// air mass itself is met after |offset| exactly. Infinity when it cannot be met.
   double intercept_air_m(const Vec2& offset_m, const Vec2& target_mps) const;
+  /// The air distance per metre of ground averaged over every direction, for
+  /// legs whose directions are not known yet (a tour's): the mean of V / Vg,
+  /// (2/pi) E(k) / (1 - k^2) with k = |W| / V and E the complete elliptic integral
+  /// of the second kind. 1 in still air, 1.17 for 6 m/s at 13.89 m/s; infinity
+  /// when the wind is as fast as the airspeed.
+  double mean_air_factor() const;
   /// A lower bound of the air distance of ground_m in any direction (tailwind).
   double least_air_m(double ground_m) const;
 

@@ -81,8 +81,10 @@ struct LocalPlannerParams {
   double max_centre_uncertainty_m = 150.0;
   double drift_sigma_mps = 0.5;  ///< the Thermal Manager's drift prior
   /// When altitude is scarce (below what the rest of the mission needs), a metre
-  /// gained is worth this many seconds of ETA per second of climbing
-  /// (1 / climb rate): above 1, climbing in a good thermal on the way wins.
+  /// gained is worth this many times what a net metre of climb costs: 1 / climb
+  /// rate in still air; in a wind also the way back upwind over the drift the
+  /// climb gave, which takes back part of the metre (3.17 times as much at 6 m/s).
+  /// Above 1, climbing in a good thermal on the way wins.
   double scarce_altitude_weight = 1.2;
   /// ... and a thermal's points are worth this many seconds of ETA: their second
   /// pass identifies a thermal the UAV may then climb in (ours: the paper gives
@@ -120,9 +122,10 @@ struct LocalPlannerParams {
               "observed (drift prior x age) is not planned on"),
         param("scarce_altitude_weight", &P::scarce_altitude_weight, "", R::closed(0.0, 10.0),
               "ours: when the remaining PoIs need more height than the UAV has (the glide of a "
-              "nearest-first tour through them, shared among the team, times "
-              "`safety_coefficient`), a metre gained is worth this many seconds per second of "
-              "climbing"),
+              "nearest-first tour through them, shared among the team, in the believed wind, "
+              "times `safety_coefficient`), a metre gained is worth this many times what a net "
+              "metre of climb costs (1 / climb rate in still air; in a wind also flying back "
+              "upwind the drift it gave)"),
         param("min_climb_gain_m", &P::min_climb_gain_m, "m", R::closed(0.0, 1e4),
               "ours: a climb must gain at least this; otherwise a UAV just out of a thermal below "
               "the ceiling circles back for a few metres, again and again"),

@@ -102,11 +102,16 @@ bool holds_below(const StackedUav& lower, std::size_t lower_index, const Stacked
   if (above_m < 0.0 || (above_m == 0.0 && upper_index < lower_index) || above_m >= rule.vertical_gap_m) {
     return false;
   }
-  // Two circling in one thermal come close every orbit: no horizontal test.
+  // Two circling in one thermal come close every orbit: no horizontal test. Nor
+  // for two on orbits that come within reach of each other, once a turn.
   const bool same_thermal = lower.circling_in.valid() && lower.circling_in == upper.circling_in;
+  const bool orbits_meet =
+      lower.orbit_radius_m > 0.0 && upper.orbit_radius_m > 0.0 &&
+      (upper.orbit_centre_m - lower.orbit_centre_m).norm() - lower.orbit_radius_m - upper.orbit_radius_m <
+          rule.horizontal_reach_m;
   const double dx = upper.position_m.x() - lower.position_m.x();
   const double dy = upper.position_m.y() - lower.position_m.y();
-  if (!same_thermal && std::hypot(dx, dy) >= rule.horizontal_reach_m) return false;
+  if (!same_thermal && !orbits_meet && std::hypot(dx, dy) >= rule.horizontal_reach_m) return false;
   return upper.climb_rate_mps < rule.nominal_climb_rate_mps - rule.keep_ahead_margin_mps;
 }
 

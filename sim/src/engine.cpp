@@ -249,10 +249,19 @@ void Engine::hold_stacked_climbers() {
   std::vector<planner::StackedUav> stack;
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
     const std::optional<ClimbState> climb = uavs_[i].autopilot.climb_state();
+    const std::optional<planner::Circling> circle = uavs_[i].autopilot.circling(time_s());
     const GliderState& g = gliders_[i];
-    stack.push_back({uavs_[i].id, !uavs_[i].failed, commands_[i].vertical == VerticalMode::thermal_climb,
-                     climb ? climb->thermal : ThermalId::none(), Vec3(g.x_m, g.y_m, g.z_m),
-                     account_.tally(i).smoothed_climb_rate_mps});
+    planner::StackedUav& s = stack.emplace_back();
+    s.uav = uavs_[i].id;
+    s.active = !uavs_[i].failed;
+    s.climbing = commands_[i].vertical == VerticalMode::thermal_climb;
+    s.circling_in = climb ? climb->thermal : ThermalId::none();
+    s.position_m = Vec3(g.x_m, g.y_m, g.z_m);
+    s.climb_rate_mps = account_.tally(i).smoothed_climb_rate_mps;
+    if (circle) {
+      s.orbit_centre_m = circle->centre_m;
+      s.orbit_radius_m = circle->radius_m;
+    }
   }
   const std::vector<std::optional<planner::HeldClimb>> held = planner::held_climbs(stack, stack_rule_);
   for (std::size_t i = 0; i < uavs_.size(); ++i) {

@@ -82,3 +82,55 @@ TEST(ThermalAccess, SlotsPerUavAreReplaced) {
 
 }  // namespace
 }  // namespace soarsim::planner
+
+namespace soarsim::planner {
+namespace {
+
+StackedUav climber(int id, Vec3 at, int thermal, double rate_mps, bool climbing = true) {
+  StackedUav s;
+  s.uav = UavId{id};
+  s.climbing = climbing;
+  s.circling_in = ThermalId{thermal};
+  s.position_m = at;
+  s.climb_rate_mps = rate_mps;
+  return s;
+}
+
+TEST(HeldClimbs, AClimberIsHeldBelowASlowerOneInItsThermalAndNotBelowAFastOne) {
+  const ClimbStackRule rule;
+  // 20 m below, 80 m across on the same orbit: one stack whatever the distance now.
+  std::vector<StackedUav> s = {climber(0, Vec3(0, 0, 500), 1, 1.9), climber(1, Vec3(80, 0, 520), 1, 0.5)};
+  auto held = held_climbs(s, rule);
+  ASSERT_TRUE(held[0].has_value());
+  EXPECT_EQ(held[0]->above, UavId{1});
+  EXPECT_DOUBLE_EQ(held[0]->gap_m, 20.0);
+  EXPECT_FALSE(held[1].has_value());
+  // The one above climbs at the nominal rate: it keeps ahead, nobody is held.
+  s[1].climb_rate_mps = 1.9;
+  EXPECT_FALSE(held_climbs(s, rule)[0].has_value());
+  // Above the vertical gap: free.
+  s[1].climb_rate_mps = 0.5;
+  s[1].position_m.z() = 500.0 + rule.vertical_gap_m;
+  EXPECT_FALSE(held_climbs(s, rule)[0].has_value());
+}
+
+TEST(HeldClimbs, ClimbersOnOrbitsThatComeCloseAreOneStackThoughTheirThermalsDiffer) {
+  // Two beliefs of one thermal 110 m apart, 40 m orbits: the circles pass 30 m
+  // apart once a turn. Now the UAVs are on the far sides, 190 m apart, and no
+  // horizontal test alone would hold the lower one until it is too late.
+  const ClimbStackRule rule;
+  std::vector<StackedUav> s = {climber(0, Vec3(-40, 0, 815), 1, 1.9), climber(1, Vec3(150, 0, 824), 2, 0.5)};
+  EXPECT_FALSE(held_climbs(s, rule)[0].has_value());  // not circling as far as the rule knows
+  s[0].orbit_centre_m = Vec2(0, 0);
+  s[0].orbit_radius_m = 40.0;
+  s[1].orbit_centre_m = Vec2(110, 0);
+  s[1].orbit_radius_m = 40.0;
+  ASSERT_TRUE(held_climbs(s, rule)[0].has_value());
+  // Orbits that stay further apart than the reach: separate stacks.
+  s[1].orbit_centre_m = Vec2(80.0 + rule.horizontal_reach_m + 1.0, 0);
+  s[1].position_m.x() = s[1].orbit_centre_m.x() + 40.0;
+  EXPECT_FALSE(held_climbs(s, rule)[0].has_value());
+}
+
+}  // namespace
+}  // namespace soarsim::planner

@@ -67,7 +67,8 @@ class ThermalAccess {
 /// The vertical rule in flight. Slots assume every climber reaches its exit
 /// altitude; one that stops short (a top lower than believed, weaker lift)
 /// would be caught by the climber below. So a climber is held level while a UAV
-/// above it (circling in the same thermal, or within horizontal_reach_m) is less
+/// above it (circling in the same thermal, within horizontal_reach_m, or on an
+/// orbit that comes within horizontal_reach_m of its own) is less
 /// than vertical_gap_m higher and not climbing nearly as fast; it climbs on once
 /// that UAV has gone or climbs again.
 struct ClimbStackRule {
@@ -85,6 +86,11 @@ struct StackedUav {
   bool climbing = false;    ///< climbing in a thermal now (its autopilot commands a climb)
   ThermalId circling_in;    ///< the thermal it circles in (climbing or held), or none
   Vec3 position_m = Vec3::Zero();
+  /// The circle it flies while circling (orbit_radius_m 0: not circling). Two
+  /// beliefs of one thermal, or two thermals side by side, put two climbers on
+  /// orbits that come close once a turn though their thermals differ.
+  Vec2 orbit_centre_m = Vec2::Zero();
+  double orbit_radius_m = 0.0;
   double climb_rate_mps = 0.0;  ///< recent climb rate (low-passed over a few seconds)
 };
 

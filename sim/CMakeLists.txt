@@ -53,6 +53,7 @@ add_executable(soarsim
   app/main.cpp
   app/bench_detect_command.cpp
   app/bench_rrt_command.cpp
+  app/cli_checks.cpp
   app/digest_command.cpp
   app/field_command.cpp
   app/igc_command.cpp

@@ -86,10 +86,12 @@ soarsim_add_test(NAME sim_tests
     sim/scenario_schema_test.cpp
     sim/engine_test.cpp
     sim/run_output_test.cpp
+    sim/run_digest_test.cpp
     sim/schema_test.cpp
     sim/sweep_test.cpp
     sim/sweep_table_test.cpp
     sim/golden_test.cpp
+    sim/cli_hostile_test.cpp
     sim/cli_test.cpp
     sim/igc_cli_test.cpp
     sim/experiments/conflict_cases_test.cpp

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/experiments/detection_quality.hpp"
@@ -26,14 +27,6 @@ struct BenchDetectOptions {
   bool json = false;
 };
 
-void write_text(const std::string& path, const std::string& text) {
-  sim::write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream f(temporary);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + temporary);
-  });
-}
-
 int bench_detect(const BenchDetectOptions& o) {
   planner::seed_ompl(o.design.seed);  // the passes' engines may resolve conflicts
   if (!o.out.empty() && !output_file_usable(o.out)) return kExitBadInput;
@@ -43,7 +36,7 @@ int bench_detect(const BenchDetectOptions& o) {
   const ex::DetectionStatistics& ekf = cases.front().ekf;
   const std::string markdown = ex::detection_quality_markdown(o.design, centroid, ekf) +
                                ex::sensor_comparison_markdown(o.design, cases);
-  if (!o.out.empty()) write_text(o.out, markdown);
+  if (!o.out.empty()) sim::write_text_atomically(o.out, markdown);
   if (o.json) {
     nlohmann::json sensors = nlohmann::json::array();
     for (const ex::SensorComparison& c : cases) sensors.push_back(ex::to_json(c));
@@ -65,14 +58,16 @@ Command add_bench_detect_command(CLI::App& app) {
       "bench-detect", "Measure thermal detection and estimation over seeded random passes.");
   cmd->add_option("--passes", d.passes, "Number of random passes (default 200)")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed", d.seed, "Seed of the passes (default 1)");
+  add_seed_option(*cmd, d.seed, "Seed of the passes (default 1)");
   cmd->add_option("--out", options->out,
                   "Markdown table to write (default results/detection_quality.md; '' for none)");
   cmd->add_flag("--json", options->json, "Print the results as one JSON object");
   cmd->add_option("--cross-track-sigma", d.cross_track_sigma_m,
                   "Override detection.cross_track_sigma_m (m)")
+      ->check(finite_number())
       ->check(CLI::PositiveNumber);
   cmd->add_option("--drift-sigma", d.drift_sigma_mps, "Override detection.drift_sigma_mps (m/s)")
+      ->check(finite_number())
       ->check(CLI::PositiveNumber);
   return [options] { return bench_detect(*options); };
 }

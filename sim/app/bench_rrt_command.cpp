@@ -18,6 +18,7 @@
 #include <ompl/config.h>
 #include <sstream>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/experiments/deconfliction_benchmark.hpp"
@@ -35,10 +36,7 @@ struct MakeCasesOptions {
 
 int make_cases(const MakeCasesOptions& o) {
   planner::seed_ompl(o.design.seed);  // seeded like every command that plans
-  if (std::filesystem::exists(o.out) && !std::filesystem::is_directory(o.out)) {
-    print_error("--out: " + o.out + " exists and is not a folder");
-    return kExitBadInput;
-  }
+  if (!output_folder_usable(o.out)) return kExitBadInput;
   const std::vector<ex::GeneratedCase> cases = ex::generate_conflict_cases(o.design);
   ex::write_conflict_cases(cases, o.out);
   std::cout << "wrote " << cases.size() << " cases to " << o.out << "\n";
@@ -113,8 +111,9 @@ void print_failures(const std::vector<ex::CaseRecord>& records, const std::vecto
 
 int bench_rrt(const BenchRrtOptions& options) {
   const ex::DeconflictionBenchmarkParams& o = options.design;
-  if (!std::filesystem::is_directory(o.dir)) {
-    print_error("--dir: " + o.dir + " is not a folder");
+  std::error_code ec;  // a symlink loop is bad input, not an exception
+  if (!std::filesystem::is_directory(o.dir, ec)) {
+    print_error("--dir: " + o.dir + (ec ? ": " + ec.message() : std::string(" is not a folder")));
     return kExitBadInput;
   }
   const std::size_t files = ex::conflict_case_files(o.dir, o.cases).size();
@@ -122,7 +121,8 @@ int bench_rrt(const BenchRrtOptions& options) {
     print_error("--dir: " + o.dir + " has no conflict cases (*.yaml)");
     return kExitBadInput;
   }
-  if (!options.ompl_log.empty() && std::filesystem::is_directory(options.ompl_log)) {
+  // The logs are FILE's stem, _CLASS, FILE's extension, in FILE's folder (made if missing).
+  if (!options.ompl_log.empty() && std::filesystem::is_directory(options.ompl_log, ec)) {
     print_error("--ompl-log: " + options.ompl_log + " is a folder");
     return kExitBadInput;
   }
@@ -154,7 +154,7 @@ Command add_make_rrt_cases_command(CLI::App& app) {
   cmd->add_option("--out", options->out, "Folder (default scenarios/rrt_cases)");
   cmd->add_option("--count", options->design.count, "Number of cases (default 180: 120 classic, 12 per harder class)")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed", options->design.seed, "Seed (default 1)");
+  add_seed_option(*cmd, options->design.seed, "Seed (default 1)");
   return [options] { return make_cases(*options); };
 }
 
@@ -171,6 +171,7 @@ Command add_bench_rrt_command(CLI::App& app) {
   cmd->add_option("--baseline-time", d.baseline_time_s,
                   "paper_rrtstar: also stop at this wall time per UAV, as the paper did (not reproducible; "
                   "default 0: no budget)")
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 3600.0));
   cmd->add_option("--jobs", d.jobs,
                   "Cases solved at once, on this many threads (default 1); only the times depend on it")

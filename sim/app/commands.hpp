@@ -32,8 +32,4 @@ inline constexpr int kExitBadInput = 2;
 /// Prints "soarsim: error: <message>" on stderr.
 void print_error(const std::string& message);
 
-/// An --out file path that is an existing folder: prints the error and returns
-/// false (the command then exits 2 before doing any work).
-bool output_file_usable(const std::string& path);
-
 }  // namespace soarsim::app

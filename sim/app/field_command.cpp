@@ -1,11 +1,13 @@
 // soarsim field SCENARIO.yaml --time T [--altitude Z] [--seed N] [--out FILE.h5]
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "soarsim/sim/run_output.hpp"
 #include "soarsim/sim/scenario.hpp"
@@ -22,9 +24,21 @@ struct FieldOptions {
   std::string out;
 };
 
+/// The most cells a wind map may have (80 MB of values): 1 m cells over 3 km.
+constexpr double kMaxWindMapCells = 1e7;
+
 int field(const FieldOptions& o) {
   const sim::Scenario scenario = sim::load_scenario(o.scenario, {o.seed, std::nullopt});
   if (!output_file_usable(o.out)) return kExitBadInput;
+  const sim::EnvironmentParams& env = scenario.environment;
+  const double cells = std::ceil(env.width_m / env.cell_size_m) * std::ceil(env.height_m / env.cell_size_m);
+  if (cells > kMaxWindMapCells) {
+    std::ostringstream m;
+    m << o.scenario << ": environment.cell_size_m: the wind map would have " << cells << " cells, at most "
+      << kMaxWindMapCells << " (a larger cell, or a smaller area)";
+    print_error(m.str());
+    return kExitBadInput;
+  }
   thermals::truth::ThermalField field(scenario.thermals.field, scenario.initial_thermals,
                                       scenario.field_seed());
   field.advance_to(o.time_s);
@@ -53,11 +67,13 @@ Command add_field_command(CLI::App& app) {
   cmd->add_option("scenario", options->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("--time", options->time_s, "Simulated time T (s)")
       ->required()
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 1e7));
   cmd->add_option("--altitude", options->altitude_m,
                   "Altitude of the map (m; default: the scenario's uavs.z_m)")
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 2e4));
-  cmd->add_option("--seed", options->seed, "Override simulation.seed");
+  add_seed_option(*cmd, options->seed, "Override simulation.seed");
   cmd->add_option("--out", options->out,
                   "Output HDF5 file (default: results/runs/<scenario name>_field_t<T>.h5)");
   return [options] { return field(*options); };

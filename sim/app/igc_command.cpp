@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "soarsim/flightlog/analysis.hpp"
 #include "soarsim/flightlog/igc.hpp"
@@ -57,21 +58,13 @@ void print_summary(const fl::IgcFile& file, const fl::FlightAnalysis& a, fl::Alt
   line("total energy", a.total_energy_scores);
 }
 
-void write_text_atomically(const std::string& path, const std::string& text) {
-  sim::write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw std::runtime_error(path + ": cannot be written");
-  });
-}
-
 int igc(const IgcOptions& o) {
   const std::optional<fl::AltitudeSignal> signal = enum_from_name<fl::AltitudeSignal>(o.signal);
   if (!signal) {
     print_error("--signal: '" + o.signal + "' is not plain or total_energy");
     return kExitBadInput;
   }
-  if (!output_file_usable(o.out) || !output_file_usable(o.scenario)) return kExitBadInput;
+  if (!output_file_usable(o.out) || !output_file_usable(o.scenario, "--scenario")) return kExitBadInput;
   fl::AnalysisParams params;
   params.sink_rate_mps = o.sink_mps;
   params.detector.h_threshold_m = o.h_threshold_m;
@@ -89,7 +82,7 @@ int igc(const IgcOptions& o) {
   if (!o.scenario.empty()) {
     const std::string yaml = ex::day_scenario_yaml(file, a, {}, o.command_line);
     sim::write_atomically(o.scenario, [&](const std::string& temporary) {
-      std::ofstream(temporary, std::ios::binary) << yaml;
+      sim::write_whole_file(temporary, yaml);
       sim::load_scenario(temporary);  // what we write must load: checked before it is in place
     });
   }
@@ -124,7 +117,7 @@ int real_flights(const RealFlightsOptions& o) {
   if (o.out.empty()) {
     std::cout << table;
   } else {
-    write_text_atomically(o.out, table);
+    sim::write_text_atomically(o.out, table);
     std::cout << "output      " << o.out << " (" << rows.size() << " flights)\n";
   }
   return kExitOk;
@@ -149,11 +142,14 @@ Command add_igc_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Also write the analysis as an HDF5 flight file (the run layout)");
   cmd->add_option("--scenario", o->scenario, "Also write a scenario of the day (its climbs as thermals)");
   cmd->add_option("--step", o->step_s, "Resample the log at this step (s) for Algorithm 1 (default: as logged)")
+      ->check(finite_number())
       ->check(CLI::Range(0.01, 60.0));
   cmd->add_option("--signal", o->signal, "Detections written: plain or total_energy (default)");
   cmd->add_option("--sink", o->sink_mps, "The glider's sink rate for the estimators (m/s, default 0.7)")
+      ->check(finite_number())
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--h-threshold", o->h_threshold_m, "Algorithm 1's H_threshold (m, default 2)")
+      ->check(finite_number())
       ->check(CLI::Range(0.001, 1000.0));
   return [o] {
     std::ostringstream c;

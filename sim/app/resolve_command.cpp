@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/conflict_case.hpp"
@@ -102,7 +103,7 @@ Command add_resolve_command(CLI::App& app) {
       ->check(CLI::IsMember({"sequential", "joint"}));
   cmd->add_option("--algorithm", options->algorithm, "rrt_star or rrt_shortcut (default: the case's planner.algorithm)")
       ->check(CLI::IsMember({"rrt_star", "rrt_shortcut"}));
-  cmd->add_option("--seed", options->seed, "Override planner.seed");
+  add_seed_option(*cmd, options->seed, "Override planner.seed");
   return [options] { return resolve(*options); };
 }
 

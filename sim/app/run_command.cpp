@@ -6,20 +6,19 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/run_output.hpp"
 #include "soarsim/sim/scenario.hpp"
+#include "soarsim/sim/scenario_error.hpp"
 
 namespace soarsim::app {
 
-void print_error(const std::string& message) { std::cerr << "soarsim: error: " << message << "\n"; }
-
-bool output_file_usable(const std::string& path) {
-  if (!std::filesystem::is_directory(path)) return true;
-  print_error("--out: " + path + " is a folder, not a file");
-  return false;
+// One line whatever a file name, key or value holds.
+void print_error(const std::string& message) {
+  std::cerr << "soarsim: error: " << sim::printable_line(message) << "\n";
 }
 
 namespace {
@@ -62,7 +61,7 @@ Command add_run_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "run", "Run one scenario: write its HDF5 file and print a summary.");
   cmd->add_option("scenario", options->scenario, "Scenario file (YAML)")->required();
-  cmd->add_option("--seed", options->seed, "Override simulation.seed");
+  add_seed_option(*cmd, options->seed, "Override simulation.seed");
   cmd->add_option("--uavs", options->uavs, "Override the number of UAVs");
   cmd->add_option("--out", options->out,
                   "Output HDF5 file (default: results/runs/<scenario name>.h5)");

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/sweep.hpp"
@@ -115,10 +116,7 @@ struct Mpi {
 
 int sweep(const SweepOptions& o) {
   const sim::Scenario parsed = sim::parse_scenario_file(o.scenario);
-  if (std::filesystem::exists(o.out) && !std::filesystem::is_directory(o.out)) {
-    print_error("--out: " + o.out + " exists and is not a folder");
-    return kExitBadInput;
-  }
+  if (!output_folder_usable(o.out)) return kExitBadInput;
   const std::vector<int> counts = o.uavs.empty() ? parsed.sweep.uav_counts : o.uavs;
   const int runs = o.runs.value_or(parsed.sweep.runs);
   std::vector<sim::SweepAxis> axes = parsed.sweep.grid;
@@ -126,6 +124,9 @@ int sweep(const SweepOptions& o) {
   const std::vector<sim::Scenario> points = parse_points(o.scenario, axes, counts);
   const std::vector<sim::SweepRun> plan = sim::plan_sweep(parsed, counts, runs, o.out, points.size());
   const Mpi mpi;
+  // What a killed sweep left half written goes first, before any rank writes.
+  if (mpi.rank == 0) sim::remove_stale_temporaries(o.out);
+  mpi.barrier();
   // One OMPL seed for the process, the sweep's; no result depends on it (README, Determinism).
   planner::seed_ompl(parsed.simulation.seed);
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -1,5 +1,7 @@
 #include "hdf5_file.hpp"
 
+#include "soarsim/sim/run_output.hpp"
+
 #include <cstring>
 #include <stdexcept>
 
@@ -161,17 +163,28 @@ void Group::dataset_attribute(const std::string& dataset, const std::string& nam
 }
 
 File::File(const std::string& path)
-    : file_([&] {
+    : path_(path),
+      file_([&] {
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions
-        return Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+        const Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
+        check(H5Pset_fapl_core(access.id(), 1 << 20, 0), "H5Pset_fapl_core");  // memory only
+        return Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.id()), H5Fclose,
                       "H5Fcreate");
       }()),
       root_(Handle(H5Gopen2(file_.id(), "/", H5P_DEFAULT), H5Gclose, "H5Gopen2")) {}
 
 void File::close() {
   root_ = Group(Handle());
-  if (file_.id() >= 0) check(H5Fflush(file_.id(), H5F_SCOPE_GLOBAL), "H5Fflush");
+  if (file_.id() < 0) return;
+  check(H5Fflush(file_.id(), H5F_SCOPE_GLOBAL), "H5Fflush");
+  const ssize_t size = H5Fget_file_image(file_.id(), nullptr, 0);
+  if (size < 0) throw std::runtime_error("HDF5: H5Fget_file_image failed");
+  std::string image(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(file_.id(), image.data(), image.size()) != size) {
+    throw std::runtime_error("HDF5: H5Fget_file_image failed");
+  }
   file_ = Handle();
+  write_whole_file(path_, image);
 }
 
 }  // namespace soarsim::sim::h5

@@ -63,14 +63,20 @@ class Group {
   Handle handle_;
 };
 
-/// A new file (replacing any file at path), written on close.
+/// A new file (replacing any file at path), written on close. It is built in
+/// memory (HDF5's core driver) and its image is written to path in one go by
+/// close(): a full disk or a folder that cannot be written is an error there,
+/// with the system's reason, and never a half-closed HDF5 file (whose clean-up
+/// at exit crashes the HDF5 1.10 library).
 class File {
  public:
   explicit File(const std::string& path);
   Group& root() { return root_; }
+  /// @throws std::runtime_error saying why the file cannot be written
   void close();
 
  private:
+  std::string path_;
   Handle file_;
   Group root_;
 };

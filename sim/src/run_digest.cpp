@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <exception>
+#include <functional>
 #include <cstdio>
 #include <mutex>
 #include <sstream>
@@ -56,23 +57,54 @@ std::string member_name(hid_t type, unsigned i) {
   return name;
 }
 
-/// Values of a dataset or attribute of `file_type`, read through `reader`
-/// (H5Dread or H5Aread bound to the object), into the hash.
-template <typename Read>
-void hash_values(Fnv1a& h, const std::string& path, hid_t file_type, hsize_t points,
-                 const Read& read) {
+/// How the values of a dataset or attribute are read: along the first
+/// dimension, `rows` rows of `row_points` values, in blocks, so that what a file
+/// declares never sets the memory a digest takes. read(memory type, buffer, first
+/// row, rows) is H5Dread on that hyperslab, or H5Aread of the whole attribute.
+struct Reader {
+  hsize_t rows = 1;
+  hsize_t row_points = 1;
+  std::function<herr_t(hid_t mem, void* buffer, hsize_t first_row, hsize_t rows)> read;
+};
+
+constexpr std::size_t kBlockBytes = std::size_t{1} << 22;  ///< 4 MiB per read
+constexpr std::size_t kMaxRowBytes = std::size_t{1} << 30;  ///< a row is read whole
+/// More values than any run file holds (a 100-UAV, ten-hour run logs some 10^7):
+/// a file that declares more is refused, not read for hours.
+constexpr double kMaxValues = 1e10;
+
+/// Calls each(first_row, rows) over blocks of about kBlockBytes.
+template <typename Each>
+void for_blocks(const Reader& r, std::size_t value_bytes, const std::string& path, const Each& each) {
+  if (static_cast<double>(r.rows) * static_cast<double>(r.row_points) > kMaxValues) {
+    throw std::runtime_error(path + ": declares " + std::to_string(r.rows) + " x " + std::to_string(r.row_points) +
+                             " values, more than a run file holds");
+  }
+  const double row_bytes = static_cast<double>(r.row_points) * static_cast<double>(std::max<std::size_t>(1, value_bytes));
+  if (row_bytes > static_cast<double>(kMaxRowBytes)) {
+    throw std::runtime_error(path + ": a row of " + std::to_string(r.row_points) + " values is too large to read");
+  }
+  const hsize_t step = std::max<hsize_t>(1, static_cast<hsize_t>(static_cast<double>(kBlockBytes) / row_bytes));
+  for (hsize_t first = 0; first < r.rows; first += step) each(first, std::min(step, r.rows - first));
+}
+
+/// Values of a dataset or attribute of `file_type`, read through `reader`, into
+/// the hash: the same bytes in the same order whatever the block size.
+void hash_values(Fnv1a& h, const std::string& path, hid_t file_type, const Reader& reader) {
   const H5T_class_t cls = H5Tget_class(file_type);
   h.number(static_cast<std::uint64_t>(cls));
   if (cls == H5T_STRING && H5Tis_variable_str(file_type) > 0) {
     const Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
     H5Tset_size(type.id(), H5T_VARIABLE);
     H5Tset_cset(type.id(), H5Tget_cset(file_type));
-    std::vector<char*> text(points, nullptr);
-    if (read(type.id(), text.data()) < 0) throw std::runtime_error("HDF5: reading a string failed");
-    for (char* t : text) {
-      h.text(t != nullptr ? t : "");
-      H5free_memory(t);
-    }
+    for_blocks(reader, sizeof(char*), path, [&](hsize_t first, hsize_t rows) {
+      std::vector<char*> text(rows * reader.row_points, nullptr);
+      if (reader.read(type.id(), text.data(), first, rows) < 0) throw std::runtime_error("HDF5: reading a string failed");
+      for (char* t : text) {
+        h.text(t != nullptr ? t : "");
+        H5free_memory(t);
+      }
+    });
     return;
   }
   if (cls == H5T_COMPOUND) {
@@ -90,34 +122,44 @@ void hash_values(Fnv1a& h, const std::string& path, hid_t file_type, hsize_t poi
       if (H5Tinsert(one.id(), name.c_str(), 0, native.id()) < 0) {
         throw std::runtime_error("HDF5: H5Tinsert failed");
       }
-      std::vector<unsigned char> buffer(points * size);
-      if (points > 0 && read(one.id(), buffer.data()) < 0) {
-        throw std::runtime_error("HDF5: reading column " + name + " failed");
-      }
       h.text(name);
-      h.bytes(buffer.data(), buffer.size());
+      for_blocks(reader, size, path, [&](hsize_t first, hsize_t rows) {
+        std::vector<unsigned char> buffer(rows * reader.row_points * size);
+        if (!buffer.empty() && reader.read(one.id(), buffer.data(), first, rows) < 0) {
+          throw std::runtime_error("HDF5: reading column " + name + " failed");
+        }
+        h.bytes(buffer.data(), buffer.size());
+      });
     }
     return;
   }
   const Handle native(H5Tget_native_type(file_type, H5T_DIR_ASCEND), H5Tclose, "H5Tget_native_type");
-  std::vector<unsigned char> buffer(points * H5Tget_size(native.id()));
-  if (points > 0 && read(native.id(), buffer.data()) < 0) {
-    throw std::runtime_error("HDF5: reading values failed");
-  }
-  h.bytes(buffer.data(), buffer.size());
+  const std::size_t size = H5Tget_size(native.id());
+  for_blocks(reader, size, path, [&](hsize_t first, hsize_t rows) {
+    std::vector<unsigned char> buffer(rows * reader.row_points * size);
+    if (!buffer.empty() && reader.read(native.id(), buffer.data(), first, rows) < 0) {
+      throw std::runtime_error("HDF5: reading values failed");
+    }
+    h.bytes(buffer.data(), buffer.size());
+  });
 }
 
-hsize_t hash_shape(Fnv1a& h, hid_t space) {
+/// The shape into the hash; its dimensions.
+std::vector<hsize_t> hash_shape(Fnv1a& h, hid_t space) {
   const int rank = H5Sget_simple_extent_ndims(space);
   std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
   if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
   h.number(static_cast<std::uint64_t>(rank));
-  hsize_t points = 1;
-  for (const hsize_t d : dims) {
-    h.number(d);
-    points *= d;
-  }
-  return points;
+  for (const hsize_t d : dims) h.number(d);
+  return dims;
+}
+
+/// Rows along the first dimension, values per row (a scalar: one of one).
+Reader rows_of(const std::vector<hsize_t>& dims) {
+  Reader r;
+  r.rows = dims.empty() ? 1 : dims[0];
+  for (std::size_t k = 1; k < dims.size(); ++k) r.row_points *= dims[k];
+  return r;
 }
 
 struct Visit {
@@ -147,9 +189,11 @@ void hash_attribute(Visit& visit, hid_t location, const char* name) {
   const std::string path = visit.object + "@" + name;
   Fnv1a h;
   h.text(path);
-  const hsize_t points = hash_shape(h, space.id());
-  hash_values(h, path, type.id(), points,
-              [&](hid_t mem, void* buf) { return H5Aread(a.id(), mem, buf); });
+  Reader reader = rows_of(hash_shape(h, space.id()));
+  reader.row_points *= reader.rows;  // an attribute is read whole
+  reader.rows = 1;
+  reader.read = [&](hid_t mem, void* buf, hsize_t, hsize_t) { return H5Aread(a.id(), mem, buf); };
+  hash_values(h, path, type.id(), reader);
   visit.out->push_back({path, h.value()});
 }
 
@@ -166,9 +210,22 @@ void hash_dataset(hid_t set, const std::string& path, std::vector<DigestEntry>& 
   const Handle space(H5Dget_space(set), H5Sclose, "H5Dget_space");
   Fnv1a h;
   h.text(path);
-  const hsize_t points = hash_shape(h, space.id());
-  hash_values(h, path, type.id(), points,
-              [&](hid_t mem, void* buf) { return H5Dread(set, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); });
+  const std::vector<hsize_t> dims = hash_shape(h, space.id());
+  Reader reader = rows_of(dims);
+  reader.read = [&](hid_t mem, void* buf, hsize_t first, hsize_t rows) -> herr_t {
+    if (dims.empty()) return H5Dread(set, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+    std::vector<hsize_t> start(dims.size(), 0), count = dims;
+    start[0] = first;
+    count[0] = rows;
+    const Handle file_space(H5Dget_space(set), H5Sclose, "H5Dget_space");
+    if (H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0) {
+      return -1;
+    }
+    const Handle memory(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose,
+                        "H5Screate_simple");
+    return H5Dread(set, mem, memory.id(), file_space.id(), H5P_DEFAULT, buf);
+  };
+  hash_values(h, path, type.id(), reader);
   out.push_back({path, h.value()});
   hash_attributes(set, path, out);
 }

@@ -3,6 +3,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
@@ -185,16 +188,39 @@ void write_atomically(const std::string& path,
                       const std::function<void(const std::string& temporary_path)>& write) {
   static std::atomic<unsigned> counter{0};
   const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
   const fs::path temporary = target.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
                              std::to_string(counter++);
+  const auto not_replaceable = [&] {
+    std::error_code ec;
+    const fs::file_status s = fs::symlink_status(target, ec);
+    return fs::exists(s) && !fs::is_regular_file(s) && !fs::is_symlink(s);
+  };
   try {
+    if (not_replaceable()) throw std::runtime_error("exists and is not a regular file; not replaced");
+    if (target.has_parent_path()) fs::create_directories(target.parent_path());
     write(temporary.string());
+    if (not_replaceable()) throw std::runtime_error("exists and is not a regular file; not replaced");
     fs::rename(temporary, target);
-  } catch (...) {
+  } catch (const std::exception& e) {
     std::error_code ignored;
     fs::remove(temporary, ignored);
-    throw;
+    const fs::filesystem_error* fe = dynamic_cast<const fs::filesystem_error*>(&e);
+    throw std::runtime_error(path + ": " + (fe != nullptr ? fe->code().message() : std::string(e.what())));
+  }
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  write_atomically(path, [&](const std::string& temporary) { write_whole_file(temporary, text); });
+}
+
+void write_whole_file(const std::string& path, std::string_view contents) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) throw std::runtime_error(std::string("cannot be written (") + std::strerror(errno) + ")");
+  const bool written = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
+  const int write_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!written || !closed) {
+    throw std::runtime_error(std::string("cannot be written (") + std::strerror(written ? errno : write_errno) + ")");
   }
 }
 

@@ -17,6 +17,10 @@ using yaml::Map;
 
 constexpr int kMaxUavs = 1000;
 constexpr int kMaxPois = 100000;
+/// The most engine steps a scenario may ask for (duration_limit_s / dt_s): the
+/// largest limit at the default step. It bounds a run's time and memory, and
+/// keeps step counts far inside an int64.
+constexpr double kMaxSteps = 1e8;
 constexpr int kPlacementAttempts = 10000;
 
 /// The number of whole steps in period_s, or 0 when it is not a whole number.
@@ -37,6 +41,16 @@ void require_multiple_of_dt(Map& map, std::string_view key, double value_s, doub
 
 void read_simulation(Map m, SimulationParams& p) {
   yaml::read_params(m, p);
+  if (p.duration_limit_s < p.dt_s) {
+    m.fail(m.has("duration_limit_s") ? "duration_limit_s" : "dt_s",
+           "the duration limit (" + yaml::format_number(p.duration_limit_s) + " s) is shorter than one step (dt_s = " +
+               yaml::format_number(p.dt_s) + " s)");
+  }
+  if (p.duration_limit_s / p.dt_s > kMaxSteps) {
+    m.fail(m.has("dt_s") ? "dt_s" : "duration_limit_s",
+           "asks for " + yaml::format_number(p.duration_limit_s / p.dt_s) + " steps (duration_limit_s / dt_s); at most " +
+               yaml::format_number(kMaxSteps));
+  }
   m.finish();
 }
 
@@ -93,6 +107,9 @@ void read_uavs(Map m, const EnvironmentParams& env, UavSpec& spec, GliderParams&
   const bool has_count = m.has("count");
   const bool has_list = m.sequence("list", [&](const YAML::Node& node, const std::string& path,
                                                SourceMark where) {
+    if (spec.list.size() == static_cast<std::size_t>(kMaxUavs)) {
+      throw ScenarioError(m.document().file, where, path, "more than " + std::to_string(kMaxUavs) + " UAVs");
+    }
     spec.list.push_back(read_uav_start(m, node, path, where, env, glider, spec.z_m));
   });
   if (has_count && has_list) m.fail("list", "give either uavs.count or uavs.list, not both");
@@ -124,6 +141,9 @@ void read_pois(Map m, const EnvironmentParams& env, PoiSpec& p) {
   const bool has_count = m.has("count");
   const bool has_list = m.sequence("list", [&](const YAML::Node& node, const std::string& path,
                                                SourceMark where) {
+    if (p.list.size() == static_cast<std::size_t>(kMaxPois)) {
+      throw ScenarioError(m.document().file, where, path, "more than " + std::to_string(kMaxPois) + " PoIs");
+    }
     Map item(m.document(), node, path, where);
     Vec2 poi;
     item.require("x_m", poi.x());

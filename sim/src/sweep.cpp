@@ -37,9 +37,40 @@ std::vector<std::vector<ScenarioSetting>> grid_points(const std::vector<SweepAxi
   return points;
 }
 
+namespace {
+
+/// NAME.tmp-PID-N, as write_atomically names its temporaries.
+bool is_temporary_name(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp-");
+  if (at == std::string::npos || at == 0) return false;
+  const std::string tail = name.substr(at + 5);
+  const std::size_t dash = tail.find('-');
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  return dash != std::string::npos && digits(tail.substr(0, dash)) && digits(tail.substr(dash + 1));
+}
+
+}  // namespace
+
+std::vector<std::string> remove_stale_temporaries(const std::string& folder) {
+  std::vector<std::string> removed;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return removed;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    if (!entry.is_regular_file(ec) || !is_temporary_name(entry.path().filename().string())) continue;
+    if (std::filesystem::remove(entry.path(), ec)) removed.push_back(entry.path().string());
+  }
+  std::sort(removed.begin(), removed.end());
+  return removed;
+}
+
 std::vector<SweepRun> plan_sweep(const Scenario& parsed, const std::vector<int>& counts, int runs,
                                  const std::string& folder, std::size_t grid_size) {
-  std::vector<int> uavs = counts;
+  std::vector<int> uavs;
+  for (const int n : counts) {
+    if (std::find(uavs.begin(), uavs.end(), n) == uavs.end()) uavs.push_back(n);
+  }
   if (uavs.empty()) uavs = {static_cast<int>(parsed.uavs.list.empty() ? parsed.uavs.count : parsed.uavs.list.size())};
   std::vector<SweepRun> out;
   for (std::size_t p = 0; p < grid_size; ++p) {
@@ -206,11 +237,8 @@ std::vector<SweepRecord> write_sweep_summary(const std::vector<SweepRun>& runs, 
     if (!s) throw std::runtime_error("sweep: " + run.file + " is missing or incomplete");
     records.push_back({run, *s});
   }
-  write_atomically((std::filesystem::path(folder) / "summary.csv").string(), [&](const std::string& tmp) {
-    std::ofstream out(tmp);
-    out << summary_csv(records, axes, points);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  });
+  write_text_atomically((std::filesystem::path(folder) / "summary.csv").string(),
+                        summary_csv(records, axes, points));
   std::lock_guard<std::mutex> lock(hdf5_mutex());
   write_atomically((std::filesystem::path(folder) / "summary.h5").string(), [&](const std::string& tmp) {
     h5::File file(tmp);

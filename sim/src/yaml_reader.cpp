@@ -11,7 +11,15 @@
 namespace soarsim::sim::yaml {
 namespace {
 
-bool is_plain(const YAML::Node& node) { return node.Tag() != "!"; }
+/// An untagged plain scalar: not quoted ("!") and not tagged (!!str 0.1 is a
+/// string, whatever it looks like).
+bool is_plain(const YAML::Node& node) { return node.Tag() == "?"; }
+
+/// A tag as written: tag:yaml.org,2002:str as !!str.
+std::string short_tag(const std::string& tag) {
+  const std::string core = "tag:yaml.org,2002:";
+  return tag.rfind(core, 0) == 0 ? "!!" + tag.substr(core.size()) : tag;
+}
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -30,7 +38,9 @@ std::string describe(const YAML::Node& node) {
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Map: return "a mapping";
     case YAML::NodeType::Scalar:
-      return is_plain(node) ? "\"" + node.Scalar() + "\"" : "the string \"" + node.Scalar() + "\"";
+      if (is_plain(node)) return "\"" + node.Scalar() + "\"";
+      if (node.Tag() == "!") return "the string \"" + node.Scalar() + "\"";
+      return "\"" + node.Scalar() + "\" tagged " + short_tag(node.Tag());
     case YAML::NodeType::Undefined: return "nothing";
   }
   return "something else";
@@ -72,7 +82,12 @@ SourceMark mark_of(const YAML::Node& node) {
 
 Document parse(std::string file, const std::string& text) {
   try {
-    return Document{file, YAML::Load(text)};
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw ScenarioError(file, mark_of(documents[1]), "(yaml)",
+                          "a second YAML document: a scenario file holds one");
+    }
+    return Document{file, documents.empty() ? YAML::Node() : documents.front()};
   } catch (const YAML::Exception& e) {
     const SourceMark where = e.mark.is_null() ? SourceMark{} : SourceMark{e.mark.line + 1, e.mark.column + 1};
     throw ScenarioError(file, where, "(yaml)", "syntax error: " + e.msg);
@@ -85,9 +100,16 @@ Document load(const std::string& file, std::string* text_out) {
     throw ScenarioError(file, SourceMark{}, "(file)",
                         std::string("cannot read the file: ") + std::strerror(errno));
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
+  // Read in chunks up to the limit: /dev/zero or a huge file is refused, not read on.
+  std::string text;
+  char chunk[65536];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) {
+      throw ScenarioError(file, SourceMark{}, "(file)",
+                          "larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB: not a scenario file");
+    }
+  }
   Document doc = parse(file, text);
   if (text_out != nullptr) *text_out = std::move(text);
   return doc;

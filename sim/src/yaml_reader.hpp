@@ -39,6 +39,9 @@ struct Document {
   std::map<std::string, SourceMark>* marks = nullptr;
 };
 
+/// Files are read up to this size (a scenario with 100,000 PoIs is about 4 MiB).
+inline constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;
+
 /// Parses text; a YAML syntax error becomes a ScenarioError at its mark.
 Document parse(std::string file, const std::string& text);
 /// Reads and parses a file; an unreadable file becomes a ScenarioError.

@@ -280,16 +280,6 @@ TEST(Cli, ACrowdedRunWithConflictsHasOneDigestInTwoProcesses) {
   EXPECT_EQ(digests[0], digests[1]);
 }
 
-TEST(Cli, ARuntimeFailureExitsOneAndWritesNothing) {
-  TempDir dir;
-  dir.write("s.yaml", "uavs: {count: 1, z_m: 900}\npois: {count: 2}\n");
-  dir.write("blocker", "a file where a folder should be");
-  const auto r = run_command(test::soarsim_exe() + " run s.yaml --out blocker/o.h5", dir.path());
-  EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err.rfind("soarsim: error: ", 0), 0u) << r.err;
-  EXPECT_EQ(test::line_count(r.err), 1);
-}
-
 TEST(Cli, SweepWritesOneFilePerRunAndASummaryAndResumes) {
   TempDir dir;
   dir.write("s.yaml",

@@ -356,11 +356,7 @@ std::vector<GeneratedCase> generate_conflict_cases(const ConflictCaseDesign& des
 void write_conflict_cases(std::span<const GeneratedCase> cases, const std::string& folder) {
   fs::create_directories(folder);
   for (const GeneratedCase& c : cases) {
-    write_atomically((fs::path(folder) / c.file_name).string(), [&](const std::string& temporary) {
-      std::ofstream f(temporary);
-      f << c.text;
-      if (!f) throw std::runtime_error("cannot write " + temporary);
-    });
+    write_text_atomically((fs::path(folder) / c.file_name).string(), c.text);
   }
 }
 

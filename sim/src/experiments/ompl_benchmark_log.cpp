@@ -98,11 +98,7 @@ std::vector<std::string> write_ompl_benchmark_logs(const std::string& file, std:
   for (const auto& [case_class, of] : by_class) {
     const std::string path = ompl_log_path(file, case_class);
     const std::string text = ompl_benchmark_log(case_class, planners, of, context);
-    write_atomically(path, [&](const std::string& temporary) {
-      std::ofstream f(temporary);
-      f << text;
-      if (!f) throw std::runtime_error("cannot write " + temporary);
-    });
+    write_text_atomically(path, text);
     written.push_back(path);
   }
   return written;

@@ -140,8 +140,9 @@ struct DeconflictionParams {
               "first budget before a restart; grows 1.5x"),
         param("improve_iterations", &P::improve_iterations, "", R::closed(0, 10000000),
               "iterations spent improving after the first solution"),
-        param("check_step_s", &P::check_step_s, "s", R::open_closed(0.0, 5.0),
-              "validity is checked this often along every edge"),
+        param("check_step_s", &P::check_step_s, "s", R::closed(0.01, 5.0),
+              "validity is checked this often along every edge (at least 0.01 s: a finer step "
+              "only multiplies the checks)"),
         param("margin_m", &P::margin_m, "m", R::closed(0.0, 1000.0),
               "added to the minima: two UAVs close 3.5 m in half a 0.25 s check step"),
         param("min_control_s", &P::min_control_s, "s", R::open_closed(0.0, 600.0),

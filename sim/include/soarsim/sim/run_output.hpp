@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/scenario.hpp"
@@ -44,10 +45,19 @@ struct RunIdentity {
 bool run_file_matches(const std::string& path, const RunIdentity& identity);
 
 /// Calls write(temporary_path), then renames the temporary file onto path.
-/// Creates path's parent folders. If write throws, the temporary file is removed
-/// and the exception propagates; path is untouched.
+/// Creates path's parent folders. Never replaces what is not a regular file (a
+/// device node, a FIFO, a folder). If anything fails, the temporary file is
+/// removed, path is untouched, and a std::runtime_error names path and the reason.
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string& temporary_path)>& write);
+
+/// Writes contents (text or bytes) to a new file at path, or throws
+/// std::runtime_error saying why it cannot (the system's reason: no space left,
+/// file too large, permission denied, ...).
+void write_whole_file(const std::string& path, std::string_view contents);
+
+/// write_whole_file through write_atomically.
+void write_text_atomically(const std::string& path, const std::string& text);
 
 /// Writes a run's HDF5 file at path, atomically.
 /// @throws std::runtime_error on an I/O or HDF5 failure.

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace soarsim::sim {
 
@@ -16,6 +17,10 @@ struct SourceMark {
 /// Bad input: what() is "FILE:LINE:COL: KEY: what is wrong", the line the CLI
 /// prints after "soarsim: error: " before exiting with status 2. With a mark of
 /// line 0 (a value from the command line, not a file) it is "WHERE: KEY: ...".
+/// Text as one printable line: control characters (a newline, a NUL) as C
+/// escapes (\n, \x00); nothing else changes, so it may be applied twice.
+std::string printable_line(std::string_view text);
+
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(const std::string& file, SourceMark mark, const std::string& key,

@@ -32,10 +32,15 @@ struct SweepRun {
 std::vector<std::vector<ScenarioSetting>> grid_points(const std::vector<SweepAxis>& axes);
 
 /// The runs: for each grid point, for each UAV count (the scenario's own if counts
-/// is empty), runs runs, in that order; run r's seed is stream_key(scenario seed,
+/// is empty; a count given twice counts once), runs runs, in that order; run r's seed is stream_key(scenario seed,
 /// "sweep.run", r) at every point and count (paired comparisons).
 std::vector<SweepRun> plan_sweep(const Scenario& parsed, const std::vector<int>& counts, int runs,
                                  const std::string& folder, std::size_t grid_size = 1);
+
+/// Removes what killed runs left in folder: write_atomically's temporary files
+/// (NAME.tmp-PID-N). Run before any run of a sweep starts, on one process only:
+/// a live writer's temporaries would go too. Returns the paths removed.
+std::vector<std::string> remove_stale_temporaries(const std::string& folder);
 
 /// Runs one (resolving the parsed scenario with the run's UAV count and seed) and
 /// writes its file; returns its summary.

@@ -11,9 +11,12 @@ target_compile_options(soarsim_options INTERFACE
 if(SOARSIM_SANITIZE)
   # -O1 and line tables only (after the build type's flags, so they win): what
   # AddressSanitizer's authors recommend, and a build 2.5 times faster than -O2 -g.
+  # float-cast-overflow is not in GCC's "undefined": a double too large for the
+  # integer it is cast to has no defined result either.
   target_compile_options(soarsim_options INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g1)
-  target_link_options(soarsim_options INTERFACE -fsanitize=address,undefined)
+    -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow
+    -fno-omit-frame-pointer -O1 -g1)
+  target_link_options(soarsim_options INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 # Adds a soarsim library from <dir>/include and <dir>/src/*.cpp.

@@ -36,6 +36,10 @@ void read_separation(Map m, planner::DeconflictionProblem& p) {
   m.finish();
 }
 
+/// Every horizontal coordinate of a case: a conflict is local, and 1,000 km keeps
+/// every distance and time far from overflow.
+const Bounds kCoordinate = Bounds::closed(-1e6, 1e6);
+
 planner::DeconflictionUav read_uav(const Map& root, const YAML::Node& node, const std::string& path,
                                    SourceMark where, const GliderParams& g,
                                    std::set<std::int64_t>& ids) {
@@ -45,13 +49,13 @@ planner::DeconflictionUav read_uav(const Map& root, const YAML::Node& node, cons
   u.require("id", id, Bounds::closed(0, 1000000));
   if (!ids.insert(id).second) u.fail("id", "is used by another UAV");
   d.id = UavId{id};
-  u.require("x_m", d.start.position_m.x());
-  u.require("y_m", d.start.position_m.y());
+  u.require("x_m", d.start.position_m.x(), kCoordinate);
+  u.require("y_m", d.start.position_m.y(), kCoordinate);
   u.require("z_m", d.start.position_m.z(), Bounds::open_closed(g.min_altitude_m, 20000.0));
   u.require("heading_rad", d.start.heading_rad);
   d.start.heading_rad = wrap_pi(d.start.heading_rad);
-  u.require("goal_x_m", d.goal_m.x());
-  u.require("goal_y_m", d.goal_m.y());
+  u.require("goal_x_m", d.goal_m.x(), kCoordinate);
+  u.require("goal_y_m", d.goal_m.y(), kCoordinate);
   u.read("t_s", d.start.t_s, Bounds::closed(0.0, 1e7));
   u.finish();
   return d;
@@ -77,8 +81,8 @@ void read_thermals(Map& root, planner::DeconflictionProblem& p) {
     b.id = ThermalId{static_cast<std::int64_t>(p.thermals.size())};
     b.identified = true;
     b.expires_s = 1e9;
-    t.require("x_m", b.reference_centre_m.x());
-    t.require("y_m", b.reference_centre_m.y());
+    t.require("x_m", b.reference_centre_m.x(), kCoordinate);
+    t.require("y_m", b.reference_centre_m.y(), kCoordinate);
     t.require("peak_mps", b.strength_mps, Bounds::closed(0.0, 50.0));
     t.require("radius_m", b.radius_m, Bounds::open_closed(0.0, 1e4));
     t.read("drift_x_mps", b.drift_mps.x(), Bounds::closed(-50.0, 50.0));
@@ -102,10 +106,10 @@ void read_area(Map& root, planner::DeconflictionProblem& p) {
   if (!root.has("area")) return;
   Map m = root.map("area");
   planner::PlanarBounds b;
-  m.require("x_min_m", b.min_m.x());
-  m.require("y_min_m", b.min_m.y());
-  m.require("x_max_m", b.max_m.x(), Bounds::open_closed(b.min_m.x(), 1e9));
-  m.require("y_max_m", b.max_m.y(), Bounds::open_closed(b.min_m.y(), 1e9));
+  m.require("x_min_m", b.min_m.x(), kCoordinate);
+  m.require("y_min_m", b.min_m.y(), kCoordinate);
+  m.require("x_max_m", b.max_m.x(), Bounds::open_closed(b.min_m.x(), *kCoordinate.max));
+  m.require("y_max_m", b.max_m.y(), Bounds::open_closed(b.min_m.y(), *kCoordinate.max));
   m.finish();
   for (const planner::DeconflictionUav& u : p.uavs) {
     if (!b.contains(u.goal_m)) {

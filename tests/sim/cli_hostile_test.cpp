@@ -197,6 +197,17 @@ TEST(CliHostile, ATinyCheckStepInAConflictCaseIsRefused) {
   expect_refused(run_command(test::soarsim_exe() + " resolve c.yaml", dir.path()), R"(check_step_s: must be >= 0\.01)");
 }
 
+TEST(CliHostile, ConflictCaseCoordinatesOutOfAnyAreaAreRefused) {
+  // 1e300 m was taken, and the planner's distances overflowed to a fallback.
+  TempDir dir;
+  dir.write("c.yaml",
+            "uavs:\n  - {id: 0, x_m: 1.0e300, y_m: 0, z_m: 500, heading_rad: 0, goal_x_m: 1000, goal_y_m: 0}\n"
+            "  - {id: 1, x_m: 1000, y_m: 0, z_m: 500, heading_rad: 3.14159, goal_x_m: 0, goal_y_m: 0}\n");
+  expect_refused(run_command(test::soarsim_exe() + " resolve c.yaml", dir.path()),
+                 R"(c\.yaml:2:13: uavs\[0\]\.x_m: must be <= 1000000 \(got 1e\+300\))");
+  expect_refused(run_command(test::soarsim_exe() + " bench-rrt --dir .", dir.path()), R"(uavs\[0\]\.x_m: must be <= 1000000)");
+}
+
 TEST(CliHostile, ASweepRemovesWhatAKilledSweepLeftHalfWritten) {
   TempDir dir;
   dir.write("s.yaml", kTiny);

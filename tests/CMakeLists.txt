@@ -22,6 +22,7 @@ endfunction()
 
 soarsim_add_test(NAME common_tests
   SOURCES common/random_test.cpp common/angles_test.cpp common/arc_test.cpp common/statistics_test.cpp
+          common/bounded_lines_test.cpp
   LIBS soarsim::common)
 
 soarsim_add_test(NAME thermals_tests

@@ -5,12 +5,18 @@
 #include <fstream>
 #include <sstream>
 
+#include "soarsim/common/bounded_lines.hpp"
+
 namespace soarsim::flightlog {
 namespace {
 
 constexpr double kHalfDay_s = 43200.0;
 constexpr double kDay_s = 86400.0;
 constexpr std::size_t kBRecordLength = 35;  ///< B, time, position, validity, two altitudes
+/// IGC lines are at most 76 characters (a B record with its extensions a little
+/// more): a longer one is not IGC. A day's flight at 1 s is a few MiB.
+constexpr std::size_t kMaxIgcLineBytes = 4096;
+constexpr std::size_t kMaxIgcFileBytes = std::size_t{256} << 20;
 
 class LineReader {
  public:
@@ -207,7 +213,13 @@ IgcFile parse_igc(std::istream& in, const std::string& name) {
   FixSequence sequence;
   std::string text;
   std::size_t number = 0;
-  while (std::getline(in, text)) {
+  BoundedLines lines(in, kMaxIgcLineBytes, kMaxIgcFileBytes);
+  for (;;) {
+    try {
+      if (!lines.next(text)) break;
+    } catch (const LineBoundError& e) {
+      LineReader(name, number + 1).fail(std::string(e.what()) + ": not an IGC file");
+    }
     ++number;
     while (!text.empty() && (text.back() == '\r' || text.back() == '\x1a' || text.back() == ' ')) text.pop_back();
     if (text.empty()) continue;

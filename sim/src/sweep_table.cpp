@@ -1,5 +1,7 @@
 #include "soarsim/sim/sweep_table.hpp"
 
+#include "soarsim/common/bounded_lines.hpp"
+
 #include <boost/math/distributions/students_t.hpp>
 
 #include <algorithm>
@@ -126,14 +128,25 @@ SweepTable read_sweep_table(const std::string& folder) {
   if (!in) throw SweepTableError(path + ": cannot be read (not a sweep folder, or the sweep has not finished)");
   SweepTable t;
   std::string line;
-  if (!std::getline(in, line)) throw SweepTableError(path + ": empty");
+  // A summary row is some 600 bytes; a million runs fit. Bounded, so that what
+  // is not a summary (/dev/zero) is refused, not read on.
+  BoundedLines lines(in, std::size_t{1} << 16, std::size_t{4} << 30);
+  std::size_t n = 1;
+  const auto next = [&] {
+    try {
+      return lines.next(line);
+    } catch (const LineBoundError& e) {
+      throw SweepTableError(path + ":" + std::to_string(n) + ": " + e.what() + ": not a sweep summary");
+    }
+  };
+  if (!next()) throw SweepTableError(path + ": empty");
   t.columns = csv::cells(line);
   std::vector<std::string> summary_keys;
   for_each_field<RunSummary>([&](const auto& f) { summary_keys.emplace_back(f.info.name); });
   for (std::size_t c = 1; c < t.columns.size() && t.columns[c] != summary_keys.front(); ++c) {
     t.swept.push_back(t.columns[c]);
   }
-  for (std::size_t n = 2; std::getline(in, line); ++n) {
+  for (n = 2; next(); ++n) {
     if (line.empty()) continue;
     t.rows.push_back(csv::cells(line));
     if (t.rows.back().size() != t.columns.size()) {

@@ -181,6 +181,17 @@ TEST(CliHostile, AWindMapTooLargeForMemoryIsRefused) {
   EXPECT_FALSE(fs::exists(dir.path() / "f.h5"));
 }
 
+TEST(CliHostile, FlightLogsAndSweepSummariesThatNeverEndAreNotReadOn) {
+  TempDir dir;
+  expect_refused(run_command("timeout 20 " + test::soarsim_exe() + " igc /dev/zero", dir.path()),
+                 R"(/dev/zero:1: a line longer than 4096 bytes: not an IGC file)");
+  expect_refused(run_command("timeout 20 " + test::soarsim_exe() + " real-flights /dev/zero", dir.path()),
+                 R"(/dev/zero:1: a line longer than 4096 bytes)");
+  ASSERT_EQ(run_command("mkdir sw && ln -s /dev/zero sw/summary.csv", dir.path()).status, 0);
+  expect_refused(run_command("timeout 20 " + test::soarsim_exe() + " table sw", dir.path()),
+                 R"(sw/summary\.csv:1: a line longer than 65536 bytes: not a sweep summary)");
+}
+
 TEST(CliHostile, SymlinkLoopsAreBadInput) {
   TempDir dir;
   ASSERT_EQ(run_command("ln -s loop loop", dir.path()).status, 0);

@@ -13,6 +13,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/experiments/detection_quality.cpp
     src/experiments/day_scenario.cpp
     src/experiments/real_flights.cpp
+    src/experiments/stress.cpp
     src/flight_file.cpp
     src/glider.cpp
     src/glider_integrator.cpp
@@ -60,6 +61,7 @@ add_executable(soarsim
   app/resolve_command.cpp
   app/run_command.cpp
   app/schema_command.cpp
+  app/stress_command.cpp
   app/sweep_command.cpp
   app/table_command.cpp)
 find_package(MPI REQUIRED COMPONENTS C)

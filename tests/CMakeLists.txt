@@ -88,6 +88,7 @@ soarsim_add_test(NAME sim_tests
     sim/engine_test.cpp
     sim/run_output_test.cpp
     sim/run_digest_test.cpp
+    sim/mission_account_test.cpp
     sim/schema_test.cpp
     sim/sweep_test.cpp
     sim/sweep_table_test.cpp
@@ -99,6 +100,7 @@ soarsim_add_test(NAME sim_tests
     sim/experiments/deconfliction_benchmark_test.cpp
     sim/experiments/ompl_benchmark_log_test.cpp
     sim/experiments/detection_quality_test.cpp
+    sim/experiments/stress_test.cpp
     support/temp_dir.cpp
   LIBS soarsim::sim hdf5::hdf5)
 add_dependencies(sim_tests soarsim)

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   add(&app::add_igc_command);
   add(&app::add_real_flights_command);
   add(&app::add_table_command);
+  add(&app::add_stress_command);
 
   try {
     app.parse(argc, argv);

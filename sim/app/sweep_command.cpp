@@ -4,7 +4,6 @@
 // i % size), each rank on its own threads; rank 0 writes the summary once all
 // are done. Results are the same with any number of jobs or ranks.
 
-#include <mpi.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,6 +17,7 @@
 #include <thread>
 
 #include "cli_checks.hpp"
+#include "mpi_session.hpp"
 #include "commands.hpp"
 #include "soarsim/planner/ompl_seed.hpp"
 #include "soarsim/sim/sweep.hpp"
@@ -93,26 +93,6 @@ std::vector<sim::Scenario> parse_points(const std::string& file, const std::vect
   }
   return points;
 }
-
-struct Mpi {
-  int rank = 0, size = 1;
-  bool active = false;
-  Mpi() {
-    // Only under mpirun: a plain run needs no MPI at all.
-    if (std::getenv("OMPI_COMM_WORLD_SIZE") == nullptr && std::getenv("PMI_SIZE") == nullptr) return;
-    int provided = 0;
-    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
-    active = true;
-  }
-  void barrier() const {
-    if (active) MPI_Barrier(MPI_COMM_WORLD);
-  }
-  ~Mpi() {
-    if (active) MPI_Finalize();
-  }
-};
 
 int sweep(const SweepOptions& o) {
   const sim::Scenario parsed = sim::parse_scenario_file(o.scenario);

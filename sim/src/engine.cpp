@@ -89,6 +89,7 @@ Engine::Engine(Scenario scenario)
       account_(gliders_, kClimbRateWindow_s),
       separation_(gliders_.size(), scenario_.separation.minima,
                   scenario_.separation.d_safety_m),
+      area_watch_(gliders_.size(), scenario_.environment.width_m, scenario_.environment.height_m),
       scorer_(field_),
       log_schedule_(Schedule::from_seconds(scenario_.output.log_period_s, 0.0, scenario_.simulation.dt_s)),
       recorder_(gliders_.size()),
@@ -316,6 +317,7 @@ void Engine::account() {
     if (gliders_[i].z_m < scenario_.glider.min_altitude_m) fail_uav(i);
   }
   for (const SeparationLossEvent& e : separation_.check(time_s(), gliders_, uavs_)) recorder_.add(e);
+  area_watch_.check(gliders_, uavs_);
   visit_points();
   check_end();
 }
@@ -395,7 +397,11 @@ RunSummary Engine::summarize(double wall_s) const {
   s.conflicts_detected = planning.conflicts_detected;
   s.rrt_calls = planning.rrt_calls;
   s.rrt_failures = planning.rrt_failures;
+  s.rrt_fallbacks = planning.rrt_fallbacks;
   s.separation_losses = separation_.losses();
+  s.closest_approach_m = separation_.closest_approach_m();
+  s.area_excursions = area_watch_.excursions();
+  s.max_excursion_m = area_watch_.farthest_m();
   const auto& winds = recorder_.log().events.of<WindEstimatedEvent>();
   s.wind_estimates = static_cast<std::int64_t>(winds.size());
   double error_sum = 0.0;

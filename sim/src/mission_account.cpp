@@ -52,6 +52,10 @@ std::vector<SeparationLossEvent> SeparationMonitor::check(double t_s,
         const planner::SeparationMinima rule =
             same_thermal ? planner::SeparationMinima{minima_.horizontal_m, d_safety_m_} : minima_;
         lost = planner::separation_lost(Vec3(a.x_m, a.y_m, a.z_m), Vec3(b.x_m, b.y_m, b.z_m), rule);
+        if (std::abs(a.z_m - b.z_m) < rule.vertical_m) {
+          const double d = std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+          if (!(d >= closest_m_)) closest_m_ = d;  // NaN until the first
+        }
       }
       if (lost && !in_loss_[i * n_ + j]) {
         ++losses_;
@@ -63,6 +67,21 @@ std::vector<SeparationLossEvent> SeparationMonitor::check(double t_s,
     }
   }
   return begun;
+}
+
+AreaWatch::AreaWatch(std::size_t uavs, double width_m, double height_m)
+    : width_m_(width_m), height_m_(height_m), outside_(uavs, false) {}
+
+void AreaWatch::check(std::span<const GliderState> gliders, std::span<const Uav> uavs) {
+  for (std::size_t i = 0; i < gliders.size(); ++i) {
+    const GliderState& g = gliders[i];
+    const double dx = std::max({0.0, -g.x_m, g.x_m - width_m_});
+    const double dy = std::max({0.0, -g.y_m, g.y_m - height_m_});
+    const bool out = !uavs[i].failed && (dx > 0.0 || dy > 0.0);
+    if (out && !outside_[i]) ++excursions_;
+    if (out) farthest_m_ = std::max(farthest_m_, std::hypot(dx, dy));
+    outside_[i] = out;
+  }
 }
 
 }  // namespace soarsim::sim

@@ -173,6 +173,7 @@ void PlanningRound::apply(double t_s, const planner::GroupResolution& r, double 
   stats_.rrt_calls += r.planner_calls;
   stats_.conflicts_detected += r.group.conflicts;
   if (r.result.status != planner::DeconflictionStatus::solved) ++stats_.rrt_failures;
+  if (r.result.status == planner::DeconflictionStatus::fallback_hold) ++stats_.rrt_fallbacks;
   for (std::size_t k = 0; k < r.replanned.size(); ++k) {
     if (!r.flies(k)) continue;
     Uav& u = uavs()[static_cast<std::size_t>(r.replanned[k].value())];

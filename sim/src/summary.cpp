@@ -1,5 +1,6 @@
 #include "soarsim/sim/summary.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -67,9 +68,19 @@ std::string to_text(const RunSummary& s) {
                 static_cast<long long>(s.thermal_climbs), static_cast<long long>(s.reassignments));
   out << line;
   std::snprintf(line, sizeof line,
-                "separation %lld conflicts, %lld resolutions (%lld failed); %lld losses in flight\n",
+                "separation %lld conflicts, %lld resolutions (%lld failed, %lld fallbacks); %lld losses in flight\n",
                 static_cast<long long>(s.conflicts_detected), static_cast<long long>(s.rrt_calls),
-                static_cast<long long>(s.rrt_failures), static_cast<long long>(s.separation_losses));
+                static_cast<long long>(s.rrt_failures), static_cast<long long>(s.rrt_fallbacks),
+                static_cast<long long>(s.separation_losses));
+  out << line;
+  if (std::isnan(s.closest_approach_m)) {
+    std::snprintf(line, sizeof line, "            closest approach: never within the vertical minimum");
+  } else {
+    std::snprintf(line, sizeof line, "            closest approach %.1f m", s.closest_approach_m);
+  }
+  out << line;
+  std::snprintf(line, sizeof line, "; %lld excursions out of the area (farthest %.1f m)\n",
+                static_cast<long long>(s.area_excursions), s.max_excursion_m);
   out << line;
   out << "  uav  distance_km  climbing_s  gained_m  pois  final_z_m\n";
   for (const UavSummary& u : s.per_uav) {

@@ -154,19 +154,34 @@ std::string csv_cell(const M& v) {
 
 }  // namespace
 
+std::string summary_csv_keys() {
+  std::string keys;
+  for_each_field<RunSummary>([&](const auto& f) { keys += (keys.empty() ? "" : ",") + std::string(f.info.name); });
+  return keys;
+}
+
+std::string summary_csv_values(const RunSummary& summary) {
+  std::string cells;
+  bool first = true;
+  for_each_value(summary, [&](const FieldInfo&, const auto& v) {
+    cells += (first ? "" : ",") + csv_cell(v);
+    first = false;
+  });
+  return cells;
+}
+
 std::string summary_csv(const std::vector<SweepRecord>& records, const std::vector<SweepAxis>& axes,
                         const std::vector<std::vector<ScenarioSetting>>& points) {
   std::ostringstream csv;
   csv << "run";
   for (const SweepAxis& a : axes) csv << ',' << csv::quoted(a.key);
-  for_each_field<RunSummary>([&](const auto& f) { csv << ',' << f.info.name; });
-  csv << ",file\n";
+  csv << ',' << summary_csv_keys() << ",file\n";
   for (const SweepRecord& r : records) {
     csv << r.run.index;
     for (std::size_t k = 0; k < axes.size(); ++k) {
       csv << ',' << csv::quoted(points.at(static_cast<std::size_t>(r.run.point)).at(k).value);
     }
-    for_each_value(r.summary, [&](const FieldInfo&, const auto& v) { csv << ',' << csv_cell(v); });
+    csv << ',' << summary_csv_values(r.summary);
     csv << ',' << std::filesystem::path(r.run.file).filename().string() << '\n';
   }
   return csv.str();

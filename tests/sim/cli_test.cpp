@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <cmath>
 #include <regex>
+#include <sstream>
 
 #include "support/temp_dir.hpp"
 #include "support/paths.hpp"
@@ -353,6 +354,52 @@ TEST(CliSweepGrid, SetSweepsAGridAndTableSummarisesItWithPairedDifferences) {
   EXPECT_NE(bad.err.find("--set thermals.radius_m=-1: thermals.radius_m: must be > 0"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad"));
   EXPECT_EQ(test::run_command(test::soarsim_exe() + " table bad", dir.path()).status, 2);
+}
+
+/// The cell of column `key` in line `row` (1: the header) of CSV text without quotes.
+std::string column_of(const std::string& csv, const std::string& key, int row) {
+  std::vector<std::vector<std::string>> lines;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream l(line);
+    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
+    lines.push_back(cells);
+  }
+  const auto at = std::find(lines.at(0).begin(), lines.at(0).end(), key);
+  return lines.at(static_cast<std::size_t>(row - 1)).at(static_cast<std::size_t>(at - lines[0].begin()));
+}
+
+TEST(Cli, StressRunsItsFamilyAndRepeatsItsReport) {
+  TempDir dir;
+  const std::string stress = test::soarsim_exe() + " stress --missions 6 --seed 3 --jobs 2 --out st";
+  const auto first = run_command(stress, dir.path());
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.out.find("stress: 6 missions"), std::string::npos) << first.out;
+  const std::string csv = test::read_text(dir.path() / "st" / "stress.csv");
+  const std::string md = test::read_text(dir.path() / "st" / "stress.md");
+  EXPECT_EQ(test::line_count(csv), 7);
+  EXPECT_NE(md.find("soarsim stress --missions 6 --seed 3 --out st"), std::string::npos);
+  EXPECT_NE(md.find("| losses of separation"), std::string::npos);
+  // Each mission's scenario runs on its own as the same mission.
+  ASSERT_TRUE(std::filesystem::exists(dir.path() / "st" / "missions" / "m000005.yaml"));
+  const auto again = run_command(test::soarsim_exe() + " run st/missions/m000002.yaml --json --out r.h5", dir.path());
+  // (mission 2 is row 4: the header, then missions 0, 1, 2)
+  ASSERT_EQ(again.status, 0) << again.err;
+  const auto j = nlohmann::json::parse(again.out);
+  EXPECT_EQ(j["separation_losses"], std::stoll(column_of(csv, "separation_losses", 4)));
+  EXPECT_EQ(j["steps"], std::stoll(column_of(csv, "steps", 4)));
+  // Resumed from its run files: the same rows; run afresh: the same report and
+  // rows but for the wall-clock columns.
+  ASSERT_EQ(run_command(stress, dir.path()).status, 0);
+  EXPECT_EQ(test::read_text(dir.path() / "st" / "stress.csv"), csv);
+  std::filesystem::remove_all(dir.path() / "st");
+  ASSERT_EQ(run_command(stress, dir.path()).status, 0);
+  EXPECT_EQ(test::read_text(dir.path() / "st" / "stress.md"), md);
+  const std::string fresh = test::read_text(dir.path() / "st" / "stress.csv");
+  for (const char* key : {"elapsed_s", "min_altitude_m", "closest_approach_m", "area_excursions", "rrt_calls"}) {
+    for (int row = 2; row <= 7; ++row) EXPECT_EQ(column_of(fresh, key, row), column_of(csv, key, row)) << key;
+  }
 }
 
 }  // namespace

@@ -157,6 +157,7 @@ class Engine {
   // The books.
   MissionAccount account_;
   SeparationMonitor separation_;
+  AreaWatch area_watch_;
   BeliefScorer scorer_;
   std::int64_t thermal_climbs_ = 0;
 

@@ -5,6 +5,7 @@
 /// visit; and losses of separation in the simulated flight (SeparationMonitor).
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -59,6 +60,9 @@ class SeparationMonitor {
   std::vector<SeparationLossEvent> check(double t_s, std::span<const GliderState> gliders,
                                          std::span<const Uav> uavs);
   std::int64_t losses() const { return losses_; }
+  /// The closest approach: the smallest horizontal distance between two active
+  /// UAVs while closer than the vertical minimum (the rule's); NaN if never.
+  double closest_approach_m() const { return closest_m_; }
 
  private:
   std::size_t n_;
@@ -66,6 +70,23 @@ class SeparationMonitor {
   double d_safety_m_;
   std::vector<bool> in_loss_;  ///< per pair (i * n + j), losing separation now
   std::int64_t losses_ = 0;
+  double closest_m_ = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Excursions out of the mission area: each UAV's flight outside it counts once
+/// per episode, and the farthest it went.
+class AreaWatch {
+ public:
+  AreaWatch(std::size_t uavs, double width_m, double height_m);
+  void check(std::span<const GliderState> gliders, std::span<const Uav> uavs);
+  std::int64_t excursions() const { return excursions_; }
+  double farthest_m() const { return farthest_m_; }
+
+ private:
+  double width_m_, height_m_;
+  std::vector<bool> outside_;
+  std::int64_t excursions_ = 0;
+  double farthest_m_ = 0.0;
 };
 
 }  // namespace soarsim::sim

@@ -30,6 +30,7 @@ struct PlanningStats {
   std::int64_t conflicts_detected = 0;  ///< predicted conflicts in the groups resolved
   std::int64_t rrt_calls = 0;           ///< deconfliction planner calls
   std::int64_t rrt_failures = 0;        ///< groups not solved (fallbacks included)
+  std::int64_t rrt_fallbacks = 0;       ///< ... of which flew the safe fallback
 };
 
 class PlanningRound {

@@ -76,7 +76,11 @@ struct RunSummary {
   std::int64_t conflicts_detected = 0;
   std::int64_t rrt_calls = 0;
   std::int64_t rrt_failures = 0;
+  std::int64_t rrt_fallbacks = 0;
   std::int64_t separation_losses = 0;
+  double closest_approach_m = 0.0;
+  std::int64_t area_excursions = 0;
+  double max_excursion_m = 0.0;
   std::int64_t wind_estimates = 0;
   double wind_estimate_error_mps = 0.0;
   std::vector<UavSummary> per_uav;
@@ -110,8 +114,14 @@ struct RunSummary {
         field("conflicts_detected", &R::conflicts_detected, "", "predicted conflicts resolved"),
         field("rrt_calls", &R::rrt_calls, "", "deconfliction planner calls"),
         field("rrt_failures", &R::rrt_failures, "", "resolutions that found no plan (fallbacks included)"),
+        field("rrt_fallbacks", &R::rrt_fallbacks, "", "... of which flew the safe fallback"),
         field("separation_losses", &R::separation_losses, "",
               "losses in the simulated flight (pairs, each episode once)"),
+        field("closest_approach_m", &R::closest_approach_m, "m",
+              "smallest horizontal distance between two UAVs closer than the vertical minimum "
+              "(NaN: never that close)"),
+        field("area_excursions", &R::area_excursions, "", "flights out of the mission area (per UAV, each once)"),
+        field("max_excursion_m", &R::max_excursion_m, "m", "the farthest any UAV went out of it"),
         field("wind_estimates", &R::wind_estimates, "", "wind estimates the UAVs made from their circles"),
         field("wind_estimate_error_mps", &R::wind_estimate_error_mps, "m/s",
               "their mean error against the true mean wind at the UAV's altitude (NaN: none made)")};

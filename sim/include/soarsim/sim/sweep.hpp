@@ -59,6 +59,11 @@ std::vector<SweepRecord> execute_sweep(
     const std::vector<Scenario>& points, const std::vector<SweepRun>& runs, int jobs, int offset, int stride,
     const std::function<void(int done, int total, const SweepRecord& last)>& progress);
 
+/// The summary's scalar keys as CSV columns ("a,b,..."), and one summary's
+/// values in that order (enums by name, doubles to 10 significant digits).
+std::string summary_csv_keys();
+std::string summary_csv_values(const RunSummary& summary);
+
 /// summary.csv's text: a header (run, one column per swept key, every summary key
 /// in the field list's order, file), then one row per record; enums by name.
 std::string summary_csv(const std::vector<SweepRecord>& records, const std::vector<SweepAxis>& axes = {},

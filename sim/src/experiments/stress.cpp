@@ -1,0 +1,165 @@
+#include "soarsim/sim/experiments/stress.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "soarsim/common/random.hpp"
+#include "soarsim/common/statistics.hpp"
+#include "soarsim/sim/sweep.hpp"
+
+namespace soarsim::sim::experiments {
+namespace {
+
+std::string text_of(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+/// A point near the centre (the PoIs converge), inside [margin, side - margin].
+double converging(RandomStream& rng, double side_m, double margin_m) {
+  return std::clamp(side_m / 2.0 + 0.18 * side_m * rng.normal(), margin_m, side_m - margin_m);
+}
+
+/// A point within 100 m of one of the four edges.
+void near_an_edge(RandomStream& rng, double side_m, double& x, double& y) {
+  const double along = rng.uniform(20.0, side_m - 20.0);
+  const double in = rng.uniform(20.0, 100.0);
+  switch (rng.uniform_index(4)) {
+    case 0: x = along, y = in; break;
+    case 1: x = along, y = side_m - in; break;
+    case 2: x = in, y = along; break;
+    default: x = side_m - in, y = along; break;
+  }
+}
+
+}  // namespace
+
+StressMission stress_mission(std::uint64_t seed, int index) {
+  RandomStream rng(seed, "stress.mission", static_cast<std::uint64_t>(index));
+  StressMission m;
+  m.index = index;
+  m.uavs = 2 + static_cast<int>(rng.uniform_index(11));
+  m.side_m = std::round(rng.uniform(800.0, 2000.0));
+  m.barometer = rng.uniform01() < 0.5;
+  m.wind_mps = rng.uniform01() < 0.5 ? std::round(10.0 * rng.uniform(2.0, 6.0)) / 10.0 : 0.0;
+  const double wind_direction = rng.uniform(-std::numbers::pi, std::numbers::pi);
+  const int pois = m.uavs + static_cast<int>(rng.uniform_index(static_cast<std::uint64_t>(2 * m.uavs + 1)));
+  const double centre = m.side_m / 2.0;
+  std::ostringstream y;
+  y << "# stress mission " << index << " of seed " << seed << " (soarsim stress; sim/experiments/stress.hpp)\n"
+    << "simulation: {dt_s: 0.1, duration_limit_s: 1800, seed: " << stream_key(seed, "stress.run", index).value
+    << "}\n"
+    << "environment: {width_m: " << text_of(m.side_m) << ", height_m: " << text_of(m.side_m) << ", cell_size_m: 10}\n"
+    << "uavs:\n  list:\n";
+  // Starts low, spread over the area (at least 60 m apart: the list is not spaced for us).
+  std::vector<std::pair<double, double>> starts;
+  while (static_cast<int>(starts.size()) < m.uavs) {
+    const double x = rng.uniform(40.0, m.side_m - 40.0), yy = rng.uniform(40.0, m.side_m - 40.0);
+    const double z = std::round(rng.uniform(250.0, 600.0));
+    const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
+    const bool spaced = std::all_of(starts.begin(), starts.end(), [&](const auto& s) {
+      return std::hypot(s.first - x, s.second - yy) >= 60.0;
+    });
+    if (!spaced) continue;
+    starts.emplace_back(x, yy);
+    y << "    - {x_m: " << text_of(x) << ", y_m: " << text_of(yy) << ", z_m: " << text_of(z) << ", heading_rad: " << text_of(heading)
+      << "}\n";
+  }
+  y << "pois:\n  list:\n";
+  for (int k = 0; k < pois; ++k) {
+    double x = 0.0, yy = 0.0;
+    if (rng.uniform01() < 0.25) {
+      near_an_edge(rng, m.side_m, x, yy);
+    } else {
+      x = converging(rng, m.side_m, 20.0);
+      yy = converging(rng, m.side_m, 20.0);
+    }
+    y << "    - {x_m: " << text_of(x) << ", y_m: " << text_of(yy) << "}\n";
+  }
+  y << "thermals:\n  model: paper\n  count: " << rng.uniform_index(4) << "\n  min_separation_m: 300\n"
+    << "  list:\n    - {x_m: " << text_of(centre) << ", y_m: " << text_of(centre)
+    << ", peak_mps: " << text_of(std::round(10.0 * rng.uniform(3.0, 4.0)) / 10.0)
+    << ", radius_m: " << text_of(std::round(rng.uniform(120.0, 160.0)))
+    << ", max_altitude_m: " << text_of(std::round(rng.uniform(1200.0, 1600.0))) << ", lifetime_s: 3600}\n";
+  if (m.barometer) y << "sensors: {barometer: {enabled: true}}\n";
+  if (m.wind_mps > 0.0) {
+    y << "atmosphere: {wind: {speed_mps: " << text_of(m.wind_mps) << ", direction_rad: " << text_of(wind_direction) << "}}\n";
+  }
+  m.yaml = y.str();
+  return m;
+}
+
+std::string stress_csv(const std::vector<StressRecord>& records) {
+  std::ostringstream csv;
+  csv << "mission,family_uavs,side_m,barometer,wind_mps," << summary_csv_keys() << "\n";
+  for (const StressRecord& r : records) {
+    csv << r.mission.index << ',' << r.mission.uavs << ',' << text_of(r.mission.side_m) << ','
+        << (r.mission.barometer ? 1 : 0) << ',' << text_of(r.mission.wind_mps) << ',' << summary_csv_values(r.summary)
+        << '\n';
+  }
+  return csv.str();
+}
+
+std::string stress_markdown(const std::vector<StressRecord>& records, const std::string& command) {
+  std::int64_t losses = 0, lossy = 0, excursions = 0, outside = 0, landouts = 0, landed = 0, calls = 0,
+               failures = 0, fallbacks = 0, uav_count = 0, complete = 0;
+  double farthest = 0.0;
+  std::vector<double> closest;
+  for (const StressRecord& r : records) {
+    const RunSummary& s = r.summary;
+    losses += s.separation_losses;
+    lossy += s.separation_losses > 0;
+    excursions += s.area_excursions;
+    outside += s.area_excursions > 0;
+    farthest = std::max(farthest, s.max_excursion_m);
+    landouts += s.uavs_failed;
+    landed += s.uavs_failed > 0;
+    calls += s.rrt_calls;
+    failures += s.rrt_failures;
+    fallbacks += s.rrt_fallbacks;
+    uav_count += s.uavs;
+    complete += s.mission_complete;
+    if (!std::isnan(s.closest_approach_m)) closest.push_back(s.closest_approach_m);
+  }
+  std::ostringstream md;
+  md << "# Stress missions\n\nMade by `" << command << "`: " << records.size()
+     << " random crowded missions of the family in `sim/include/soarsim/sim/experiments/stress.hpp` (" << uav_count
+     << " UAVs in all). Each mission's scenario is in `missions/` of the output folder: `soarsim run` repeats it.\n\n"
+     << "| what | count | missions |\n|---|---|---|\n"
+     << "| losses of separation (any distance below the minima) | " << losses << " | " << lossy << " |\n"
+     << "| excursions out of the area (farthest " << text_of(std::round(10.0 * farthest) / 10.0) << " m) | " << excursions
+     << " | " << outside << " |\n"
+     << "| land-outs (UAVs below the minimum altitude) | " << landouts << " | " << landed << " |\n"
+     << "| deconfliction calls | " << calls << " | |\n"
+     << "| ... that found no plan | " << failures << " | |\n"
+     << "| ... that flew the fallback | " << fallbacks << " | |\n"
+     << "| missions complete | " << complete << " | |\n\n";
+  md << "Closest approach per mission (the smallest horizontal distance between two UAVs closer than the vertical "
+        "minimum; " << closest.size() << " missions had two that close):\n\n"
+     << "| min | 1 % | 5 % | median | max |\n|---|---|---|---|---|\n";
+  if (closest.empty()) {
+    md << "| - | - | - | - | - |\n";
+  } else {
+    const auto q = [&](double p) { return text_of(std::round(10.0 * quantile(closest, p)) / 10.0); };
+    md << "| " << q(0.0) << " | " << q(0.01) << " | " << q(0.05) << " | " << q(0.5) << " | " << q(1.0) << " |\n";
+  }
+  md << "\nMissions with a loss, an excursion, a land-out or a fallback:\n\n"
+     << "| mission | UAVs | side_m | barometer | wind_mps | losses | closest_m | excursions | farthest_m | land-outs | "
+        "fallbacks |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const StressRecord& r : records) {
+    const RunSummary& s = r.summary;
+    if (s.separation_losses == 0 && s.area_excursions == 0 && s.uavs_failed == 0 && s.rrt_fallbacks == 0) continue;
+    md << "| " << r.mission.index << " | " << s.uavs << " | " << text_of(r.mission.side_m) << " | "
+       << (r.mission.barometer ? "on" : "off") << " | " << text_of(r.mission.wind_mps) << " | " << s.separation_losses
+       << " | " << (std::isnan(s.closest_approach_m) ? std::string("-") : text_of(std::round(10.0 * s.closest_approach_m) / 10.0))
+       << " | " << s.area_excursions << " | " << text_of(std::round(10.0 * s.max_excursion_m) / 10.0) << " | "
+       << s.uavs_failed << " | " << s.rrt_fallbacks << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace soarsim::sim::experiments

@@ -106,7 +106,7 @@ Command add_stress_command(CLI::App& app) {
   auto options = std::make_shared<StressOptions>();
   CLI::App* cmd = app.add_subcommand(
       "stress", "Random crowded missions from a seeded family: losses of separation, excursions, land-outs.");
-  cmd->add_option("--missions", options->missions, "Missions (default 100)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--missions", options->missions, "Missions (default 100, at most 100000)")->check(CLI::Range(1, 100000));
   add_seed_option(*cmd, options->seed, "The family's seed (default 1); mission i depends on it and i only");
   cmd->add_option("--jobs", options->jobs, "Threads (default: the machine's cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--out", options->out, "Output folder")->required();

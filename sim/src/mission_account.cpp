@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
 
 namespace soarsim::sim {
 
@@ -36,36 +38,58 @@ SeparationMonitor::SeparationMonitor(std::size_t uavs, const planner::Separation
                                      double d_safety_m)
     : n_(uavs), minima_(minima), d_safety_m_(d_safety_m), in_loss_(uavs * uavs, false) {}
 
+// A sweep along x over the UAVs sorted by it: a pair further apart in x than both
+// the horizontal minimum and the closest approach so far can neither lose
+// separation nor come closer, so only neighbours in x are compared (exact; close
+// to linear in the team's size at a fixed density).
 std::vector<SeparationLossEvent> SeparationMonitor::check(double t_s,
                                                           std::span<const GliderState> gliders,
                                                           std::span<const Uav> uavs) {
-  std::vector<SeparationLossEvent> begun;
+  std::vector<std::size_t> by_x;
+  std::vector<std::optional<ThermalId>> climbing(n_);
   for (std::size_t i = 0; i < n_; ++i) {
-    for (std::size_t j = i + 1; j < n_; ++j) {
-      const GliderState& a = gliders[i];
-      const GliderState& b = gliders[j];
-      bool lost = false;
-      if (!uavs[i].failed && !uavs[j].failed) {
-        const std::optional<ClimbState> ca = uavs[i].autopilot.climb_state();
-        const std::optional<ClimbState> cb = uavs[j].autopilot.climb_state();
-        const bool same_thermal = ca && cb && ca->thermal == cb->thermal;
-        const planner::SeparationMinima rule =
-            same_thermal ? planner::SeparationMinima{minima_.horizontal_m, d_safety_m_} : minima_;
-        lost = planner::separation_lost(Vec3(a.x_m, a.y_m, a.z_m), Vec3(b.x_m, b.y_m, b.z_m), rule);
-        if (std::abs(a.z_m - b.z_m) < rule.vertical_m) {
-          const double d = std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
-          if (!(d >= closest_m_)) closest_m_ = d;  // NaN until the first
-        }
+    if (uavs[i].failed) continue;
+    by_x.push_back(i);
+    if (const std::optional<ClimbState> c = uavs[i].autopilot.climb_state()) climbing[i] = c->thermal;
+  }
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) {
+    return gliders[a].x_m != gliders[b].x_m ? gliders[a].x_m < gliders[b].x_m : a < b;
+  });
+  std::vector<std::pair<std::size_t, std::size_t>> lost_now;
+  for (std::size_t k = 0; k < by_x.size(); ++k) {
+    for (std::size_t l = k + 1; l < by_x.size(); ++l) {
+      const GliderState& a = gliders[by_x[k]];
+      const GliderState& b = gliders[by_x[l]];
+      const double reach_m = std::isnan(closest_m_) ? std::numeric_limits<double>::infinity()
+                                                    : std::max(minima_.horizontal_m, closest_m_);
+      if (b.x_m - a.x_m >= reach_m) break;
+      const std::size_t i = std::min(by_x[k], by_x[l]), j = std::max(by_x[k], by_x[l]);
+      const bool same_thermal = climbing[i] && climbing[i] == climbing[j];
+      const planner::SeparationMinima rule =
+          same_thermal ? planner::SeparationMinima{minima_.horizontal_m, d_safety_m_} : minima_;
+      if (planner::separation_lost(Vec3(a.x_m, a.y_m, a.z_m), Vec3(b.x_m, b.y_m, b.z_m), rule)) {
+        lost_now.emplace_back(i, j);
       }
-      if (lost && !in_loss_[i * n_ + j]) {
-        ++losses_;
-        begun.push_back(SeparationLossEvent{t_s, uavs[i].id, uavs[j].id,
-                                            std::hypot(a.x_m - b.x_m, a.y_m - b.y_m),
-                                            std::abs(a.z_m - b.z_m)});
+      if (std::abs(a.z_m - b.z_m) < rule.vertical_m) {
+        const double d = std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+        if (!(d >= closest_m_)) closest_m_ = d;  // NaN until the first
       }
-      in_loss_[i * n_ + j] = lost;
     }
   }
+  // In pair order, as a loop over every pair would report them.
+  std::sort(lost_now.begin(), lost_now.end());
+  std::vector<SeparationLossEvent> begun;
+  for (const auto& [i, j] : lost_now) {
+    if (in_loss_[i * n_ + j]) continue;
+    ++losses_;
+    const GliderState& a = gliders[i];
+    const GliderState& b = gliders[j];
+    begun.push_back(SeparationLossEvent{t_s, uavs[i].id, uavs[j].id, std::hypot(a.x_m - b.x_m, a.y_m - b.y_m),
+                                        std::abs(a.z_m - b.z_m)});
+  }
+  for (const auto& [i, j] : lost_) in_loss_[i * n_ + j] = false;
+  for (const auto& [i, j] : lost_now) in_loss_[i * n_ + j] = true;
+  lost_ = std::move(lost_now);
   return begun;
 }
 

@@ -69,6 +69,7 @@ class SeparationMonitor {
   planner::SeparationMinima minima_;
   double d_safety_m_;
   std::vector<bool> in_loss_;  ///< per pair (i * n + j), losing separation now
+  std::vector<std::pair<std::size_t, std::size_t>> lost_;  ///< those pairs (i < j), ascending
   std::int64_t losses_ = 0;
   double closest_m_ = std::numeric_limits<double>::quiet_NaN();
 };

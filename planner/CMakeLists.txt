@@ -17,6 +17,7 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/ompl_seed.cpp
     src/paper_rrtstar.cpp
     src/nearest_first.cpp
+    src/path_index.cpp
     src/points.cpp
     src/shared_belief.cpp
     src/thermal_manager.cpp

@@ -9,17 +9,17 @@
 #include <vector>
 
 #include "soarsim/planner/deconfliction.hpp"
+#include "soarsim/planner/path_index.hpp"
 
 namespace soarsim::planner {
 
 class SpaceTimeCheck {
  public:
   SpaceTimeCheck(const DeconflictionProblem& p, double margin_m, std::vector<PredictedPath> obstacles)
-      : problem_(p), obstacles_(std::move(obstacles)) {
-    minima_.horizontal_m = p.separation.horizontal_m + margin_m;
-    minima_.vertical_m = p.separation.vertical_m + margin_m;
-    for (const PredictedPath& o : obstacles_) boxes_.push_back(box_of(o.samples));
-  }
+      : problem_(p),
+        obstacles_(std::move(obstacles)),
+        minima_{p.separation.horizontal_m + margin_m, p.separation.vertical_m + margin_m},
+        index_(obstacles_, minima_) {}
 
   /// Whether the area constrains UAV a of the problem (it starts inside it).
   bool area_applies(std::size_t a) const {
@@ -33,14 +33,11 @@ class SpaceTimeCheck {
   Verdict verdict(const TimedState& s, bool area_applies) const {
     if (s.position_m.z() < problem_.glider.min_altitude_m) return Verdict::below_minimum;
     if (area_applies && !problem_.area->contains(horizontal(s.position_m))) return Verdict::outside_area;
-    for (std::size_t k = 0; k < obstacles_.size(); ++k) {
-      const Trajectory& o = obstacles_[k].samples;
-      if (o.empty() || s.t_s > o.back().t_s || s.t_s < o.front().t_s || boxes_[k].clear_of(s.position_m, minima_)) {
-        continue;
-      }
-      if (separation_lost(s.position_m, position_at(o, s.t_s), minima_)) return Verdict::separation;
-    }
-    return Verdict::valid;
+    // Only the obstacles near it then (PathIndex), each at its position at s's time.
+    const bool lost = index_.any(s.position_m, s.t_s, [&](std::size_t k) {
+      return separation_lost(s.position_m, position_at(obstacles_[k].samples, s.t_s), minima_);
+    });
+    return lost ? Verdict::separation : Verdict::valid;
   }
 
   bool valid(const TimedState& s, bool area_applies) const { return verdict(s, area_applies) == Verdict::valid; }
@@ -62,27 +59,6 @@ class SpaceTimeCheck {
   const DeconflictionProblem& problem() const { return problem_; }
 
  private:
-  /// The box an obstacle's whole path lies in: a state clear of it is clear of the path.
-  struct Box {
-    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-    bool clear_of(const Vec3& p, const SeparationMinima& m) const {
-      return p.x() <= lo.x() - m.horizontal_m || p.x() >= hi.x() + m.horizontal_m ||
-             p.y() <= lo.y() - m.horizontal_m || p.y() >= hi.y() + m.horizontal_m ||
-             p.z() <= lo.z() - m.vertical_m || p.z() >= hi.z() + m.vertical_m;
-    }
-  };
-
-  static Box box_of(const Trajectory& t) {
-    Box b;
-    if (t.empty()) return b;
-    b.lo = b.hi = t.front().position_m;
-    for (const TimedState& s : t) {
-      b.lo = b.lo.cwiseMin(s.position_m);
-      b.hi = b.hi.cwiseMax(s.position_m);
-    }
-    return b;
-  }
-
   /// The position on t at t_s, linear between samples (t_s within t's span).
   static Vec3 position_at(const Trajectory& t, double t_s) {
     const auto it = std::upper_bound(t.begin(), t.end(), t_s, [](double v, const TimedState& x) { return v < x.t_s; });
@@ -95,8 +71,8 @@ class SpaceTimeCheck {
 
   const DeconflictionProblem& problem_;
   std::vector<PredictedPath> obstacles_;
-  std::vector<Box> boxes_;
   SeparationMinima minima_;
+  PathIndex index_;
 };
 
 }  // namespace soarsim::planner

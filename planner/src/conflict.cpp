@@ -175,52 +175,105 @@ PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
   return path;
 }
 
+namespace {
+
+/// The box a path lies in (empty: inverted, apart from everything).
+struct PathBox {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+};
+
+PathBox box_of(const PredictedPath& p) {
+  PathBox b;
+  for (const TimedState& s : p.samples) {
+    b.lo = b.lo.cwiseMin(s.position_m);
+    b.hi = b.hi.cwiseMax(s.position_m);
+  }
+  return b;
+}
+
+/// How near two paths' boxes must come for them to conflict, per axis.
+Vec3 reach_of(const SeparationMinima& minima, double thermal_vertical_m) {
+  return {minima.horizontal_m, minima.horizontal_m, std::max(minima.vertical_m, thermal_vertical_m)};
+}
+
+bool apart(const PathBox& a, const PathBox& b, const Vec3& reach) {
+  return ((a.lo - b.hi).array() >= reach.array()).any() || ((b.lo - a.hi).array() >= reach.array()).any();
+}
+
+/// The first sample at which two paths (on the same time grid) lose separation.
+std::optional<Conflict> first_conflict(const PredictedPath& pa, const PredictedPath& pb,
+                                       const SeparationMinima& minima, double thermal_vertical_m) {
+  const Trajectory& a = pa.samples;
+  const Trajectory& b = pb.samples;
+  const std::size_t n = std::min(a.size(), b.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool same_thermal = a[k].climbing_in.valid() && a[k].climbing_in == b[k].climbing_in;
+    const SeparationMinima rule = same_thermal ? SeparationMinima{minima.horizontal_m, thermal_vertical_m} : minima;
+    if (!separation_lost(a[k].position_m, b[k].position_m, rule)) continue;
+    Conflict c;
+    c.a = std::min(pa.uav, pb.uav);
+    c.b = std::max(pa.uav, pb.uav);
+    c.t_s = a[k].t_s;
+    c.horizontal_m = horizontal(a[k].position_m - b[k].position_m).norm();
+    c.vertical_m = std::abs(a[k].position_m.z() - b[k].position_m.z());
+    return c;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+// Two paths whose boxes are further apart than the minima cannot conflict (exact,
+// and most pairs of a large team are): a sweep over the boxes sorted by their
+// west edge compares each only with those that overlap it east-west.
 std::vector<Conflict> find_conflicts(std::span<const PredictedPath> paths,
                                      const SeparationMinima& minima, double thermal_vertical_m) {
-  std::vector<Conflict> out;
-  // Each path's bounding box: two paths whose boxes are further apart than the
-  // minima cannot conflict (exact, and most pairs of a large team are).
-  struct Box {
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-    Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  };
-  std::vector<Box> boxes(paths.size());
+  std::vector<PathBox> boxes;
+  for (const PredictedPath& p : paths) boxes.push_back(box_of(p));
+  // A box with NaN in it orders nothing: such a path is compared with every other.
+  std::vector<std::size_t> by_west, unboxed;
   for (std::size_t i = 0; i < paths.size(); ++i) {
-    for (const TimedState& s : paths[i].samples) {
-      boxes[i].lo = boxes[i].lo.cwiseMin(s.position_m);
-      boxes[i].hi = boxes[i].hi.cwiseMax(s.position_m);
+    (boxes[i].lo.hasNaN() || boxes[i].hi.hasNaN() ? unboxed : by_west).push_back(i);
+  }
+  std::sort(by_west.begin(), by_west.end(), [&](std::size_t a, std::size_t b) {
+    return boxes[a].lo.x() != boxes[b].lo.x() ? boxes[a].lo.x() < boxes[b].lo.x() : a < b;
+  });
+  const Vec3 reach = reach_of(minima, thermal_vertical_m);
+  std::vector<Conflict> out;
+  for (std::size_t k = 0; k < by_west.size(); ++k) {
+    const PathBox& west = boxes[by_west[k]];
+    for (std::size_t l = k + 1; l < by_west.size(); ++l) {
+      if (!(boxes[by_west[l]].lo.x() - west.hi.x() < reach.x())) break;  // and all east of it
+      const std::size_t i = std::min(by_west[k], by_west[l]), j = std::max(by_west[k], by_west[l]);
+      if (apart(boxes[i], boxes[j], reach)) continue;
+      if (const std::optional<Conflict> c = first_conflict(paths[i], paths[j], minima, thermal_vertical_m)) {
+        out.push_back(*c);
+      }
     }
   }
-  const Vec3 reach(minima.horizontal_m, minima.horizontal_m, std::max(minima.vertical_m, thermal_vertical_m));
-  const auto apart = [&](const Box& a, const Box& b) {
-    return ((a.lo - b.hi).array() >= reach.array()).any() || ((b.lo - a.hi).array() >= reach.array()).any();
-  };
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    for (std::size_t j = i + 1; j < paths.size(); ++j) {
-      if (apart(boxes[i], boxes[j])) continue;
-      const Trajectory& a = paths[i].samples;
-      const Trajectory& b = paths[j].samples;
-      const std::size_t n = std::min(a.size(), b.size());
-      for (std::size_t k = 0; k < n; ++k) {
-        const bool same_thermal = a[k].climbing_in.valid() && a[k].climbing_in == b[k].climbing_in;
-        const SeparationMinima rule =
-            same_thermal ? SeparationMinima{minima.horizontal_m, thermal_vertical_m} : minima;
-        const bool lost = separation_lost(a[k].position_m, b[k].position_m, rule);
-        if (!lost) continue;
-        Conflict c;
-        c.a = std::min(paths[i].uav, paths[j].uav);
-        c.b = std::max(paths[i].uav, paths[j].uav);
-        c.t_s = a[k].t_s;
-        c.horizontal_m = horizontal(a[k].position_m - b[k].position_m).norm();
-        c.vertical_m = std::abs(a[k].position_m.z() - b[k].position_m.z());
-        out.push_back(c);
-        break;
+  for (const std::size_t u : unboxed) {
+    for (std::size_t j = 0; j < paths.size(); ++j) {
+      const bool also_unboxed = std::find(unboxed.begin(), unboxed.end(), j) != unboxed.end();
+      if (j == u || (also_unboxed && j < u)) continue;
+      const std::size_t a = std::min(u, j), b = std::max(u, j);
+      if (const std::optional<Conflict> c = first_conflict(paths[a], paths[b], minima, thermal_vertical_m)) {
+        out.push_back(*c);
       }
     }
   }
   std::sort(out.begin(), out.end(),
             [](const Conflict& x, const Conflict& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
   return out;
+}
+
+bool conflicts_with_any(const PredictedPath& path, std::span<const PredictedPath> others,
+                        const SeparationMinima& minima, double thermal_vertical_m) {
+  const PathBox mine = box_of(path);
+  const Vec3 reach = reach_of(minima, thermal_vertical_m);
+  return std::any_of(others.begin(), others.end(), [&](const PredictedPath& o) {
+    return !apart(mine, box_of(o), reach) && first_conflict(path, o, minima, thermal_vertical_m).has_value();
+  });
 }
 
 std::vector<std::vector<UavId>> conflict_groups(std::span<const Conflict> conflicts) {

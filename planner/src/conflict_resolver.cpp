@@ -142,18 +142,10 @@ GroupResolution ConflictResolver::resolve(double now_s, const ConflictGroup& gro
 }
 
 bool ConflictResolver::turns_into_traffic(const PredictedPath& next, const PredictedPath& current,
-                                          std::vector<PredictedPath> others) const {
+                                          std::span<const PredictedPath> others) const {
   // Only conflicts this UAV is part of count: the others' among themselves are in both.
-  const auto conflicts_with = [&](const PredictedPath& mine) {
-    others.push_back(mine);
-    bool any = false;
-    for (const Conflict& c : find_conflicts(others, buffered_minima(), d_safety_m_)) {
-      any = any || c.a == mine.uav || c.b == mine.uav;
-    }
-    others.pop_back();
-    return any;
-  };
-  return conflicts_with(next) && !conflicts_with(current);
+  return conflicts_with_any(next, others, buffered_minima(), d_safety_m_) &&
+         !conflicts_with_any(current, others, buffered_minima(), d_safety_m_);
 }
 
 }  // namespace soarsim::planner

@@ -94,6 +94,7 @@ void PlanningRound::plan_cooperatively(double t_s, const std::vector<std::size_t
     counts.push_back(CycleClock::now() - start);
   }
   // Commit in ascending id: the assigner and the Thermal Manager arbitrate.
+  check_paths_.assign(uavs().size(), std::nullopt);
   for (std::size_t k = 0; k < due.size(); ++k) {
     Uav& u = uavs()[due[k]];
     const std::uint64_t start = CycleClock::now();
@@ -105,7 +106,13 @@ void PlanningRound::plan_cooperatively(double t_s, const std::vector<std::size_t
     note_feasibility(t_s, due[k], c.plan.feasible);
     if (defer(t_s, due[k], c.plan.plan)) continue;
     u.autopilot.set_plan(c.plan.plan, (*gliders_)[due[k]]);
+    check_paths_[due[k]].reset();  // a new plan, a new path
   }
+}
+
+const planner::PredictedPath& PlanningRound::check_path(std::size_t i) {
+  if (!check_paths_[i]) check_paths_[i] = predicted_path(uavs()[i], glide_, scenario_->deconfliction.plan_check_s);
+  return *check_paths_[i];
 }
 
 // A UAV that can reach nothing is logged once per episode.
@@ -132,13 +139,13 @@ bool PlanningRound::defer(double t_s, std::size_t uav, const planner::FlightPlan
     return false;
   }
   std::vector<planner::PredictedPath> others;
-  for (const Uav& o : uavs()) {
-    if (o.id != u.id && !o.failed) others.push_back(predicted_path(o, glide_, cfg.plan_check_s));
+  for (std::size_t o = 0; o < uavs().size(); ++o) {
+    if (o != uav && !uavs()[o].failed) others.push_back(check_path(o));
   }
   const planner::PredictedPath next =
       planner::predict_path(u.report, plan, glide_, u.autopilot.params(), cfg.plan_check_s, 1.0, 1,
                             std::nullopt, u.autopilot.wind_estimate());
-  if (!resolver_.turns_into_traffic(next, predicted_path(u, glide_, cfg.plan_check_s), std::move(others))) {
+  if (!resolver_.turns_into_traffic(next, check_path(uav), others)) {
     u.deferred_since_s = -1.0;
     return false;
   }

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
+#include <random>
+#include <vector>
+
 #include "soarsim/common/angles.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
 
@@ -91,6 +96,64 @@ TEST(Conflict, TwoClimbersInOneThermalAreTheThermalManagers) {
   EXPECT_TRUE(find_conflicts(paths, SeparationMinima{}, 5.0).empty());
   paths[1].samples[0].climbing_in = ThermalId::none();
   EXPECT_EQ(find_conflicts(paths, SeparationMinima{}).size(), 1u);
+}
+
+// A crowd of random paths on one time grid (some circling in shared thermals,
+// one empty, one with a NaN sample): the sweep over boxes must find every pair's
+// first conflict that comparing every pair sample by sample finds, and
+// conflicts_with_any must agree with it for each path against the rest.
+TEST(Conflict, TheSweepFindsWhatComparingEveryPairFinds) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<PredictedPath> paths;
+  for (int k = 0; k < 150; ++k) {
+    PredictedPath p;
+    p.uav = UavId{k};
+    Vec3 at(1500 * u(rng), 1500 * u(rng), 500 + 60 * u(rng));
+    double h = 6.3 * u(rng);
+    const ThermalId thermal = u(rng) < 0.2 ? ThermalId{static_cast<int>(3 * u(rng))} : ThermalId::none();
+    const int n = k == 7 ? 0 : 2 + static_cast<int>(18 * u(rng));
+    for (int s = 0; s < n; ++s) {
+      p.samples.push_back(TimedState{static_cast<double>(s), at, h, thermal});
+      h += 0.4 * (u(rng) - 0.5);
+      at += Vec3(14 * std::cos(h), 14 * std::sin(h), 2 * (u(rng) - 0.6));
+    }
+    if (k == 9) p.samples[1].position_m.x() = std::nan("");
+    paths.push_back(std::move(p));
+  }
+  const SeparationMinima minima{50.0, 25.0};
+  const double thermal_vertical_m = 40.0;
+  const auto reference = [&](const PredictedPath& a, const PredictedPath& b) -> std::optional<double> {
+    for (std::size_t s = 0; s < std::min(a.samples.size(), b.samples.size()); ++s) {
+      const bool same = a.samples[s].climbing_in.valid() && a.samples[s].climbing_in == b.samples[s].climbing_in;
+      const SeparationMinima rule = same ? SeparationMinima{minima.horizontal_m, thermal_vertical_m} : minima;
+      if (separation_lost(a.samples[s].position_m, b.samples[s].position_m, rule)) return a.samples[s].t_s;
+    }
+    return std::nullopt;
+  };
+  std::vector<Conflict> expected;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (std::size_t j = i + 1; j < paths.size(); ++j) {
+      if (const std::optional<double> t = reference(paths[i], paths[j])) {
+        expected.push_back(Conflict{paths[i].uav, paths[j].uav, *t});
+      }
+    }
+  }
+  const std::vector<Conflict> found = find_conflicts(paths, minima, thermal_vertical_m);
+  ASSERT_EQ(found.size(), expected.size());
+  ASSERT_GT(found.size(), 20u);
+  for (std::size_t c = 0; c < found.size(); ++c) {
+    EXPECT_EQ(found[c].a, expected[c].a);
+    EXPECT_EQ(found[c].b, expected[c].b);
+    EXPECT_EQ(found[c].t_s, expected[c].t_s);
+  }
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    std::vector<PredictedPath> others = paths;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
+    const bool any = std::any_of(expected.begin(), expected.end(),
+                                 [&](const Conflict& c) { return c.a == paths[i].uav || c.b == paths[i].uav; });
+    EXPECT_EQ(conflicts_with_any(paths[i], others, minima, thermal_vertical_m), any) << "path " << i;
+  }
 }
 
 TEST(Conflict, GroupsMergePairsThatShareAUav) {

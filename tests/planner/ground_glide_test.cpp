@@ -62,7 +62,7 @@ TEST(GroundGlide, AMovingPointIsMetWhereBothArrive) {
   const GroundGlide windy(5.0, Vec2(2.0, 0.0));
   EXPECT_DOUBLE_EQ(windy.intercept_air_m(Vec2(100, 0), Vec2(5, 0)), 250.0);
   // Where it is met, it is: the meeting point lies V T of air away, for any case.
-  for (const Vec2 target : {Vec2(1.0, 2.0), Vec2(-1.0, 0.5), Vec2(0.0, -4.0)}) {
+  for (const Vec2& target : {Vec2(1.0, 2.0), Vec2(-1.0, 0.5), Vec2(0.0, -4.0)}) {
     const Vec2 offset(-120.0, 70.0);
     const double air = windy.intercept_air_m(offset, target);
     const double t = air / 5.0;
@@ -73,7 +73,7 @@ TEST(GroundGlide, AMovingPointIsMetWhereBothArrive) {
 
 TEST(GroundGlide, TheMeanAirFactorIsTheAverageOverDirections) {
   EXPECT_EQ(GroundGlide(13.89, Vec2::Zero()).mean_air_factor(), 1.0);
-  for (const Vec2 wind : {Vec2(3.0, 0.0), Vec2(-3.6, 4.8), Vec2(0.0, 11.0)}) {
+  for (const Vec2& wind : {Vec2(3.0, 0.0), Vec2(-3.6, 4.8), Vec2(0.0, 11.0)}) {
     const GroundGlide g(13.89, wind);
     double sum = 0.0;
     const int n = 20000;
@@ -101,7 +101,7 @@ TEST(GroundGlide, TheWindCorrectionAngleFliesTheCourse) {
   const double v = 13.89;
   EXPECT_EQ(heading_for_course(0.7, Vec2::Zero(), v), 0.7);
   EXPECT_NEAR(heading_for_course(0.0, Vec2(0.0, 6.0), v), -std::asin(6.0 / v), 1e-12);
-  for (const Vec2 wind : {Vec2(4.0, -3.0), Vec2(-6.0, 1.0), Vec2(0.5, 5.5)}) {
+  for (const Vec2& wind : {Vec2(4.0, -3.0), Vec2(-6.0, 1.0), Vec2(0.5, 5.5)}) {
     for (double course = -3.0; course < 3.2; course += 0.37) {
       const double h = heading_for_course(course, wind, v);
       const Vec2 ground = v * Vec2(std::cos(h), std::sin(h)) + wind;

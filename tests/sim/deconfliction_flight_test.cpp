@@ -36,7 +36,7 @@ planner::DeconflictionProblem converging(int n) {
 TEST(DeconflictionFlight, ReplayedManeuversStayOnThePlanAndKeepSeparation) {
   // In still air and in 6 m/s: there the maneuvers' arcs are trochoids over the
   // ground, and the glider flies them in the air mass the wind carries.
-  for (const Vec2 wind : {Vec2(0.0, 0.0), Vec2(-3.6, 4.8)}) {
+  for (const Vec2& wind : {Vec2(0.0, 0.0), Vec2(-3.6, 4.8)}) {
     const test::SteadyWindAir air(wind);
     for (const int n : {2, 3, 5}) {
       planner::DeconflictionProblem p = converging(n);

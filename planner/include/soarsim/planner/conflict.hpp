@@ -108,6 +108,11 @@ std::vector<Conflict> find_conflicts(std::span<const PredictedPath> paths,
                                      const SeparationMinima& minima,
                                      double thermal_vertical_m = 0.0);
 
+/// Whether path conflicts with any of others (the rules of find_conflicts; the
+/// others' conflicts among themselves are not looked for).
+bool conflicts_with_any(const PredictedPath& path, std::span<const PredictedPath> others,
+                        const SeparationMinima& minima, double thermal_vertical_m = 0.0);
+
 /// Groups of UAVs linked by conflicts (each sorted, groups by their first UAV).
 std::vector<std::vector<UavId>> conflict_groups(std::span<const Conflict> conflicts);
 

@@ -137,7 +137,7 @@ class ConflictResolver {
   /// A new plan (next, over plan_check_s) loses the buffered separation against
   /// others where the plan flown (current) would not.
   bool turns_into_traffic(const PredictedPath& next, const PredictedPath& current,
-                          std::vector<PredictedPath> others) const;
+                          std::span<const PredictedPath> others) const;
 
  private:
   DeconflictionProblem problem_for(double now_s, std::span<const UavId> members,

@@ -10,6 +10,7 @@
 /// nearest-first baseline each due UAV flies to its nearest unreserved PoI.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "soarsim/planner/conflict_resolver.hpp"
@@ -51,6 +52,8 @@ class PlanningRound {
   planner::PlannerView view_of(double t_s, std::size_t uav) const;
   void note_feasibility(double t_s, std::size_t uav, bool feasible);
   bool defer(double t_s, std::size_t uav, const planner::FlightPlan& plan);
+  /// UAV i's path over plan_check_s, predicted once per round until its plan changes.
+  const planner::PredictedPath& check_path(std::size_t i);
   void resolve_conflicts(std::int64_t tick, double t_s);
   void apply(double t_s, const planner::GroupResolution& r, double wall_us);
   std::vector<Uav>& uavs() { return *uavs_; }
@@ -65,6 +68,7 @@ class PlanningRound {
   RunRecorder* recorder_;
   const CycleClock* clock_;
   PlanningStats stats_;
+  std::vector<std::optional<planner::PredictedPath>> check_paths_;  ///< this round's, per UAV
 };
 
 }  // namespace soarsim::sim

@@ -3,9 +3,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/run_output.hpp"
@@ -76,5 +78,61 @@ void BM_Mission24MinWithFile(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_Mission24MinWithFile)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+namespace {
+
+/// scenarios/crowd_100.yaml (100 UAVs, 500 PoIs, 300 thermals on 10 km x 10 km) at
+/// the same density for n UAVs: a square of side 1000 sqrt(n) m, 5 n PoIs, 3 n
+/// thermals at the start and births in proportion to the area.
+Scenario crowd(int n) {
+  const double side_m = 1000.0 * std::sqrt(static_cast<double>(n));
+  const double area_km2 = side_m * side_m / 1e6;
+  const std::vector<ScenarioSetting> settings = {
+      {"environment.width_m", std::to_string(side_m)},
+      {"environment.height_m", std::to_string(side_m)},
+      {"uavs.count", std::to_string(n)},
+      {"pois.count", std::to_string(5 * n)},
+      {"thermals.count", std::to_string(3 * n)},
+      {"thermals.birth_probability", std::to_string(0.000875 * area_km2)},
+  };
+  return resolve_scenario(parse_scenario_file(SOARSIM_SOURCE_DIR "/scenarios/crowd_100.yaml", settings), {});
+}
+
+/// Whole missions of a crowd (issue 15's scale target: at 100 UAVs at least 100
+/// times faster than real time, with no loss of separation). Counters: the
+/// realtime factor (simulated over wall seconds), wall microseconds per UAV per
+/// simulated second (flat if the cost grows linearly with the team), and the
+/// mission's losses of separation, excursions and deconfliction fallbacks.
+void run_crowd(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Scenario s = crowd(n);
+  double simulated_s = 0.0;
+  RunSummary last;
+  for (auto _ : state) {
+    Engine engine(s);
+    RunResult r = engine.run();
+    simulated_s += r.summary.elapsed_s;
+    last = r.summary;
+    if (!r.summary.mission_complete) state.SkipWithError("the crowd's mission did not complete");
+  }
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["realtime_factor"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
+  state.counters["us_per_uav_s"] =
+      benchmark::Counter(simulated_s * n / 1e6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["simulated_s"] = simulated_s / iterations;
+  state.counters["separation_losses"] = static_cast<double>(last.separation_losses);
+  state.counters["area_excursions"] = static_cast<double>(last.area_excursions);
+  state.counters["rrt_fallbacks"] = static_cast<double>(last.rrt_fallbacks);
+}
+
+void BM_Crowd(benchmark::State& state) { run_crowd(state); }
+BENCHMARK(BM_Crowd)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The same density from 25 to 200 UAVs, for the growth of the cost with the team
+// (left out of the CI gate for its time: build/bench/soarsim_bench --benchmark_filter=Crowd).
+void BM_CrowdScaling(benchmark::State& state) { run_crowd(state); }
+BENCHMARK(BM_CrowdScaling)->Arg(25)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -35,6 +35,9 @@ TimedState state_at(const Trajectory& trajectory, double t_s) {
 
 namespace {
 
+/// Circles are predicted in steps this long (the autopilot steers at every engine step).
+constexpr double kCircleStep_s = 0.25;
+
 /// What to fly over one prediction step.
 struct StepCommand {
   double turn_rate_radps = 0.0;
@@ -55,12 +58,7 @@ class PathPrediction {
         // No tighter than the orbit: the rate the autopilot circles at.
         max_rate_radps_(glider.airspeed_mps / std::max(guidance.orbit_radius_m, 1.0)),
         active_(std::max<std::size_t>(first, 1)),
-        on_circle_(circling.has_value()) {
-    if (circling_) {
-      const Vec2 off = horizontal(state_.position_m) - circling_->centre_m;
-      angle_rad_ = std::atan2(off.y(), off.x());
-    }
-  }
+        on_circle_(circling.has_value()) {}
 
   Trajectory run(double horizon_s, double step_s) {
     Trajectory samples{state_};
@@ -126,19 +124,32 @@ class PathPrediction {
                        -glider_.sink_rate_mps, wind_mps_};
   }
 
-  /// Along the autopilot's circle: its centre drifts and a search's radius grows.
+  /// Round the autopilot's circle as the autopilot flies it (sim::Autopilot's
+  /// orbit vector field: course toward the circle, then along it, the turn rate
+  /// within the bank limit), in steps of at most kCircleStep_s: a UAV that has
+  /// just entered, inside its circle or heading across it, is not put on the
+  /// circle at once. Its centre drifts and a search's radius grows.
   void fly_autopilot_circle(double vertical_mps, double dt) {
     const Circling& c = *circling_;
-    const double t1 = state_.t_s + dt;
-    const double r = std::min(c.max_radius_m > 0.0 ? c.max_radius_m : std::numeric_limits<double>::infinity(),
-                              c.radius_m + c.growth_mps * (t1 - c.t_s));
-    angle_rad_ += c.direction * glider_.airspeed_mps * dt / std::max(r, 1.0);
-    const Vec2 centre = c.centre_m + c.drift_mps * (t1 - c.t_s);
-    state_.position_m.x() = centre.x() + r * std::cos(angle_rad_);
-    state_.position_m.y() = centre.y() + r * std::sin(angle_rad_);
-    state_.heading_rad = wrap_pi(angle_rad_ + c.direction * 0.5 * kPi);
-    state_.position_m.z() += vertical_mps * dt;
-    state_.t_s = t1;
+    const double end_s = state_.t_s + dt;
+    while (state_.t_s < end_s - 1e-9) {
+      const double step = std::min(kCircleStep_s, end_s - state_.t_s);
+      const double r = std::max(1.0, std::min(c.max_radius_m > 0.0 ? c.max_radius_m : std::numeric_limits<double>::infinity(),
+                                              c.radius_m + c.growth_mps * (state_.t_s - c.t_s)));
+      const Vec2 centre = c.centre_m + c.drift_mps * (state_.t_s - c.t_s);
+      const Vec2 offset = horizontal(state_.position_m) - centre;
+      const double phi = std::atan2(offset.y(), offset.x());
+      const double course =
+          phi + c.direction * (0.5 * kPi + std::atan(guidance_.orbit_gain * (offset.norm() - r) / r));
+      // Still air: the paper's guidance exactly; in a wind, the wind relative to the centre.
+      const Vec2 relative = wind_mps_.isZero(0.0) ? wind_mps_ : Vec2(wind_mps_ - c.drift_mps);
+      const double heading = heading_for_course(course, relative, glider_.airspeed_mps);
+      const double rate = c.direction * glider_.airspeed_mps / r +
+                          guidance_.heading_gain_per_s * wrap_pi(heading - state_.heading_rad);
+      fly_arc(StepCommand{std::clamp(rate, -glider_.max_turn_rate_radps, glider_.max_turn_rate_radps),
+                          vertical_mps, wind_mps_},
+              step);
+    }
   }
 
   void fly_arc(const StepCommand& c, double dt) {
@@ -159,7 +170,6 @@ class PathPrediction {
   double max_rate_radps_;
   std::size_t active_;
   bool on_circle_;
-  double angle_rad_ = 0.0;  ///< on the autopilot's circle, from its centre
 };
 
 }  // namespace

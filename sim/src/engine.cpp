@@ -28,6 +28,7 @@ planner::GlidePerformance glide_performance(const Scenario& s) {
   g.min_altitude_m = s.glider.min_altitude_m;
   g.physical_climb = s.glider.climb_model == ClimbModel::physical;
   g.orbit_radius_m = s.autopilot.orbit_radius_m;
+  g.max_turn_rate_radps = s.glider.max_turn_rate_radps();
   return g;
 }
 

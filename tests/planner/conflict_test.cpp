@@ -75,12 +75,18 @@ TEST(Conflict, APredictionFollowsTheCircleBeingFlownAndStartsAtTheActiveWaypoint
   const UavReport u{UavId{0}, 0.0, Vec3(100, 0, 300), 0.5 * kPi, true};
   const PredictedPath path = predict_path(u, p, g, GuidanceParams{}, 40.0, 1.0, 2, c);
   ASSERT_EQ(path.samples.size(), 41u);
-  for (const TimedState& s : path.samples) {
+  // Flown as the autopilot flies it, it keeps within metres of the growing,
+  // drifting circle (the vector field lags the growth a little) and goes round it.
+  double turned_rad = 0.0;
+  for (std::size_t k = 0; k < path.samples.size(); ++k) {
+    const TimedState& s = path.samples[k];
     const Vec2 centre = Vec2(0.5 * s.t_s, 0.0);
     const double r = std::min(130.0, 100.0 + 1.5 * s.t_s);
-    EXPECT_NEAR((horizontal(s.position_m) - centre).norm(), r, 1e-9);
+    EXPECT_NEAR((horizontal(s.position_m) - centre).norm(), r, 10.0) << "t " << s.t_s;
     EXPECT_NEAR(s.position_m.z(), 300.0 + g.climb_rate_mps * s.t_s, 1e-9);
+    if (k > 0) turned_rad += wrap_pi(s.heading_rad - path.samples[k - 1].heading_rad);
   }
+  EXPECT_GT(turned_rad, 3.0);  // anticlockwise, about 40 s of a 100 to 130 m circle
   // Without the circle, it would first fly to the entry it has passed.
   const PredictedPath from_start = predict_path(u, p, g, GuidanceParams{}, 40.0, 1.0);
   EXPECT_GT(horizontal(from_start.samples.back().position_m).norm(), 300.0);

@@ -196,6 +196,46 @@ double share_in_lift(double drift_gain, double seconds) {
   return static_cast<double>(climbing) / steps;
 }
 
+// A UAV enters a thermal at its circle's edge heading for the centre: the autopilot
+// takes some seconds at full bank to get onto its circle. Its conflict prediction,
+// made at that moment from the circle it reports, must follow that flight, not put
+// it on the circle at once (which was off by 50 m where another UAV passed).
+TEST(Autopilot, AClimbJustBegunIsPredictedAsTheAutopilotFliesOntoItsCircle) {
+  for (const Vec2& drift : {Vec2(0.0, 0.0), Vec2(0.5, 0.0), Vec2(-0.6, 0.8)}) {
+    Flight f(GliderState{-600.0, 0.0, 400.0, 0.0});
+    Waypoint entry;
+    entry.kind = WaypointKind::thermal_entry;
+    entry.thermal = ThermalId{7};
+    entry.position_m = Vec3(0.0, 0.0, 380.0);
+    entry.drift_mps = drift;
+    Waypoint exit = entry;
+    exit.kind = WaypointKind::thermal_exit;
+    exit.position_m.z() = 5000.0;
+    const FlightPlan plan{UavId{0}, 0.0, PlanKind::thermal_to_point, {start_at(f.state), entry, exit}};
+    f.autopilot.set_plan(plan, f.state);
+    const DiscThermal air(Vec2(0.0, 0.0), 120.0, 3.0, drift);
+    while (f.count(AutopilotEventKind::climb_started) == 0 && f.t_s < 100.0) f.fly(0.1, air);
+    ASSERT_EQ(f.autopilot.mode(), FlightMode::climb);
+    planner::GlidePerformance g;
+    g.airspeed_mps = f.glider.airspeed_mps;
+    g.sink_rate_mps = f.glider.sink_rate_mps();
+    g.orbit_radius_m = f.params.orbit_radius_m;
+    g.max_turn_rate_radps = f.glider.max_turn_rate_radps();
+    const planner::UavReport report{UavId{0}, f.t_s, Vec3(f.state.x_m, f.state.y_m, f.state.z_m),
+                                    f.state.heading_rad, true};
+    const planner::PredictedPath path = planner::predict_path(
+        report, f.autopilot.plan(), g, f.params, 20.0, 1.0, f.autopilot.active_index(), f.autopilot.circling(f.t_s));
+    double worst_m = 0.0;
+    for (std::size_t k = 1; k < path.samples.size(); ++k) {
+      f.fly(1.0, air);
+      worst_m = std::max(worst_m, std::hypot(f.state.x_m - path.samples[k].position_m.x(),
+                                             f.state.y_m - path.samples[k].position_m.y()));
+    }
+    // Measured: 2.4 m (the roll's own dynamics); put on the circle at once, 22 m.
+    EXPECT_LT(worst_m, 8.0) << "drift " << drift.transpose();
+  }
+}
+
 TEST(Autopilot, CentringFollowsADriftTheBeliefGotWrong) {
   // Proportional centring alone trails a drifting core; the drift term catches up.
   const double with_drift = share_in_lift(0.25, 400.0);

@@ -50,6 +50,8 @@ struct GlidePerformance {
   double min_altitude_m = paper::kMinAltitude_m;
   bool physical_climb = false;  ///< climb at believed w minus sink instead of climb_rate_mps
   double orbit_radius_m = 40.0;
+  /// g tan(max bank) / V: the tightest turn (Table I: 30 degrees at 13.89 m/s).
+  double max_turn_rate_radps = paper::kMaxTurnRate_radps;
 
   double glide_slope() const { return sink_rate_mps / airspeed_mps; }
 };

@@ -108,7 +108,7 @@ stage "running the two interleaved ($rounds rounds x $repetitions repetitions pe
 compare=(/usr/bin/python3 "$root/scripts/bench_compare.py"
          --base "$base_exe" --current "$current_exe" --rounds "$rounds" --repetitions "$repetitions"
          --min-time "$min_time"
-         --filter "$filter" --work "$work" --out "$out"
+         --filter="$filter" --work "$work" --out "$out"
          --base-name "$(git rev-parse --short "$base")" --current-name "$(git rev-parse --short "$head")")
 if [[ $gate -eq 1 ]]; then
   compare+=(--gate --commit-messages "$messages")

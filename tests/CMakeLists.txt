@@ -58,6 +58,7 @@ soarsim_add_test(NAME planner_tests
     planner/ground_glide_test.cpp
     planner/wind_belief_test.cpp
     planner/conflict_test.cpp
+    planner/conflict_resolver_test.cpp
     planner/path_index_test.cpp
     planner/deconfliction_test.cpp
     planner/dubins_glide_test.cpp

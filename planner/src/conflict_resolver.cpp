@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "soarsim/common/random.hpp"
 
@@ -44,13 +45,14 @@ bool GroupResolution::flies(std::size_t k) const {
 ConflictResolver::ConflictResolver(const ConflictResolutionParams& params,
                                    const SeparationMinima& minima, double d_safety_m,
                                    const GlidePerformance& glider, double max_turn_rate_radps,
-                                   double goal_radius_m)
+                                   double goal_radius_m, std::optional<PlanarBounds> area)
     : params_(params),
       minima_(minima),
       d_safety_m_(d_safety_m),
       glider_(glider),
       max_turn_rate_radps_(max_turn_rate_radps),
-      goal_radius_m_(goal_radius_m) {}
+      goal_radius_m_(goal_radius_m),
+      area_(area) {}
 
 SeparationMinima ConflictResolver::buffered_minima() const {
   return {minima_.horizontal_m + params_.horizontal_buffer_m,
@@ -74,21 +76,36 @@ std::vector<ConflictGroup> ConflictResolver::groups(double now_s,
 }
 
 // A goal at least min_goal_distance_m along the predicted path (the furthest
-// such point within half the horizon), or that far straight ahead.
+// such point within half the horizon), or where it begins to climb, or that
+// far straight ahead; inside the area.
 Vec2 ConflictResolver::goal_along(const TrafficUav& uav, double now_s) const {
   const Vec2 start = horizontal(uav.now.position_m);
   Vec2 goal = horizontal(uav.path.samples.back().position_m);
+  std::optional<Vec2> entry;  // where the path begins to climb, if it does
   for (const TimedState& p : uav.path.samples) {
+    if (!entry && p.climbing_in.valid()) entry = horizontal(p.position_m);
     if (horizontal(p.position_m - uav.now.position_m).norm() >= params_.min_goal_distance_m) {
       goal = horizontal(p.position_m);
       if (p.t_s >= now_s + 0.5 * params_.horizon_s) break;
     }
   }
   if ((goal - start).norm() < params_.min_goal_distance_m) {
+    // A path that climbs in a thermal within that distance: the climb's entry, if
+    // a maneuver can turn onto it (two turn diameters away); straight ahead would
+    // lead the UAV away from the thermal it is going to.
+    const double turn_m = glider_.airspeed_mps / max_turn_rate_radps_;
     const double h = uav.now.heading_rad;
-    goal = start + params_.min_goal_distance_m * Vec2(std::cos(h), std::sin(h));
+    goal = entry && (*entry - start).norm() >= 4.0 * turn_m
+               ? *entry
+               : Vec2(start + params_.min_goal_distance_m * Vec2(std::cos(h), std::sin(h)));
   }
-  return goal;
+  if (!area_) return goal;
+  // A goal a turn's diameter inside the area's edges: a maneuver must stay in (or,
+  // for a UAV already out, lead back in), and the UAV must still be able to turn
+  // onto its plan where the maneuver ends.
+  const Vec2 size = area_->max_m - area_->min_m;
+  const double inset_m = std::min(2.0 * glider_.airspeed_mps / max_turn_rate_radps_, 0.25 * size.minCoeff());
+  return goal.cwiseMax(area_->min_m + Vec2::Constant(inset_m)).cwiseMin(area_->max_m - Vec2::Constant(inset_m));
 }
 
 DeconflictionProblem ConflictResolver::problem_for(double now_s, std::span<const UavId> members,
@@ -100,6 +117,7 @@ DeconflictionProblem ConflictResolver::problem_for(double now_s, std::span<const
   problem.max_turn_rate_radps = max_turn_rate_radps_;
   problem.separation = separation;
   problem.goal_radius_m = goal_radius_m_;
+  problem.area = area_;
   problem.thermals.assign(thermals.begin(), thermals.end());
   for (const TrafficUav& u : traffic) {
     if (!contains(members, u.id)) {

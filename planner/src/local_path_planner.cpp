@@ -53,6 +53,14 @@ struct Task {
   }
 };
 
+/// Thermal points carried out of the area are not flown: the UAV stays in it.
+bool thermal_points_in_area(const Task& task, double entry_s, const PlannerView& view,
+                            const GlidePerformance& glider) {
+  if (!task.thermal_points || !view.area) return true;
+  return view.area->contains(task.entry_at(entry_s)) &&
+         view.area->contains(task.last_at(entry_s + task.line_m / glider.airspeed_mps));
+}
+
 /// A believed thermal the UAV could climb in.
 struct Usable {
   const BelievedThermal* thermal = nullptr;
@@ -108,7 +116,7 @@ class Search {
       const double cost = eta - altitude_value_ * (s.z_m - slope * d) -
                           (task.thermal_points ? thermal_point_bonus_s_ : 0.0);
       if (cost >= best_.cost || eta >= limit_eta_s(task)) continue;
-      if (task.thermal_points && !line_in_area(task, eta)) continue;
+      if (!thermal_points_in_area(task, eta, view_, glider_)) continue;
       // Arrive at the next thermal (if any is believed) with the reserve to find its
       // lift; after the last task the mission is over, and nothing is onward.
       const bool last_task = tasks_.size() == 1;
@@ -257,13 +265,6 @@ class Search {
     double best = kInf;
     for (const Task& t : tasks_) best = std::min(best, (t.entry_at(t_s) - p).norm());
     return best;
-  }
-
-  /// Thermal points carried out of the area are not flown: the UAV stays in it.
-  bool line_in_area(const Task& task, double entry_s) const {
-    if (!view_.area) return true;
-    return view_.area->contains(task.entry_at(entry_s)) &&
-           view_.area->contains(task.last_at(entry_s + task.line_m / glider_.airspeed_mps));
   }
 
   const LocalPlannerParams& params_;
@@ -477,7 +478,7 @@ void head_for_nearest_task(const std::vector<Task>& tasks, const PlannerView& vi
   double nearest = kInf;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const double d = tasks[i].air_to_entry_m(ground, here, view.now_s);
-    if (d < nearest) {
+    if (d < nearest && thermal_points_in_area(tasks[i], view.now_s + d / glider.airspeed_mps, view, glider)) {
       nearest = d;
       chosen.task = static_cast<int>(i);
       chosen.eta_s = view.now_s + d / glider.airspeed_mps;

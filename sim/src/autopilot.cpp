@@ -30,10 +30,15 @@ bool same_target(const Waypoint& a, const Waypoint& b) {
 
 Vec2 position_of(const GliderState& s) { return {s.x_m, s.y_m}; }
 
+/// A heading error below this is a course almost straight on: flown as usual
+/// even with the fence close ahead (the target is short of it).
+constexpr double kFenceTurn_rad = 0.1;
+
 }  // namespace
 
-Autopilot::Autopilot(const AutopilotParams& params, const GliderParams& glider)
-    : params_(params), glider_(glider), centring_(params, glider.airspeed_mps) {}
+Autopilot::Autopilot(const AutopilotParams& params, const GliderParams& glider,
+                     std::optional<planner::PlanarBounds> fence)
+    : fence_(fence), params_(params), glider_(glider), centring_(params, glider.airspeed_mps) {}
 
 const Waypoint* Autopilot::active_waypoint() const {
   return active_ < plan_.waypoints.size() ? &plan_.waypoints[active_] : nullptr;
@@ -145,7 +150,7 @@ double Autopilot::course_along_leg(const GliderState& state, const Vec2& target)
 
 void Autopilot::begin_orbit(const GliderState& state, const Vec2& centre, double t_s) {
   mode_ = FlightMode::hold;
-  hold_centre_ = centre;
+  hold_centre_ = inside_fence(centre, hold_radius_m() + glider_.min_turn_radius_m());
   orbit_direction_ = 1.0;
   stall_window_start_s_ = t_s;
   stall_window_start_z_m_ = state.z_m;
@@ -165,6 +170,12 @@ double Autopilot::turn_rate_to(const GliderState& state, const Vec2& target) con
   const double r_min = glider_.min_turn_radius_m();
   const Vec2 centre =
       here + side * r_min * Vec2(-std::sin(state.heading_rad), std::cos(state.heading_rad));
+  // With the fence close ahead, the turn is flown at full bank, not eased into,
+  // and at once even toward a target inside the circle: the UAV loops round
+  // it on the inner side of the fence, and flies on away from the fence.
+  if (std::abs(error) > kFenceTurn_rad && fence_ahead(state, 2.0 * r_min)) {
+    return side * glider_.airspeed_mps / r_min;
+  }
   if ((target - centre).norm() < 1.05 * r_min) return 0.0;
   return params_.heading_gain_per_s * error;
 }
@@ -194,6 +205,25 @@ double Autopilot::hold_radius_m() const {
   const double fastest = glider_.airspeed_mps + wind_mps_.norm();
   return std::max(params_.orbit_radius_m,
                   1.2 * fastest * fastest / (kGravity_mps2 * std::tan(glider_.max_bank_rad)));
+}
+
+Vec2 Autopilot::inside_fence(const Vec2& centre, double radius_m) const {
+  if (!fence_) return centre;
+  Vec2 out = centre;
+  for (int k = 0; k < 2; ++k) {
+    const double lo = fence_->min_m[k] + radius_m;
+    const double hi = fence_->max_m[k] - radius_m;
+    out[k] = lo <= hi ? std::clamp(centre[k], lo, hi) : 0.5 * (fence_->min_m[k] + fence_->max_m[k]);
+  }
+  return out;
+}
+
+bool Autopilot::fence_ahead(const GliderState& state, double distance_m) const {
+  if (!fence_ || !fence_->contains(position_of(state))) return false;
+  const Vec2 track = glider_.airspeed_mps * Vec2(std::cos(state.heading_rad), std::sin(state.heading_rad)) + wind_mps_;
+  const double speed = track.norm();
+  if (speed < 1e-9) return false;
+  return !fence_->contains(position_of(state) + (distance_m / speed) * track);
 }
 
 double Autopilot::measure_climb_rate(double t_s, const GliderState& state) {
@@ -298,6 +328,13 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
               tick, out);
     return false;
   }
+  // The thermal has carried the climb out of the area: it ends there, as at its
+  // top (the planners no longer plan climbs in a thermal out of the area).
+  if (fence_ && !fence_->contains(believed)) {
+    end_climb({AutopilotEventKind::waypoint_reached, active_, wp, centring_.centred_at(believed)},
+              tick, out);
+    return false;
+  }
   if (held_) {
     circle_held(tick, wp, out);
     return true;
@@ -379,7 +416,7 @@ bool Autopilot::hold_at(const Tick& tick, const Waypoint& wp, AutopilotOutput& o
     mode_ = FlightMode::hold;
     orbit_direction_ = 1.0;
   }
-  hold_centre_ = wp.horizontal_at(tick.t_s);
+  hold_centre_ = inside_fence(wp.horizontal_at(tick.t_s), hold_radius_m() + glider_.min_turn_radius_m());
   out.command.bank_rad =
       bank_for_turn_rate(orbit_turn_rate(tick.state, hold_centre_, hold_radius_m(), wp.drift_mps));
   return true;

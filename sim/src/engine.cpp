@@ -95,7 +95,9 @@ Engine::Engine(Scenario scenario)
       log_schedule_(Schedule::from_seconds(scenario_.output.log_period_s, 0.0, scenario_.simulation.dt_s)),
       recorder_(gliders_.size()),
       planning_(scenario_, glide_, uavs_, gliders_, belief_, recorder_, *clock_) {
-  const Autopilot autopilot(scenario_.autopilot, scenario_.glider);
+  const Autopilot autopilot(scenario_.autopilot, scenario_.glider,
+                            planner::PlanarBounds{Vec2::Zero(), Vec2(scenario_.environment.width_m,
+                                                                     scenario_.environment.height_m)});
   const thermals::ThermalDetector detector(scenario_.detection.detector);
   for (std::size_t i = 0; i < gliders_.size(); ++i) {
     Uav& u = uavs_.emplace_back(UavId{static_cast<std::int64_t>(i)}, autopilot, detector,
@@ -318,7 +320,7 @@ void Engine::account() {
     if (gliders_[i].z_m < scenario_.glider.min_altitude_m) fail_uav(i);
   }
   for (const SeparationLossEvent& e : separation_.check(time_s(), gliders_, uavs_)) recorder_.add(e);
-  area_watch_.check(gliders_, uavs_);
+  for (const AreaExitEvent& e : area_watch_.check(time_s(), gliders_, uavs_)) recorder_.add(e);
   visit_points();
   check_end();
 }

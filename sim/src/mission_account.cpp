@@ -96,16 +96,23 @@ std::vector<SeparationLossEvent> SeparationMonitor::check(double t_s,
 AreaWatch::AreaWatch(std::size_t uavs, double width_m, double height_m)
     : width_m_(width_m), height_m_(height_m), outside_(uavs, false) {}
 
-void AreaWatch::check(std::span<const GliderState> gliders, std::span<const Uav> uavs) {
+std::vector<AreaExitEvent> AreaWatch::check(double t_s, std::span<const GliderState> gliders,
+                                            std::span<const Uav> uavs) {
+  std::vector<AreaExitEvent> begun;
   for (std::size_t i = 0; i < gliders.size(); ++i) {
     const GliderState& g = gliders[i];
     const double dx = std::max({0.0, -g.x_m, g.x_m - width_m_});
     const double dy = std::max({0.0, -g.y_m, g.y_m - height_m_});
     const bool out = !uavs[i].failed && (dx > 0.0 || dy > 0.0);
-    if (out && !outside_[i]) ++excursions_;
+    if (out && !outside_[i]) {
+      ++excursions_;
+      const Autopilot& a = uavs[i].autopilot;
+      begun.push_back(AreaExitEvent{t_s, uavs[i].id, g.x_m, g.y_m, g.z_m, g.heading_rad, a.mode(), a.maneuvering(t_s)});
+    }
     if (out) farthest_m_ = std::max(farthest_m_, std::hypot(dx, dy));
     outside_[i] = out;
   }
+  return begun;
 }
 
 }  // namespace soarsim::sim

@@ -338,5 +338,23 @@ TEST(LocalPathPlanner, ThermalPointsCarriedOutOfTheAreaAreNotFlown) {
   EXPECT_EQ(p.plan.waypoints[1].kind, WaypointKind::poi);
 }
 
+TEST(LocalPathPlanner, WithNothingInReachTheNearestTaskHeadedForIsInTheArea) {
+  // Too low for any task: the UAV heads for the nearest anyway, but not for
+  // thermal points outside the area when a PoI inside is there to head for.
+  World w;
+  w.points.add_poi(Vec2(-900, 0));
+  w.points.add_thermal_points(ThermalId{4}, {Vec2(300, -150), Vec2(300, 0), Vec2(300, 150)}, Vec2::Zero(),
+                              UavId::none(), 0.0);
+  PlannerView v = w.view(Vec3(0, 0, GlidePerformance{}.min_altitude_m + 5.0), 20.0);
+  const LocalPathPlanner planner{LocalPlannerParams{}, GlidePerformance{}};
+  const LocalPlan free = planner.plan(v);
+  ASSERT_FALSE(free.feasible);
+  ASSERT_EQ(free.plan.waypoints.at(1).kind, WaypointKind::thermal_point);
+  v.area = PlanarBounds{Vec2(-1000, -1000), Vec2(200, 1000)};
+  const LocalPlan fenced = planner.plan(v);
+  ASSERT_EQ(fenced.plan.waypoints.size(), 2u);
+  EXPECT_EQ(fenced.plan.waypoints[1].kind, WaypointKind::poi);
+}
+
 }  // namespace
 }  // namespace soarsim::planner

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -534,6 +535,88 @@ TEST(Autopilot, InAWindItsHoldIsACircleTheBankLimitCanFlyOverTheGround) {
   }
   EXPECT_GT(lo, expected - 10.0);
   EXPECT_LT(hi, expected + 10.0);
+}
+
+// The fence (the mission area, 1 km a side): what the autopilot does near it.
+const planner::PlanarBounds kFence{Vec2::Zero(), Vec2(1000.0, 1000.0)};
+
+/// The farthest a flight went west of x = 0 (the fence's edge), over seconds.
+double farthest_west_m(Flight& f, double seconds, const AirSource& air) {
+  double west = 0.0;
+  for (int k = 0; k < static_cast<int>(std::lround(seconds / 0.1)); ++k) {
+    f.fly(0.1, air);
+    west = std::max(west, -f.state.x_m);
+  }
+  return west;
+}
+
+TEST(Autopilot, AHoldBegunAtTheFenceCirclesInsideIt) {
+  for (const bool fenced : {false, true}) {
+    Flight f(GliderState{60.0, 500.0, 500.0, kPi});  // near the fence, flying at it
+    if (fenced) f.autopilot = Autopilot(f.params, f.glider, kFence);
+    Waypoint hold;
+    hold.kind = WaypointKind::hold;
+    hold.position_m = Vec3(60.0, 500.0, 0.0);
+    hold.hold_until_s = 1e6;
+    f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::hold, {start_at(f.state), hold}}, f.state);
+    const double west = farthest_west_m(f, 180.0, StillAir{});
+    if (fenced) {
+      EXPECT_EQ(west, 0.0);
+      EXPECT_EQ(f.autopilot.mode(), FlightMode::hold);
+    } else {
+      EXPECT_GT(west, 20.0);  // the circle round where it was crosses the edge
+    }
+  }
+}
+
+TEST(Autopilot, ATargetTooCloseToTurnOntoIsReachedWithoutFlyingThroughTheFence) {
+  for (const bool fenced : {false, true}) {
+    // Heading at the fence 40 m away (a full-bank turn reaches 34 m on); the PoI
+    // inside its right-hand turn circle.
+    Flight f(GliderState{40.0, 500.0, 500.0, kPi});
+    if (fenced) f.autopilot = Autopilot(f.params, f.glider, kFence);
+    f.autopilot.set_plan(
+        FlightPlan{UavId{0}, 0.0, PlanKind::to_point, {start_at(f.state), point(45.0, 530.0, 0)}}, f.state);
+    double west = 0.0;
+    while (f.count(AutopilotEventKind::waypoint_reached) == 0 && f.t_s < 120.0) {
+      west = std::max(west, farthest_west_m(f, 0.1, StillAir{}));
+    }
+    EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 1) << fenced;
+    if (fenced) {
+      EXPECT_EQ(west, 0.0);  // it turned at once
+    } else {
+      EXPECT_GT(west, 10.0);  // straight on until it could turn, then round
+    }
+  }
+}
+
+TEST(Autopilot, AClimbTheThermalCarriesOutOfTheAreaEndsAtTheFence) {
+  Flight f(GliderState{700.0, 500.0, 300.0, 0.0});
+  f.autopilot = Autopilot(f.params, f.glider, kFence);
+  const Vec2 drift(2.0, 0.0);  // the thermal drifts east, out of the area at t = 100 s
+  Waypoint entry;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{3};
+  entry.position_m = Vec3(800.0, 500.0, 290.0);
+  entry.drift_mps = drift;
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 3000.0;  // far above what it can reach before
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal_to_point,
+                                  {start_at(f.state), entry, exit, point(300.0, 500.0, 1)}},
+                       f.state);
+  const DiscThermal air(Vec2(800.0, 500.0), 100.0, 3.0, drift);
+  double east_m = 0.0;
+  double ended_s = -1.0;
+  while (f.t_s < 200.0) {
+    f.fly(0.1, air);
+    east_m = std::max(east_m, f.state.x_m);
+    if (ended_s < 0.0 && f.count(AutopilotEventKind::waypoint_reached) == 2) ended_s = f.t_s;
+  }
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
+  EXPECT_NEAR(ended_s, 100.0, 0.2);  // when the believed centre reached the edge
+  EXPECT_LT(east_m, 1000.0 + 2.0 * f.params.orbit_radius_m);
+  EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 3);  // then on to the PoI
 }
 
 TEST(Autopilot, FailedAutopilotFreezesTheGlider) {

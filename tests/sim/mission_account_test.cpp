@@ -111,23 +111,41 @@ TEST(AreaWatch, EachFlightOutOfTheAreaCountsOnceWithTheFarthestPoint) {
   std::vector<Uav> uavs = two_uavs();
   AreaWatch w(2, 1000.0, 500.0);
   std::vector<GliderState> g = {at(10, 10, 500), at(1000, 500, 500)};  // on the edge is inside
-  w.check(g, uavs);
+  EXPECT_TRUE(w.check(0.0, g, uavs).empty());
   EXPECT_EQ(w.excursions(), 0);
   g = {at(-30, 10, 500), at(1040, 530, 500)};
-  w.check(g, uavs);
+  const std::vector<AreaExitEvent> left = w.check(1.0, g, uavs);
+  ASSERT_EQ(left.size(), 2u);  // each exit is an event, where it happened
+  EXPECT_EQ(left[0].uav, uavs[0].id);
+  EXPECT_EQ(left[0].x_m, -30.0);
+  EXPECT_EQ(left[1].uav, uavs[1].id);
+  EXPECT_EQ(left[1].y_m, 530.0);
+  EXPECT_EQ(left[1].t_s, 1.0);
+  EXPECT_FALSE(left[1].maneuvering);
   g = {at(-20, 10, 500), at(1000, 520, 500)};
-  w.check(g, uavs);
+  EXPECT_TRUE(w.check(2.0, g, uavs).empty());  // still out: the same excursion
   EXPECT_EQ(w.excursions(), 2);
   EXPECT_DOUBLE_EQ(w.farthest_m(), 50.0);  // (40, 30) beyond the corner
   g = {at(5, 10, 500), at(900, 400, 500)};
-  w.check(g, uavs);
+  w.check(3.0, g, uavs);
   g = {at(-1, 10, 500), at(900, 400, 500)};  // out again: a second excursion
-  w.check(g, uavs);
+  EXPECT_EQ(w.check(4.0, g, uavs).size(), 1u);
   EXPECT_EQ(w.excursions(), 3);
   uavs[1].failed = true;  // a failed UAV is not watched
   g = {at(5, 10, 500), at(5000, 400, 500)};
-  w.check(g, uavs);
+  EXPECT_TRUE(w.check(5.0, g, uavs).empty());
   EXPECT_EQ(w.excursions(), 3);
+}
+
+TEST(AreaWatch, AnExitDuringAManeuverSaysSo) {
+  std::vector<Uav> uavs = two_uavs();
+  uavs[0].autopilot.set_maneuver(0.0, {planner::ManeuverSegment{10.0, 0.0}});
+  AreaWatch w(2, 1000.0, 500.0);
+  std::vector<GliderState> g = {at(-5, 10, 500), at(500, 250, 500)};
+  const std::vector<AreaExitEvent> left = w.check(4.0, g, uavs);
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_TRUE(left[0].maneuvering);
+  EXPECT_EQ(left[0].mode, FlightMode::glide);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 /// metres would be lost in flight. Losses are counted at the minima.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <tuple>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "soarsim/common/param.hpp"
 #include "soarsim/planner/conflict.hpp"
 #include "soarsim/planner/deconfliction.hpp"
+#include "soarsim/planner/planar_bounds.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
 
 namespace soarsim::planner {
@@ -113,10 +115,12 @@ class ConflictResolver {
  public:
   /// @param minima the separation minima (unbuffered); d_safety_m the Thermal
   /// Manager's vertical minimum in a shared thermal; goal_radius_m how close to
-  /// its goal a maneuver ends (the autopilot's waypoint radius).
+  /// its goal a maneuver ends (the autopilot's waypoint radius); area the
+  /// mission area, a constraint on every maneuver and fallback of a UAV that
+  /// starts inside it (absent: none).
   ConflictResolver(const ConflictResolutionParams& params, const SeparationMinima& minima,
                    double d_safety_m, const GlidePerformance& glider, double max_turn_rate_radps,
-                   double goal_radius_m);
+                   double goal_radius_m, std::optional<PlanarBounds> area);
 
   const ConflictResolutionParams& params() const { return params_; }
   /// The minima grown by the buffers: what prediction and resolution use.
@@ -152,6 +156,7 @@ class ConflictResolver {
   GlidePerformance glider_;
   double max_turn_rate_radps_;
   double goal_radius_m_;
+  std::optional<PlanarBounds> area_;
 };
 
 }  // namespace soarsim::planner

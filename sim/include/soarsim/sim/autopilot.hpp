@@ -31,6 +31,7 @@
 #include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/planner/guidance.hpp"
+#include "soarsim/planner/planar_bounds.hpp"
 #include "soarsim/planner/wind_belief.hpp"
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/thermal_centring.hpp"
@@ -94,7 +95,11 @@ struct AutopilotOutput {
 
 class Autopilot {
  public:
-  Autopilot(const AutopilotParams& params, const GliderParams& glider);
+  /// fence: the mission area (absent: none). A hold's circle is kept inside it,
+  /// and a target too close to turn onto is reached by turning away from the
+  /// fence rather than by flying on through it.
+  Autopilot(const AutopilotParams& params, const GliderParams& glider,
+            std::optional<planner::PlanarBounds> fence = std::nullopt);
 
   /// Replaces the plan. When the new plan's first target is the one being flown
   /// (same kind, same point or thermal) the current mode carries on, so a
@@ -151,7 +156,14 @@ class Autopilot {
   /// wind the smallest circle the bank limit can fly over the ground downwind,
   /// (V + W)^2 / (g tan(max bank)), with 20 % to spare for the guidance.
   double hold_radius_m() const;
+  /// centre moved inside the fence so that a circle of radius_m round it stays in
+  /// (the fence's middle, along an axis too narrow for it). Holds ask for their
+  /// radius plus a turn's: a UAV joins its circle from wherever it is.
+  Vec2 inside_fence(const Vec2& centre, double radius_m) const;
+  /// The fence lies less than distance_m ahead along the track.
+  bool fence_ahead(const GliderState& state, double distance_m) const;
   Vec2 wind_mps_ = Vec2::Zero();
+  std::optional<planner::PlanarBounds> fence_;
   /// This step's time, state and climb rate, as the handlers read them.
   struct Tick {
     double t_s = 0.0;

@@ -307,6 +307,25 @@ struct SeparationLossEvent {
   }
 };
 
+struct AreaExitEvent {
+  double t_s = 0.0;
+  UavId uav;
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0;
+  double heading_rad = 0.0;
+  FlightMode mode = FlightMode::glide;
+  bool maneuvering = false;
+  static constexpr RecordInfo info{"area_exit",
+                                   "a UAV left the mission area (once per excursion), and what it was flying"};
+  static constexpr auto fields() {
+    using R = AreaExitEvent;
+    return std::tuple{time_field<R>(), field("uav", &R::uav, "", ""),
+                      field("x_m", &R::x_m, "m", "where it crossed the edge"), field("y_m", &R::y_m, "m", ""),
+                      field("z_m", &R::z_m, "m", ""), field("heading_rad", &R::heading_rad, "rad", ""),
+                      field("mode", &R::mode, "", "the autopilot's mode"),
+                      field("maneuvering", &R::maneuvering, "", "flying a deconfliction maneuver")};
+  }
+};
+
 struct ThermalForgottenEvent {
   double t_s = 0.0;
   ThermalId thermal;
@@ -463,7 +482,7 @@ using EventLog = RecordTables<
     PoiVisitedEvent, UavFailedEvent, WaypointReachedEvent, ThermalPointVisitedEvent,
     ThermalDetectedEvent, ThermalIdentifiedEvent, AssignmentEvent, ThermalWaitEvent,
     ClimbHeldEvent, WindEstimatedEvent, ThermalEnteredEvent, ThermalExitedEvent, NoFeasiblePlanEvent,
-    RrtResolutionEvent, SeparationLossEvent, ThermalForgottenEvent, ThermalPointsExpiredEvent,
+    RrtResolutionEvent, SeparationLossEvent, AreaExitEvent, ThermalForgottenEvent, ThermalPointsExpiredEvent,
     PlanDeferredEvent, ThermalBornEvent, ThermalDiedEvent, ThermalLeftEvent, ThermalBirthSkippedEvent,
     FlightPlanEvent, FlightPlanWaypointEvent>;
 

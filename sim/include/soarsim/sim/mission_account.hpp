@@ -79,7 +79,8 @@ class SeparationMonitor {
 class AreaWatch {
  public:
   AreaWatch(std::size_t uavs, double width_m, double height_m);
-  void check(std::span<const GliderState> gliders, std::span<const Uav> uavs);
+  /// The excursions that begin at t_s.
+  std::vector<AreaExitEvent> check(double t_s, std::span<const GliderState> gliders, std::span<const Uav> uavs);
   std::int64_t excursions() const { return excursions_; }
   double farthest_m() const { return farthest_m_; }
 

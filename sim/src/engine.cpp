@@ -11,6 +11,7 @@
 #include "soarsim/common/random.hpp"
 #include "soarsim/common/statistics.hpp"
 #include "soarsim/sim/field_air.hpp"
+#include "soarsim/sim/landout_review.hpp"
 
 namespace soarsim::sim {
 namespace {
@@ -389,6 +390,10 @@ RunSummary Engine::summarize(double wall_s) const {
   s.pois_visited = s.pois_total - static_cast<std::int64_t>(belief_.points().unvisited_pois());
   s.uavs = static_cast<std::int64_t>(uavs_.size());
   s.uavs_failed = s.uavs - static_cast<std::int64_t>(active_count(uavs_));
+  for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    s.landouts_unavoidable += uavs_[i].failed && !lift_in_reach(scenario_.uav_starts[i], 0.0, field_.ever_lived(),
+                                                                  scenario_.glider, wind_);
+  }
   s.mission_complete = belief_.points().unvisited_pois() == 0 && s.uavs_failed == 0;
   s.elapsed_s = belief_.points().unvisited_pois() == 0 ? account_.last_visit_s() : time_s();
   s.detections = scorer_.detections();

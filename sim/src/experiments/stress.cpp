@@ -104,9 +104,14 @@ std::string stress_csv(const std::vector<StressRecord>& records) {
   return csv.str();
 }
 
-std::string stress_markdown(const std::vector<StressRecord>& records, const std::string& command) {
-  std::int64_t losses = 0, lossy = 0, excursions = 0, outside = 0, landouts = 0, landed = 0, calls = 0,
-               failures = 0, fallbacks = 0, uav_count = 0, complete = 0;
+namespace {
+
+std::string tenths(double v) { return text_of(std::round(10.0 * v) / 10.0); }
+
+/// The totals and the closest approaches' distribution.
+void write_totals(const std::vector<StressRecord>& records, std::ostringstream& md) {
+  std::int64_t losses = 0, lossy = 0, excursions = 0, outside = 0, landouts = 0, landed = 0, unavoidable = 0,
+               calls = 0, failures = 0, fallbacks = 0, complete = 0;
   double farthest = 0.0;
   std::vector<double> closest;
   for (const StressRecord& r : records) {
@@ -118,22 +123,19 @@ std::string stress_markdown(const std::vector<StressRecord>& records, const std:
     farthest = std::max(farthest, s.max_excursion_m);
     landouts += s.uavs_failed;
     landed += s.uavs_failed > 0;
+    unavoidable += s.landouts_unavoidable;
     calls += s.rrt_calls;
     failures += s.rrt_failures;
     fallbacks += s.rrt_fallbacks;
-    uav_count += s.uavs;
     complete += s.mission_complete;
     if (!std::isnan(s.closest_approach_m)) closest.push_back(s.closest_approach_m);
   }
-  std::ostringstream md;
-  md << "# Stress missions\n\nMade by `" << command << "`: " << records.size()
-     << " random crowded missions of the family in `sim/include/soarsim/sim/experiments/stress.hpp` (" << uav_count
-     << " UAVs in all). Each mission's scenario is in `missions/` of the output folder: `soarsim run` repeats it.\n\n"
-     << "| what | count | missions |\n|---|---|---|\n"
+  md << "| what | count | missions |\n|---|---|---|\n"
      << "| losses of separation (any distance below the minima) | " << losses << " | " << lossy << " |\n"
-     << "| excursions out of the area (farthest " << text_of(std::round(10.0 * farthest) / 10.0) << " m) | " << excursions
-     << " | " << outside << " |\n"
+     << "| excursions out of the area (farthest " << tenths(farthest) << " m) | " << excursions << " | " << outside
+     << " |\n"
      << "| land-outs (UAVs below the minimum altitude) | " << landouts << " | " << landed << " |\n"
+     << "| ... unavoidable (no lift within glide of the start: sim/landout_review.hpp) | " << unavoidable << " | |\n"
      << "| deconfliction calls | " << calls << " | |\n"
      << "| ... that found no plan | " << failures << " | |\n"
      << "| ... that flew the fallback | " << fallbacks << " | |\n"
@@ -144,21 +146,39 @@ std::string stress_markdown(const std::vector<StressRecord>& records, const std:
   if (closest.empty()) {
     md << "| - | - | - | - | - |\n";
   } else {
-    const auto q = [&](double p) { return text_of(std::round(10.0 * quantile(closest, p)) / 10.0); };
+    const auto q = [&](double p) { return tenths(quantile(closest, p)); };
     md << "| " << q(0.0) << " | " << q(0.01) << " | " << q(0.05) << " | " << q(0.5) << " | " << q(1.0) << " |\n";
   }
+}
+
+/// Every mission that lost separation, left the area, landed out or fell back.
+void write_missions(const std::vector<StressRecord>& records, std::ostringstream& md) {
   md << "\nMissions with a loss, an excursion, a land-out or a fallback:\n\n"
-     << "| mission | UAVs | side_m | barometer | wind_mps | losses | closest_m | excursions | farthest_m | land-outs | "
-        "fallbacks |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| mission | UAVs | side_m | barometer | wind_mps | losses | closest_m | excursions | farthest_m | land-outs "
+        "(unavoidable) | fallbacks |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const StressRecord& r : records) {
     const RunSummary& s = r.summary;
     if (s.separation_losses == 0 && s.area_excursions == 0 && s.uavs_failed == 0 && s.rrt_fallbacks == 0) continue;
     md << "| " << r.mission.index << " | " << s.uavs << " | " << text_of(r.mission.side_m) << " | "
        << (r.mission.barometer ? "on" : "off") << " | " << text_of(r.mission.wind_mps) << " | " << s.separation_losses
-       << " | " << (std::isnan(s.closest_approach_m) ? std::string("-") : text_of(std::round(10.0 * s.closest_approach_m) / 10.0))
-       << " | " << s.area_excursions << " | " << text_of(std::round(10.0 * s.max_excursion_m) / 10.0) << " | "
-       << s.uavs_failed << " | " << s.rrt_fallbacks << " |\n";
+       << " | " << (std::isnan(s.closest_approach_m) ? std::string("-") : tenths(s.closest_approach_m)) << " | "
+       << s.area_excursions << " | " << tenths(s.max_excursion_m) << " | " << s.uavs_failed;
+    if (s.uavs_failed > 0) md << " (" << s.landouts_unavoidable << ")";
+    md << " | " << s.rrt_fallbacks << " |\n";
   }
+}
+
+}  // namespace
+
+std::string stress_markdown(const std::vector<StressRecord>& records, const std::string& command) {
+  std::int64_t uav_count = 0;
+  for (const StressRecord& r : records) uav_count += r.summary.uavs;
+  std::ostringstream md;
+  md << "# Stress missions\n\nMade by `" << command << "`: " << records.size()
+     << " random crowded missions of the family in `sim/include/soarsim/sim/experiments/stress.hpp` (" << uav_count
+     << " UAVs in all). Each mission's scenario is in `missions/` of the output folder: `soarsim run` repeats it.\n\n";
+  write_totals(records, md);
+  write_missions(records, md);
   return md.str();
 }
 

@@ -60,6 +60,7 @@ struct RunSummary {
   std::uint64_t seed = 0;
   std::int64_t uavs = 0;
   std::int64_t uavs_failed = 0;
+  std::int64_t landouts_unavoidable = 0;
   double sim_time_s = 0.0;
   std::int64_t steps = 0;
   EndReason end_reason = EndReason::running;
@@ -97,6 +98,9 @@ struct RunSummary {
         field("wall_s", &R::wall_s, "s", "wall time of the run", wall_clock),
         field("seed", &R::seed, "", "the run's seed"), field("uavs", &R::uavs, "", ""),
         field("uavs_failed", &R::uavs_failed, "", ""),
+        field("landouts_unavoidable", &R::landouts_unavoidable, "",
+              "failed UAVs no true thermal's lift was within glide of from their start "
+              "(sim/landout_review.hpp): no plan could have saved them"),
         field("sim_time_s", &R::sim_time_s, "s", "simulated time at the end"),
         field("steps", &R::steps, "", "engine ticks"),
         field("end_reason", &R::end_reason, "", "why the run ended"),

@@ -30,6 +30,15 @@ bool same_target(const Waypoint& a, const Waypoint& b) {
 
 Vec2 position_of(const GliderState& s) { return {s.x_m, s.y_m}; }
 
+/// A hold is flown round its centre the way the UAV is already turning toward
+/// it (counter-clockwise when the centre is on its left): joining the circle
+/// then needs no reversal, which would swing it a turn's diameter outward.
+double joining_direction(const GliderState& s, const Vec2& centre) {
+  const Vec2 to = centre - position_of(s);
+  const double left = std::cos(s.heading_rad) * to.y() - std::sin(s.heading_rad) * to.x();
+  return left >= 0.0 ? 1.0 : -1.0;
+}
+
 /// A heading error below this is a course almost straight on: flown as usual
 /// even with the fence close ahead (the target is short of it).
 constexpr double kFenceTurn_rad = 0.1;
@@ -151,7 +160,7 @@ double Autopilot::course_along_leg(const GliderState& state, const Vec2& target)
 void Autopilot::begin_orbit(const GliderState& state, const Vec2& centre, double t_s) {
   mode_ = FlightMode::hold;
   hold_centre_ = inside_fence(centre, hold_radius_m() + glider_.min_turn_radius_m());
-  orbit_direction_ = 1.0;
+  orbit_direction_ = joining_direction(state, hold_centre_);
   stall_window_start_s_ = t_s;
   stall_window_start_z_m_ = state.z_m;
 }
@@ -168,13 +177,17 @@ double Autopilot::turn_rate_to(const GliderState& state, const Vec2& target) con
   // reached by turning, so fly straight until it is outside.
   const double side = error >= 0.0 ? 1.0 : -1.0;
   const double r_min = glider_.min_turn_radius_m();
-  const Vec2 centre =
-      here + side * r_min * Vec2(-std::sin(state.heading_rad), std::cos(state.heading_rad));
-  // With the fence close ahead, the turn is flown at full bank, not eased into,
-  // and at once even toward a target inside the circle: the UAV loops round
-  // it on the inner side of the fence, and flies on away from the fence.
-  if (std::abs(error) > kFenceTurn_rad && fence_ahead(state, 2.0 * r_min)) {
-    return side * glider_.airspeed_mps / r_min;
+  const Vec2 left_normal(-std::sin(state.heading_rad), std::cos(state.heading_rad));
+  const Vec2 centre = here + side * r_min * left_normal;
+  if (fence_ && std::abs(error) > kFenceTurn_rad) {
+    const double full_rate = glider_.airspeed_mps / r_min;
+    // The shorter turn would swing through the fence and the longer would not:
+    // the longer, at full bank.
+    const Vec2 other = here - side * r_min * left_normal;
+    if (!circle_in_fence(centre, r_min) && circle_in_fence(other, r_min)) return -side * full_rate;
+    // With the fence close ahead, the turn is flown at full bank, not eased into,
+    // and at once even toward a target inside the circle.
+    if (fence_ahead(state, 2.0 * r_min)) return side * full_rate;
   }
   if ((target - centre).norm() < 1.05 * r_min) return 0.0;
   return params_.heading_gain_per_s * error;
@@ -216,6 +229,11 @@ Vec2 Autopilot::inside_fence(const Vec2& centre, double radius_m) const {
     out[k] = lo <= hi ? std::clamp(centre[k], lo, hi) : 0.5 * (fence_->min_m[k] + fence_->max_m[k]);
   }
   return out;
+}
+
+bool Autopilot::circle_in_fence(const Vec2& centre, double radius_m) const {
+  return !fence_ || ((centre.array() - radius_m >= fence_->min_m.array()).all() &&
+                     (centre.array() + radius_m <= fence_->max_m.array()).all());
 }
 
 bool Autopilot::fence_ahead(const GliderState& state, double distance_m) const {
@@ -412,11 +430,10 @@ bool Autopilot::hold_at(const Tick& tick, const Waypoint& wp, AutopilotOutput& o
     ++active_;
     return false;
   }
-  if (mode_ != FlightMode::hold) {
-    mode_ = FlightMode::hold;
-    orbit_direction_ = 1.0;
-  }
+  const bool joining = mode_ != FlightMode::hold;
+  mode_ = FlightMode::hold;
   hold_centre_ = inside_fence(wp.horizontal_at(tick.t_s), hold_radius_m() + glider_.min_turn_radius_m());
+  if (joining) orbit_direction_ = joining_direction(tick.state, hold_centre_);
   out.command.bank_rad =
       bank_for_turn_rate(orbit_turn_rate(tick.state, hold_centre_, hold_radius_m(), wp.drift_mps));
   return true;

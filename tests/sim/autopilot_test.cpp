@@ -590,6 +590,27 @@ TEST(Autopilot, ATargetTooCloseToTurnOntoIsReachedWithoutFlyingThroughTheFence) 
   }
 }
 
+TEST(Autopilot, NearTheFenceItTurnsTheLongWayWhenTheShortWaySwingsThroughIt) {
+  for (const bool fenced : {false, true}) {
+    // 50 m from the west edge heading south-west; the target 1 km north. The
+    // shorter turn (right, through west) reaches 7 m beyond the edge.
+    Flight f(GliderState{50.0, 300.0, 500.0, -2.4});
+    if (fenced) f.autopilot = Autopilot(f.params, f.glider, kFence);
+    f.autopilot.set_plan(
+        FlightPlan{UavId{0}, 0.0, PlanKind::to_point, {start_at(f.state), point(50.0, 950.0, 0)}}, f.state);
+    double west = 0.0;
+    while (f.count(AutopilotEventKind::waypoint_reached) == 0 && f.t_s < 200.0) {
+      west = std::max(west, farthest_west_m(f, 0.1, StillAir{}));
+    }
+    EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 1) << fenced;
+    if (fenced) {
+      EXPECT_EQ(west, 0.0);
+    } else {
+      EXPECT_GT(west, 3.0);
+    }
+  }
+}
+
 TEST(Autopilot, AClimbTheThermalCarriesOutOfTheAreaEndsAtTheFence) {
   Flight f(GliderState{700.0, 500.0, 300.0, 0.0});
   f.autopilot = Autopilot(f.params, f.glider, kFence);

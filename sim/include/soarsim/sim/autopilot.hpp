@@ -160,6 +160,8 @@ class Autopilot {
   /// (the fence's middle, along an axis too narrow for it). Holds ask for their
   /// radius plus a turn's: a UAV joins its circle from wherever it is.
   Vec2 inside_fence(const Vec2& centre, double radius_m) const;
+  /// A circle lies inside the fence (or there is none).
+  bool circle_in_fence(const Vec2& centre, double radius_m) const;
   /// The fence lies less than distance_m ahead along the track.
   bool fence_ahead(const GliderState& state, double distance_m) const;
   Vec2 wind_mps_ = Vec2::Zero();

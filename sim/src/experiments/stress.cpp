@@ -24,6 +24,11 @@ double converging(RandomStream& rng, double side_m, double margin_m) {
   return std::clamp(side_m / 2.0 + 0.18 * side_m * rng.normal(), margin_m, side_m - margin_m);
 }
 
+/// Two UAVs head-on at one height part in time from this far: the 50 m minimum,
+/// a full-bank turn radius (34 m) each before their turns diverge, and a second
+/// of closing (28 m) for the planner to act.
+constexpr double kStartSpacing_m = 150.0;
+
 /// A point within 100 m of one of the four edges.
 void near_an_edge(RandomStream& rng, double side_m, double& x, double& y) {
   const double along = rng.uniform(20.0, side_m - 20.0);
@@ -55,14 +60,16 @@ StressMission stress_mission(std::uint64_t seed, int index) {
     << "}\n"
     << "environment: {width_m: " << text_of(m.side_m) << ", height_m: " << text_of(m.side_m) << ", cell_size_m: 10}\n"
     << "uavs:\n  list:\n";
-  // Starts low, spread over the area (at least 60 m apart: the list is not spaced for us).
+  // Starts low, spread over the area, at least kStartSpacing_m apart (the list is
+  // not spaced for us): closer, two UAVs starting head-on at one height lose
+  // separation before any turn could part them, a start no planner can save.
   std::vector<std::pair<double, double>> starts;
   while (static_cast<int>(starts.size()) < m.uavs) {
     const double x = rng.uniform(40.0, m.side_m - 40.0), yy = rng.uniform(40.0, m.side_m - 40.0);
     const double z = std::round(rng.uniform(250.0, 600.0));
     const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
     const bool spaced = std::all_of(starts.begin(), starts.end(), [&](const auto& s) {
-      return std::hypot(s.first - x, s.second - yy) >= 60.0;
+      return std::hypot(s.first - x, s.second - yy) >= kStartSpacing_m;
     });
     if (!spaced) continue;
     starts.emplace_back(x, yy);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "soarsim/sim/scenario.hpp"
@@ -30,9 +31,13 @@ TEST(StressFamily, EveryMissionIsAScenarioWithinTheFamilysBounds) {
     counts.insert(m.uavs);
     EXPECT_GE(s.environment.width_m, 800.0);
     EXPECT_LE(s.environment.width_m, 2000.0);
-    for (const auto& u : s.uavs.list) {
+    for (std::size_t a = 0; a < s.uavs.list.size(); ++a) {
+      const auto& u = s.uavs.list[a];
       EXPECT_GE(u.z_m, 250.0);
       EXPECT_LE(u.z_m, 600.0);
+      for (std::size_t b = 0; b < a; ++b) {  // every start can be saved
+        EXPECT_GE(std::hypot(u.x_m - s.uavs.list[b].x_m, u.y_m - s.uavs.list[b].y_m), 150.0);
+      }
     }
     EXPECT_GE(static_cast<int>(s.pois.list.size()), m.uavs);
     EXPECT_LE(static_cast<int>(s.pois.list.size()), 3 * m.uavs);

@@ -6,7 +6,8 @@
 /// drawn again (its scenario is also written out) whatever the others are.
 ///
 /// The family: 2 to 12 UAVs started low (250 to 600 m) at random headings in a
-/// small area (0.8 to 2 km a side); PoIs (the UAV count to three times it) that
+/// small area (0.8 to 2 km a side), at least 150 m apart (closer, a head-on start
+/// is lost before any turn could part them); PoIs (the UAV count to three times it) that
 /// converge on the area's centre, a quarter of them within 100 m of an edge (so
 /// conflicts happen at the edges); one strong thermal at the centre shared by all
 /// (3 to 4 m/s, 120 to 160 m, top 1200 to 1600 m, alive the whole mission) and a

@@ -90,8 +90,23 @@ class PathPrediction {
     // The circle flown now lasts while the first circling phase does.
     if (on_circle_ && !circling_now) on_circle_ = false;
     state_.climbing_in = ThermalId::none();
+    if (!on_circle_ && w != nullptr && w->kind == WaypointKind::thermal_exit) begin_climb(*w);
     if (circling_now) return circle_command(w);
     return leg_command(*w, dt);
+  }
+
+  /// A climb begins (its entry reached): from now on the circle the autopilot
+  /// starts (sim::Autopilot::start_climb), anticlockwise round the believed
+  /// centre at the orbit radius, drifting with it, joined by its orbit's field,
+  /// not a circle through where the UAV is.
+  void begin_climb(const Waypoint& exit) {
+    Circling c;
+    c.t_s = state_.t_s;
+    c.centre_m = exit.horizontal_at(state_.t_s);
+    c.drift_mps = exit.drift_mps;
+    c.radius_m = guidance_.orbit_radius_m;
+    circling_ = c;
+    on_circle_ = true;
   }
 
   /// Circling: a hold, the end of the plan, or a climb.
@@ -164,7 +179,7 @@ class PathPrediction {
   const FlightPlan& plan_;
   const GlidePerformance& glider_;
   const GuidanceParams& guidance_;
-  const std::optional<Circling>& circling_;
+  std::optional<Circling> circling_;  ///< the autopilot's now, then each climb's as it begins
   Vec2 wind_mps_;
   TimedState state_;
   double max_rate_radps_;

@@ -92,6 +92,38 @@ TEST(Conflict, APredictionFollowsTheCircleBeingFlownAndStartsAtTheActiveWaypoint
   EXPECT_GT(horizontal(from_start.samples.back().position_m).norm(), 300.0);
 }
 
+TEST(Conflict, AClimbAheadIsPredictedRoundTheThermalCentreAsTheAutopilotCirclesIt) {
+  // Gliding east to a thermal 400 m ahead (believed centre (500, 0), drifting
+  // north): once its entry is reached (40 m short of the centre) the autopilot
+  // circles the centre at the orbit radius, not a circle through the entry
+  // point, whose far side is 80 m from the centre.
+  const GlidePerformance g;
+  const GuidanceParams guidance;
+  Waypoint start, entry, exit;
+  start.kind = WaypointKind::start;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{2};
+  entry.position_m = Vec3(500, 0, 250);
+  entry.drift_mps = Vec2(0.0, 1.0);
+  exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 1000.0;
+  FlightPlan p;
+  p.waypoints = {start, entry, exit};
+  const UavReport u{UavId{0}, 0.0, Vec3(100, 0, 300), 0.0, true};
+  const PredictedPath path = predict_path(u, p, g, guidance, 150.0, 1.0);
+  int circling = 0;
+  for (const TimedState& s : path.samples) {
+    if (!s.climbing_in.valid()) continue;
+    ++circling;
+    // From half an orbit after the entry, on the orbit round the drifting centre.
+    if (s.t_s < 460.0 / g.airspeed_mps + 10.0) continue;
+    const Vec2 centre = entry.horizontal_at(s.t_s);
+    EXPECT_NEAR((horizontal(s.position_m) - centre).norm(), guidance.orbit_radius_m, 4.0) << "t " << s.t_s;
+  }
+  EXPECT_GT(circling, 100);
+}
+
 TEST(Conflict, TwoClimbersInOneThermalAreTheThermalManagers) {
   PredictedPath a{UavId{0}, {TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId{4}}}};
   PredictedPath b{UavId{1}, {TimedState{0.0, Vec3(10, 0, 310), 0.0, ThermalId{4}}}};

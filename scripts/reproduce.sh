@@ -82,8 +82,8 @@ step "real flights (every IGC file in tests/data/igc; one drawn, its day as a sc
 step "deconfliction benchmark (180 conflict cases, every planner; OMPL logs)"
 "$root/scripts/bench-rrt-results.sh"
 
-step "stress missions (2,000 random crowded missions; results/stress.md)"
-"$soarsim" stress --missions 2000 --seed 1 --jobs "$jobs" --out results/sweeps/stress >/dev/null
+step "stress missions (10,000 random crowded missions; results/stress.md)"
+"$soarsim" stress --missions 10000 --seed 1 --jobs "$jobs" --out results/sweeps/stress >/dev/null
 cp results/sweeps/stress/stress.md results/stress.md
 
 total_s=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
@@ -112,7 +112,7 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | real_flights.md | every real flight: climbs, Algorithm 1's recall (plain, total energy), unconfirmed detections, centre scatter, wind | \`soarsim real-flights tests/data/igc/*.igc\` |
 | real_flight_olsztyn.png | one real flight: track, climbs, detections, vertical profile | \`soarsim igc tests/data/igc/olsztyn.igc --out\` |
 | bench_rrt.md | deconfliction planners on the conflict cases, by class and overall, and the anytime curve (README's table is copied from it) | \`soarsim bench-rrt --ompl-log results/bench_rrt.log\`, scripts/bench-rrt-results.sh |
-| stress.md | 2,000 random crowded missions: losses of separation, closest approaches, excursions out of the area, land-outs, deconfliction failures and fallbacks | \`soarsim stress --missions 2000 --seed 1 --out results/sweeps/stress\` |
+| stress.md | 10,000 random crowded missions: losses of separation, closest approaches, excursions out of the area, land-outs, deconfliction failures and fallbacks | \`soarsim stress --missions 10000 --seed 1 --out results/sweeps/stress\` |
 | bench_rrt_<class>.log | the same run as OMPL benchmark logs, one per case class (\`ompl_benchmark_statistics.py\` loads them for Planner Arena) | same run |
 
 Every number comes from seeded runs: the same commit gives the same tables and

@@ -71,9 +71,9 @@ std::optional<planner::Circling> Autopilot::circling(double t_s) const {
     c.centre_m = w->horizontal_at(t_s) + centring_.offset_m();
     c.drift_mps = w->drift_mps + centring_.drift_mps();
     if (centring_.searching()) {
-      c.radius_m = centring_.radius_m(t_s);
+      c.radius_m = climbing_radius_m(t_s, c.centre_m);
       c.growth_mps = params_.search_growth_mps;
-      c.max_radius_m = params_.search_radius_m;
+      c.max_radius_m = std::min(params_.search_radius_m, std::max(params_.orbit_radius_m, fence_room_m(c.centre_m)));
     }
     return c;
   }
@@ -231,6 +231,16 @@ Vec2 Autopilot::inside_fence(const Vec2& centre, double radius_m) const {
   return out;
 }
 
+double Autopilot::fence_room_m(const Vec2& centre) const {
+  if (!fence_) return std::numeric_limits<double>::infinity();
+  return std::min({centre.x() - fence_->min_m.x(), fence_->max_m.x() - centre.x(), centre.y() - fence_->min_m.y(),
+                   fence_->max_m.y() - centre.y()});
+}
+
+double Autopilot::climbing_radius_m(double t_s, const Vec2& centre) const {
+  return std::min(centring_.radius_m(t_s), std::max(params_.orbit_radius_m, fence_room_m(centre)));
+}
+
 bool Autopilot::circle_in_fence(const Vec2& centre, double radius_m) const {
   return !fence_ || ((centre.array() - radius_m >= fence_->min_m.array()).all() &&
                      (centre.array() + radius_m <= fence_->max_m.array()).all());
@@ -346,9 +356,10 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
               tick, out);
     return false;
   }
-  // The thermal has carried the climb out of the area: it ends there, as at its
-  // top (the planners no longer plan climbs in a thermal out of the area).
-  if (fence_ && !fence_->contains(believed)) {
+  // The thermal (as believed, moved by the centring) has carried the climb out
+  // of the area: it ends there, as at its top (the planners do not plan climbs
+  // in a thermal believed out of the area).
+  if (fence_ && !fence_->contains(believed + centring_.offset_m())) {
     end_climb({AutopilotEventKind::waypoint_reached, active_, wp, centring_.centred_at(believed)},
               tick, out);
     return false;
@@ -368,7 +379,7 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
         return false;
       }
       case SearchStep::searching:
-        command_climbing_circle(tick, wp, centring_.radius_m(tick.t_s), out);
+        command_climbing_circle(tick, wp, climbing_radius_m(tick.t_s, wp.horizontal_at(tick.t_s) + centring_.offset_m()), out);
         return true;
     }
   }
@@ -391,7 +402,8 @@ void Autopilot::circle_held(const Tick& tick, const Waypoint& wp, AutopilotOutpu
   // were, and learn nothing about the lift from a climb we are not making.
   restart_stall_window(tick);
   centring_.hold(tick.step_s);
-  command_climbing_circle(tick, wp, centring_.radius_m(tick.t_s), out);
+  command_climbing_circle(tick, wp, climbing_radius_m(tick.t_s, wp.horizontal_at(tick.t_s) + centring_.offset_m()),
+                          out);
 }
 
 bool Autopilot::stalled(const Tick& tick) {

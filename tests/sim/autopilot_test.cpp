@@ -611,6 +611,30 @@ TEST(Autopilot, NearTheFenceItTurnsTheLongWayWhenTheShortWaySwingsThroughIt) {
   }
 }
 
+TEST(Autopilot, ASearchForLiftNearTheFenceGrowsNoFurtherThanIt) {
+  for (const bool fenced : {false, true}) {
+    // Believed 100 m from the west edge, and not there: the search circle grows
+    // toward 300 m round the belief, and with the fence stops at 100 m.
+    Flight f(GliderState{400.0, 500.0, 600.0, kPi});
+    if (fenced) f.autopilot = Autopilot(f.params, f.glider, kFence);
+    Waypoint entry;
+    entry.kind = WaypointKind::thermal_entry;
+    entry.thermal = ThermalId{3};
+    entry.position_m = Vec3(100.0, 500.0, 550.0);
+    Waypoint exit = entry;
+    exit.kind = WaypointKind::thermal_exit;
+    exit.position_m.z() = 5000.0;
+    f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}}, f.state);
+    const double west = farthest_west_m(f, 200.0, StillAir{});
+    EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
+    if (fenced) {
+      EXPECT_LT(west, 5.0);  // the vector field's overshoot onto its circle
+    } else {
+      EXPECT_GT(west, 100.0);
+    }
+  }
+}
+
 TEST(Autopilot, AClimbTheThermalCarriesOutOfTheAreaEndsAtTheFence) {
   Flight f(GliderState{700.0, 500.0, 300.0, 0.0});
   f.autopilot = Autopilot(f.params, f.glider, kFence);

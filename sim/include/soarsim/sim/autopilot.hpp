@@ -160,6 +160,11 @@ class Autopilot {
   /// (the fence's middle, along an axis too narrow for it). Holds ask for their
   /// radius plus a turn's: a UAV joins its circle from wherever it is.
   Vec2 inside_fence(const Vec2& centre, double radius_m) const;
+  /// How far centre is from the fence's nearest edge (infinite without one).
+  double fence_room_m(const Vec2& centre) const;
+  /// A climb's circle round centre at t_s: the orbit, or a search's growing
+  /// circle, which grows no further than the fence (a search does not leave the area).
+  double climbing_radius_m(double t_s, const Vec2& centre) const;
   /// A circle lies inside the fence (or there is none).
   bool circle_in_fence(const Vec2& centre, double radius_m) const;
   /// The fence lies less than distance_m ahead along the track.

@@ -569,46 +569,35 @@ TEST(Autopilot, AHoldBegunAtTheFenceCirclesInsideIt) {
   }
 }
 
-TEST(Autopilot, ATargetTooCloseToTurnOntoIsReachedWithoutFlyingThroughTheFence) {
-  for (const bool fenced : {false, true}) {
-    // Heading at the fence 40 m away (a full-bank turn reaches 34 m on); the PoI
-    // inside its right-hand turn circle.
-    Flight f(GliderState{40.0, 500.0, 500.0, kPi});
-    if (fenced) f.autopilot = Autopilot(f.params, f.glider, kFence);
-    f.autopilot.set_plan(
-        FlightPlan{UavId{0}, 0.0, PlanKind::to_point, {start_at(f.state), point(45.0, 530.0, 0)}}, f.state);
-    double west = 0.0;
-    while (f.count(AutopilotEventKind::waypoint_reached) == 0 && f.t_s < 120.0) {
-      west = std::max(west, farthest_west_m(f, 0.1, StillAir{}));
-    }
-    EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 1) << fenced;
-    if (fenced) {
-      EXPECT_EQ(west, 0.0);  // it turned at once
-    } else {
-      EXPECT_GT(west, 10.0);  // straight on until it could turn, then round
-    }
+/// Flies from start to target (fenced or not) until it is reached: how far west
+/// of the fence's edge it went.
+double west_on_the_way_m(const GliderState& start, const Vec2& target, bool fenced) {
+  Flight f(start);
+  if (fenced) f.autopilot = Autopilot(f.params, f.glider, kFence);
+  f.autopilot.set_plan(
+      FlightPlan{UavId{0}, 0.0, PlanKind::to_point, {start_at(f.state), point(target.x(), target.y(), 0)}}, f.state);
+  double west = 0.0;
+  while (f.count(AutopilotEventKind::waypoint_reached) == 0 && f.t_s < 200.0) {
+    west = std::max(west, farthest_west_m(f, 0.1, StillAir{}));
   }
+  EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 1) << fenced;
+  return west;
+}
+
+TEST(Autopilot, ATargetTooCloseToTurnOntoIsReachedWithoutFlyingThroughTheFence) {
+  // Heading at the fence 40 m away (a full-bank turn reaches 34 m on); the PoI
+  // inside its right-hand turn circle.
+  const GliderState start{40.0, 500.0, 500.0, kPi};
+  EXPECT_EQ(west_on_the_way_m(start, Vec2(45.0, 530.0), true), 0.0);  // it turned at once
+  EXPECT_GT(west_on_the_way_m(start, Vec2(45.0, 530.0), false), 10.0);  // straight on, then round
 }
 
 TEST(Autopilot, NearTheFenceItTurnsTheLongWayWhenTheShortWaySwingsThroughIt) {
-  for (const bool fenced : {false, true}) {
-    // 50 m from the west edge heading south-west; the target 1 km north. The
-    // shorter turn (right, through west) reaches 7 m beyond the edge.
-    Flight f(GliderState{50.0, 300.0, 500.0, -2.4});
-    if (fenced) f.autopilot = Autopilot(f.params, f.glider, kFence);
-    f.autopilot.set_plan(
-        FlightPlan{UavId{0}, 0.0, PlanKind::to_point, {start_at(f.state), point(50.0, 950.0, 0)}}, f.state);
-    double west = 0.0;
-    while (f.count(AutopilotEventKind::waypoint_reached) == 0 && f.t_s < 200.0) {
-      west = std::max(west, farthest_west_m(f, 0.1, StillAir{}));
-    }
-    EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 1) << fenced;
-    if (fenced) {
-      EXPECT_EQ(west, 0.0);
-    } else {
-      EXPECT_GT(west, 3.0);
-    }
-  }
+  // 50 m from the west edge heading south-west; the target 650 m north. The
+  // shorter turn (right, through west) reaches 7 m beyond the edge.
+  const GliderState start{50.0, 300.0, 500.0, -2.4};
+  EXPECT_EQ(west_on_the_way_m(start, Vec2(50.0, 950.0), true), 0.0);
+  EXPECT_GT(west_on_the_way_m(start, Vec2(50.0, 950.0), false), 3.0);
 }
 
 TEST(Autopilot, ASearchForLiftNearTheFenceGrowsNoFurtherThanIt) {

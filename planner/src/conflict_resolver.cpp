@@ -80,6 +80,7 @@ std::vector<ConflictGroup> ConflictResolver::groups(double now_s,
 // far straight ahead; inside the area.
 Vec2 ConflictResolver::goal_along(const TrafficUav& uav, double now_s) const {
   const Vec2 start = horizontal(uav.now.position_m);
+  const double turn_m = glider_.airspeed_mps / max_turn_rate_radps_;  // full-bank radius
   Vec2 goal = horizontal(uav.path.samples.back().position_m);
   std::optional<Vec2> entry;  // where the path begins to climb, if it does
   for (const TimedState& p : uav.path.samples) {
@@ -93,7 +94,6 @@ Vec2 ConflictResolver::goal_along(const TrafficUav& uav, double now_s) const {
     // A path that climbs in a thermal within that distance: the climb's entry, if
     // a maneuver can turn onto it (two turn diameters away); straight ahead would
     // lead the UAV away from the thermal it is going to.
-    const double turn_m = glider_.airspeed_mps / max_turn_rate_radps_;
     const double h = uav.now.heading_rad;
     goal = entry && (*entry - start).norm() >= 4.0 * turn_m
                ? *entry
@@ -104,7 +104,7 @@ Vec2 ConflictResolver::goal_along(const TrafficUav& uav, double now_s) const {
   // for a UAV already out, lead back in), and the UAV must still be able to turn
   // onto its plan where the maneuver ends.
   const Vec2 size = area_->max_m - area_->min_m;
-  const double inset_m = std::min(2.0 * glider_.airspeed_mps / max_turn_rate_radps_, 0.25 * size.minCoeff());
+  const double inset_m = std::min(2.0 * turn_m, 0.25 * size.minCoeff());
   return goal.cwiseMax(area_->min_m + Vec2::Constant(inset_m)).cwiseMin(area_->max_m - Vec2::Constant(inset_m));
 }
 

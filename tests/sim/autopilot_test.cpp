@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "soarsim/common/random.hpp"
@@ -84,6 +85,21 @@ Waypoint start_at(const GliderState& s) {
   w.kind = WaypointKind::start;
   w.position_m = Vec3(s.x_m, s.y_m, s.z_m);
   return w;
+}
+
+/// A climb's entry and exit: thermal id believed at (x, y), drifting, entered at
+/// entry_z_m and left at exit_z_m.
+std::pair<Waypoint, Waypoint> climb_waypoints(int id, double x, double y, double entry_z_m, double exit_z_m,
+                                              const Vec2& drift = Vec2::Zero()) {
+  Waypoint entry;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{id};
+  entry.position_m = Vec3(x, y, entry_z_m);
+  entry.drift_mps = drift;
+  Waypoint exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = exit_z_m;
+  return {entry, exit};
 }
 
 TEST(Autopilot, ReachesEveryWaypointOfRandomPlans) {
@@ -204,14 +220,7 @@ double share_in_lift(double drift_gain, double seconds) {
 TEST(Autopilot, AClimbJustBegunIsPredictedAsTheAutopilotFliesOntoItsCircle) {
   for (const Vec2& drift : {Vec2(0.0, 0.0), Vec2(0.5, 0.0), Vec2(-0.6, 0.8)}) {
     Flight f(GliderState{-600.0, 0.0, 400.0, 0.0});
-    Waypoint entry;
-    entry.kind = WaypointKind::thermal_entry;
-    entry.thermal = ThermalId{7};
-    entry.position_m = Vec3(0.0, 0.0, 380.0);
-    entry.drift_mps = drift;
-    Waypoint exit = entry;
-    exit.kind = WaypointKind::thermal_exit;
-    exit.position_m.z() = 5000.0;
+    const auto [entry, exit] = climb_waypoints(7, 0.0, 0.0, 380.0, 5000.0, drift);
     const FlightPlan plan{UavId{0}, 0.0, PlanKind::thermal_to_point, {start_at(f.state), entry, exit}};
     f.autopilot.set_plan(plan, f.state);
     const DiscThermal air(Vec2(0.0, 0.0), 120.0, 3.0, drift);
@@ -606,13 +615,7 @@ TEST(Autopilot, ASearchForLiftNearTheFenceGrowsNoFurtherThanIt) {
     // toward 300 m round the belief, and with the fence stops at 100 m.
     Flight f(GliderState{400.0, 500.0, 600.0, kPi});
     if (fenced) f.autopilot = Autopilot(f.params, f.glider, kFence);
-    Waypoint entry;
-    entry.kind = WaypointKind::thermal_entry;
-    entry.thermal = ThermalId{3};
-    entry.position_m = Vec3(100.0, 500.0, 550.0);
-    Waypoint exit = entry;
-    exit.kind = WaypointKind::thermal_exit;
-    exit.position_m.z() = 5000.0;
+    const auto [entry, exit] = climb_waypoints(3, 100.0, 500.0, 550.0, 5000.0);
     f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}}, f.state);
     const double west = farthest_west_m(f, 200.0, StillAir{});
     EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
@@ -628,14 +631,8 @@ TEST(Autopilot, AClimbTheThermalCarriesOutOfTheAreaEndsAtTheFence) {
   Flight f(GliderState{700.0, 500.0, 300.0, 0.0});
   f.autopilot = Autopilot(f.params, f.glider, kFence);
   const Vec2 drift(2.0, 0.0);  // the thermal drifts east, out of the area at t = 100 s
-  Waypoint entry;
-  entry.kind = WaypointKind::thermal_entry;
-  entry.thermal = ThermalId{3};
-  entry.position_m = Vec3(800.0, 500.0, 290.0);
-  entry.drift_mps = drift;
-  Waypoint exit = entry;
-  exit.kind = WaypointKind::thermal_exit;
-  exit.position_m.z() = 3000.0;  // far above what it can reach before
+  // The exit far above what it can reach before.
+  const auto [entry, exit] = climb_waypoints(3, 800.0, 500.0, 290.0, 3000.0, drift);
   f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal_to_point,
                                   {start_at(f.state), entry, exit, point(300.0, 500.0, 1)}},
                        f.state);

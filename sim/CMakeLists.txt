@@ -25,6 +25,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/run_log.cpp
     src/run_recorder.cpp
     src/run_digest.cpp
+    src/run_file.cpp
     src/run_output.cpp
     src/scenario.cpp
     src/scenario_error.cpp

@@ -88,6 +88,8 @@ soarsim_add_test(NAME sim_tests
     sim/conflict_case_test.cpp
     sim/scenario_schema_test.cpp
     sim/engine_test.cpp
+    sim/engine_control_test.cpp
+    sim/run_file_test.cpp
     sim/run_output_test.cpp
     sim/run_digest_test.cpp
     sim/mission_account_test.cpp

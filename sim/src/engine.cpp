@@ -74,6 +74,37 @@ std::optional<thermals::AltitudeSample> detector_sample(Uav& u) {
   return sample;
 }
 
+/// The reading after sample: the climb rate between the last two readings.
+SensedAltitude sensed_after(const SensedAltitude& last, const thermals::AltitudeSample& sample) {
+  const double dt = sample.t_s - last.t_s;
+  const double rate = last.readings == 0 || dt <= 0.0 ? 0.0 : (sample.position_m.z() - last.altitude_m) / dt;
+  return SensedAltitude{sample.t_s, sample.position_m.z(), rate, last.readings + 1};
+}
+
+/// Waypoints from outside are flyable: finite, and an exit only after an entry of its thermal.
+void check_external_waypoints(const std::vector<planner::Waypoint>& waypoints) {
+  using planner::WaypointKind;
+  if (waypoints.empty()) throw std::invalid_argument("set_external_plan: no waypoints");
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    const planner::Waypoint& w = waypoints[k];
+    const std::string where = "set_external_plan: waypoint " + std::to_string(k) + ": ";
+    if (!w.position_m.allFinite() || !w.drift_mps.allFinite() || !std::isfinite(w.reference_time_s) ||
+        !std::isfinite(w.hold_until_s)) {
+      throw std::invalid_argument(where + "not finite");
+    }
+    if (w.kind == WaypointKind::start) throw std::invalid_argument(where + "start is the UAV's own position");
+    const bool after_entry = k > 0 && waypoints[k - 1].kind == WaypointKind::thermal_entry &&
+                             waypoints[k - 1].thermal == w.thermal;
+    if ((w.kind == WaypointKind::thermal_exit) != after_entry) {
+      throw std::invalid_argument(where + (after_entry ? "an entry must be followed by its exit"
+                                                       : "an exit must follow an entry of the same thermal"));
+    }
+  }
+  if (waypoints.back().kind == WaypointKind::thermal_entry) {
+    throw std::invalid_argument("set_external_plan: an entry must be followed by its exit");
+  }
+}
+
 }  // namespace
 
 Engine::Engine(Scenario scenario)
@@ -85,6 +116,7 @@ Engine::Engine(Scenario scenario)
       integrator_(scenario_.glider, scenario_.uav_starts.size(), scenario_.simulation.dt_s),
       gliders_(scenario_.uav_starts),
       commands_(gliders_.size()),
+      overrides_(gliders_.size()),
       belief_(shared_belief_params(scenario_), scenario_.poi_positions),
       glide_(glide_performance(scenario_)),
       stack_rule_(stack_rule(scenario_)),
@@ -195,6 +227,7 @@ void Engine::detect() {
   for (Uav& u : uavs_) {
     if (u.failed) continue;
     const std::optional<thermals::AltitudeSample> sample = detector_sample(u);
+    if (sample) u.sensed = sensed_after(u.sensed, *sample);
     if (u.autopilot.mode() == FlightMode::climb) {
       u.detector.reset();
       continue;
@@ -238,6 +271,52 @@ void Engine::control() {
     on_autopilot_events(i, out);
   }
   hold_stacked_climbers();
+  for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    if (overrides_[i] && !uavs_[i].failed) commands_[i] = *overrides_[i];
+    overrides_[i].reset();
+  }
+}
+
+void Engine::override_command(std::size_t uav, GliderCommand command) {
+  if (uav >= uavs_.size()) throw std::out_of_range("override_command: no UAV " + std::to_string(uav));
+  if (!std::isfinite(command.bank_rad)) throw std::invalid_argument("override_command: the bank is not finite");
+  const double limit = scenario_.glider.max_bank_rad;
+  command.bank_rad = std::clamp(command.bank_rad, -limit, limit);
+  if (command.vertical == VerticalMode::frozen) {
+    throw std::invalid_argument("override_command: frozen is the engine's, for UAVs out of the mission");
+  }
+  overrides_[uav] = command;
+}
+
+void Engine::set_external_plan(std::size_t uav, std::vector<planner::Waypoint> waypoints) {
+  if (uav >= uavs_.size()) throw std::out_of_range("set_external_plan: no UAV " + std::to_string(uav));
+  check_external_waypoints(waypoints);
+  Uav& u = uavs_[uav];
+  u.external = true;
+  if (u.failed) return;
+  const GliderState& g = gliders_[uav];
+  planner::FlightPlan plan;
+  plan.uav = u.id;
+  plan.created_s = time_s();
+  plan.kind = planner::PlanKind::multi;
+  planner::Waypoint start;
+  start.kind = planner::WaypointKind::start;
+  start.position_m = Vec3(g.x_m, g.y_m, g.z_m);
+  start.reference_time_s = time_s();
+  plan.waypoints.push_back(start);
+  plan.waypoints.insert(plan.waypoints.end(), waypoints.begin(), waypoints.end());
+  recorder_.plan(plan, u.autopilot.plan());
+  u.autopilot.set_plan(std::move(plan), g);
+}
+
+RunResult Engine::result() const {
+  RunResult result;
+  result.profile = profile();
+  result.summary = summarize(result.profile.total_s());
+  result.log = recorder_.log();
+  result.points.assign(belief_.points().all().begin(), belief_.points().all().end());
+  result.thermals = field_.ever_lived();
+  return result;
 }
 
 void Engine::hold_stacked_climbers() {

@@ -162,6 +162,60 @@ void Group::dataset_attribute(const std::string& dataset, const std::string& nam
   write_string_attribute(set.id(), name, value);
 }
 
+namespace {
+
+[[noreturn]] void unreadable(const std::string& path, const std::string& why) {
+  throw std::runtime_error(path + ": " + why);
+}
+
+/// Elements of a 1-D dataset.
+std::size_t length_of(hid_t set, const std::string& path) {
+  const Handle space(H5Dget_space(set), H5Sclose, "H5Dget_space");
+  if (H5Sget_simple_extent_ndims(space.id()) != 1) unreadable(path, "not a 1-D dataset");
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space.id(), &n, nullptr);
+  return static_cast<std::size_t>(n);
+}
+
+Handle open_dataset(hid_t file, const std::string& path) {
+  if (H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0) unreadable(path, "missing");
+  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  if (set < 0) unreadable(path, "not a dataset");
+  return Handle(set, H5Dclose, "H5Dopen2");
+}
+
+}  // namespace
+
+std::vector<double> read_table(hid_t file, const std::string& path, const std::vector<std::string>& fields) {
+  const Handle set = open_dataset(file, path);
+  const Handle stored(H5Dget_type(set.id()), H5Tclose, "H5Dget_type");
+  if (H5Tget_class(stored.id()) != H5T_COMPOUND) unreadable(path, "not a table");
+  for (const std::string& f : fields) {
+    if (H5Tget_member_index(stored.id(), f.c_str()) < 0) unreadable(path, "no field " + f);
+  }
+  const std::size_t rows = length_of(set.id(), path);
+  std::vector<double> values(rows * fields.size());
+  if (fields.empty() || rows == 0) return values;
+  // The fields by name, each converted to a double by HDF5 as it reads.
+  const Handle type(H5Tcreate(H5T_COMPOUND, 8 * fields.size()), H5Tclose, "H5Tcreate");
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    check(H5Tinsert(type.id(), fields[f].c_str(), 8 * f, H5T_NATIVE_DOUBLE), "H5Tinsert");
+  }
+  if (H5Dread(set.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+    unreadable(path, "unreadable");
+  }
+  return values;
+}
+
+std::vector<double> read_column(hid_t file, const std::string& path) {
+  const Handle set = open_dataset(file, path);
+  std::vector<double> values(length_of(set.id(), path));
+  if (!values.empty() && H5Dread(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+    unreadable(path, "unreadable");
+  }
+  return values;
+}
+
 File::File(const std::string& path)
     : path_(path),
       file_([&] {

@@ -63,6 +63,13 @@ class Group {
   Handle handle_;
 };
 
+/// Reads the named fields of every row of the compound dataset at path (in an
+/// open file), as doubles, row-major. @throws std::runtime_error naming path if
+/// it is missing, not a table or lacks a field
+std::vector<double> read_table(hid_t file, const std::string& path, const std::vector<std::string>& fields);
+/// Reads the 1-D dataset at path as doubles. @throws std::runtime_error naming path
+std::vector<double> read_column(hid_t file, const std::string& path);
+
 /// A new file (replacing any file at path), written on close. It is built in
 /// memory (HDF5's core driver) and its image is written to path in one go by
 /// close(): a full disk or a folder that cannot be written is an error there,

@@ -32,6 +32,7 @@ void PlanningRound::run(std::int64_t tick, double t_s) {
   for (std::size_t i = 0; i < uavs().size(); ++i) {
     if (uavs()[i].failed || !uavs()[i].planner_schedule.due(tick)) continue;
     scheduled = true;
+    if (uavs()[i].external) continue;  // its plans come from outside
     // A UAV flying a deconfliction maneuver keeps it (and its points and slots).
     if (!uavs()[i].autopilot.maneuvering(t_s)) due.push_back(i);
   }

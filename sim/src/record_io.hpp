@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -128,6 +129,53 @@ std::optional<R> read_record_attributes(hid_t file, const char* object) {
   });
   if (!ok) return std::nullopt;
   return record;
+}
+
+/// A member set from the number a table cell or array holds (cell_value's inverse).
+template <class M>
+void assign_cell(M& member, double value) {
+  if constexpr (StrongId<M>) {
+    member = M{static_cast<std::int64_t>(value)};
+  } else if constexpr (std::is_same_v<M, bool>) {
+    member = value != 0.0;
+  } else if constexpr (std::is_enum_v<M>) {
+    member = static_cast<M>(static_cast<std::underlying_type_t<M>>(value));
+  } else {
+    static_assert(std::is_arithmetic_v<M>, "a table cell is numeric");
+    member = static_cast<M>(value);
+  }
+}
+
+/// Reads the compound dataset at path (written by write_record_table) into records.
+/// @throws std::runtime_error naming path if it is missing or lacks a field
+template <class R>
+std::vector<R> read_record_table(hid_t file, const std::string& path) {
+  std::vector<std::string> names;
+  for_each_field<R>([&](const auto& f) { names.emplace_back(f.info.name); });
+  const std::vector<double> values = h5::read_table(file, path, names);
+  std::vector<R> records(names.empty() ? 0 : values.size() / names.size());
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    std::size_t column = 0;
+    for_each_field<R>([&](const auto& f) { assign_cell(f.of(records[r]), values[r * names.size() + column++]); });
+  }
+  return records;
+}
+
+/// Reads a group of 1-D datasets (written by write_record_arrays) into records.
+/// @throws std::runtime_error naming the dataset if one is missing or the lengths differ
+template <class R>
+std::vector<R> read_record_arrays(hid_t file, const std::string& group) {
+  std::vector<R> records;
+  bool first = true;
+  for_each_field<R>([&](const auto& f) {
+    const std::string path = group + "/" + std::string(f.info.name);
+    const std::vector<double> column = h5::read_column(file, path);
+    if (first) records.resize(column.size());
+    first = false;
+    if (column.size() != records.size()) throw std::runtime_error(path + ": not as long as the group's other datasets");
+    for (std::size_t r = 0; r < records.size(); ++r) assign_cell(f.of(records[r]), column[r]);
+  });
+  return records;
 }
 
 }  // namespace soarsim::sim

@@ -14,6 +14,7 @@
 
 #include "hdf5_file.hpp"
 #include "record_io.hpp"
+#include "soarsim/sim/run_file.hpp"
 #include "soarsim/sim/run_meta.hpp"
 #include "soarsim_build_id.hpp"
 #include "soarsim/planner/flight_plan.hpp"
@@ -25,16 +26,7 @@ namespace fs = std::filesystem;
 
 void write_meta(h5::Group& root, const Scenario& scenario) {
   const h5::Group meta = root.group("meta");
-  RunMeta m;
-  m.soarsim_version = version();
-  m.soarsim_build = build_id();
-  m.seed = scenario.simulation.seed;
-  m.scenario_file = scenario.file;
-  m.scenario_yaml = scenario.source_text;
-  m.dt_s = scenario.simulation.dt_s;
-  m.log_period_s = scenario.output.log_period_s;
-  m.frame = "x east, y north, z up (m); heading from x, counter-clockwise (rad)";
-  write_record_attributes(meta, m);
+  write_record_attributes(meta, run_meta_of(scenario));
   if (const std::optional<GeodeticOrigin>& o = scenario.environment.origin) {
     write_record_attributes(meta, OriginMeta{o->latitude_deg, o->longitude_deg, o->altitude_m});
   }
@@ -49,14 +41,7 @@ void write_tracks(h5::Group& root, const RunLog& log) {
 }
 
 void write_pois(h5::Group& root, const std::vector<planner::MissionPoint>& points) {
-  std::vector<PoiRecord> pois;
-  for (const planner::MissionPoint& p : points) {
-    if (p.kind != planner::PointKind::poi) continue;  // thermal points: /events/thermal_point_visited
-    pois.push_back(PoiRecord{p.id, p.position_m.x(), p.position_m.y(),
-                             p.visited ? p.visited_s : std::numeric_limits<double>::quiet_NaN(),
-                             p.visited ? p.visitor : UavId::none()});
-  }
-  write_record_arrays(root.group("pois"), pois);
+  write_record_arrays(root.group("pois"), poi_records(points));
 }
 
 void write_events(h5::Group& root, const RunLog& log) {
@@ -67,26 +52,10 @@ void write_events(h5::Group& root, const RunLog& log) {
   });
 }
 
-// One row per thermal: where it is and how strong at t_s (or at its birth when
-// field is null), and its fixed parameters.
-void write_thermal_table(const h5::Group& group, const std::string& name,
-                         const std::vector<thermals::truth::Thermal>& thermals,
-                         const thermals::truth::ThermalField* field, double t_s) {
-  std::vector<ThermalRecord> rows;
-  for (const thermals::truth::Thermal& th : thermals) {
-    const double t = field != nullptr ? t_s : th.birth_s;
-    const Vec2 c = th.centre_at(t);
-    const double peak = field != nullptr ? field->peak_at(th, t) : th.peak_mps;
-    rows.push_back(ThermalRecord{th.id, c.x(), c.y(), peak, th.radius_m, th.max_altitude_m,
-                                 th.drift_mps.x(), th.drift_mps.y(), th.birth_s, th.lifetime_s});
-  }
-  write_record_table(group, name, rows);
-}
-
 void write_thermals(h5::Group& root, const RunResult& result) {
   const h5::Group g = root.group("thermals");
   // /thermals/all: every thermal that lived, at its birth.
-  write_thermal_table(g, "all", result.thermals, nullptr, 0.0);
+  write_record_table(g, "all", birth_records(result.thermals));
   write_record_table(g, "track", result.log.thermal_track);
 }
 
@@ -243,10 +212,6 @@ void write_run_file(const std::string& path, const Scenario& scenario, const Run
 void write_field_file(const std::string& path, const Scenario& scenario,
                       const thermals::truth::ThermalField& field, double t_s, double z_m) {
   const thermals::truth::WindMap map = field.wind_map(t_s, z_m);
-  std::vector<thermals::truth::Thermal> alive;
-  for (const thermals::truth::Thermal& th : field.living()) {
-    if (th.alive_at(t_s)) alive.push_back(th);
-  }
   std::lock_guard<std::mutex> lock(hdf5_mutex());
   write_atomically(path, [&](const std::string& temporary) {
     h5::File file(temporary);
@@ -259,7 +224,7 @@ void write_field_file(const std::string& path, const Scenario& scenario,
     wind.attribute("t_s", t_s);
     wind.attribute("z_m", z_m);
     wind.attribute("layout", std::string("w[j][i] at (x_m[i], y_m[j]), m/s, cell centres"));
-    write_thermal_table(root.group("thermals"), "truth", alive, &field, t_s);
+    write_record_table(root.group("thermals"), "truth", alive_records(field, t_s));
     file.close();
   });
 }

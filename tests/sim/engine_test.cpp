@@ -1,4 +1,5 @@
 #include "soarsim/sim/engine.hpp"
+#include "support/same_records.hpp"
 #include "support/scenario_text.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,9 @@
 namespace soarsim::sim {
 namespace {
 
+using test::same_events;
+using test::same_records;
+using test::same_tracks;
 using test::scenario;
 
 const std::string kThreeUavs = R"(
@@ -17,38 +21,6 @@ simulation: {seed: 5, duration_limit_s: 3000}
 uavs: {count: 3, z_m: 900}
 pois: {count: 15}
 )";
-
-/// Two record lists hold the same values, bit for bit.
-template <class R>
-bool same_records(const std::vector<R>& a, const std::vector<R>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    bool same = true;
-    for_each_field<R>([&](const auto& f) {
-      const double x = cell_value(f.of(a[i])), y = cell_value(f.of(b[i]));
-      same = same && std::memcmp(&x, &y, sizeof x) == 0;
-    });
-    if (!same) return false;
-  }
-  return true;
-}
-
-bool same_tracks(const RunLog& a, const RunLog& b) {
-  if (a.tracks.size() != b.tracks.size()) return false;
-  for (std::size_t i = 0; i < a.tracks.size(); ++i) {
-    if (!same_records(a.tracks[i], b.tracks[i])) return false;
-  }
-  return true;
-}
-
-bool same_events(const RunLog& a, const RunLog& b) {
-  bool same = true;
-  a.events.for_each([&](const auto& mine) {
-    using R = typename std::decay_t<decltype(mine)>::value_type;
-    same = same && same_records(mine, b.events.of<R>());
-  });
-  return same;
-}
 
 TEST(Engine, SameScenarioAndSeedGiveIdenticalLogs) {
   const RunResult a = Engine(scenario(kThreeUavs)).run();

@@ -41,6 +41,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "soarsim/planner/shared_belief.hpp"
@@ -104,6 +105,30 @@ class Engine {
   const planner::MissionPoints& points() const { return belief_.points(); }
   const planner::ThermalManager& thermal_manager() const { return belief_.thermal_manager(); }
   const Autopilot& autopilot(std::size_t uav) const { return uavs_[uav].autopilot; }
+  // Control from outside (the Python module's Simulation, tests). These calls
+  // are inputs, like the scenario: the same inputs at the same ticks give the
+  // same run, byte for byte.
+
+  /// The UAV flies command for the next step only, instead of its autopilot's
+  /// (the bank limited to glider.max_bank_rad; a failed UAV stays frozen).
+  /// @throws std::out_of_range for no such UAV, std::invalid_argument for a non-finite bank
+  void override_command(std::size_t uav, GliderCommand command);
+  /// The UAV flies these waypoints from now on (after any deconfliction
+  /// maneuver it is flying: conflict resolution still protects it), and its own
+  /// planner no longer plans for it. waypoints[0] need not be its position: the
+  /// plan starts where it is. @throws std::out_of_range, std::invalid_argument
+  /// (none, a non-finite position, an exit not after an entry of the same thermal)
+  void set_external_plan(std::size_t uav, std::vector<planner::Waypoint> waypoints);
+  bool externally_planned(std::size_t uav) const { return uavs_.at(uav).external; }
+  bool uav_failed(std::size_t uav) const { return uavs_.at(uav).failed; }
+
+  /// What a UAV's detector last read (SensedAltitude).
+  SensedAltitude sensed(std::size_t uav) const { return uavs_.at(uav).sensed; }
+
+  /// The run so far (the log copied, the summary as if it ended now); after
+  /// finished(), what run() would have returned.
+  RunResult result() const;
+
   /// Wall time per stage so far.
   StageProfile profile() const;
   const RunLog& log() const { return recorder_.log(); }
@@ -145,6 +170,7 @@ class Engine {
   std::vector<GliderState> gliders_;
   std::vector<GliderState> previous_;  ///< the gliders at t_k, during account
   std::vector<GliderCommand> commands_;
+  std::vector<std::optional<GliderCommand>> overrides_;  ///< from outside, for the next step
 
   // The UAVs' side, one record each (ascending id).
   std::vector<Uav> uavs_;

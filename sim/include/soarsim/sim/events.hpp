@@ -467,10 +467,18 @@ class RecordTables {
   const std::vector<R>& of() const {
     return std::get<std::vector<R>>(tables_);
   }
+  template <class R>
+  std::vector<R>& of() {
+    return std::get<std::vector<R>>(tables_);
+  }
   /// Calls f(records) for each kind's vector, in declaration order.
   template <class F>
   void for_each(F&& f) const {
     std::apply([&](const auto&... tables) { (f(tables), ...); }, tables_);
+  }
+  template <class F>
+  void for_each(F&& f) {
+    std::apply([&](auto&... tables) { (f(tables), ...); }, tables_);
   }
 
  private:

@@ -23,6 +23,15 @@
 
 namespace soarsim::sim {
 
+/// What a UAV's detector last read: its altimeter's altitude (the truth without
+/// one) and the climb rate between its last two readings.
+struct SensedAltitude {
+  double t_s = 0.0;
+  double altitude_m = 0.0;
+  double climb_rate_mps = 0.0;
+  std::int64_t readings = 0;  ///< how many so far (the rate is 0 until two)
+};
+
 struct Uav {
   Uav(UavId uav_id, const Autopilot& uav_autopilot, const thermals::ThermalDetector& uav_detector,
       const Schedule& uav_planner_schedule)
@@ -43,6 +52,8 @@ struct Uav {
   double deferred_since_s = -1.0; ///< a new plan waiting since (turns_into_traffic), or < 0
   double climb_entry_z_m = 0.0;   ///< altitude at its last climb start
   std::int64_t last_logged_tick = -1;
+  bool external = false;          ///< flies plans from outside (Engine::set_external_plan)
+  SensedAltitude sensed;          ///< its detector's last altitude reading
 
   /// What conflict resolution needs to know of it.
   planner::TrafficActivity activity(double t_s) const;

@@ -21,6 +21,17 @@ set(CMAKE_UNITY_BUILD_BATCH_SIZE 16 CACHE STRING "Sources per unity batch")
 option(SOARSIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SOARSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SOARSIM_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(SOARSIM_PYTHON "Build the Python module (import soarsim) on pybind11" ON)
+if(SOARSIM_PYTHON AND SOARSIM_SANITIZE)
+  # A sanitized extension needs the sanitizer runtime preloaded into Python.
+  message(STATUS "soarsim: no Python module in a sanitized build")
+  set(SOARSIM_PYTHON OFF)
+endif()
+if(SOARSIM_PYTHON)
+  # The module links the static libraries into a shared object: position-
+  # independent code, without the cost of symbol interposition.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/SoarsimOptions.cmake)
 
@@ -32,6 +43,14 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 include(cmake/FindOmplTarget.cmake)
+# Debian's python3 (where python3-numpy, -h5py and -pytest are), not another
+# python3 that comes first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+if(SOARSIM_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+endif()
 
 # Layers, one direction: common <- thermals <- planner <- sim, and
 # thermals <- flightlog <- sim (real flights read like a UAV's own altitude).
@@ -40,6 +59,9 @@ add_subdirectory(thermals)
 add_subdirectory(planner)
 add_subdirectory(flightlog)
 add_subdirectory(sim)
+if(SOARSIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SOARSIM_BUILD_TESTS)
   enable_testing()

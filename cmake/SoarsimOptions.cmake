@@ -6,7 +6,9 @@ add_library(soarsim::options ALIAS soarsim_options)
 target_compile_options(soarsim_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # Determinism: never fuse a*b+c differently from one build to another.
-  -ffp-contract=off)
+  -ffp-contract=off
+  # Position-independent code (for the Python module) without interposable calls.
+  $<$<BOOL:${CMAKE_POSITION_INDEPENDENT_CODE}>:-fno-semantic-interposition>)
 
 if(SOARSIM_SANITIZE)
   # -O1 and line tables only (after the build type's flags, so they win): what

@@ -37,6 +37,8 @@ packages=(
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libompl-dev libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libopenmpi-dev openmpi-bin hdf5-tools python3 ccache
+  # The Python module (python/) and its tests.
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 if [[ $want_results -eq 1 ]]; then
   packages+=(python3 python3-h5py python3-numpy python3-matplotlib)

@@ -111,6 +111,9 @@ soarsim_add_test(NAME sim_tests
 add_dependencies(sim_tests soarsim)
 
 add_subdirectory(architecture)
+if(SOARSIM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # cmake --install, then find_package(soarsim) from another project.
 add_test(NAME Install.FindPackageFromAnotherProject

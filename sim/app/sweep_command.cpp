@@ -81,19 +81,6 @@ bool grid_of(const std::vector<std::string>& set, std::vector<sim::SweepAxis>& a
   return true;
 }
 
-/// Every grid point parsed and resolved once for every UAV count, before any run:
-/// a key or value the file would refuse is bad input now, not in the middle of a sweep.
-std::vector<sim::Scenario> parse_points(const std::string& file, const std::vector<sim::SweepAxis>& axes,
-                                        const std::vector<int>& counts) {
-  std::vector<sim::Scenario> points;
-  for (const std::vector<sim::ScenarioSetting>& settings : sim::grid_points(axes)) {
-    points.push_back(sim::parse_scenario_file(file, settings));
-    for (const int n : counts) (void)sim::resolve_scenario(points.back(), {.uav_count = n});
-    if (counts.empty()) (void)sim::resolve_scenario(points.back(), {});
-  }
-  return points;
-}
-
 int sweep(const SweepOptions& o) {
   const sim::Scenario parsed = sim::parse_scenario_file(o.scenario);
   if (!output_folder_usable(o.out)) return kExitBadInput;
@@ -101,7 +88,7 @@ int sweep(const SweepOptions& o) {
   const int runs = o.runs.value_or(parsed.sweep.runs);
   std::vector<sim::SweepAxis> axes = parsed.sweep.grid;
   if (!grid_of(o.set, axes)) return kExitBadInput;
-  const std::vector<sim::Scenario> points = parse_points(o.scenario, axes, counts);
+  const std::vector<sim::Scenario> points = sim::parse_sweep_points(parsed, axes, counts);
   const std::vector<sim::SweepRun> plan = sim::plan_sweep(parsed, counts, runs, o.out, points.size());
   const Mpi mpi;
   // What a killed sweep left half written goes first, before any rank writes.

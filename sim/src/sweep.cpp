@@ -65,6 +65,19 @@ std::vector<std::string> remove_stale_temporaries(const std::string& folder) {
   return removed;
 }
 
+std::vector<Scenario> parse_sweep_points(const Scenario& parsed, const std::vector<SweepAxis>& axes,
+                                         const std::vector<int>& counts) {
+  std::vector<Scenario> points;
+  for (const std::vector<ScenarioSetting>& point : grid_points(axes)) {
+    std::vector<ScenarioSetting> settings = parsed.settings;
+    settings.insert(settings.end(), point.begin(), point.end());
+    points.push_back(parse_scenario_text(parsed.file, parsed.source_text, settings));
+    for (const int n : counts) (void)resolve_scenario(points.back(), {.uav_count = n});
+    if (counts.empty()) (void)resolve_scenario(points.back(), {});
+  }
+  return points;
+}
+
 std::vector<SweepRun> plan_sweep(const Scenario& parsed, const std::vector<int>& counts, int runs,
                                  const std::string& folder, std::size_t grid_size) {
   std::vector<int> uavs;

@@ -102,6 +102,8 @@ class Engine {
   double time_s() const { return static_cast<double>(tick_) * scenario_.simulation.dt_s; }
   const Scenario& scenario() const { return scenario_; }
   const std::vector<GliderState>& gliders() const { return gliders_; }
+  /// The commands flown over the last step (each UAV's bank and vertical mode).
+  const std::vector<GliderCommand>& commands() const { return commands_; }
   const planner::MissionPoints& points() const { return belief_.points(); }
   const planner::ThermalManager& thermal_manager() const { return belief_.thermal_manager(); }
   const Autopilot& autopilot(std::size_t uav) const { return uavs_[uav].autopilot; }

@@ -31,6 +31,14 @@ struct SweepRun {
 /// last axis fastest; one empty point without axes.
 std::vector<std::vector<ScenarioSetting>> grid_points(const std::vector<SweepAxis>& axes);
 
+/// Every grid point of parsed (its text, with its own settings and then the
+/// point's applied over it), each resolved once for every UAV count (the
+/// scenario's own if counts is empty) and dropped: a key or value the file would
+/// refuse is bad input before any run, not in the middle of a sweep.
+/// @throws ScenarioError
+std::vector<Scenario> parse_sweep_points(const Scenario& parsed, const std::vector<SweepAxis>& axes,
+                                         const std::vector<int>& counts);
+
 /// The runs: for each grid point, for each UAV count (the scenario's own if counts
 /// is empty; a count given twice counts once), runs runs, in that order; run r's seed is stream_key(scenario seed,
 /// "sweep.run", r) at every point and count (paired comparisons).

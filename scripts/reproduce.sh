@@ -86,6 +86,10 @@ step "stress missions (10,000 random crowded missions; results/stress.md)"
 "$soarsim" stress --missions 10000 --seed 1 --jobs "$jobs" --out results/sweeps/stress >/dev/null
 cp results/sweeps/stress/stress.md results/stress.md
 
+step "the Python module's example: a hand-written policy against the built-in planner (results/python_policy.md)"
+PYTHONPATH="$root/build/python" /usr/bin/python3 examples/thermal_policy.py --seeds 10 > results/python_policy.md.tmp
+mv results/python_policy.md.tmp results/python_policy.md
+
 total_s=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 cat > results/REPRODUCE.md.tmp <<MD
 # How results/ was made
@@ -113,6 +117,7 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | real_flight_olsztyn.png | one real flight: track, climbs, detections, vertical profile | \`soarsim igc tests/data/igc/olsztyn.igc --out\` |
 | bench_rrt.md | deconfliction planners on the conflict cases, by class and overall, and the anytime curve (README's table is copied from it) | \`soarsim bench-rrt --ompl-log results/bench_rrt.log\`, scripts/bench-rrt-results.sh |
 | stress.md | 10,000 random crowded missions: losses of separation, closest approaches, excursions out of the area, land-outs, deconfliction failures and fallbacks | \`soarsim stress --missions 10000 --seed 1 --out results/sweeps/stress\` |
+| python_policy.md | a hand-written policy flown through \`soarsim.Simulation\` against the built-in planner, ten seeds | \`examples/thermal_policy.py --seeds 10\` |
 | bench_rrt_<class>.log | the same run as OMPL benchmark logs, one per case class (\`ompl_benchmark_statistics.py\` loads them for Planner Arena) | same run |
 
 Every number comes from seeded runs: the same commit gives the same tables and

@@ -77,12 +77,24 @@ def save_figure(fig, path):
     plt.close(fig)
 
 
+def soarsim_module():
+    """The soarsim Python module: the installed one, else the build tree's (build/python)."""
+    try:
+        import soarsim
+    except ImportError:
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "python"))
+        import soarsim
+    return soarsim
+
+
 def thermal_names(run):
     """The paper's names: thermals alive at the start are 1, 2, ...; those born
-    later N1, N2, ... in order of birth."""
+    later N1, N2, ... in order of birth. run: an open run file, or its
+    /thermals/all as an array."""
     names = {}
     start = later = 0
-    for t in sorted(run["thermals/all"][:], key=lambda t: (t["birth_s"], t["id"])):
+    every = run["thermals/all"][:] if isinstance(run, h5py.File) else run
+    for t in sorted(every, key=lambda t: (t["birth_s"], t["id"])):
         if t["birth_s"] <= 0.0:
             start += 1
             names[int(t["id"])] = str(start)
@@ -112,24 +124,24 @@ def mean_std(values):
 # ---------------------------------------------------------------- Table II
 
 def table2(run_path, out_path):
-    with h5py.File(run_path, "r") as run:
-        names = thermal_names(run)
-        detected = events(run, "thermal_detected")
-        identified = events(run, "thermal_identified")
-        summary = dict(run["summary"].attrs)
-        rows = {}
-        for d in detected:
-            truth = int(d["truth_id"])
-            if truth < 0:
-                continue  # a false detection: no true thermal there
-            row = rows.setdefault(truth, {"first": float(d["t_s"]), "identified": None,
-                                          "passes": 0, "error": float("nan")})
-            row["passes"] += 1
-        for i in identified:
-            truth = int(i["truth_id"])
-            if truth in rows and rows[truth]["identified"] is None:
-                rows[truth]["identified"] = float(i["t_s"])
-                rows[truth]["error"] = float(i["centre_error_m"])
+    run = soarsim_module().read_run(run_path)  # no file to keep open
+    names = thermal_names(run.thermals)
+    detected = run.events["thermal_detected"]
+    identified = run.events["thermal_identified"]
+    summary = run.summary
+    rows = {}
+    for d in detected:
+        truth = int(d["truth_id"])
+        if truth < 0:
+            continue  # a false detection: no true thermal there
+        row = rows.setdefault(truth, {"first": float(d["t_s"]), "identified": None,
+                                      "passes": 0, "error": float("nan")})
+        row["passes"] += 1
+    for i in identified:
+        truth = int(i["truth_id"])
+        if truth in rows and rows[truth]["identified"] is None:
+            rows[truth]["identified"] = float(i["t_s"])
+            rows[truth]["error"] = float(i["centre_error_m"])
     lines = [
         "# Table II: detection and identification of thermals (single UAV)",
         "",

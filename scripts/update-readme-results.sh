@@ -6,16 +6,19 @@
 #   - Table III, the table rows of results/table3.md, between the marker
 #     comments "results/table3.md";
 #   - the real flights, the table rows of results/real_flights.md, between the
-#     marker comments "results/real_flights.md".
+#     marker comments "results/real_flights.md";
+#   - the Python example's comparison, the table rows of results/python_policy.md,
+#     between the marker comments "results/python_policy.md".
 #
 #   scripts/update-readme-results.sh           rewrite README.md (atomically)
 #   scripts/update-readme-results.sh --check   exit 1 if README.md differs (CTest)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-/usr/bin/env python3 - "${1:-}" README.md results/bench_rrt.md results/table3.md results/real_flights.md <<'PY'
+/usr/bin/env python3 - "${1:-}" README.md results/bench_rrt.md results/table3.md results/real_flights.md \
+  results/python_policy.md <<'PY'
 import sys, pathlib
-check, readme, bench, table3, flights = sys.argv[1] == "--check", *map(pathlib.Path, sys.argv[2:])
+check, readme, bench, table3, flights, policy = sys.argv[1] == "--check", *map(pathlib.Path, sys.argv[2:])
 
 def markers(name):
     return "<!-- %s: begin -->\n" % name, "<!-- %s: end -->" % name
@@ -39,10 +42,11 @@ def table_rows(path):
 text = readme.read_text()
 new = replace(replace(text, "soarsim bench-rrt overall", source[s:e]), "results/table3.md", table_rows(table3))
 new = replace(new, "results/real_flights.md", table_rows(flights))
+new = replace(new, "results/python_policy.md", table_rows(policy))
 if check:
     if new != text:
-        sys.exit("README.md's result tables differ from results/bench_rrt.md, results/table3.md or "
-                 "results/real_flights.md: "
+        sys.exit("README.md's result tables differ from results/bench_rrt.md, results/table3.md, "
+                 "results/real_flights.md or results/python_policy.md: "
                  "run scripts/update-readme-results.sh (scripts/reproduce.sh does)")
     sys.exit(0)
 tmp = readme.with_suffix(".md.tmp")

@@ -83,3 +83,10 @@ def test_read_run_refuses_what_is_not_a_run_file(small, tmp_path):
 def test_a_bad_scenario_argument_is_a_type_error():
     with pytest.raises(TypeError):
         soarsim.run(42)
+
+
+def test_a_results_arrays_are_made_once_and_own_their_data(small):
+    r = soarsim.run(small)
+    assert r.tracks[0] is r.tracks[0] and r.events["poi_visited"] is r.events["poi_visited"]
+    for a in [*r.tracks, *r.events.values(), r.pois, r.thermals, r.thermal_track, r.per_uav]:
+        assert a.base is None and a.flags.owndata  # filled from the records, not a view of another copy

@@ -79,3 +79,11 @@ def test_settings_apply_over_the_file_and_are_checked():
     assert "thermals.no_such_key" in str(e.value)
     with pytest.raises(soarsim.ScenarioError):
         s.with_settings({"thermals.radius_m": -3})
+
+
+def test_from_text_reads_yaml_text_and_names_it_in_errors():
+    s = soarsim.Scenario.from_text("simulation: {seed: 9}\nuavs: {count: 2}\n", name="mine.yaml")
+    assert s.seed == 9 and s.uav_count == 2 and s.file == "mine.yaml"
+    with pytest.raises(soarsim.ScenarioError) as e:
+        soarsim.Scenario.from_text("simulation: {seed: 9}\nuavs: {count: 0}\n", name="mine.yaml")
+    assert (e.value.file, e.value.line, e.value.key) == ("mine.yaml", 2, "uavs.count")

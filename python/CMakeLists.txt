@@ -19,7 +19,7 @@ target_link_libraries(soarsim_python PRIVATE soarsim::sim soarsim::ompl soarsim:
 # pybind11's headers are not ours: no -Wshadow or -Wconversion verdicts on them.
 target_compile_options(soarsim_python PRIVATE -Wno-shadow -Wno-conversion)
 
-set(SOARSIM_PYTHON_SOURCES __init__.py)
+set(SOARSIM_PYTHON_SOURCES __init__.py _core.pyi py.typed)
 foreach(f ${SOARSIM_PYTHON_SOURCES})
   configure_file(soarsim/${f} ${CMAKE_CURRENT_BINARY_DIR}/soarsim/${f} COPYONLY)
 endforeach()
@@ -34,4 +34,5 @@ execute_process(
 set(SOARSIM_PYTHON_INSTALL_DIR ${soarsim_site} CACHE STRING
   "Where cmake --install puts the soarsim Python package, relative to the prefix")
 install(TARGETS soarsim_python LIBRARY DESTINATION ${SOARSIM_PYTHON_INSTALL_DIR}/soarsim)
-install(FILES soarsim/__init__.py DESTINATION ${SOARSIM_PYTHON_INSTALL_DIR}/soarsim)
+install(FILES soarsim/__init__.py soarsim/_core.pyi soarsim/py.typed
+  DESTINATION ${SOARSIM_PYTHON_INSTALL_DIR}/soarsim)

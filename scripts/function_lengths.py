@@ -3,7 +3,7 @@
 
     scripts/function_lengths.py [--limit N] [--all] [PATH ...]
 
-Without PATH it reads common/, thermals/, planner/, sim/, bench/ and tests/.
+Without PATH it reads common/, thermals/, planner/, flightlog/, sim/, python/, bench/ and tests/.
 A function's length is the number of lines from its opening brace to its
 closing brace, both included; lambdas count toward the function they are
 written in. Prints one line per function over the limit (FILE:LINE: NAME: N
@@ -20,7 +20,7 @@ import re
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-DEFAULT_DIRS = ["common", "thermals", "planner", "sim", "bench", "tests"]
+DEFAULT_DIRS = ["common", "thermals", "planner", "flightlog", "sim", "python", "bench", "tests"]
 CONTROL = re.compile(r"\b(if|for|while|switch|catch|do|else|return)\b")
 
 

@@ -5,7 +5,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <pybind11/stl/filesystem.h>
+
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <thread>
 
@@ -39,15 +42,25 @@ py::object result_of(const sim::RunFile& run) {
   return py::module_::import("soarsim").attr("RunResult")(run_dict(run));
 }
 
+/// An output file's folder exists (else the run would be lost at its end).
+void check_output_folder(const std::filesystem::path& out) {
+  const std::filesystem::path folder = std::filesystem::absolute(out).parent_path();
+  if (!std::filesystem::is_directory(folder)) {
+    PyErr_SetString(PyExc_FileNotFoundError, (out.string() + ": no folder " + folder.string()).c_str());
+    throw py::error_already_set();
+  }
+}
+
 py::object run(const py::handle& scenario, std::optional<std::uint64_t> seed, std::optional<int> uavs,
-               std::optional<std::string> out) {
+               std::optional<std::filesystem::path> out) {
   const sim::Scenario s = sim::resolve_scenario(scenario_of(scenario), {seed, uavs});
+  if (out) check_output_folder(*out);
   sim::RunFile file;
   {
     const py::gil_scoped_release unlocked;
     sim::Engine engine(s);
     const sim::RunResult result = engine.run();
-    if (out) sim::write_run_file(*out, s, result);
+    if (out) sim::write_run_file(out->string(), s, result);
     file = sim::run_file_of(s, result);
   }
   return result_of(file);
@@ -68,8 +81,9 @@ std::vector<sim::SweepAxis> axes_of(const std::optional<py::dict>& set) {
   return axes;
 }
 
-py::list sweep(const py::handle& scenario, const std::string& out, std::optional<int> runs,
+py::list sweep(const py::handle& scenario, const std::filesystem::path& out_path, std::optional<int> runs,
                std::optional<std::vector<int>> uavs, std::optional<py::dict> set, int jobs) {
+  const std::string out = out_path.string();
   const sim::Scenario parsed = scenario_of(scenario);
   const std::vector<int> counts = uavs ? *uavs : parsed.sweep.uav_counts;
   const std::vector<sim::SweepAxis> axes = set ? axes_of(set) : parsed.sweep.grid;
@@ -129,9 +143,9 @@ py::dict field_map(const py::handle& scenario, double t_s, std::optional<double>
   return out;
 }
 
-py::dict resolve(const std::string& path, std::optional<std::string> strategy, std::optional<std::string> algorithm,
+py::dict resolve(const std::filesystem::path& path, std::optional<std::string> strategy, std::optional<std::string> algorithm,
                  std::optional<std::uint64_t> seed) {
-  sim::ConflictCase c = sim::load_conflict_case(path);
+  sim::ConflictCase c = sim::load_conflict_case(path.string());
   if (strategy) {
     const auto s = enum_from_name<planner::DeconflictionStrategy>(*strategy);
     if (!s) throw py::value_error("resolve: strategy is sequential or joint, not " + *strategy);
@@ -208,15 +222,76 @@ py::dict run_dict(const sim::RunFile& run) {
   return out;
 }
 
+constexpr const char* kRunDoc = R"(Runs a scenario to its end.
+
+Parameters
+----------
+scenario : soarsim.Scenario or path
+    As parsed; a path is read with Scenario.load.
+seed : int, optional
+    Overrides simulation.seed (every random stream of the run).
+uavs : int, optional
+    Overrides the UAV count (uavs.count; placed at random).
+out : path, optional
+    Also writes the HDF5 run file, the bytes `soarsim run --out` writes
+    (atomically: nothing half written). Its folder must exist.
+
+Returns
+-------
+soarsim.RunResult
+    summary (dict), tracks (one structured array per UAV), events (kind ->
+    structured array), pois, thermals, thermal_track, per_uav, meta.
+
+Raises
+------
+soarsim.ScenarioError
+    The scenario or an override is refused (file, line, key).
+FileNotFoundError
+    out's folder does not exist (before the run).)";
+
+constexpr const char* kSweepDoc = R"(Runs a sweep, as `soarsim sweep`.
+
+Every grid point (the product of `set`'s values; default the scenario's own
+sweep.set) and UAV count (default sweep's, else the scenario's), `runs` runs each,
+on `jobs` threads (0: one per core), into the folder `out`; runs whose file is
+complete are skipped (resumable). Run r's seed is the same at every point and
+count (paired comparisons). Writes out/summary.csv and out/summary.h5.
+
+Parameters
+----------
+scenario : soarsim.Scenario or path
+out : path
+set : dict, optional
+    {dotted key: [values]}, such as {"thermals.radius_m": [80, 150]}; every
+    point is checked before any run (soarsim.ScenarioError).
+
+Returns
+-------
+list of dict
+    One per run: index, uavs, run, seed, file, settings (the point's), summary.)";
+
+constexpr const char* kFieldMapDoc = R"(The true wind map at t_s, as `soarsim field` writes it.
+
+Returns a dict: x_m and y_m (cell centres), w_mps[j, i] at (x_m[i], y_m[j]) in
+m/s (thermals and sink noise), thermals (the thermals alive at t_s: where they
+are then and their peak), t_s and z_m (default: the scenario's uavs.z_m).)";
+
+constexpr const char* kResolveDoc = R"(Resolves one conflict case, as `soarsim resolve CASE.yaml --json`.
+
+strategy: sequential or joint; algorithm: rrt_star or rrt_shortcut (default: the
+case's). Returns a dict: solved, status, method, iterations, min_separation_m
+(None if the UAVs never came within the vertical minimum), and trajectories:
+per UAV its id, points (a structured array t_s, x_m, y_m, z_m, heading_rad),
+path_length_m and direct_length_m.)";
+
 void bind_runs(py::module_& m) {
   m.def("run", &run, py::arg("scenario"), py::arg("seed") = py::none(), py::arg("uavs") = py::none(),
         py::arg("out") = py::none(),
-        "Runs a scenario (a soarsim.Scenario or a path) to its end: a soarsim.RunResult; with out, its HDF5 run "
-        "file too (the bytes `soarsim run` writes).");
-  m.def("read_run", [](const std::string& path) {
+        kRunDoc);
+  m.def("read_run", [](const std::filesystem::path& path) {
         sim::RunFile file;
         try {
-          file = sim::read_run_file(path);
+          file = sim::read_run_file(path.string());
         } catch (const std::runtime_error& e) {
           PyErr_SetString(PyExc_OSError, e.what());
           throw py::error_already_set();
@@ -226,15 +301,15 @@ void bind_runs(py::module_& m) {
         "A run file as a soarsim.RunResult (no h5py needed). Raises OSError naming the file and what is missing.");
   m.def("sweep", &sweep, py::arg("scenario"), py::arg("out"), py::arg("runs") = py::none(),
         py::arg("uavs") = py::none(), py::arg("set") = py::none(), py::arg("jobs") = 0,
-        "As `soarsim sweep`: runs every grid point (set: {key: [values]}) and UAV count, runs times each, into "
-        "the folder out (resumable), writes summary.csv and summary.h5; returns one dict per run.");
+        kSweepDoc);
   m.def("field_map", &field_map, py::arg("scenario"), py::arg("t_s"), py::arg("altitude_m") = py::none(),
         py::arg("seed") = py::none(),
-        "The true wind map at t_s (as `soarsim field`): x_m, y_m, w_mps[j, i], and the thermals alive.");
+        kFieldMapDoc);
   m.def("resolve", &resolve, py::arg("case"), py::arg("strategy") = py::none(), py::arg("algorithm") = py::none(),
-        py::arg("seed") = py::none(), "As `soarsim resolve CASE.yaml`: one conflict case resolved.");
+        py::arg("seed") = py::none(), kResolveDoc);
   m.def("schema", &schema, "The run file's objects and their fields (units, meanings, enum values).");
-  m.def("digest", [](const std::string& path) { return sim::to_text(sim::digest_run_file(path)); }, py::arg("path"),
+  m.def("digest", [](const std::filesystem::path& path) { return sim::to_text(sim::digest_run_file(path.string())); },
+        py::arg("path"),
         "A run file's digest (`soarsim digest`): wall-clock and provenance values left out.");
   m.attr("__version__") = sim::version();
 }

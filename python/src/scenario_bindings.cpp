@@ -3,6 +3,7 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <cmath>
 #include <iomanip>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bindings.hpp"
+#include "records.hpp"
 #include "soarsim/sim/scenario_error.hpp"
 
 namespace soarsim::python {
@@ -61,27 +63,35 @@ sim::Scenario from_dict(const py::dict& d, const std::optional<py::dict>& settin
   return sim::parse_scenario_text(name, text, settings_of(settings));
 }
 
+/// A UAV's start and a PoI, as resolved() gives them.
+struct StartRow {
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0, heading_rad = 0.0;
+  static constexpr auto fields() {
+    using R = StartRow;
+    return std::tuple{sim::field("x_m", &R::x_m, "m", ""), sim::field("y_m", &R::y_m, "m", ""),
+                      sim::field("z_m", &R::z_m, "m", ""), sim::field("heading_rad", &R::heading_rad, "rad", "")};
+  }
+};
+struct PoiRow {
+  double x_m = 0.0, y_m = 0.0;
+  static constexpr auto fields() {
+    return std::tuple{sim::field("x_m", &PoiRow::x_m, "m", ""), sim::field("y_m", &PoiRow::y_m, "m", "")};
+  }
+};
+
 py::dict resolved(const sim::Scenario& s, std::optional<std::uint64_t> seed, std::optional<int> uavs) {
   const sim::Scenario r = sim::resolve_scenario(s, {seed, uavs});
-  py::array_t<double> starts({static_cast<py::ssize_t>(r.uav_starts.size()), py::ssize_t{4}});
-  auto st = starts.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < r.uav_starts.size(); ++i) {
-    const auto k = static_cast<py::ssize_t>(i);
-    st(k, 0) = r.uav_starts[i].x_m, st(k, 1) = r.uav_starts[i].y_m;
-    st(k, 2) = r.uav_starts[i].z_m, st(k, 3) = r.uav_starts[i].heading_rad;
-  }
-  py::array_t<double> pois({static_cast<py::ssize_t>(r.poi_positions.size()), py::ssize_t{2}});
-  auto p = pois.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < r.poi_positions.size(); ++i) {
-    p(static_cast<py::ssize_t>(i), 0) = r.poi_positions[i].x();
-    p(static_cast<py::ssize_t>(i), 1) = r.poi_positions[i].y();
-  }
+  std::vector<StartRow> starts;
+  for (const sim::GliderState& g : r.uav_starts) starts.push_back({g.x_m, g.y_m, g.z_m, g.heading_rad});
+  std::vector<PoiRow> pois;
+  for (const Vec2& p : r.poi_positions) pois.push_back({p.x(), p.y()});
   py::dict out;
   out["seed"] = r.simulation.seed;
-  out["uav_starts"] = starts;  // x_m, y_m, z_m, heading_rad per UAV
-  out["pois"] = pois;          // x_m, y_m per PoI
+  out["uav_starts"] = structured_array(starts);
+  out["pois"] = structured_array(pois);
   out["thermals"] = r.initial_thermals.size();
-  out["area_m"] = py::make_tuple(r.environment.width_m, r.environment.height_m);
+  out["width_m"] = r.environment.width_m;
+  out["height_m"] = r.environment.height_m;
   return out;
 }
 
@@ -149,8 +159,8 @@ void bind_scenario(py::module_& m) {
   py::class_<sim::Scenario>(m, "Scenario",
                             "A scenario as parsed (every key checked), not yet resolved: the seed and the "
                             "UAV count may still be overridden by run(), sweep() or Simulation.")
-      .def_static("load", [](const std::string& path, std::optional<py::dict> settings) {
-            return sim::parse_scenario_file(path, settings_of(settings));
+      .def_static("load", [](const std::filesystem::path& path, std::optional<py::dict> settings) {
+            return sim::parse_scenario_file(path.string(), settings_of(settings));
           }, py::arg("path"), py::arg("settings") = py::none(),
           "Reads a scenario file; settings ({'thermals.radius_m': 150}) apply over its values.")
       .def_static("from_dict", &from_dict, py::arg("d"), py::arg("settings") = py::none(),
@@ -166,20 +176,24 @@ void bind_scenario(py::module_& m) {
             return sim::parse_scenario_text(s.file, s.source_text, all);
           }, py::arg("settings"), "This scenario with more keys set (dotted paths), checked as the file's own.")
       .def("resolved", &resolved, py::arg("seed") = py::none(), py::arg("uavs") = py::none(),
-           "The run's draws: UAV starts, PoIs, thermals at t = 0, for this seed and UAV count.")
-      .def_property_readonly("file", [](const sim::Scenario& s) { return s.file; })
-      .def_property_readonly("text", [](const sim::Scenario& s) { return s.source_text; })
+           "The run's draws for this seed and UAV count: seed, uav_starts (x_m, y_m, z_m, heading_rad), pois "
+           "(x_m, y_m), thermals (how many at t = 0), width_m and height_m.")
+      .def_property_readonly("file", [](const sim::Scenario& s) { return s.file; },
+                             "The path it was read from (or the name given to from_dict, from_text).")
+      .def_property_readonly("text", [](const sim::Scenario& s) { return s.source_text; },
+                             "Its YAML text (a dict's, as from_dict wrote it: error lines refer to it).")
       .def_property_readonly("settings", [](const sim::Scenario& s) {
             std::map<std::string, std::string> out;
             for (const sim::ScenarioSetting& x : s.settings) out[x.key] = x.value;
             return out;
-          })
-      .def_property_readonly("seed", [](const sim::Scenario& s) { return s.simulation.seed; })
+          }, "The keys set over its text (dotted key -> YAML value text).")
+      .def_property_readonly("seed", [](const sim::Scenario& s) { return s.simulation.seed; }, "simulation.seed")
       .def_property_readonly("uav_count", [](const sim::Scenario& s) {
             return s.uavs.list.empty() ? s.uavs.count : static_cast<int>(s.uavs.list.size());
-          })
-      .def_property_readonly("dt_s", [](const sim::Scenario& s) { return s.simulation.dt_s; })
-      .def_property_readonly("duration_limit_s", [](const sim::Scenario& s) { return s.simulation.duration_limit_s; })
+          }, "uavs.count, or the length of uavs.list")
+      .def_property_readonly("dt_s", [](const sim::Scenario& s) { return s.simulation.dt_s; }, "simulation.dt_s (s)")
+      .def_property_readonly("duration_limit_s", [](const sim::Scenario& s) { return s.simulation.duration_limit_s; },
+                             "simulation.duration_limit_s (s)")
       .def("__repr__", [](const sim::Scenario& s) {
         return "soarsim.Scenario('" + s.file + "', seed=" + std::to_string(s.simulation.seed) + ")";
       });

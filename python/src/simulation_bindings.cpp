@@ -7,6 +7,7 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <cmath>
 #include <cstring>
@@ -127,7 +128,9 @@ class Simulation {
   py::object result() const {
     return py::module_::import("soarsim").attr("RunResult")(run_dict(sim::run_file_of(resolved_, engine_->result())));
   }
-  void write(const std::string& path) const { sim::write_run_file(path, resolved_, engine_->result()); }
+  void write(const std::filesystem::path& path) const {
+    sim::write_run_file(path.string(), resolved_, engine_->result());
+  }
 
   const sim::Scenario& scenario() const { return resolved_; }
   std::size_t uav_count() const { return resolved_.uav_starts.size(); }
@@ -389,14 +392,16 @@ void bind_simulation(py::module_& m) {
            "Up to `steps` steps without actions, in C++ (no Python per step); returns done.")
       .def("result", &Simulation::result, "The run so far as a soarsim.RunResult.")
       .def("write", &Simulation::write, py::arg("path"), "The run so far as a run file (atomically).")
-      .def_property_readonly("observation", &Simulation::observation)
-      .def_property_readonly("observation_space", &Simulation::observation_space)
-      .def_property_readonly("action_space", &Simulation::action_space)
-      .def_property_readonly("scenario", &Simulation::scenario)
-      .def_property_readonly("uav_count", &Simulation::uav_count)
-      .def_property_readonly("done", &Simulation::done)
-      .def_property_readonly("t_s", &Simulation::t_s)
-      .def_property_readonly("tick", &Simulation::tick);
+      .def_property_readonly("observation", &Simulation::observation, "The last observation (as step returned it).")
+      .def_property_readonly("observation_space", &Simulation::observation_space,
+                             "Each observation array: shape, dtype, unit, meaning, low, high (enum names: values).")
+      .def_property_readonly("action_space", &Simulation::action_space,
+                             "The keys of an action: bank_rad, climb, waypoints (shape, dtype, unit, bounds).")
+      .def_property_readonly("scenario", &Simulation::scenario, "The scenario as resolved for this run.")
+      .def_property_readonly("uav_count", &Simulation::uav_count, "How many UAVs fly.")
+      .def_property_readonly("done", &Simulation::done, "The run has ended (every PoI visited, all failed, or the limit).")
+      .def_property_readonly("t_s", &Simulation::t_s, "Simulated time (s).")
+      .def_property_readonly("tick", &Simulation::tick, "Engine steps so far.");
 }
 
 }  // namespace soarsim::python

@@ -7,7 +7,7 @@ set(soarsim_python_env
   SOARSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   SOARSIM_BUILD_DIR=${PROJECT_BINARY_DIR}
   SOARSIM_PYTHON_INSTALL_DIR=${SOARSIM_PYTHON_INSTALL_DIR})
-foreach(name scenario run sweep field_map resolve simulation install example)
+foreach(name scenario run sweep field_map resolve simulation stubs install example)
   add_test(NAME Python.${name}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

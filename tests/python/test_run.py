@@ -90,3 +90,16 @@ def test_a_results_arrays_are_made_once_and_own_their_data(small):
     assert r.tracks[0] is r.tracks[0] and r.events["poi_visited"] is r.events["poi_visited"]
     for a in [*r.tracks, *r.events.values(), r.pois, r.thermals, r.thermal_track, r.per_uav]:
         assert a.base is None and a.flags.owndata  # filled from the records, not a view of another copy
+
+
+def test_paths_may_be_pathlib_paths_and_a_missing_folder_fails_before_the_run(small, tmp_path):
+    r = soarsim.run(small, out=tmp_path / "run.h5")
+    assert soarsim.read_run(tmp_path / "run.h5").summary["seed"] == r.summary["seed"]
+    with pytest.raises(FileNotFoundError, match="no folder"):
+        soarsim.run(small, out=tmp_path / "none" / "run.h5")
+
+
+def test_help_explains_run():
+    doc = soarsim.run.__doc__
+    for word in ("Parameters", "seed", "uavs", "out", "Returns", "RunResult", "Raises"):
+        assert word in doc

@@ -8,7 +8,8 @@ from conftest import SMALL, source
 
 
 def test_load_reads_a_scenario_file():
-    s = soarsim.Scenario.load(source("scenarios", "paper_single_uav.yaml"))
+    import pathlib
+    s = soarsim.Scenario.load(pathlib.Path(source("scenarios", "paper_single_uav.yaml")))
     assert s.file.endswith("paper_single_uav.yaml")
     assert s.uav_count == 1
     assert s.dt_s == 0.1
@@ -37,9 +38,11 @@ def test_from_dict_is_read_as_the_same_file_would_be():
     assert s.seed == 4 and s.uav_count == 2
     assert s.file == "small"
     r = s.resolved()
-    assert r["uav_starts"].shape == (2, 4)
-    assert r["pois"].shape == (5, 2)
-    assert np.all((r["pois"] >= 0) & (r["pois"] <= 1500))
+    assert r["uav_starts"].shape == (2,)
+    assert list(r["uav_starts"].dtype.names) == ["x_m", "y_m", "z_m", "heading_rad"]
+    assert r["pois"].shape == (5,)
+    for axis in ("x_m", "y_m"):
+        assert np.all((r["pois"][axis] >= 0) & (r["pois"][axis] <= 1500))
 
 
 def test_from_dict_errors_name_the_line_of_its_text_and_the_key():
@@ -66,7 +69,8 @@ def test_numpy_values_and_lists_are_read():
         "pois": {"list": [{"x_m": 1500, "y_m": 1500}]},
     })
     assert s.seed == 7
-    assert s.resolved()["uav_starts"][0, :3].tolist() == [100.0, 200.0, 500.0]
+    start = s.resolved()["uav_starts"][0]
+    assert (start["x_m"], start["y_m"], start["z_m"]) == (100.0, 200.0, 500.0)
 
 
 def test_settings_apply_over_the_file_and_are_checked():

@@ -90,6 +90,16 @@ step "the Python module's example: a hand-written policy against the built-in pl
 PYTHONPATH="$root/build/python" /usr/bin/python3 examples/thermal_policy.py --seeds 10 > results/python_policy.md.tmp
 mv results/python_policy.md.tmp results/python_policy.md
 
+step "the replay page of the single-UAV run and its screenshot (soarsim view; headless Chromium; results/viewer.png)"
+"$soarsim" view "$runs/paper_single_uav.h5" --out "$runs/paper_single_uav.html" >/dev/null
+profile=$(mktemp -d)
+chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
+  --disable-component-update --disable-sync --hide-scrollbars --force-device-scale-factor=1 \
+  --user-data-dir="$profile" --virtual-time-budget=10000 --window-size=1200,1000 \
+  --screenshot="$PWD/results/viewer.png.tmp.png" "file://$PWD/$runs/paper_single_uav.html#t=600" 2>/dev/null
+rm -rf "$profile"
+mv results/viewer.png.tmp.png results/viewer.png
+
 total_s=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 cat > results/REPRODUCE.md.tmp <<MD
 # How results/ was made
@@ -117,6 +127,7 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | real_flight_olsztyn.png | one real flight: track, climbs, detections, vertical profile | \`soarsim igc tests/data/igc/olsztyn.igc --out\` |
 | bench_rrt.md | deconfliction planners on the conflict cases, by class and overall, and the anytime curve (README's table is copied from it) | \`soarsim bench-rrt --ompl-log results/bench_rrt.log\`, scripts/bench-rrt-results.sh |
 | stress.md | 10,000 random crowded missions: losses of separation, closest approaches, excursions out of the area, land-outs, deconfliction failures and fallbacks | \`soarsim stress --missions 10000 --seed 1 --out results/sweeps/stress\` |
+| viewer.png | the replay page of the single-UAV run at t = 600 s, in headless Chromium | \`soarsim view results/runs/paper_single_uav.h5\`, \`chromium --screenshot\` |
 | python_policy.md | a hand-written policy flown through \`soarsim.Simulation\` against the built-in planner, ten seeds | \`examples/thermal_policy.py --seeds 10\` |
 | bench_rrt_<class>.log | the same run as OMPL benchmark logs, one per case class (\`ompl_benchmark_statistics.py\` loads them for Planner Arena) | same run |
 

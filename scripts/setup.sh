@@ -39,6 +39,8 @@ packages=(
   libopenmpi-dev openmpi-bin hdf5-tools python3 ccache
   # The Python module (python/) and its tests.
   pybind11-dev python3-dev python3-numpy python3-pytest
+  # soarsim view's browser test and screenshot (headless Chromium, one font).
+  chromium fonts-dejavu-core
 )
 if [[ $want_results -eq 1 ]]; then
   packages+=(python3 python3-h5py python3-numpy python3-matplotlib)

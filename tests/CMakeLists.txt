@@ -90,6 +90,7 @@ soarsim_add_test(NAME sim_tests
     sim/engine_test.cpp
     sim/engine_control_test.cpp
     sim/run_file_test.cpp
+    sim/replay_page_test.cpp
     sim/run_output_test.cpp
     sim/run_digest_test.cpp
     sim/mission_account_test.cpp
@@ -119,6 +120,11 @@ endif()
 add_test(NAME Install.FindPackageFromAnotherProject
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Install.FindPackageFromAnotherProject PROPERTIES TIMEOUT 600)
+
+# soarsim view's pages in headless Chromium (skipped, with a message, where it is absent).
+add_test(NAME Viewer.PagesLoadDrawAndReplayInChromium
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.py $<TARGET_FILE:soarsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Viewer.PagesLoadDrawAndReplayInChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 # No function in the project over 60 lines (issue 10); the script names any that is.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -24,6 +24,7 @@ Command add_igc_command(CLI::App& app);
 Command add_real_flights_command(CLI::App& app);
 Command add_table_command(CLI::App& app);
 Command add_stress_command(CLI::App& app);
+Command add_view_command(CLI::App& app);
 
 /// Exit statuses.
 inline constexpr int kExitOk = 0;

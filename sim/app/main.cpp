@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   add(&app::add_real_flights_command);
   add(&app::add_table_command);
   add(&app::add_stress_command);
+  add(&app::add_view_command);
 
   try {
     app.parse(argc, argv);

@@ -188,6 +188,9 @@ void PlanningRound::apply(double t_s, const planner::GroupResolution& r, double 
     Uav& u = uavs()[static_cast<std::size_t>(r.replanned[k].value())];
     u.autopilot.set_maneuver(t, r.result.maneuvers[k]);
     u.maneuver_path = r.result.trajectories[k];
+    double duration_s = 0.0;
+    for (const planner::ManeuverSegment& segment : r.result.maneuvers[k]) duration_s += segment.duration_s;
+    recorder_->add(ManeuverEvent{t, u.id, duration_s, static_cast<std::int64_t>(r.result.maneuvers[k].size())});
   }
   const double min_separation = std::isfinite(r.result.min_separation_m) ? r.result.min_separation_m : -1.0;
   recorder_->add(RrtResolutionEvent{t, r.replanned.front(), static_cast<std::int64_t>(r.replanned.size()),

@@ -47,9 +47,18 @@ RunFile read_open_file(hid_t f, const std::string& path) {
   return out;
 }
 
-}  // namespace
+FlightFile read_open_flight(hid_t f, const std::string& path) {
+  FlightFile out;
+  out.meta = required_attributes<FlightMeta>(f, "/meta", path);
+  out.track = read_record_arrays<TrackSample>(f, "/uavs/0");
+  out.detections = read_record_table<ThermalDetectedEvent>(f, "/events/thermal_detected");
+  out.climbs = read_record_table<ClimbRecord>(f, "/climbs");
+  return out;
+}
 
-RunFile read_run_file(const std::string& path) {
+/// reader(open file, path), its errors naming path.
+template <class Reader>
+auto read_hdf5(const std::string& path, Reader reader) {
   std::lock_guard<std::mutex> lock(hdf5_mutex());
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": no such file");
@@ -57,10 +66,26 @@ RunFile read_run_file(const std::string& path) {
   if (f < 0) throw std::runtime_error(path + ": not an HDF5 file (or unreadable)");
   const OpenFile open{f};
   try {
-    return read_open_file(f, path);
+    return reader(f, path);
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
     throw std::runtime_error(what.rfind(path, 0) == 0 ? what : path + ": " + what);
+  }
+}
+
+}  // namespace
+
+RunFile read_run_file(const std::string& path) { return read_hdf5(path, read_open_file); }
+
+FlightFile read_flight_file(const std::string& path) { return read_hdf5(path, read_open_flight); }
+
+bool is_flight_file(const std::string& path) {
+  try {
+    return read_hdf5(path, [](hid_t f, const std::string&) {
+      return detail::read_string_attribute(f, "/meta", "source_file").has_value();
+    });
+  } catch (const std::runtime_error&) {
+    return false;
   }
 }
 

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/random.hpp"
@@ -402,6 +403,27 @@ void Scenario::fail(const std::string& key, const std::string& message) const {
 std::string settings_text(const std::vector<ScenarioSetting>& settings) {
   std::string out;
   for (const ScenarioSetting& k : settings) out += (out.empty() ? "" : ";") + k.key + "=" + k.value;
+  return out;
+}
+
+std::vector<ScenarioSetting> parse_settings_text(const std::string& text) {
+  std::vector<ScenarioSetting> out;
+  std::vector<std::string> parts(1);
+  int depth = 0;
+  for (const char c : text) {
+    depth += (c == '[' || c == '{') - (c == ']' || c == '}');
+    if (c == ';' && depth == 0) {
+      parts.emplace_back();
+    } else {
+      parts.back() += c;
+    }
+  }
+  for (const std::string& part : parts) {
+    if (part.empty() && parts.size() == 1) break;  // no settings
+    const std::size_t eq = part.find('=');
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("settings: not key=value: " + part);
+    out.push_back({part.substr(0, eq), part.substr(eq + 1)});
+  }
   return out;
 }
 

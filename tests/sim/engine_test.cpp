@@ -1,9 +1,11 @@
 #include "soarsim/sim/engine.hpp"
+#include "support/paths.hpp"
 #include "support/same_records.hpp"
 #include "support/scenario_text.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include <set>
@@ -193,6 +195,21 @@ planner: {stagger: true}
   // UAV 0 plans at t = 0, UAV 1 half a period later.
   EXPECT_DOUBLE_EQ(plans.at(0, plans.column("t_s")), 0.0);
   EXPECT_DOUBLE_EQ(plans.at(1, plans.column("t_s")), 0.5);
+}
+
+TEST(Engine, EveryManeuverFlownIsLoggedWithItsDuration) {
+  const RunResult r = Engine(load_scenario(test::source_path("tests/golden/short_mission.yaml"))).run();
+  const auto& maneuvers = r.log.events.of<ManeuverEvent>();
+  const auto& resolutions = r.log.events.of<RrtResolutionEvent>();
+  ASSERT_GT(maneuvers.size(), 0u);
+  for (const ManeuverEvent& m : maneuvers) {
+    EXPECT_GT(m.duration_s, 0.0);
+    EXPECT_GT(m.segments, 0);
+    // Given by a resolution at that time.
+    EXPECT_TRUE(std::any_of(resolutions.begin(), resolutions.end(), [&](const RrtResolutionEvent& e) {
+      return e.t_s == m.t_s && e.status != planner::DeconflictionStatus::failed;
+    }));
+  }
 }
 
 }  // namespace

@@ -378,5 +378,15 @@ TEST(ScenarioErrors, MissingFile) {
   }
 }
 
+TEST(Scenario, SettingsTextReadsBackAsTheSettingsItWasMadeOf) {
+  const std::vector<ScenarioSetting> settings = {
+      {"thermals.radius_m", "150"}, {"environment", "{width_m: 2600, height_m: 2600}"}, {"a.b", "[1; 2]"}};
+  EXPECT_EQ(parse_settings_text(settings_text(settings)), settings);
+  EXPECT_TRUE(parse_settings_text("").empty());
+  EXPECT_EQ(parse_settings_text("k=a=b"), (std::vector<ScenarioSetting>{{"k", "a=b"}}));
+  EXPECT_THROW((void)parse_settings_text("novalue"), std::invalid_argument);
+  EXPECT_THROW((void)parse_settings_text("=1"), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace soarsim::sim

@@ -291,6 +291,20 @@ struct RrtResolutionEvent {
   }
 };
 
+struct ManeuverEvent {
+  double t_s = 0.0;
+  UavId uav;
+  double duration_s = 0.0;
+  std::int64_t segments = 0;
+  static constexpr RecordInfo info{"maneuver", "a UAV given a deconfliction maneuver, which it flies first"};
+  static constexpr auto fields() {
+    using R = ManeuverEvent;
+    return std::tuple{time_field<R>(), field("uav", &R::uav, "", "the UAV that flies it"),
+                      field("duration_s", &R::duration_s, "s", "how long it lasts (unless another replaces it)"),
+                      field("segments", &R::segments, "", "turn-rate segments")};
+  }
+};
+
 struct SeparationLossEvent {
   double t_s = 0.0;
   UavId uav_a;
@@ -490,7 +504,7 @@ using EventLog = RecordTables<
     PoiVisitedEvent, UavFailedEvent, WaypointReachedEvent, ThermalPointVisitedEvent,
     ThermalDetectedEvent, ThermalIdentifiedEvent, AssignmentEvent, ThermalWaitEvent,
     ClimbHeldEvent, WindEstimatedEvent, ThermalEnteredEvent, ThermalExitedEvent, NoFeasiblePlanEvent,
-    RrtResolutionEvent, SeparationLossEvent, AreaExitEvent, ThermalForgottenEvent, ThermalPointsExpiredEvent,
+    RrtResolutionEvent, ManeuverEvent, SeparationLossEvent, AreaExitEvent, ThermalForgottenEvent, ThermalPointsExpiredEvent,
     PlanDeferredEvent, ThermalBornEvent, ThermalDiedEvent, ThermalLeftEvent, ThermalBirthSkippedEvent,
     FlightPlanEvent, FlightPlanWaypointEvent>;
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "soarsim/sim/engine.hpp"
+#include "soarsim/sim/flight_file.hpp"
 #include "soarsim/sim/run_log.hpp"
 #include "soarsim/sim/run_meta.hpp"
 #include "soarsim/sim/scenario.hpp"
@@ -30,6 +31,20 @@ struct RunFile {
 /// Reads a run file. @throws std::runtime_error naming the file and what in it
 /// is missing or unreadable (a field file, a partial or a foreign file)
 RunFile read_run_file(const std::string& path);
+
+/// A real flight's file (write_flight_file) read back.
+struct FlightFile {
+  FlightMeta meta;
+  std::vector<TrackSample> track;                   ///< /uavs/0
+  std::vector<ThermalDetectedEvent> detections;     ///< /events/thermal_detected
+  std::vector<ClimbRecord> climbs;                  ///< /climbs
+};
+
+/// Is the HDF5 file at path a flight file (its /meta names its IGC source)?
+/// False for a run file, or a file that cannot be read.
+bool is_flight_file(const std::string& path);
+/// Reads a flight file. @throws std::runtime_error as read_run_file
+FlightFile read_flight_file(const std::string& path);
 
 /// What write_run_file would write of this run, without writing it.
 RunFile run_file_of(const Scenario& scenario, const RunResult& result);

@@ -276,6 +276,10 @@ struct ScenarioSetting {
 /// "key=value;key=value" (the /meta attribute and the sweep identity).
 std::string settings_text(const std::vector<ScenarioSetting>& settings);
 
+/// settings_text's inverse: "key=value;key=value" split at the ';' outside
+/// brackets and at each part's first '='. @throws std::invalid_argument on a part with no '='
+std::vector<ScenarioSetting> parse_settings_text(const std::string& text);
+
 /// One swept key and its values (a `sweep.set` entry or a `--set`).
 struct SweepAxis {
   std::string key;

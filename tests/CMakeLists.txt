@@ -121,10 +121,14 @@ add_test(NAME Install.FindPackageFromAnotherProject
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Install.FindPackageFromAnotherProject PROPERTIES TIMEOUT 600)
 
-# soarsim view's pages in headless Chromium (skipped, with a message, where it is absent).
-add_test(NAME Viewer.PagesLoadDrawAndReplayInChromium
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.py $<TARGET_FILE:soarsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Viewer.PagesLoadDrawAndReplayInChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+# soarsim view's pages in headless Chromium (skipped, with a message, where it is
+# absent). Not in the sanitized build: it tests the page, which that build does
+# not change, and its hour of 50 UAVs would take minutes there.
+if(NOT SOARSIM_SANITIZE)
+  add_test(NAME Viewer.PagesLoadDrawAndReplayInChromium
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/browser_test.py $<TARGET_FILE:soarsim> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Viewer.PagesLoadDrawAndReplayInChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
 
 # No function in the project over 60 lines (issue 10); the script names any that is.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -144,5 +144,24 @@ TEST(ReplayPage, TheCommandWritesThePageAndRefusesWhatIsNotARun) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad.html")));
 }
 
+TEST(ReplayPage, TheCommandViewsAnIgcLogItself) {
+  const test::TempDir dir;
+  const test::CommandResult ok = test::run_command(
+      test::soarsim_exe() + " view " + test::igc_data("olsztyn.igc") + " --out flight.html", dir.path());
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("a real flight"), std::string::npos) << ok.out;
+  const nlohmann::json d = data_of(test::read_text(dir.file("flight.html")));
+  EXPECT_NE(d["title"].get<std::string>().find("olsztyn.igc, flight 1"), std::string::npos);
+  EXPECT_GT(d["climbs"].size(), 0u);
+  std::size_t files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir.path())) files += f.is_regular_file();
+  EXPECT_EQ(files, 1u);  // the page, and no flight file left behind
+  dir.write("bad.igc", "AXXX\nB123\n");
+  const test::CommandResult bad = test::run_command(test::soarsim_exe() + " view bad.igc", dir.path());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("soarsim: error: bad.igc:2"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("bad.html")));
+}
+
 }  // namespace
 }  // namespace soarsim::sim

@@ -69,11 +69,12 @@ def main(exe, source):
     try:
         run = lambda *args: subprocess.run([exe, *args], check=True, capture_output=True, text=True, cwd=work)
         run("run", os.path.join(source, "scenarios", "paper_single_uav.yaml"), "--out", "single.h5")
-        run("igc", os.path.join(source, "tests", "data", "igc", "olsztyn.igc"), "--out", "flight.h5")
         run("run", os.path.join(source, "tests", "viewer", "crowd_hour.yaml"), "--out", "crowd.h5")
         failures = []
-        for name in ("single", "flight", "crowd"):
-            print(run("view", name + ".h5", "--out", name + ".html").stdout.strip())
+        inputs = {"single": "single.h5", "flight": os.path.join(source, "tests", "data", "igc", "olsztyn.igc"),
+                  "crowd": "crowd.h5"}
+        for name, path in inputs.items():  # a real flight's page straight from its IGC log
+            print(run("view", path, "--out", name + ".html").stdout.strip())
             check(name, selftest(browser, os.path.join(work, name + ".html"), work), failures)
         size = os.path.getsize(os.path.join(work, "single.html"))
         print("single-UAV page: %.2f MB" % (size / 1e6))

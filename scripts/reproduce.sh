@@ -79,13 +79,6 @@ step "real flights (every IGC file in tests/data/igc; one drawn, its day as a sc
   --title "olsztyn.igc: circling climbs and Algorithm 1's total-energy detections"
 "$soarsim" run "$runs/olsztyn_day.yaml" --out "$runs/olsztyn_day.h5" >/dev/null
 
-step "deconfliction benchmark (180 conflict cases, every planner; OMPL logs)"
-"$root/scripts/bench-rrt-results.sh"
-
-step "stress missions (10,000 random crowded missions; results/stress.md)"
-"$soarsim" stress --missions 10000 --seed 1 --jobs "$jobs" --out results/sweeps/stress >/dev/null
-cp results/sweeps/stress/stress.md results/stress.md
-
 step "the Python module's example: a hand-written policy against the built-in planner (results/python_policy.md)"
 PYTHONPATH="$root/build/python" /usr/bin/python3 examples/thermal_policy.py --seeds 10 > results/python_policy.md.tmp
 mv results/python_policy.md.tmp results/python_policy.md
@@ -99,6 +92,13 @@ chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --d
   --screenshot="$PWD/results/viewer.png.tmp.png" "file://$PWD/$runs/paper_single_uav.html#t=600" 2>/dev/null
 rm -rf "$profile"
 mv results/viewer.png.tmp.png results/viewer.png
+
+step "deconfliction benchmark (180 conflict cases, every planner; OMPL logs)"
+"$root/scripts/bench-rrt-results.sh"
+
+step "stress missions (10,000 random crowded missions; results/stress.md)"
+"$soarsim" stress --missions 10000 --seed 1 --jobs "$jobs" --out results/sweeps/stress >/dev/null
+cp results/sweeps/stress/stress.md results/stress.md
 
 total_s=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 cat > results/REPRODUCE.md.tmp <<MD

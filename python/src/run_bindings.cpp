@@ -116,15 +116,11 @@ py::list sweep(const py::handle& scenario, const std::filesystem::path& out_path
   return rows;
 }
 
-/// The most cells a wind map may have (as `soarsim field`).
-constexpr double kMaxWindMapCells = 1e7;
-
 py::dict field_map(const py::handle& scenario, double t_s, std::optional<double> altitude_m,
                    std::optional<std::uint64_t> seed) {
   if (!std::isfinite(t_s) || t_s < 0.0) throw py::value_error("field_map: t_s must be finite and at least 0");
   const sim::Scenario s = sim::resolve_scenario(scenario_of(scenario), {seed, std::nullopt});
-  const sim::EnvironmentParams& env = s.environment;
-  if (std::ceil(env.width_m / env.cell_size_m) * std::ceil(env.height_m / env.cell_size_m) > kMaxWindMapCells) {
+  if (sim::wind_map_cells(s.environment) > sim::kMaxWindMapCells) {
     throw py::value_error(s.file + ": environment.cell_size_m: the wind map would have more than 1e7 cells");
   }
   const double z = altitude_m.value_or(s.uavs.z_m);

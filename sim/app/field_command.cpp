@@ -24,18 +24,15 @@ struct FieldOptions {
   std::string out;
 };
 
-/// The most cells a wind map may have (80 MB of values): 1 m cells over 3 km.
-constexpr double kMaxWindMapCells = 1e7;
-
 int field(const FieldOptions& o) {
   const sim::Scenario scenario = sim::load_scenario(o.scenario, {o.seed, std::nullopt});
   if (!output_file_usable(o.out)) return kExitBadInput;
   const sim::EnvironmentParams& env = scenario.environment;
-  const double cells = std::ceil(env.width_m / env.cell_size_m) * std::ceil(env.height_m / env.cell_size_m);
-  if (cells > kMaxWindMapCells) {
+  const double cells = sim::wind_map_cells(env);
+  if (cells > sim::kMaxWindMapCells) {
     std::ostringstream m;
     m << o.scenario << ": environment.cell_size_m: the wind map would have " << cells << " cells, at most "
-      << kMaxWindMapCells << " (a larger cell, or a smaller area)";
+      << sim::kMaxWindMapCells << " (a larger cell, or a smaller area)";
     print_error(m.str());
     return kExitBadInput;
   }

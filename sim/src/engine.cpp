@@ -185,13 +185,8 @@ RunResult Engine::run() {
   const Clock::time_point start = Clock::now();
   while (!finished_) step();
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  RunResult result;
-  result.summary = summarize(wall_s);
-  result.log = recorder_.take();
-  result.points.assign(belief_.points().all().begin(), belief_.points().all().end());
-  result.thermals = field_.ever_lived();
-  result.profile = profile();
-  return result;
+  RunSummary summary = summarize(wall_s);  // before the log moves out
+  return result_of(std::move(summary), recorder_.take());
 }
 
 // 1. sense: the autopilots' reports, from the truth at t_k.
@@ -310,12 +305,17 @@ void Engine::set_external_plan(std::size_t uav, std::vector<planner::Waypoint> w
 }
 
 RunResult Engine::result() const {
+  const StageProfile stages = profile();
+  return result_of(summarize(stages.total_s()), recorder_.log());
+}
+
+RunResult Engine::result_of(RunSummary summary, RunLog log) const {
   RunResult result;
-  result.profile = profile();
-  result.summary = summarize(result.profile.total_s());
-  result.log = recorder_.log();
+  result.summary = std::move(summary);
+  result.log = std::move(log);
   result.points.assign(belief_.points().all().begin(), belief_.points().all().end());
   result.thermals = field_.ever_lived();
+  result.profile = profile();
   return result;
 }
 

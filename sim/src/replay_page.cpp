@@ -120,9 +120,8 @@ json frame_json(const thermals::truth::WindMap& map, std::size_t block, std::siz
 }
 
 /// The true wind map over the run, from the scenario and seed its file keeps.
-json wind_json(const RunFile& run, double t_end_s, const ReplayOptions& o, ReplayPageStats& stats) {
-  const Scenario parsed = parse_scenario_text(run.meta.scenario_file, run.meta.scenario_yaml,
-                                              parse_settings_text(run.settings));
+json wind_json(const RunFile& run, const Scenario& parsed, double t_end_s, const ReplayOptions& o,
+               ReplayPageStats& stats) {
   const Scenario s = resolve_scenario(parsed, {run.meta.seed, static_cast<int>(run.summary.uavs)});
   thermals::truth::ThermalField field(s.thermals.field, s.initial_thermals, s.field_seed());
   const double cell = s.environment.cell_size_m;
@@ -252,7 +251,7 @@ json run_data(const std::string& path, const ReplayOptions& o, ReplayPageStats& 
   const Scenario parsed = parse_scenario_text(run.meta.scenario_file, run.meta.scenario_yaml,
                                               parse_settings_text(run.settings));
   box.add(parsed.environment.width_m, parsed.environment.height_m);
-  d["wind"] = wind_json(run, t_end, o, stats);
+  d["wind"] = wind_json(run, parsed, t_end, o, stats);
   json maneuvers = json::array();
   for (const ManeuverEvent& m : run.log.events.of<ManeuverEvent>()) {
     maneuvers.push_back({m.uav.value(), m.t_s, m.t_s + m.duration_s});

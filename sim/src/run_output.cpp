@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -207,6 +208,10 @@ void write_run_file(const std::string& path, const Scenario& scenario, const Run
     write_profile(root, result.profile);
     file.close();
   });
+}
+
+double wind_map_cells(const EnvironmentParams& e) {
+  return std::ceil(e.width_m / e.cell_size_m) * std::ceil(e.height_m / e.cell_size_m);
 }
 
 void write_field_file(const std::string& path, const Scenario& scenario,

@@ -155,6 +155,8 @@ class Engine {
   void fail_uav(std::size_t uav);
   void record_track_sample(std::size_t uav);
   RunSummary summarize(double wall_s) const;
+  /// The result with this summary and log: the points and thermals as they are now.
+  RunResult result_of(RunSummary summary, RunLog log) const;
 
   Scenario scenario_;
   std::unique_ptr<CycleClock> clock_;  ///< profiling only

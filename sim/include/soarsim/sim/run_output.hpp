@@ -66,6 +66,12 @@ void write_run_file(const std::string& path, const Scenario& scenario, const Run
 /// Writes the wind map of `field` at t_s and altitude z_m (README, "Field file"):
 /// /wind_map/w (ny x nx), /wind_map/x_m, /wind_map/y_m, and /thermals/truth, one
 /// row per thermal alive at t_s. @pre field.time_s() <= t_s
+/// The most cells a wind map may have (80 MB of values: 1 m cells over 3 km), for
+/// `soarsim field` and soarsim.field_map.
+inline constexpr double kMaxWindMapCells = 1e7;
+/// How many cells the scenario's wind map has (at its environment.cell_size_m).
+double wind_map_cells(const EnvironmentParams& environment);
+
 void write_field_file(const std::string& path, const Scenario& scenario,
                       const thermals::truth::ThermalField& field, double t_s, double z_m);
 

@@ -13,8 +13,9 @@ environment:
 uavs:
   count: 1               # the sweep sets 1 to 5
   min_spacing_m: 300     # not given: starts 300 m apart, uniform in the area
-  z_m: 1100              # not given: calibrated (900, 1100, 1300 m tried). The 50-PoI tour
-                         # needs more than the 1020 m above the floor, so one UAV must climb
+  z_m: 1300              # not given: calibrated (1100 and 1300 m in the grid, then 1200 and
+                         # 1400 m; 1300 m fits best). The 50-PoI tour needs more than the
+                         # 1220 m above the floor, so one UAV must climb, as the paper's does
   airspeed_mps: 13.89    # Table I
   descent_angle_rad: 0.08
   climb_rate_mps: 1.9
@@ -34,7 +35,9 @@ thermals:
   radius_m: 140          # the authors used 80 m, which detects 41-73 % of Table III's
                          # thermals (a pass must come within about 56 m); calibrated: 120,
                          # 140 and 160 m tried, 140 m fits best (results/calibration.md)
-  max_altitude_m: [1000, 1600]  # not given
+  max_altitude_m: [1200, 2000]  # not given: calibrated ([1000, 1600] and [1200, 2000] in the
+                         # grid, then [1100, 1800] and [1300, 2200]). A UAV above a thermal's
+                         # top cannot detect it: the tops must lie above the starts
   drift_speed_mps: 0.5   # Table I, in a random direction per thermal
   noise_std_mps: 0.3     # Table I
   noise_period_s: 10
@@ -42,13 +45,13 @@ thermals:
   min_separation_m: 400
 detection:
   h_threshold_m: 2       # not given: scenarios/README.md measures it; 2 and 3 m tried in the
-                         # calibration's grid, then 1.5 and 2.5 m in its second stage: 2 m
-                         # fits best, 1.5 m within half a point (results/calibration.md)
+                         # calibration's grid, then 1.5 and 2.5 m in its local search: 2 m
+                         # fits best (results/calibration.md)
 planner:
   kind: brhs
-  climb_ceiling_m: 1200  # not given: the operating ceiling, 100 m above the start; 1200 and
-                         # 1400 m tried in the calibration, 1200 m fits best. The paper's UAV
-                         # gains about 140 m in its one climb (Fig. 7); ours gain more
+  climb_ceiling_m: 1400  # not given: the operating ceiling, 100 m above the start; 1200 and
+                         # 1400 m in the calibration's grid, then 1300 and 1500 m: 1400 m fits
+                         # best. The paper's UAV gains about 140 m in its one climb (Fig. 7)
                          # (results/calibration.md, Table II held out)
 sweep:
   uavs: [1, 2, 3, 4, 5]

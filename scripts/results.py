@@ -12,7 +12,8 @@ output, atomically (a temporary file renamed into place):
   results.py kml RUN.h5 OUT.kml             trajectories for Google Earth (Fig. 10)
   results.py calibration SWEEP_DIR OUT.md SENSITIVITY.md --scenario F --single-uav RUN.h5
              [--refine DIR...]              the calibration against Table III and its sensitivity
-  results.py refine SWEEP_DIR               the second stage's sweep arguments (to stdout)
+  results.py refine SWEEP_DIR [--earlier DIR...]
+                                            the next round of half steps around the best point (to stdout)
 """
 
 import argparse
@@ -418,7 +419,9 @@ def point_fit(rows, counting):
         fit["time"][n], fit["det"][n] = t / paper[0], d / paper[2]
         fit["time_mean"][n], fit["time_sd"][n], fit["det_mean"][n], fit["det_sd"][n] = t, t_sd, d, d_sd
         logs += [math.log(t / paper[0]), math.log(max(d, 1e-9) / paper[2])]
-    fit["worst"] = max(abs(math.exp(abs(x)) - 1) for x in logs)
+    # The relative error of a mean is |ours - paper| / paper, as the target reads
+    # ("within 15 % of the paper's").
+    fit["worst"] = max(abs(r - 1) for ratios in (fit["time"], fit["det"]) for r in ratios.values())
     fit["rms"] = math.sqrt(statistics.mean(x * x for x in logs))
     return fit
 
@@ -520,51 +523,84 @@ def _format_number(x):
 
 
 def _numbers(v):
-    """A swept value as numbers: a float, or a dict of floats for a mapping (an area
-    given as {width_m: .., height_m: ..}); None for a name."""
+    """A swept value as numbers: a float, a dict of floats for a mapping (an area
+    given as {width_m: .., height_m: ..}) or a list of floats for a sequence (a
+    range such as [1000, 1600]); None for a name."""
     try:
         return float(v)  # YAML 1.1 would read 1e3 as a string
     except ValueError:
         pass
     import yaml
     x = yaml.safe_load(v)
-    if isinstance(x, dict) and x and all(isinstance(y, (int, float)) and not isinstance(y, bool)
-                                         for y in x.values()):
+
+    def number(y):
+        return isinstance(y, (int, float)) and not isinstance(y, bool)
+    if isinstance(x, dict) and x and all(number(y) for y in x.values()):
         return {k: float(y) for k, y in x.items()}
+    if isinstance(x, list) and x and all(number(y) for y in x):
+        return [float(y) for y in x]
     return None
 
 
-def _step(best, other, times):
-    """best + times * (other - best), in best's notation (element by element for a mapping)."""
-    b, o = _numbers(best), _numbers(other)
+def _elements(n):
+    """The numbers of a swept value as (name, number) pairs: one for a number."""
+    if isinstance(n, dict):
+        return list(n.items())
+    if isinstance(n, list):
+        return list(enumerate(n))
+    return [(None, n)]
+
+
+def _shifted(best, delta, times):
+    """best + times * delta, in best's notation (element by element for a mapping or a sequence)."""
+    b = _numbers(best)
+    moved = [(k, x + times * d) for (k, x), (_, d) in zip(_elements(b), _elements(delta))]
     if isinstance(b, dict):
-        return "{" + ", ".join("%s: %s" % (k, _format_number(b[k] + times * (o[k] - b[k]))) for k in b) + "}"
-    return _format_number(b + times * (o - b))
+        return "{" + ", ".join("%s: %s" % (k, _format_number(x)) for k, x in moved) + "}"
+    if isinstance(b, list):
+        return "[" + ", ".join(_format_number(x) for _, x in moved) + "]"
+    return _format_number(moved[0][1])
 
 
 def _distance(a, b):
     """How far apart two swept values are (the largest difference, element by element)."""
-    na, nb = _numbers(a), _numbers(b)
-    if isinstance(na, dict):
-        return max(abs(na[k] - nb[k]) for k in na)
-    return abs(na - nb)
+    return max(abs(x - y) for (_, x), (_, y) in zip(_elements(_numbers(a)), _elements(_numbers(b))))
 
 
-def refine(sweep):
+def _half_step(grid_values, value):
+    """Half the grid's step at value: from the grid value nearest to it towards that
+    value's nearer neighbour (element by element for a mapping or a sequence)."""
+    at = min(range(len(grid_values)), key=lambda j: _distance(grid_values[j], value))
+    around = [grid_values[j] for j in (at - 1, at + 1) if 0 <= j < len(grid_values)]
+    neighbour = min(around, key=lambda v: _distance(grid_values[at], v))
+    a, b = _numbers(grid_values[at]), _numbers(neighbour)
+    half = [(k, 0.5 * abs(y - x)) for (k, x), (_, y) in zip(_elements(a), _elements(b))]
+    return dict(half) if isinstance(a, dict) else [x for _, x in half] if isinstance(a, list) else half[0][1]
+
+
+def refine(sweep, earlier=()):
     """Prints one line per numeric open value: the sweep arguments (tab separated,
-    the value's key first) that hold every other value at the rank-1 point and try
-    this one half a grid step on either side (the step to the nearer neighbour;
-    at the grid's end the half step inside it, mirrored)."""
-    keys, points = grid_of(read_sweep(sweep))
+    the value's key first) that hold every other value at the best point so far (over
+    the grid and the earlier refinement sweeps) and try this one half a grid step on
+    either side, leaving out the points already run. Nothing once no value has a
+    point left to try around the best: the search has converged."""
+    keys, grid = grid_of(read_sweep(sweep))
+    points = dict(grid)
+    for folder in earlier:
+        points.update(grid_of(read_sweep(folder))[1])
     _, best, _ = rank_points(points)[0]
     for i, k in enumerate(keys):
-        values = sorted({p[i] for p in points}, key=_value_order)
+        values = sorted({p[i] for p in grid}, key=_value_order)
         if len(values) < 2 or _numbers(best[i]) is None:
             continue
-        at = values.index(best[i])
-        around = [values[j] for j in (at - 1, at + 1) if 0 <= j < len(values)]
-        neighbour = min(around, key=lambda v: _distance(best[i], v))
-        tried = sorted([_step(best[i], neighbour, 0.5), _step(best[i], neighbour, -0.5)], key=_value_order)
+        half = _half_step(values, best[i])
+        tried = []
+        for times in (-1.0, 1.0):
+            v = _shifted(best[i], half, times)
+            if tuple(v if j == i else best[j] for j in range(len(keys))) not in points and v not in tried:
+                tried.append(v)
+        if not tried:
+            continue
         args = [k]
         for j, other in enumerate(keys):
             args += ["--set", "%s=%s" % (other, ",".join(tried) if j == i else best[j])]
@@ -617,9 +653,11 @@ def calibration(sweep, out_path, sensitivity_path, command, scenario, single_uav
              "Two counting rules for the paper's \"thermals detected\": distinct true thermals detected "
              "(`thermals_detected`) or detection events (`detections`).", ""]
     if refined:
-        lines += ["Then a second stage around the grid's rank 1 (`scripts/results.py refine`): each "
-                  "numeric value moved half a grid step to either side, the others held; %d points, "
-                  "%d missions:" % (len(refined), sum(len(rs) for rs in refined.values())), "",
+        lines += ["Then a local search from the grid's rank 1 (`scripts/results.py refine`), in rounds: "
+                  "around the best point so far, each numeric value moved half a grid step to either "
+                  "side, the others held, leaving out points already run, until a round finds nothing "
+                  "left to try; %d points, %d missions:" % (
+                      len(refined), sum(len(rs) for rs in refined.values())), "",
                   "    " + refine_command, ""]
     lines += ["Criterion: among the points where every mission is complete and no separation is lost, the "
               "smallest worst relative error over the ten means of Table III (mission time and thermals "
@@ -627,12 +665,12 @@ def calibration(sweep, out_path, sensitivity_path, command, scenario, single_uav
               "log ratios. %d of the %d point-and-rule pairs qualify." % (len(ranked), 2 * len(points)), "",
               "## The best points", ""] + calibration_table(keys, ranked)
     if refined:
-        lines += ["", "## The second stage: half a step around the grid's rank 1 (counting `%s`)" % coarse_counting,
+        lines += ["", "## The local search: half steps from the grid's rank 1 (counting `%s`)" % coarse_counting,
                   ""] + refinement_table(keys, coarse_best, coarse_counting, refined) + [
                   "", "The grid's rank 1 (worst %.1f %%) %s." % (
                       100 * coarse_fit["worst"],
                       "stays the best point" if best == coarse_best else
-                      "is beaten by a point of the second stage")]
+                      "is beaten by a point of the local search")]
     lines += ["", "## The fit's residual per UAV count (rank 1: %s; counting `%s`)" % (
                   ", ".join("`%s` = %s" % kv for kv in zip(keys, best)), counting), ""] + residual_table(fit) + [
               "", "%d of the 10 means are within 15 %% of the paper's; the worst is %.1f %% off. "
@@ -699,8 +737,8 @@ def _value_order(v):
     n = _numbers(v)
     if isinstance(n, float):
         return (0, (n,), "")
-    if isinstance(n, dict):
-        return (1, tuple(n.values()), "")
+    if isinstance(n, (dict, list)):
+        return (1, tuple(n.values()) if isinstance(n, dict) else tuple(n), "")
     return (2, (), v)
 
 
@@ -786,6 +824,7 @@ def main():
     p.add_argument("--refine", nargs="*", default=[], help="the second stage's sweeps")
     p.add_argument("--refine-made-by", default="")
     p = sub.add_parser("refine"); p.add_argument("sweep")
+    p.add_argument("--earlier", nargs="*", default=[], help="refinement sweeps already run")
     p = sub.add_parser("flight"); p.add_argument("run"); p.add_argument("out")
     p.add_argument("--title", default="A real flight: circling climbs and Algorithm 1's detections")
     a = parser.parse_args()
@@ -801,7 +840,7 @@ def main():
         calibration(a.sweep, a.out, a.sensitivity, a.made_by, a.scenario, a.single_uav, a.refine,
                     a.refine_made_by)
     elif a.command == "refine":
-        refine(a.sweep)
+        refine(a.sweep, a.earlier)
     elif a.command == "flight":
         flight(a.run, a.out, a.title)
     else:

@@ -10,11 +10,24 @@
 # stage, the fit's residual per UAV count, and Table II as a held-out check) and
 # results/sensitivity.md, by scripts/results.py.
 #
-#   scripts/calibrate.sh [--jobs J]     (run by scripts/reproduce.sh; about 5 min on 2 cores)
+#   scripts/calibrate.sh [--jobs J] [--mpi N]
+#
+# (run by scripts/reproduce.sh; about 6 min on 2 cores). --mpi N runs every sweep
+# under mpirun -n N, one thread per rank: the tables are the same as on threads.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=$(nproc)
-[[ "${1:-}" == "--jobs" ]] && jobs="$2"
+launch=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --jobs) jobs="$2"; shift 2 ;;
+    --mpi)
+      launch=(mpirun -n "$2" --oversubscribe)
+      [[ $(id -u) -eq 0 ]] && launch+=(--allow-run-as-root)
+      jobs=1; shift 2 ;;
+    *) echo "calibrate.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
 cd "$root"
 sweep=results/sweeps/calibration
 grid=(
@@ -31,7 +44,7 @@ shown() {  # arguments as one would type them
   for a in "$@"; do [[ "$a" == *" "* ]] && out+=" '$a'" || out+=" $a"; done
   echo "${out# }"
 }
-./build/soarsim sweep scenarios/paper_table3.yaml "${grid[@]}" --jobs "$jobs" --out "$sweep"
+"${launch[@]}" ./build/soarsim sweep scenarios/paper_table3.yaml "${grid[@]}" --jobs "$jobs" --out "$sweep"
 
 # The second stage: rounds of half steps around the best point so far, until no
 # value has a point left to try around it (at most max_rounds rounds).
@@ -43,7 +56,8 @@ for round in $(seq 1 "$max_rounds"); do
   while IFS=$'\t' read -r -a line; do
     [[ ${#line[@]} -eq 0 ]] && continue
     out="results/sweeps/calibration_refine/round${round}_${line[0]}"
-    ./build/soarsim sweep scenarios/paper_table3.yaml "${line[@]:1}" --jobs "$jobs" --out "$out"
+    # (stdin is the round's lines: mpirun would forward it to the ranks)
+    "${launch[@]}" ./build/soarsim sweep scenarios/paper_table3.yaml "${line[@]:1}" --jobs "$jobs" --out "$out" < /dev/null
     refined+=("$out")
   done <<< "$stage"
 done

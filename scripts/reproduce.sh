@@ -120,7 +120,7 @@ Table III sweep (50 missions, --jobs $jobs) took $(printf '%.2f' "$sweep_s") s w
 | fig8_three_uavs.png | three-UAV trajectories, run 0 (Fig. 8) | results/sweeps/table3/uavs3_run0000.h5 |
 | la_cartuja.kml | the La Cartuja flight for Google Earth (Fig. 10) | results/runs/la_cartuja.h5 |
 | detection_quality.md | detection rate and estimate errors over seeded passes, both estimators; swath and false detections with the altimeter model off and on | \`soarsim bench-detect --passes 200 --seed 1\` |
-| calibration.md | the open values calibrated against Table III: grid, criterion, best points, residual per UAV count, Table II held out | \`scripts/calibrate.sh\` (a 216-point \`soarsim sweep --set\` grid, then half steps around its best) |
+| calibration.md | the open values calibrated against Table III: grid, criterion, best points, residual per UAV count, Table II held out | \`scripts/calibrate.sh\` (a 288-point \`soarsim sweep --set\` grid, then a local search in half steps around its best) |
 | wind.md | Table III's scenario at wind 0, 3 and 6 m/s, with thermals held still, in turbulence, and with each thermal model: mission time, completion, thermals detected, wind-estimate error, losses of separation, land-outs | \`scripts/wind-results.sh\` (four \`soarsim sweep --set\` sweeps, \`soarsim table\`) |
 | sensitivity.md | how each headline result moves per unit change of each open value around the calibrated point | the same sweep |
 | real_flights.md | every real flight: climbs, Algorithm 1's recall (plain, total energy), unconfirmed detections, centre scatter, wind | \`soarsim real-flights tests/data/igc/*.igc\` |

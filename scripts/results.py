@@ -656,7 +656,7 @@ def calibration(sweep, out_path, sensitivity_path, command, scenario, single_uav
         lines += ["Then a local search from the grid's rank 1 (`scripts/results.py refine`), in rounds: "
                   "around the best point so far, each numeric value moved half a grid step to either "
                   "side, the others held, leaving out points already run, until a round finds nothing "
-                  "left to try; %d points, %d missions:" % (
+                  "left to try (at most four rounds); %d points, %d missions:" % (
                       len(refined), sum(len(rs) for rs in refined.values())), "",
                   "    " + refine_command, ""]
     lines += ["Criterion: among the points where every mission is complete and no separation is lost, the "

@@ -401,14 +401,16 @@ double scarce_altitude_weight_s_per_m(const LocalPlannerParams& params, const Gl
 }
 
 /// A thermal it could fly to now: alive, identified (unless unidentified ones are
-/// allowed) and not so old a belief that it may be anywhere by its arrival. The
+/// allowed, or allowed while altitude is scarce) and not so old a belief that it may be anywhere by its arrival. The
 /// thermal of a climb in progress always is: the climb carries on.
-bool reachable_belief(const BelievedThermal& t, const PlannerView& view, const Vec2& here,
+bool reachable_belief(const BelievedThermal& t, const PlannerView& view, const Vec2& here, bool scarce,
                       const LocalPlannerParams& params, const GlidePerformance& glider,
                       const GroundGlide& ground) {
   if (t.id == view.climbing_in) return true;
   const double now = view.now_s;
-  if (!t.usable_at(now) || (!t.identified && !params.climb_in_unidentified)) return false;
+  const bool seen_enough = t.identified || params.climb_in_unidentified == UnidentifiedClimbs::always ||
+                           (scarce && params.climb_in_unidentified == UnidentifiedClimbs::when_scarce);
+  if (!t.usable_at(now) || !seen_enough) return false;
   const double arrival = now + ground.air_m(here, t.centre_at(now)) / glider.airspeed_mps;
   if (params.drift_sigma_mps * (arrival - t.last_observed_s) > params.max_centre_uncertainty_m) {
     return false;  // it may be anywhere by now
@@ -418,13 +420,13 @@ bool reachable_belief(const BelievedThermal& t, const PlannerView& view, const V
 
 /// The thermals it may climb in, and how: nearest first, so that good climbs are
 /// found early and bound the rest.
-std::vector<Usable> usable_thermals(const PlannerView& view, const Vec2& here, double need_m,
+std::vector<Usable> usable_thermals(const PlannerView& view, const Vec2& here, double need_m, bool scarce,
                                     const LocalPlannerParams& params, const GlidePerformance& glider,
                                     const GroundGlide& ground) {
   const double now = view.now_s;
   std::vector<Usable> usable;
   for (const BelievedThermal& t : view.thermals) {
-    if (!reachable_belief(t, view, here, params, glider, ground)) continue;
+    if (!reachable_belief(t, view, here, scarce, params, glider, ground)) continue;
     const double rate =
         glider.physical_climb
             ? thermals::paper_updraft(t.strength_mps, t.radius_m, glider.orbit_radius_m) -
@@ -560,11 +562,10 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
   const GroundGlide ground(glider_.airspeed_mps, view.wind_mps);
   std::vector<Task> tasks = open_tasks(view, excluded, here, ground);
   const double need_m = team_share_of_tour_glide_m(tasks, here, view.team_size, params_, glider_, ground);
-  std::vector<Usable> usable = usable_thermals(view, here, need_m, params_, glider_, ground);
-
   // Altitude is scarce when the rest of the mission needs more than the UAV has:
   // then height gained is worth time, and so is identifying a thermal.
   const bool scarce = view.self.position_m.z() - glider_.min_altitude_m < need_m;
+  std::vector<Usable> usable = usable_thermals(view, here, need_m, scarce, params_, glider_, ground);
   const double altitude_value = scarce && !usable.empty() ? scarce_altitude_weight_s_per_m(params_, glider_, ground) : 0.0;
   const double thermal_point_bonus_s = scarce ? params_.scarce_thermal_point_bonus_s : 0.0;
   Search search(params_, glider_, view, std::move(tasks), std::move(usable), altitude_value,

@@ -160,6 +160,32 @@ TEST(LocalPathPlanner, WhenAltitudeIsScarceAThermalsPointsComeFirst) {
   EXPECT_EQ(plain.plan.waypoints[1].kind, WaypointKind::poi);
 }
 
+TEST(LocalPathPlanner, AThermalSeenOnceIsClimbedOnlyWhenAltitudeIsScarceByDefault) {
+  // Ten PoIs over 2 km x 2 km need about 500 m of glide; a thermal detected on one
+  // pass, not identified, lies on the way.
+  World w;
+  for (int k = 0; k < 10; ++k) w.points.add_poi(Vec2(2000 + 100 * k, 2000 - 150 * k));
+  BelievedThermal seen_once = thermal(0, Vec2(300, 0));
+  seen_once.identified = false;
+  seen_once.passes = 1;
+  w.thermals.push_back(seen_once);
+  const auto climbs = [&](UnidentifiedClimbs rule, double z_m) {
+    LocalPlannerParams params;
+    params.climb_in_unidentified = rule;
+    const LocalPlan p = LocalPathPlanner{params, GlidePerformance{}}.plan(w.view(Vec3(0, 0, z_m)));
+    return !p.slots.empty();
+  };
+  // 220 m above the minimum: scarce. The default climbs, the paper's reading does not.
+  EXPECT_EQ(LocalPlannerParams{}.climb_in_unidentified, UnidentifiedClimbs::when_scarce);
+  EXPECT_TRUE(climbs(UnidentifiedClimbs::when_scarce, 300.0));
+  EXPECT_TRUE(climbs(UnidentifiedClimbs::always, 300.0));
+  EXPECT_FALSE(climbs(UnidentifiedClimbs::never, 300.0));
+  // Identified, the paper's reading climbs too.
+  w.thermals[0].identified = true;
+  w.thermals[0].passes = 2;
+  EXPECT_TRUE(climbs(UnidentifiedClimbs::never, 300.0));
+}
+
 TEST(LocalPathPlanner, WaitsOutsideWhenTheThermalManagerSaysSo) {
   World w;
   w.points.add_poi(Vec2(30000, 0));

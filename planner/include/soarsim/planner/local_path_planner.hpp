@@ -24,9 +24,11 @@
 /// thermal with the highest exit (the paper's 3-waypoint plan); when nothing at
 /// all can be reached, it says so (infeasible) and heads for the nearest task.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -41,6 +43,16 @@
 #include "soarsim/planner/thermal_manager.hpp"
 
 namespace soarsim::planner {
+
+/// Which thermals seen on one pass only (detected, not yet identified by a second
+/// pass) a UAV may climb in.
+enum class UnidentifiedClimbs : std::uint8_t {
+  never,        ///< the paper: a thermal is exploited once identified
+  when_scarce,  ///< ours: when the rest of the mission needs more height than the UAV has
+  always,
+};
+inline constexpr std::array<std::string_view, 3> kUnidentifiedClimbsNames = {"never", "when_scarce", "always"};
+constexpr std::span<const std::string_view> enum_names(UnidentifiedClimbs) { return kUnidentifiedClimbsNames; }
 
 /// What the planner knows of its own airframe (the glider model's parameters).
 struct GlidePerformance {
@@ -71,7 +83,10 @@ struct LocalPlannerParams {
   /// A climb gains at least this (ours): without it, a UAV just out of a thermal
   /// below the ceiling would circle back for a few metres, again and again.
   double min_climb_gain_m = 30.0;
-  bool climb_in_unidentified = false; ///< climb in thermals seen once only
+  /// Climb in thermals seen once only: in a wind a second pass through a drifting
+  /// thermal costs a flight back upwind, so a UAV short of height takes the lift it
+  /// has found (as a pilot turns in lift he flies into).
+  UnidentifiedClimbs climb_in_unidentified = UnidentifiedClimbs::when_scarce;
   double hold_offset_m = 60.0;        ///< wait this far outside a thermal's believed radius
   double min_climb_rate_mps = 0.2;    ///< slower climbs are not worth it
   /// Height above the minimum to keep for reaching the nearest believed thermal
@@ -111,7 +126,10 @@ struct LocalPlannerParams {
         param("top_margin_m", &P::top_margin_m, "m", R::closed(0.0, 1000.0),
               "exit this far below a believed top (a climb that stalled at the top)"),
         param("climb_in_unidentified", &P::climb_in_unidentified, "", R::any(),
-              "climb in thermals seen once only"),
+              "climb in thermals seen once only (detected, not yet identified): `never` (the "
+              "paper's reading), `when_scarce` (ours: when the rest of the mission needs more "
+              "height than the UAV has; in a wind a second pass costs a flight back upwind) or "
+              "`always`"),
         param("hold_offset_m", &P::hold_offset_m, "m", R::closed(0.0, 5000.0),
               "wait for a safe entry this far outside a thermal's believed radius"),
         param("min_climb_rate_mps", &P::min_climb_rate_mps, "m/s", R::closed(0.0, 20.0),

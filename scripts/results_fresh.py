@@ -16,7 +16,9 @@ times; everything else (tables, figures, KML, the deterministic columns of
 those files) must match exactly. Exit status 1 names each stale file.
 """
 
+import csv
 import fnmatch
+import io
 import json
 import os
 import re
@@ -65,11 +67,18 @@ def csv_columns(names):
             wanted = names(schema)
         else:
             wanted = names
-        lines = text.split("\n")
-        header = lines[0].split(",")
-        masked = {i for i, name in enumerate(header) if name in wanted}
-        return "\n".join([lines[0]] + [",".join(MASK if i in masked else c for i, c in enumerate(line.split(",")))
-                                       if line else line for line in lines[1:]])
+        # A swept value may hold commas ("{width_m: 2600, height_m: 2600}", quoted):
+        # the csv module splits the rows and writes them back as they were quoted.
+        rows = list(csv.reader(io.StringIO(text, newline="")))
+        if not rows:
+            return text
+        masked = {i for i, name in enumerate(rows[0]) if name in wanted}
+        out = io.StringIO(newline="")
+        writer = csv.writer(out, lineterminator="\n")
+        writer.writerow(rows[0])
+        for row in rows[1:]:
+            writer.writerow([MASK if i in masked else c for i, c in enumerate(row)])
+        return out.getvalue()
 
     return mask
 

@@ -58,7 +58,7 @@ cp "$sweep/summary.csv" results/table3_runs.csv.tmp && mv results/table3_runs.cs
 "${py[@]}" trajectory "$sweep/uavs3_run0000.h5" "$runs/paper_table3_field_t450.h5" \
   results/fig8_three_uavs.png --title "Three UAVs (run 0), wind map at t = 450 s (cf. Fig. 8)"
 
-step "calibration of the open values against Table III (216 grid points, then half steps around the best; results/calibration.md, sensitivity.md)"
+step "calibration of the open values against Table III (288 grid points, then a local search in half steps; results/calibration.md, sensitivity.md)"
 "$root/scripts/calibrate.sh" --jobs "$jobs"
 
 step "wind, turbulence and thermal models (Table III's scenario swept; results/wind.md)"

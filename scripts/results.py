@@ -466,7 +466,13 @@ def held_out_table2(run_path):
     """Table II and Fig. 7 from the single-UAV run of the calibrated scenario."""
     with h5py.File(run_path, "r") as run:
         det = events(run, "thermal_detected")
-        first = sorted(float(d["t_s"]) for d in det if int(d["kind"]) == DETECTION_FIRST and int(d["truth_id"]) >= 0)
+        # Each true thermal once, at its first pass detected (two beliefs of one
+        # thermal are one thermal detected, as results/table2.md counts them).
+        firsts = {}
+        for d in det:
+            if int(d["truth_id"]) >= 0:
+                firsts.setdefault(int(d["truth_id"]), float(d["t_s"]))
+        first = sorted(firsts.values())
         track = run["uavs/0"]
         z, mode = track["z_m"][:], track["mode"][:]
         gains, start = [], None

@@ -55,6 +55,7 @@ soarsim_add_test(NAME planner_tests
     planner/point_assigner_test.cpp
     planner/thermal_access_test.cpp
     planner/local_path_planner_test.cpp
+    planner/planar_bounds_test.cpp
     planner/ground_glide_test.cpp
     planner/wind_belief_test.cpp
     planner/conflict_test.cpp

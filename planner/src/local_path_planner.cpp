@@ -205,9 +205,11 @@ class Search {
     std::optional<ClimbSlot> slot = earliest_safe_slot(request, others_, view_.d_safety_m);
     if (!slot || !u.thermal->alive_at(slot->exit_s())) return std::nullopt;
     if (view_.area) {
-      // A climb stays in the area: in a wind it ends where the thermal drifts out.
-      if (!view_.area->contains(u.thermal->centre_at(slot->entry_s))) return std::nullopt;
-      const double leaves_s = leaves_area_s(*u.thermal, slot->entry_s, *view_.area);
+      // A climb stays in the area, its circle and the turn away from it included:
+      // in a wind it ends where the thermal's centre drifts within that of an edge.
+      const PlanarBounds climbs_in = view_.area->inset(glider_.climb_margin_m());
+      if (!climbs_in.contains(u.thermal->centre_at(slot->entry_s))) return std::nullopt;
+      const double leaves_s = leaves_area_s(*u.thermal, slot->entry_s, climbs_in);
       if (slot->exit_s() > leaves_s) {
         request.top_m = slot->entry_z_m + (leaves_s - slot->entry_s) * u.climb_rate_mps;
         if (request.top_m - z < std::max(params_.exit_tolerance_m, params_.min_climb_gain_m)) {

@@ -356,10 +356,10 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
               tick, out);
     return false;
   }
-  // The thermal (as believed, moved by the centring) has carried the climb out
-  // of the area: it ends there, as at its top (the planners do not plan climbs
-  // in a thermal believed out of the area).
-  if (fence_ && !fence_->contains(believed + centring_.offset_m())) {
+  // The thermal (as believed, moved by the centring) has carried the climb so
+  // near the fence that its circle, or the turn away from it, would cross: it
+  // ends there, as at its top (the planners keep climbs as far inside).
+  if (!circle_in_fence(believed + centring_.offset_m(), params_.orbit_radius_m + glider_.min_turn_radius_m())) {
     end_climb({AutopilotEventKind::waypoint_reached, active_, wp, centring_.centred_at(believed)},
               tick, out);
     return false;

@@ -230,7 +230,8 @@ TEST(LocalPathPlanner, AClimbInProgressCarriesOn) {
 
 TEST(LocalPathPlanner, AClimbEndsWhereItsThermalDriftsOutOfTheArea) {
   // The climb to 1000 m would take the drifting thermal 1.3 km east, out of the
-  // area: it ends at the area's edge, lower, and no climb starts outside it.
+  // area: it ends where its circle, and the turn away from it, still fit inside
+  // the area's edge, lower, and no climb starts outside that.
   World w;
   w.points.add_poi(Vec2(30000, 0));
   BelievedThermal t = thermal(0, Vec2(300, 0));
@@ -247,7 +248,9 @@ TEST(LocalPathPlanner, AClimbEndsWhereItsThermalDriftsOutOfTheArea) {
   const Waypoint& exit = bounded.plan.waypoints[2];
   EXPECT_LT(exit.position_m.z(), 700.0);
   EXPECT_GT(exit.position_m.z(), 400.0);
-  EXPECT_NEAR(exit.horizontal_at(exit.eta_s).x(), 1000.0, 1e-6);
+  const double margin_m = GlidePerformance{}.climb_margin_m();  // 40 m circle, 34 m turn
+  EXPECT_NEAR(margin_m, 40.0 + 13.89 / paper::kMaxTurnRate_radps, 1e-12);
+  EXPECT_NEAR(exit.horizontal_at(exit.eta_s).x(), 1000.0 - margin_m, 1e-6);
   ASSERT_EQ(bounded.slots.size(), 1u);
   EXPECT_DOUBLE_EQ(bounded.slots[0].top_m, exit.position_m.z());
   // A thermal already drifting out before the UAV gets there is not climbed in.

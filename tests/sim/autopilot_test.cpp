@@ -645,8 +645,10 @@ TEST(Autopilot, AClimbTheThermalCarriesOutOfTheAreaEndsAtTheFence) {
     if (ended_s < 0.0 && f.count(AutopilotEventKind::waypoint_reached) == 2) ended_s = f.t_s;
   }
   EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
-  EXPECT_NEAR(ended_s, 100.0, 0.2);  // when the believed centre reached the edge
-  EXPECT_LT(east_m, 1000.0 + 2.0 * f.params.orbit_radius_m);
+  // When the believed centre came within a circle and a tightest turn of the edge.
+  const double margin_m = f.params.orbit_radius_m + f.glider.min_turn_radius_m();
+  EXPECT_NEAR(ended_s, (200.0 - margin_m) / 2.0, 0.2);
+  EXPECT_LE(east_m, 1000.0);  // it never crossed the fence
   EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 3);  // then on to the PoI
 }
 

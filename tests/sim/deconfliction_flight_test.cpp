@@ -94,11 +94,11 @@ TEST(DeconflictionFlight, ClimbersAreHeldBelowOneThatStoppedGaining) {
   // believe: the first to arrive stops gaining there, and the ones below would
   // catch it up. They are held level below it instead, and nobody loses separation.
   const Scenario s = parse_scenario_text("stack.yaml", R"(
-simulation: {seed: 7, duration_limit_s: 1500}
+simulation: {seed: 1, duration_limit_s: 1500}
 environment: {width_m: 1400, height_m: 1400}
 uavs: {count: 3, z_m: 280, min_spacing_m: 250}
-pois: {count: 15, seed: 5}
-thermals: {count: 5, seed: 5, radius_m: 80, peak_mps: 3.0, max_altitude_m: [800, 1000]}
+pois: {count: 15, seed: 6}
+thermals: {count: 5, seed: 6, radius_m: 80, peak_mps: 3.0, max_altitude_m: [800, 1000]}
 )");
   const RunResult r = Engine(resolve_scenario(s, {})).run();
   EXPECT_TRUE(r.summary.mission_complete);

@@ -64,6 +64,9 @@ struct GlidePerformance {
   double orbit_radius_m = 40.0;
   /// g tan(max bank) / V: the tightest turn (Table I: 30 degrees at 13.89 m/s).
   double max_turn_rate_radps = paper::kMaxTurnRate_radps;
+  /// How far inside the area a climb's centre stays: its circle, and the tightest
+  /// turn away from it when the climb ends.
+  double climb_margin_m() const { return orbit_radius_m + airspeed_mps / max_turn_rate_radps; }
 
   double glide_slope() const { return sink_rate_mps / airspeed_mps; }
 };

@@ -16,6 +16,18 @@ struct PlanarBounds {
   bool contains(const Vec2& p) const {
     return p.x() >= min_m.x() && p.y() >= min_m.y() && p.x() <= max_m.x() && p.y() <= max_m.y();
   }
+  /// The points at least margin_m inside: where a circle of that radius round
+  /// them stays in. Along an axis narrower than twice the margin, its middle.
+  PlanarBounds inset(double margin_m) const {
+    PlanarBounds out;
+    for (int k = 0; k < 2; ++k) {
+      const double lo = min_m[k] + margin_m, hi = max_m[k] - margin_m;
+      const double mid = 0.5 * (min_m[k] + max_m[k]);
+      out.min_m[k] = lo <= hi ? lo : mid;
+      out.max_m[k] = lo <= hi ? hi : mid;
+    }
+    return out;
+  }
 };
 
 }  // namespace soarsim::planner

@@ -96,8 +96,9 @@ struct AutopilotOutput {
 class Autopilot {
  public:
   /// fence: the mission area (absent: none). A hold's circle is kept inside it,
-  /// and a target too close to turn onto is reached by turning away from the
-  /// fence rather than by flying on through it.
+  /// a climb ends once its circle and the tightest turn away from it would no
+  /// longer fit inside, and a target too close to turn onto is reached by turning
+  /// away from the fence rather than by flying on through it.
   Autopilot(const AutopilotParams& params, const GliderParams& glider,
             std::optional<planner::PlanarBounds> fence = std::nullopt);
 

@@ -94,6 +94,7 @@ class Search {
          std::vector<Task> tasks, std::vector<Usable> usable, double altitude_value_s_per_m,
          double thermal_point_bonus_s)
       : params_(params), glider_(glider), view_(view), ground_(glider.airspeed_mps, view.wind_mps),
+        climbs_in_(view.area ? std::optional(view.area->inset(glider.climb_margin_m())) : std::nullopt),
         tasks_(std::move(tasks)),
         usable_(std::move(usable)), altitude_value_(altitude_value_s_per_m),
         thermal_point_bonus_s_(thermal_point_bonus_s) {
@@ -204,12 +205,11 @@ class Search {
     }
     std::optional<ClimbSlot> slot = earliest_safe_slot(request, others_, view_.d_safety_m);
     if (!slot || !u.thermal->alive_at(slot->exit_s())) return std::nullopt;
-    if (view_.area) {
+    if (climbs_in_) {
       // A climb stays in the area, its circle and the turn away from it included:
       // in a wind it ends where the thermal's centre drifts within that of an edge.
-      const PlanarBounds climbs_in = view_.area->inset(glider_.climb_margin_m());
-      if (!climbs_in.contains(u.thermal->centre_at(slot->entry_s))) return std::nullopt;
-      const double leaves_s = leaves_area_s(*u.thermal, slot->entry_s, climbs_in);
+      if (!climbs_in_->contains(u.thermal->centre_at(slot->entry_s))) return std::nullopt;
+      const double leaves_s = leaves_area_s(*u.thermal, slot->entry_s, *climbs_in_);
       if (slot->exit_s() > leaves_s) {
         request.top_m = slot->entry_z_m + (leaves_s - slot->entry_s) * u.climb_rate_mps;
         if (request.top_m - z < std::max(params_.exit_tolerance_m, params_.min_climb_gain_m)) {
@@ -273,6 +273,9 @@ class Search {
   const GlidePerformance& glider_;
   const PlannerView& view_;
   GroundGlide ground_;  ///< legs' air distances in the believed wind
+  /// Where a climb's centre stays: the area less a circle and the tightest turn
+  /// away from it (none without an area).
+  std::optional<PlanarBounds> climbs_in_;
   std::vector<Task> tasks_;
   std::vector<Usable> usable_;
   std::vector<Climb> chain_;
@@ -403,8 +406,9 @@ double scarce_altitude_weight_s_per_m(const LocalPlannerParams& params, const Gl
 }
 
 /// A thermal it could fly to now: alive, identified (unless unidentified ones are
-/// allowed, or allowed while altitude is scarce) and not so old a belief that it may be anywhere by its arrival. The
-/// thermal of a climb in progress always is: the climb carries on.
+/// allowed, always or while altitude is scarce) and not so old a belief that it
+/// may be anywhere by its arrival. The thermal of a climb in progress always is:
+/// the climb carries on.
 bool reachable_belief(const BelievedThermal& t, const PlannerView& view, const Vec2& here, bool scarce,
                       const LocalPlannerParams& params, const GlidePerformance& glider,
                       const GroundGlide& ground) {

@@ -222,13 +222,8 @@ double Autopilot::hold_radius_m() const {
 
 Vec2 Autopilot::inside_fence(const Vec2& centre, double radius_m) const {
   if (!fence_) return centre;
-  Vec2 out = centre;
-  for (int k = 0; k < 2; ++k) {
-    const double lo = fence_->min_m[k] + radius_m;
-    const double hi = fence_->max_m[k] - radius_m;
-    out[k] = lo <= hi ? std::clamp(centre[k], lo, hi) : 0.5 * (fence_->min_m[k] + fence_->max_m[k]);
-  }
-  return out;
+  const planner::PlanarBounds room = fence_->inset(radius_m);
+  return centre.cwiseMax(room.min_m).cwiseMin(room.max_m);
 }
 
 double Autopilot::fence_room_m(const Vec2& centre) const {

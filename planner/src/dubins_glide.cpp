@@ -22,14 +22,18 @@ double wrap_once(double a) {
 }  // namespace
 
 TimedState advance_glide(const TimedState& s, double rate, double dt, const DeconflictionProblem& p) {
+  return advance_glide(s, rate, dt, arc_step(s.heading_rad, rate, p.glider.airspeed_mps, dt).displacement_m, p);
+}
+
+TimedState advance_glide(const TimedState& s, double rate, double dt, const Vec2& air_displacement_m,
+                         const DeconflictionProblem& p) {
   TimedState n = s;
-  const ArcStep arc = arc_step(s.heading_rad, rate, p.glider.airspeed_mps, dt);
-  n.position_m.x() += arc.displacement_m.x() + p.wind_mps.x() * dt;
-  n.position_m.y() += arc.displacement_m.y() + p.wind_mps.y() * dt;
+  n.position_m.x() += air_displacement_m.x() + p.wind_mps.x() * dt;
+  n.position_m.y() += air_displacement_m.y() + p.wind_mps.y() * dt;
   const Vec2 mid = 0.5 * (horizontal(s.position_m) + horizontal(n.position_m));
   const double w = believed_vertical_wind(p.thermals, mid, s.t_s + 0.5 * dt);
   n.position_m.z() += (w - p.glider.sink_rate_mps) * dt;
-  n.heading_rad = wrap_once(arc.heading_rad);
+  n.heading_rad = wrap_once(s.heading_rad + rate * dt);
   n.t_s = s.t_s + dt;
   return n;
 }

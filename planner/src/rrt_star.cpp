@@ -222,10 +222,11 @@ class StarTree {
     // Extend: the Dubins path toward the sample, heading along the bearing, cut at the range.
     GlideEdge edge = quantised(DubinsGlide::truncated(steer(nearest->state, q, bearing(from, q)), params_.extend_m,
                                                       p_.glider.airspeed_mps));
-    TimedState end = fly_free(nearest->state, edge);
-    const Vec2 target = horizontal(end.position_m);
-    const double heading = end.heading_rad;
+    const Pose2 reached = end_pose(nearest->state, edge);
+    const Vec2& target = reached.position_m;
+    const double heading = reached.heading_rad;
     const std::vector<StarNode*> near = neighbours(target);
+    TimedState end;
     StarNode* parent = choose_parent(target, heading, near, edge, end);
     if (parent == nullptr) return;
     // Node rejection: it cannot beat the best solution.
@@ -240,9 +241,13 @@ class StarTree {
     }
   }
 
-  /// Where an edge ends, flown without checks (its pose).
-  TimedState fly_free(const TimedState& from, const GlideEdge& edge) const {
-    return fly_segments(from, edge.segments, params_.check_step_s, p_, [](const TimedState&) { return true; });
+  /// Where an edge ends over the ground, in closed form: its arcs in the air mass,
+  /// carried by the wind for the edge's duration (what flying it step by step
+  /// gives, to rounding, at a fraction of the cost).
+  Pose2 end_pose(const TimedState& from, const GlideEdge& edge) const {
+    Pose2 pose = steer_.pose_along(Pose2{horizontal(from.position_m), from.heading_rad}, edge, edge.length_m);
+    pose.position_m += p_.wind_mps * (edge.length_m / p_.glider.airspeed_mps);
+    return pose;
   }
 
   /// The neighbour giving the lowest cost to (target, heading) with a valid edge.

@@ -60,5 +60,33 @@ TEST(ArcStep, EveryStepFliesItsAirspeedTimesItsDuration) {
   EXPECT_NEAR(arc_step(-2.0, rate, kAirspeed_mps, dt).displacement_m.norm(), chord, 1e-9);
 }
 
+TEST(ArcStepper, StepsAreArcStepsFromTheHeadingReached) {
+  // Two full circles at the bank limit's rate in 0.25 s steps (and a straight
+  // leg, and a turn below the straight threshold): each step equals arc_step
+  // from the heading reached, and the circle closes on its start.
+  for (const double rate : {0.405, -0.2, 0.0, 0.5 * kStraightTurnRate_radps}) {
+    const double dt = 0.25;
+    double heading = 1.1;
+    Vec2 at = Vec2::Zero(), exact = Vec2::Zero();
+    ArcStepper stepper(heading, rate, kAirspeed_mps, dt);
+    const int steps = rate == 0.405 ? static_cast<int>(std::round(2.0 * kTwoPi / (rate * dt))) : 800;
+    for (int k = 0; k < steps; ++k) {
+      const Vec2 step = stepper.next();
+      const ArcStep reference = arc_step(heading, rate, kAirspeed_mps, dt);
+      EXPECT_NEAR((step - reference.displacement_m).norm(), 0.0, 1e-9) << "rate " << rate << " step " << k;
+      at += step;
+      exact += reference.displacement_m;
+      heading = reference.heading_rad;
+    }
+    EXPECT_NEAR((at - exact).norm(), 0.0, 1e-8) << "rate " << rate;
+  }
+  // The closed circle: 2 turns of exactly 2 pi each come back to the start.
+  const double rate = kTwoPi / 40.0;  // one turn in 40 s = 160 steps
+  ArcStepper stepper(0.3, rate, kAirspeed_mps, 0.25);
+  Vec2 at = Vec2::Zero();
+  for (int k = 0; k < 320; ++k) at += stepper.next();
+  EXPECT_NEAR(at.norm(), 0.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace soarsim

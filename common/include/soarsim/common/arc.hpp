@@ -42,4 +42,35 @@ inline ArcStep arc_step(double heading_rad, double turn_rate_radps, double airsp
   return step;
 }
 
+/// The displacements of successive equal steps of one constant-turn-rate arc,
+/// as arc_step gives them, without a sine or cosine per step: the heading's
+/// cosine and sine are rotated by the step's turn (angle addition), so a
+/// segment costs one sincos for its start and one for its step.
+class ArcStepper {
+ public:
+  ArcStepper(double heading_rad, double turn_rate_radps, double airspeed_mps, double dt_s)
+      : cos_(std::cos(heading_rad)), sin_(std::sin(heading_rad)),
+        cos_step_(std::cos(turn_rate_radps * dt_s)), sin_step_(std::sin(turn_rate_radps * dt_s)),
+        straight_(std::abs(turn_rate_radps) < kStraightTurnRate_radps),
+        step_m_(airspeed_mps * dt_s), radius_m_(straight_ ? 0.0 : airspeed_mps / turn_rate_radps) {}
+
+  /// The next step's displacement (horizontal, world frame).
+  Vec2 next() {
+    // The heading turns even on a straight step (by a rate below the threshold).
+    const double c1 = cos_ * cos_step_ - sin_ * sin_step_;
+    const double s1 = sin_ * cos_step_ + cos_ * sin_step_;
+    const Vec2 d = straight_ ? Vec2(step_m_ * cos_, step_m_ * sin_)
+                             : Vec2(radius_m_ * (s1 - sin_), -(radius_m_ * (c1 - cos_)));
+    cos_ = c1;
+    sin_ = s1;
+    return d;
+  }
+
+ private:
+  double cos_, sin_;
+  double cos_step_, sin_step_;
+  bool straight_;
+  double step_m_, radius_m_;
+};
+
 }  // namespace soarsim

@@ -18,6 +18,8 @@
 
 #include <vector>
 
+#include "soarsim/common/arc.hpp"
+
 #include "soarsim/planner/deconfliction.hpp"
 
 namespace soarsim::planner {
@@ -26,6 +28,10 @@ namespace soarsim::planner {
 /// airspeed, sinking at the glide slope less the believed vertical wind at the
 /// step's midpoint.
 TimedState advance_glide(const TimedState& s, double turn_rate_radps, double dt_s,
+                         const DeconflictionProblem& problem);
+/// The same step with its horizontal displacement in the air mass given (from an
+/// ArcStepper along one segment).
+TimedState advance_glide(const TimedState& s, double turn_rate_radps, double dt_s, const Vec2& air_displacement_m,
                          const DeconflictionProblem& problem);
 
 /// An edge: the segments of a Dubins path and its length.
@@ -73,8 +79,11 @@ TimedState fly_segments(TimedState s, const std::vector<ManeuverSegment>& segmen
                         const DeconflictionProblem& problem, Visit&& visit, bool* completed = nullptr) {
   if (completed != nullptr) *completed = false;
   for (const ManeuverSegment& seg : segments) {
+    ArcStepper arc(s.heading_rad, seg.turn_rate_radps, problem.glider.airspeed_mps, check_step_s);
     for (double t = 0.0; t < seg.duration_s - 1e-9; t += check_step_s) {
-      s = advance_glide(s, seg.turn_rate_radps, std::min(check_step_s, seg.duration_s - t), problem);
+      const double dt = seg.duration_s - t;
+      s = dt < check_step_s ? advance_glide(s, seg.turn_rate_radps, dt, problem)  // the segment's last, short step
+                            : advance_glide(s, seg.turn_rate_radps, check_step_s, arc.next(), problem);
       if (!visit(s)) return s;
     }
   }

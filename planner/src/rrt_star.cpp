@@ -62,7 +62,7 @@ class StarTree {
     int budget = params_.restart_iterations, since_restart = 0, after_solution = 0;
     while (iterations_ < params_.max_iterations) {
       ++iterations_;
-      if (best_ != nullptr && ++after_solution > params_.improve_iterations) break;
+      if (best_ != nullptr && ++after_solution > params_.rrt_star_improve_iterations) break;
       if (best_ == nullptr && ++since_restart > budget) {
         reset();
         since_restart = 0;
@@ -183,7 +183,34 @@ class StarTree {
       lo = lo.cwiseMax(p_.area->min_m);
       hi = hi.cwiseMin(p_.area->max_m);
     }
+    if (best_ != nullptr) {
+      if (const auto q = informed_sample(lo, hi)) return *q;
+    }
     return Vec2(rng_.uniform(lo.x(), hi.x()), rng_.uniform(lo.y(), hi.y()));
+  }
+
+  /// Informed sampling (Gammell et al. 2014): once a solution is known, only
+  /// points q with |start - q| + |q - goal| below its cost plus the goal disc's
+  /// radius can lie on a shorter one (a Dubins path is at least the straight
+  /// line), so samples are drawn uniformly in that ellipse, within the box (a
+  /// few tries; none when the ellipse hardly meets the box).
+  std::optional<Vec2> informed_sample(const Vec2& lo, const Vec2& hi) {
+    const Vec2 a = horizontal(uav_.start.position_m);
+    const Vec2 ab = uav_.goal_m - a;
+    const double focal_m = ab.norm();
+    const double major_m = 0.5 * (best_->cost_m + p_.goal_radius_m);
+    if (!(major_m > 0.5 * focal_m)) return std::nullopt;
+    const double minor_m = std::sqrt(major_m * major_m - 0.25 * focal_m * focal_m);
+    const Vec2 u = focal_m > 1e-9 ? Vec2(ab / focal_m) : Vec2(1.0, 0.0);
+    const Vec2 v(-u.y(), u.x());
+    const Vec2 centre = a + 0.5 * ab;
+    for (int attempt = 0; attempt < tuning::kInformedSampleAttempts; ++attempt) {
+      const double r = std::sqrt(rng_.uniform01());
+      const double angle = rng_.uniform(-kPi, kPi);
+      const Vec2 q = centre + r * (major_m * std::cos(angle) * u + minor_m * std::sin(angle) * v);
+      if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) return q;
+    }
+    return std::nullopt;
   }
 
   /// The paper's local bias: near a believed thermal close to the start-goal segment.

@@ -26,7 +26,7 @@ struct RrtStarPlan {
 };
 
 /// Plans problem UAV `uav` against check's obstacles; false if nothing was found
-/// within the budget (params.max_iterations, restarts, improve_iterations).
+/// within the budget (params.max_iterations, restarts, rrt_star_improve_iterations).
 bool plan_rrt_star(const DeconflictionProblem& problem, const DeconflictionParams& params,
                    std::size_t uav, const SpaceTimeCheck& check, std::uint64_t seed, RrtStarPlan& out);
 

@@ -326,7 +326,7 @@ namespace {
 TEST(DeconflictionRrtStar, RewiresAndImprovesAndStaysFlyableAndSeparated) {
   DeconflictionParams params;
   params.algorithm = DeconflictionAlgorithm::rrt_star;
-  params.improve_iterations = 1500;
+  params.rrt_star_improve_iterations = 1500;
   const DeconflictionProblem p = converging(5);
   const DeconflictionResult r = deconflict(p, params, 3);
   expect_good(p, r);
@@ -349,7 +349,7 @@ TEST(DeconflictionRrtStar, MoreImprovementNeverLengthensThePlan) {
   const DeconflictionProblem p = converging(4);
   double previous_m = std::numeric_limits<double>::infinity();
   for (const int improve : {0, 200, 1600}) {
-    params.improve_iterations = improve;
+    params.rrt_star_improve_iterations = improve;
     const DeconflictionResult r = deconflict(p, params, 5);
     expect_good(p, r);
     double total_m = 0.0;

@@ -40,11 +40,17 @@ bool within_limits(const planner::Trajectory& t, const planner::DeconflictionPro
   });
 }
 
+/// The improvement budget the algorithm reads.
+int& improve_budget(planner::DeconflictionParams& params, planner::DeconflictionAlgorithm algorithm) {
+  return algorithm == planner::DeconflictionAlgorithm::rrt_star ? params.rrt_star_improve_iterations
+                                                                : params.improve_iterations;
+}
+
 PlannerRun run_ours(ConflictCase c, planner::DeconflictionStrategy strategy, planner::DeconflictionAlgorithm algorithm,
                     int improve_iterations) {
   c.params.strategy = strategy;
   c.params.algorithm = algorithm;
-  if (improve_iterations >= 0) c.params.improve_iterations = improve_iterations;
+  if (improve_iterations >= 0) improve_budget(c.params, algorithm) = improve_iterations;
   const planner::DeconflictionResult r = planner::deconflict(c.problem, c.params, c.seed);
   return {r.status == planner::DeconflictionStatus::solved, r.trajectories, r.iterations, r.progress, {}, {}};
 }
@@ -75,7 +81,11 @@ BenchmarkPlanner ours(std::string name, planner::DeconflictionStrategy strategy,
                       planner::DeconflictionAlgorithm algorithm, int improve_iterations = -1) {
   const std::string s(name_of(strategy)), a(name_of(algorithm));
   std::vector<std::pair<std::string, std::string>> settings{{"strategy", s}, {"algorithm", a}};
-  if (improve_iterations >= 0) settings.emplace_back("improve_iterations", std::to_string(improve_iterations));
+  if (improve_iterations >= 0) {
+    settings.emplace_back(algorithm == planner::DeconflictionAlgorithm::rrt_star ? "rrt_star_improve_iterations"
+                                                                                 : "improve_iterations",
+                          std::to_string(improve_iterations));
+  }
   return {std::move(name), std::move(settings), [strategy, algorithm, improve_iterations](const ConflictCase& c) {
             return run_ours(c, strategy, algorithm, improve_iterations);
           }};

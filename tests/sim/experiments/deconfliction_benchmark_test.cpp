@@ -31,7 +31,7 @@ TEST(DeconflictionBenchmark, ThePlannerListIsOursThreeWaysAndThePapers) {
             (std::vector<std::string>{"ours_rrt_star", "ours_rrt_shortcut", "ours_joint", "ours_rrt_star_long",
                                       "paper_rrtstar"}));
   EXPECT_EQ(planners[3].name, kAnytimePlanner);
-  EXPECT_EQ(planners[3].settings.back(), (std::pair<std::string, std::string>{"improve_iterations", "3200"}));
+  EXPECT_EQ(planners[3].settings.back(), (std::pair<std::string, std::string>{"rrt_star_improve_iterations", "3200"}));
   EXPECT_EQ(planners[4].settings.front(), (std::pair<std::string, std::string>{"iterations_per_uav", "1234"}));
   for (const BenchmarkPlanner& p : planners) EXPECT_TRUE(static_cast<bool>(p.solve)) << p.name;
 }

@@ -41,6 +41,9 @@ inline constexpr double kRrtStarNeighbourReach = 1.5;
 /// A rewire whose retimed subtree needs more check steps than this is skipped
 /// (bounds the work of one iteration).
 inline constexpr std::int64_t kRrtStarRetimeCheckLimit = 20000;
+/// rrt_star: draws tried for an informed sample inside the sampling box before
+/// falling back to the box.
+inline constexpr int kInformedSampleAttempts = 8;
 /// With the engine's step as quantum, a rewiring edge must arrive this close
 /// to the node it replaces the parent of (a 0.1 s rounding at 13.9 m/s is 0.7 m
 /// and 0.02 rad per segment end).

@@ -16,8 +16,9 @@
 /// rewire is refused if any would become invalid. The paper's heuristics: local
 /// bias toward believed thermals near the start-goal segment, node rejection
 /// (cost-to-come plus the straight line to the goal cannot beat the best). The
-/// direct Dubins path first; restarts while nothing is found; improve_iterations
-/// after the first solution (anytime).
+/// direct Dubins path first; restarts while nothing is found; after the first
+/// solution, rrt_star_improve_iterations with informed sampling (Gammell et al.
+/// 2014: samples only where a shorter path can pass; anytime).
 ///
 /// rrt_shortcut (the default; FlyableRrt): an RRT whose extension holds a turn rate within the
 /// bank limit for 2 to 5 s (exact arcs), with a steering sampler, restarts and,
@@ -107,7 +108,11 @@ struct DeconflictionParams {
   double max_control_s = 5.0;
   int max_iterations = 20000;   ///< per tree, all restarts included
   int restart_iterations = 300; ///< first budget before a restart; grows 1.5x
-  int improve_iterations = 400; ///< after the first solution
+  int improve_iterations = 400; ///< rrt_shortcut: after the first solution, before shortcuts
+  /// rrt_star: after the first solution, its samples drawn where a shorter path
+  /// can pass (informed sampling): half the RRT's budget measures shorter and
+  /// sooner (results/bench_rrt.md).
+  int rrt_star_improve_iterations = 200;
   double goal_bias = 0.1;
   double thermal_bias = 0.05;
   bool node_rejection = true;
@@ -139,7 +144,11 @@ struct DeconflictionParams {
         param("restart_iterations", &P::restart_iterations, "", R::closed(1, 10000000),
               "first budget before a restart; grows 1.5x"),
         param("improve_iterations", &P::improve_iterations, "", R::closed(0, 10000000),
-              "iterations spent improving after the first solution"),
+              "rrt_shortcut: iterations spent improving after the first solution, before the "
+              "shortcuts"),
+        param("rrt_star_improve_iterations", &P::rrt_star_improve_iterations, "", R::closed(0, 10000000),
+              "rrt_star: iterations spent improving after the first solution, sampled where a "
+              "shorter path can pass (informed sampling) and rewiring"),
         param("check_step_s", &P::check_step_s, "s", R::closed(0.01, 5.0),
               "validity is checked this often along every edge (at least 0.01 s: a finer step "
               "only multiplies the checks)"),

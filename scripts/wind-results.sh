@@ -38,6 +38,9 @@ sweep wind_boundary --set atmosphere.wind.speed_mps=6 --set atmosphere.wind.dire
 sweep wind_lean --set atmosphere.wind.speed_mps=6 --set atmosphere.wind.direction_rad=$direction \
   --set atmosphere.wind.profile=power_law --set atmosphere.wind.thermals_lean=false,true
 sweep thermal_models --set thermals.model=paper,allen,gaussian,lenschow,bubble
+# The lone UAV, the one that fails in a wind, on 100 runs: ten are too few to
+# tell a rate of failure from luck.
+sweep wind_lone --uavs 1 --runs 100 --set atmosphere.wind.speed_mps=0,3,6 --set atmosphere.wind.direction_rad=$direction
 
 table() { "$soarsim" table "$sweeps/$1" --metrics "$metrics" "${@:2}"; }
 out=results/wind.md
@@ -68,6 +71,16 @@ below the minimum altitude).
 
 MD
   table wind --by atmosphere.wind.speed_mps,uavs --against atmosphere.wind.speed_mps=0
+  cat <<MD
+
+## The lone UAV on 100 runs
+
+The same three winds, one UAV, 100 runs each (ten runs say little about a
+failure rate of a few in a hundred).
+
+MD
+  "$soarsim" table "$sweeps/wind_lone" --metrics mission_complete,uavs_failed,elapsed_s,thermal_climbs,thermals_detected,min_altitude_m \
+    --by atmosphere.wind.speed_mps --against atmosphere.wind.speed_mps=0
   cat <<MD
 
 ## 6 m/s with thermals that do not drift

@@ -84,6 +84,7 @@ soarsim_add_test(NAME sim_tests
     sim/uav_test.cpp
     sim/deconfliction_flight_test.cpp
     sim/autopilot_test.cpp
+    sim/fence_guard_test.cpp
     sim/thermal_centring_test.cpp
     sim/scenario_test.cpp
     sim/conflict_case_test.cpp

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/common/arc.hpp"
 #include "soarsim/planner/ground_glide.hpp"
 
 namespace soarsim::sim {
@@ -39,15 +40,16 @@ double joining_direction(const GliderState& s, const Vec2& centre) {
   return left >= 0.0 ? 1.0 : -1.0;
 }
 
-/// A heading error below this is a course almost straight on: flown as usual
-/// even with the fence close ahead (the target is short of it).
-constexpr double kFenceTurn_rad = 0.1;
+/// The step the fence guard looks ahead at the first update (no previous one).
+constexpr double kFirstStep_s = 0.1;
 
 }  // namespace
 
 Autopilot::Autopilot(const AutopilotParams& params, const GliderParams& glider,
                      std::optional<planner::PlanarBounds> fence)
-    : fence_(fence), params_(params), glider_(glider), centring_(params, glider.airspeed_mps) {}
+    : fence_(fence), params_(params), glider_(glider), centring_(params, glider.airspeed_mps) {
+  if (fence_) guard_.emplace(*fence_, glider_.airspeed_mps, glider_.max_turn_rate_radps());
+}
 
 const Waypoint* Autopilot::active_waypoint() const {
   return active_ < plan_.waypoints.size() ? &plan_.waypoints[active_] : nullptr;
@@ -179,16 +181,6 @@ double Autopilot::turn_rate_to(const GliderState& state, const Vec2& target) con
   const double r_min = glider_.min_turn_radius_m();
   const Vec2 left_normal(-std::sin(state.heading_rad), std::cos(state.heading_rad));
   const Vec2 centre = here + side * r_min * left_normal;
-  if (fence_ && std::abs(error) > kFenceTurn_rad) {
-    const double full_rate = glider_.airspeed_mps / r_min;
-    // The shorter turn would swing through the fence and the longer would not:
-    // the longer, at full bank.
-    const Vec2 other = here - side * r_min * left_normal;
-    if (!circle_in_fence(centre, r_min) && circle_in_fence(other, r_min)) return -side * full_rate;
-    // With the fence close ahead, the turn is flown at full bank, not eased into,
-    // and at once even toward a target inside the circle.
-    if (fence_ahead(state, 2.0 * r_min)) return side * full_rate;
-  }
   if ((target - centre).norm() < 1.05 * r_min) return 0.0;
   return params_.heading_gain_per_s * error;
 }
@@ -241,14 +233,6 @@ bool Autopilot::circle_in_fence(const Vec2& centre, double radius_m) const {
                      (centre.array() + radius_m <= fence_->max_m.array()).all());
 }
 
-bool Autopilot::fence_ahead(const GliderState& state, double distance_m) const {
-  if (!fence_ || !fence_->contains(position_of(state))) return false;
-  const Vec2 track = glider_.airspeed_mps * Vec2(std::cos(state.heading_rad), std::sin(state.heading_rad)) + wind_mps_;
-  const double speed = track.norm();
-  if (speed < 1e-9) return false;
-  return !fence_->contains(position_of(state) + (distance_m / speed) * track);
-}
-
 double Autopilot::measure_climb_rate(double t_s, const GliderState& state) {
   const double step_s = last_t_s_ >= 0.0 && t_s > last_t_s_ ? t_s - last_t_s_ : 0.0;
   climb_rate_mps_ = step_s > 0.0 ? (state.z_m - last_z_m_) / step_s : 0.0;
@@ -261,6 +245,9 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
   AutopilotOutput out;
   // The climb rate over the last step, for centring.
   const Tick tick{t_s, measure_climb_rate(t_s, state), state, position_of(state)};
+  const Vec2 wind = measured_wind(tick);
+  last_here_m_ = tick.here_m;
+  last_heading_rad_ = state.heading_rad;
   if (mode_ == FlightMode::failed) {
     out.command.vertical = VerticalMode::frozen;
     return out;
@@ -270,12 +257,34 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
     fly_maneuver(tick, out);
     return out;
   }
+  follow_plan(tick, out);
+  // Outside a climb (whose circle the plan keeps inside) the fence guard has the
+  // last word: the command stands only if an escape from the fence is left after it.
+  if (guard_ && mode_ != FlightMode::climb) {
+    const double rate = turn_rate_radps(glider_, out.command.bank_rad);
+    const double dt = tick.step_s > 0.0 ? tick.step_s : kFirstStep_s;
+    out.command.bank_rad = bank_for_turn_rate(guard_->turn_rate(tick.here_m, state.heading_rad, rate, dt, wind));
+  }
+  return out;
+}
+
+Vec2 Autopilot::measured_wind(const Tick& tick) const {
+  // The wind triangle over the last step: the ground track flown less the arc
+  // flown through the air (the turn rate from the heading's change). The
+  // believed wind until there is a step to measure.
+  if (!(tick.step_s > 0.0)) return wind_mps_;
+  const double rate = wrap_pi(tick.state.heading_rad - last_heading_rad_) / tick.step_s;
+  const Vec2 air_m = arc_step(last_heading_rad_, rate, glider_.airspeed_mps, tick.step_s).displacement_m;
+  return (tick.here_m - last_here_m_ - air_m) / tick.step_s;
+}
+
+void Autopilot::follow_plan(const Tick& tick, AutopilotOutput& out) {
   // Walk through every waypoint already satisfied, then steer toward the next.
   for (;;) {
     const Waypoint* wp = active_waypoint();
     if (wp == nullptr) {
       circle_at_end_of_plan(tick, out);
-      return out;
+      return;
     }
     bool flying = false;
     switch (wp->kind) {
@@ -286,7 +295,7 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
       case WaypointKind::thermal_exit: flying = climb_to_exit(tick, *wp, out); break;
       case WaypointKind::hold: flying = hold_at(tick, *wp, out); break;
     }
-    if (flying) return out;
+    if (flying) return;
   }
 }
 

@@ -18,6 +18,9 @@
 ///    on a growing circle; where the circle ended up is reported when the climb
 ///    ends. A climb that gains less than stall_min_gain_m in stall_window_s
 ///    (while still centring, the window restarts) ends (stalled).
+///  - the fence (the mission area), outside climbs: FenceGuard
+///    (fence_guard.hpp) keeps each step's command only while a full-bank escape
+///    back into the area is left after it, and turns at once otherwise.
 
 #include <array>
 #include <span>
@@ -33,6 +36,7 @@
 #include "soarsim/planner/guidance.hpp"
 #include "soarsim/planner/planar_bounds.hpp"
 #include "soarsim/planner/wind_belief.hpp"
+#include "soarsim/sim/fence_guard.hpp"
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/thermal_centring.hpp"
 
@@ -168,10 +172,11 @@ class Autopilot {
   double climbing_radius_m(double t_s, const Vec2& centre) const;
   /// A circle lies inside the fence (or there is none).
   bool circle_in_fence(const Vec2& centre, double radius_m) const;
-  /// The fence lies less than distance_m ahead along the track.
-  bool fence_ahead(const GliderState& state, double distance_m) const;
   Vec2 wind_mps_ = Vec2::Zero();
   std::optional<planner::PlanarBounds> fence_;
+  std::optional<FenceGuard> guard_;  ///< with a fence
+  Vec2 last_here_m_ = Vec2::Zero();
+  double last_heading_rad_ = 0.0;
   /// This step's time, state and climb rate, as the handlers read them.
   struct Tick {
     double t_s = 0.0;
@@ -182,6 +187,10 @@ class Autopilot {
 
   // One handler per flight-plan item: each sets out.command and returns true, or
   // returns false when its waypoint is done and the next one decides.
+  void follow_plan(const Tick& tick, AutopilotOutput& out);
+  /// The wind over the last step from the wind triangle (what the guard flies
+  /// with: the believed wind lags minutes behind a start or a gust).
+  Vec2 measured_wind(const Tick& tick) const;
   void fly_maneuver(const Tick& tick, AutopilotOutput& out);
   void circle_at_end_of_plan(const Tick& tick, AutopilotOutput& out);
   bool fly_to_point(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);

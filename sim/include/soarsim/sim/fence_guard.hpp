@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// Keeping a glider inside the mission area (issue 15: no excursions): a
+/// viability check, not a heuristic. A state is recoverable when a full-bank
+/// turn, to one side or the other, brings the ground track back to point into
+/// the area without leaving it (flown in the believed wind: circles in the air
+/// mass are trochoids over the ground). Each step the autopilot's command is
+/// kept when the state one step of it leads to is still recoverable; otherwise
+/// the UAV turns at full bank now, to the side that stays inside (or leaves it
+/// least far). From a recoverable start and in the wind believed, the UAV
+/// therefore never leaves the area; it also never turns earlier than it must.
+
+#include <optional>
+
+#include "soarsim/common/geometry.hpp"
+#include "soarsim/planner/planar_bounds.hpp"
+
+namespace soarsim::sim {
+
+class FenceGuard {
+ public:
+  /// The glider's airspeed and full-bank turn rate; margin_m: how far inside the
+  /// fence an escape must stay (the steps between checks, gusts).
+  FenceGuard(const planner::PlanarBounds& fence, double airspeed_mps, double max_turn_rate_radps,
+             double margin_m = kMargin_m);
+
+  /// The turn rate to fly for dt_s from (here, heading) in wind_mps: rate_radps,
+  /// or the full-bank escape when one step of it would leave no escape. Outside
+  /// the fence itself, rate_radps (the plan brings the UAV back).
+  double turn_rate(const Vec2& here, double heading_rad, double rate_radps, double dt_s, const Vec2& wind_mps);
+
+  /// How far outside the (margin-inset) fence a full-bank turn to side (+1 left,
+  /// -1 right) from (p, heading) takes the UAV before its ground track points
+  /// back into the area: 0 when it stays inside.
+  double escape_excursion_m(const Vec2& p, double heading_rad, double side, const Vec2& wind_mps) const;
+
+  /// The last escape was to this side (0: the command was kept).
+  double escaping_side() const { return side_; }
+
+  static constexpr double kMargin_m = 2.0;
+
+ private:
+  /// From farther than this from every edge no escape is needed within a step.
+  double reach_m(const Vec2& wind_mps, double dt_s) const;
+
+  planner::PlanarBounds room_;  ///< the fence less the margin
+  double margin_m_;
+  double airspeed_mps_;
+  double max_turn_rate_radps_;
+  double side_ = 0.0;
+};
+
+}  // namespace soarsim::sim

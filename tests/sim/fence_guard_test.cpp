@@ -1,0 +1,88 @@
+// FenceGuard: the escape's geometry in still air and in a wind, and the
+// invariant it exists for (whatever the autopilot asks, the UAV stays inside).
+#include "soarsim/sim/fence_guard.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "soarsim/common/angles.hpp"
+#include "soarsim/common/arc.hpp"
+#include "soarsim/common/random.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+constexpr double kGuardV_mps = 13.89;
+constexpr double kGuardRate_radps = 0.408;  // 30 degrees of bank at 13.89 m/s
+const double kGuardRadius_m = kGuardV_mps / kGuardRate_radps;
+const planner::PlanarBounds kGuardFence{Vec2::Zero(), Vec2(1000.0, 1000.0)};
+
+TEST(FenceGuard, AnEscapeStraightAtAnEdgeReachesOneTurnRadiusOnInStillAir) {
+  // Heading straight at the south edge: a quarter turn either way, which
+  // reaches one turn radius further south.
+  const FenceGuard guard(kGuardFence, kGuardV_mps, kGuardRate_radps);
+  const double edge_m = FenceGuard::kMargin_m;  // the inset edge
+  for (const double side : {1.0, -1.0}) {
+    EXPECT_EQ(guard.escape_excursion_m(Vec2(500.0, edge_m + kGuardRadius_m + 0.5), -0.5 * kPi, side, Vec2::Zero()), 0.0);
+    EXPECT_NEAR(guard.escape_excursion_m(Vec2(500.0, edge_m + kGuardRadius_m - 10.0), -0.5 * kPi, side, Vec2::Zero()), 10.0,
+                0.1);
+  }
+  // Flying along the edge, or away from it, there is nothing to escape.
+  EXPECT_EQ(guard.escape_excursion_m(Vec2(500.0, edge_m + 1.0), 0.0, 1.0, Vec2::Zero()), 0.0);
+  EXPECT_EQ(guard.escape_excursion_m(Vec2(500.0, edge_m + 1.0), 0.5 * kPi, -1.0, Vec2::Zero()), 0.0);
+}
+
+TEST(FenceGuard, ATailwindTowardTheEdgeNeedsTheTrochoidsRoom) {
+  // 6 m/s toward the south edge, heading at it: the turn must go on until the
+  // ground velocity points north, cos(rate t) = -W / V, and the UAV has gone
+  // R sin(rate t) + W t further south by then.
+  const double w = 6.0;
+  const double t = std::acos(-w / kGuardV_mps) / kGuardRate_radps;
+  const double reach_m = kGuardRadius_m * std::sin(kGuardRate_radps * t) + w * t;
+  const FenceGuard guard(kGuardFence, kGuardV_mps, kGuardRate_radps);
+  const Vec2 wind(0.0, -w);
+  const double edge_m = FenceGuard::kMargin_m;
+  EXPECT_EQ(guard.escape_excursion_m(Vec2(500.0, edge_m + reach_m + 1.0), -0.5 * kPi, 1.0, wind), 0.0);
+  EXPECT_NEAR(guard.escape_excursion_m(Vec2(500.0, edge_m + reach_m - 15.0), -0.5 * kPi, 1.0, wind), 15.0, 1.0);
+  // A headwind from the edge shortens it to less than one turn radius.
+  EXPECT_EQ(guard.escape_excursion_m(Vec2(500.0, edge_m + kGuardRadius_m - 5.0), -0.5 * kPi, 1.0, -wind), 0.0);
+}
+
+TEST(FenceGuard, FarFromTheEdgesTheCommandStands) {
+  FenceGuard guard(kGuardFence, kGuardV_mps, kGuardRate_radps);
+  EXPECT_EQ(guard.turn_rate(Vec2(500.0, 500.0), -0.5 * kPi, 0.1, 0.1, Vec2(5.0, 0.0)), 0.1);
+  EXPECT_EQ(guard.escaping_side(), 0.0);
+}
+
+TEST(FenceGuard, WhateverTheAutopilotAsksTheUavStaysInside) {
+  // A command that always steers for a point 300 m outside the fence, from
+  // random starts well inside it, in random steady winds up to 6 m/s: flown
+  // for 3 minutes in 0.1 s steps of exact arcs, the UAV never leaves the fence.
+  RandomStream rng(7, "test.fence_guard");
+  for (int trial = 0; trial < 200; ++trial) {
+    FenceGuard guard(kGuardFence, kGuardV_mps, kGuardRate_radps);
+    const double speed = rng.uniform(0.0, 6.0), direction = rng.uniform(-kPi, kPi);
+    const Vec2 wind = speed * Vec2(std::cos(direction), std::sin(direction));
+    Vec2 p(rng.uniform(300.0, 700.0), rng.uniform(300.0, 700.0));
+    double heading = rng.uniform(-kPi, kPi);
+    const double bearing = rng.uniform(-kPi, kPi);
+    const Vec2 lure = Vec2(500.0, 500.0) + 800.0 * Vec2(std::cos(bearing), std::sin(bearing));
+    double worst_m = 0.0;
+    for (int step = 0; step < 1800; ++step) {
+      const Vec2 d = lure - p;
+      const double error = wrap_pi(std::atan2(d.y(), d.x()) - heading);
+      const double wanted = std::clamp(0.5 * error, -kGuardRate_radps, kGuardRate_radps);
+      const double rate = guard.turn_rate(p, heading, wanted, 0.1, wind);
+      ASSERT_LE(std::abs(rate), kGuardRate_radps + 1e-12);
+      const ArcStep arc = arc_step(heading, rate, kGuardV_mps, 0.1);
+      p += arc.displacement_m + 0.1 * wind;
+      heading = wrap_pi(arc.heading_rad);
+      worst_m = std::max({worst_m, -p.x(), p.x() - 1000.0, -p.y(), p.y() - 1000.0});
+    }
+    EXPECT_LE(worst_m, 0.0) << "trial " << trial << ", wind " << speed << " m/s toward " << direction;
+  }
+}
+
+}  // namespace
+}  // namespace soarsim::sim

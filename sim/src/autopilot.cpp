@@ -248,6 +248,12 @@ AutopilotOutput Autopilot::update(double t_s, const GliderState& state) {
   const Vec2 wind = measured_wind(tick);
   last_here_m_ = tick.here_m;
   last_heading_rad_ = state.heading_rad;
+  if (!wind_believed_ && tick.step_s > 0.0) {
+    smoothed_wind_ = smoothed_wind_ ? Vec2(*smoothed_wind_ + std::min(1.0, tick.step_s / kMeasuredWindTime_s) *
+                                                                  (wind - *smoothed_wind_))
+                                    : wind;
+    wind_mps_ = smoothed_wind_->norm() >= planner::WindBelief::kStillAir_mps ? *smoothed_wind_ : Vec2::Zero();
+  }
   if (mode_ == FlightMode::failed) {
     out.command.vertical = VerticalMode::frozen;
     return out;

@@ -362,13 +362,16 @@ TEST(Autopilot, ItsHoldingCirclesInASteadyWindGiveTheWindWithinHalfAMetrePerSeco
 
 TEST(Autopilot, WithAWindEstimateItFliesTheGroundTrackAcrossTheWind) {
   // A 2 km leg along x in a 6 m/s wind from the south: crabbing at its wind
-  // correction angle it stays on the line; without the estimate it is blown off it
-  // until the line-following field has turned it enough.
-  const auto worst_offset = [](bool estimated) {
+  // correction angle it stays on the line; believing still air it is blown off it
+  // until the line-following field has turned it enough; with no estimate at all
+  // it flies with the wind it measures (the wind triangle) and stays on it too.
+  enum class Wind { estimated, still_air, measured };
+  const auto worst_offset = [](Wind wind) {
     Flight f(GliderState{0.0, 0.0, 900.0, 0.0});
     f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), point(2000.0, 0.0, 1)}},
                          f.state);
-    if (estimated) f.autopilot.set_wind_estimate(Vec2(0.0, 6.0));
+    if (wind == Wind::estimated) f.autopilot.set_wind_estimate(Vec2(0.0, 6.0));
+    if (wind == Wind::still_air) f.autopilot.set_wind_estimate(Vec2::Zero());
     const test::SteadyWindAir air(Vec2(0.0, 6.0));
     double worst = 0.0;
     for (int k = 0; k < 2000 && f.count(AutopilotEventKind::waypoint_reached) == 0; ++k) {
@@ -378,9 +381,9 @@ TEST(Autopilot, WithAWindEstimateItFliesTheGroundTrackAcrossTheWind) {
     EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 1);
     return worst;
   };
-  const double with = worst_offset(true), without = worst_offset(false);
-  EXPECT_LT(with, 1.0);
-  EXPECT_GT(without, 5.0);
+  EXPECT_LT(worst_offset(Wind::estimated), 1.0);
+  EXPECT_GT(worst_offset(Wind::still_air), 5.0);
+  EXPECT_LT(worst_offset(Wind::measured), 1.0);
   // A small estimate is still air: the guidance is exactly the still-air one.
   Flight a(GliderState{0.0, 0.0, 900.0, 0.2}), b(GliderState{0.0, 0.0, 900.0, 0.2});
   for (Flight* f : {&a, &b}) {

@@ -134,9 +134,16 @@ class Autopilot {
   /// circle round a thermal drifting with the wind is flown in the air mass).
   /// Below planner::WindBelief::kStillAir_mps it is still air (so still air stays
   /// exactly the paper's guidance).
+  ///
+  /// Until the first estimate it flies with the wind it measures itself, the wind
+  /// triangle (ground velocity less air velocity) smoothed over
+  /// kMeasuredWindTime_s: an autopilot with an airspeed sensor knows the wind
+  /// within seconds, while circles and straight windows take half a minute.
   void set_wind_estimate(const Vec2& wind_mps) {
+    wind_believed_ = true;
     wind_mps_ = wind_mps.norm() >= planner::WindBelief::kStillAir_mps ? wind_mps : Vec2::Zero();
   }
+  static constexpr double kMeasuredWindTime_s = 5.0;
 
   /// The wind it flies with (zero in still air): predictions of its path read it.
   const Vec2& wind_estimate() const { return wind_mps_; }
@@ -177,6 +184,8 @@ class Autopilot {
   std::optional<FenceGuard> guard_;  ///< with a fence
   Vec2 last_here_m_ = Vec2::Zero();
   double last_heading_rad_ = 0.0;
+  bool wind_believed_ = false;         ///< set_wind_estimate was called
+  std::optional<Vec2> smoothed_wind_;  ///< the measured wind, smoothed, before that
   /// This step's time, state and climb rate, as the handlers read them.
   struct Tick {
     double t_s = 0.0;

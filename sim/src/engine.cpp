@@ -143,6 +143,10 @@ Engine::Engine(Scenario scenario)
     if (scenario_.planner.kind == PlannerKind::brhs) {
       u.planner.emplace(planner::LocalPathPlanner(scenario_.planner.local, glide_));
     }
+    // Already flying at the start, its navigation knows the wind where it is
+    // (ground velocity less air velocity) before the first step measures it.
+    const GliderState& g = gliders_[i];
+    u.autopilot.measured_wind_at_start(wind_.at(g.x_m, g.y_m, g.z_m, time_s()));
   }
   for (std::size_t i = 0; i < uavs_.size(); ++i) record_track_sample(i);
   recorder_.thermal_tracks(field_, time_s());

@@ -360,6 +360,29 @@ TEST(Autopilot, ItsHoldingCirclesInASteadyWindGiveTheWindWithinHalfAMetrePerSeco
   }
 }
 
+TEST(Autopilot, TheWindItMeasuresAtTheStartIsFlownUntilAnEstimate) {
+  // Told the wind where it starts (as the engine does, from the navigation's
+  // ground and air velocities), a UAV crabbing along a leg from t = 0 stays on
+  // it, and flies (and is predicted) with that wind until its first estimate,
+  // which then wins.
+  Flight f(GliderState{0.0, 0.0, 900.0, -std::asin(6.0 / 13.89)});
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::multi, {start_at(f.state), point(2000.0, 0.0, 1)}},
+                       f.state);
+  f.autopilot.measured_wind_at_start(Vec2(0.0, 6.0));
+  EXPECT_EQ(f.autopilot.wind_estimate(), Vec2(0.0, 6.0));
+  const test::SteadyWindAir air(Vec2(0.0, 6.0));
+  double worst = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    f.fly(0.1, air);
+    worst = std::max(worst, std::abs(f.state.y_m));
+  }
+  EXPECT_LT(worst, 0.5);
+  EXPECT_NEAR((f.autopilot.wind_estimate() - Vec2(0.0, 6.0)).norm(), 0.0, 1e-6);  // the triangle agrees
+  f.autopilot.set_wind_estimate(Vec2(1.0, 0.0));
+  f.autopilot.measured_wind_at_start(Vec2(0.0, 6.0));  // too late: the estimate stands
+  EXPECT_EQ(f.autopilot.wind_estimate(), Vec2(1.0, 0.0));
+}
+
 TEST(Autopilot, WithAWindEstimateItFliesTheGroundTrackAcrossTheWind) {
   // A 2 km leg along x in a 6 m/s wind from the south: crabbing at its wind
   // correction angle it stays on the line; believing still air it is blown off it

@@ -144,6 +144,13 @@ class Autopilot {
     wind_mps_ = wind_mps.norm() >= planner::WindBelief::kStillAir_mps ? wind_mps : Vec2::Zero();
   }
   static constexpr double kMeasuredWindTime_s = 5.0;
+  /// The wind triangle's value before the first step (a UAV already in flight at
+  /// the start): the smoothed wind starts from it.
+  void measured_wind_at_start(const Vec2& wind_mps) {
+    if (wind_believed_) return;
+    smoothed_wind_ = wind_mps;
+    wind_mps_ = wind_mps.norm() >= planner::WindBelief::kStillAir_mps ? wind_mps : Vec2::Zero();
+  }
 
   /// The wind it flies with (zero in still air): predictions of its path read it.
   const Vec2& wind_estimate() const { return wind_mps_; }

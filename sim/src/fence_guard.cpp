@@ -1,6 +1,7 @@
 #include "soarsim/sim/fence_guard.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "soarsim/common/angles.hpp"
@@ -33,6 +34,26 @@ double FenceGuard::reach_m(const Vec2& wind_mps, double dt_s) const {
          (airspeed_mps_ + wind_mps.norm()) * dt_s;
 }
 
+bool FenceGuard::clear_of_every_edge(const Vec2& p, const Vec2& wind_mps, double dt_s) const {
+  // Rooms to the west, east, south and north edges, and the wind toward each.
+  const std::array<double, 4> room_m = {p.x() - room_.min_m.x(), room_.max_m.x() - p.x(), p.y() - room_.min_m.y(),
+                                        room_.max_m.y() - p.y()};
+  const std::array<double, 4> wind_out_mps = {-wind_mps.x(), wind_mps.x(), -wind_mps.y(), wind_mps.y()};
+  // Within a whole circle's reach of two edges (a corner, a narrow area) one
+  // escape must clear both: only the full check tells.
+  const double reach = reach_m(wind_mps, dt_s);
+  if (std::count_if(room_m.begin(), room_m.end(), [&](double r) { return r <= reach; }) > 1) return false;
+  // Near one edge only, the shorter escape from it turns at most half a circle:
+  // one turn radius outward through the air, plus what the wind toward it
+  // carries the UAV meanwhile, plus one step.
+  const double half_circle_s = kPi / max_turn_rate_radps_;
+  const double base_m = airspeed_mps_ / max_turn_rate_radps_ + (airspeed_mps_ + wind_mps.norm()) * dt_s;
+  for (std::size_t e = 0; e < 4; ++e) {
+    if (room_m[e] <= base_m + std::max(0.0, wind_out_mps[e]) * half_circle_s) return false;
+  }
+  return true;
+}
+
 double FenceGuard::escape_excursion_m(const Vec2& p, double heading_rad, double side, const Vec2& wind_mps) const {
   // The edges it is near, by their outward normals' signs; the escape is over
   // once the ground velocity points away from each of them.
@@ -43,14 +64,13 @@ double FenceGuard::escape_excursion_m(const Vec2& p, double heading_rad, double 
   const int steps = static_cast<int>(std::ceil(kTwoPi / max_turn_rate_radps_ / kEscapeStep_s)) + 1;
   ArcStepper arc(heading_rad, rate, airspeed_mps_, kEscapeStep_s);
   Vec2 at = p;
-  double heading = heading_rad, worst_m = outside_m(room_, p);
+  double worst_m = outside_m(room_, p);
   for (int k = 0; k <= steps; ++k) {
-    const Vec2 ground = airspeed_mps_ * Vec2(std::cos(heading), std::sin(heading)) + wind_mps;
+    const Vec2 ground = airspeed_mps_ * Vec2(arc.cos_heading(), arc.sin_heading()) + wind_mps;
     const bool away = (!west || ground.x() >= 0.0) && (!east || ground.x() <= 0.0) &&
                       (!south || ground.y() >= 0.0) && (!north || ground.y() <= 0.0);
     if (away) break;
     at += arc.next() + kEscapeStep_s * wind_mps;
-    heading += rate * kEscapeStep_s;
     worst_m = std::max(worst_m, outside_m(room_, at));
   }
   return worst_m;
@@ -61,8 +81,9 @@ double FenceGuard::turn_rate(const Vec2& here, double heading_rad, double rate_r
   const double room = std::min({here.x() - room_.min_m.x(), room_.max_m.x() - here.x(), here.y() - room_.min_m.y(),
                                 room_.max_m.y() - here.y()});
   // Outside the fence itself the plan brings the UAV back; within the margin
-  // the guard still holds (every escape from there turns it back in).
-  if (room < -margin_m_ || room > reach_m(wind_mps, dt_s)) {
+  // the guard still holds (every escape from there turns it back in). Far
+  // enough from every edge, no escape is needed.
+  if (room < -margin_m_ || clear_of_every_edge(here, wind_mps, dt_s)) {
     side_ = 0.0;
     return rate_radps;
   }

@@ -54,6 +54,10 @@ class ArcStepper {
         straight_(std::abs(turn_rate_radps) < kStraightTurnRate_radps),
         step_m_(airspeed_mps * dt_s), radius_m_(straight_ ? 0.0 : airspeed_mps / turn_rate_radps) {}
 
+  /// The cosine and sine of the heading the next step starts from.
+  double cos_heading() const { return cos_; }
+  double sin_heading() const { return sin_; }
+
   /// The next step's displacement (horizontal, world frame).
   Vec2 next() {
     // The heading turns even on a straight step (by a rate below the threshold).

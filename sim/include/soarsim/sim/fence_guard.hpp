@@ -40,8 +40,11 @@ class FenceGuard {
   static constexpr double kMargin_m = 2.0;
 
  private:
-  /// From farther than this from every edge no escape is needed within a step.
+  /// How far an escape can reach: the edges nearer than this are the ones it
+  /// must turn away from.
   double reach_m(const Vec2& wind_mps, double dt_s) const;
+  /// Far enough from each edge that no escape is needed within a step.
+  bool clear_of_every_edge(const Vec2& p, const Vec2& wind_mps, double dt_s) const;
 
   planner::PlanarBounds room_;  ///< the fence less the margin
   double margin_m_;

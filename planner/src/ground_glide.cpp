@@ -27,6 +27,20 @@ double GroundGlide::air_m(const Vec2& track, double ground_m) const {
   return vg > 0.0 ? ground_m * airspeed_mps_ / vg : std::numeric_limits<double>::infinity();
 }
 
+double GroundGlide::air_m(const Vec2& from, const Vec2& to) const {
+  const Vec2 d = to - from;
+  const double n2 = d.squaredNorm();
+  if (still_ || n2 == 0.0) return std::sqrt(n2);
+  // |d| V / Vg with Vg = (d.W + sqrt(V^2 |d|^2 - (d x W)^2)) / |d|.
+  const double along = d.dot(wind_mps_);
+  const double across = d.x() * wind_mps_.y() - d.y() * wind_mps_.x();
+  const double v2 = airspeed_mps_ * airspeed_mps_ * n2 - across * across;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (v2 <= 0.0) return inf;
+  const double vg_n = along + std::sqrt(v2);  // ground speed times |d|
+  return vg_n > 0.0 ? n2 * airspeed_mps_ / vg_n : inf;
+}
+
 double GroundGlide::intercept_air_m(const Vec2& offset_m, const Vec2& target_mps) const {
   const Vec2 u = target_mps - wind_mps_;  // the target's velocity through the air mass
   const double c = offset_m.squaredNorm();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cmath>
 
 #include "soarsim/common/angles.hpp"
@@ -10,9 +11,6 @@
 namespace soarsim::sim {
 
 namespace {
-
-/// The escape is flown in steps of this (s) when it is checked.
-constexpr double kEscapeStep_s = 0.25;
 
 /// How far p is outside the box (0 inside).
 double outside_m(const planner::PlanarBounds& box, const Vec2& p) {
@@ -60,18 +58,53 @@ double FenceGuard::escape_excursion_m(const Vec2& p, double heading_rad, double 
   const double near_m = reach_m(wind_mps, 0.0);
   const bool west = p.x() - room_.min_m.x() < near_m, east = room_.max_m.x() - p.x() < near_m;
   const bool south = p.y() - room_.min_m.y() < near_m, north = room_.max_m.y() - p.y() < near_m;
-  const double rate = side * max_turn_rate_radps_;
-  const int steps = static_cast<int>(std::ceil(kTwoPi / max_turn_rate_radps_ / kEscapeStep_s)) + 1;
-  ArcStepper arc(heading_rad, rate, airspeed_mps_, kEscapeStep_s);
-  Vec2 at = p;
+  // Away from an edge: the ground velocity's component toward it is <= 0; at an
+  // instant where it is zero, its sign as the turn goes on (the derivative's).
+  const auto away = [&](double vx, double vy, double dvx, double dvy) {
+    const double x = vx != 0.0 ? vx : dvx, y = vy != 0.0 ? vy : dvy;
+    return (!west || x >= 0.0) && (!east || x <= 0.0) && (!south || y >= 0.0) && (!north || y <= 0.0);
+  };
+  const double cos0 = std::cos(heading_rad), sin0 = std::sin(heading_rad);
   double worst_m = outside_m(room_, p);
-  for (int k = 0; k <= steps; ++k) {
-    const Vec2 ground = airspeed_mps_ * Vec2(arc.cos_heading(), arc.sin_heading()) + wind_mps;
-    const bool away = (!west || ground.x() >= 0.0) && (!east || ground.x() <= 0.0) &&
-                      (!south || ground.y() >= 0.0) && (!north || ground.y() <= 0.0);
-    if (away) break;
-    at += arc.next() + kEscapeStep_s * wind_mps;
+  if (away(airspeed_mps_ * cos0 + wind_mps.x(), airspeed_mps_ * sin0 + wind_mps.y(), 0.0, 0.0)) return worst_m;
+  // In closed form: the turn is a trochoid over the ground, and both whether its
+  // ground velocity points away from an edge and how far out toward an edge it
+  // is change course only where a component of that velocity is zero. So the
+  // escape ends at one of those instants, and is farthest out at one of them
+  // or where a whole circle ends (no way out within one: the wind is too strong).
+  struct Event {
+    double t_s, cos_h, sin_h;
+    enum class Zero { east, north, none } zero;  ///< the component that is zero then
+  };
+  std::array<Event, 5> events{};
+  std::size_t count = 0;
+  const double rate = side * max_turn_rate_radps_;
+  // Headings where V cos(h - phase) = -wind: phase + a and phase - a.
+  const auto add_zeros = [&](double wind_component, double phase_rad, Event::Zero zero) {
+    const double c = -wind_component / airspeed_mps_;
+    if (std::abs(c) > 1.0) return;
+    const double a = std::acos(c), s = std::sqrt(1.0 - c * c);
+    for (const double sign : {1.0, -1.0}) {
+      double turned = std::fmod(side * (phase_rad + sign * a - heading_rad), kTwoPi);
+      if (turned < 0.0) turned += kTwoPi;
+      // cos and sin of the heading: (c, +-s) for the east zeros, (-+s, c) for the north ones.
+      const double t_s = turned / max_turn_rate_radps_;
+      events[count++] = zero == Event::Zero::east ? Event{t_s, c, sign * s, zero} : Event{t_s, -sign * s, c, zero};
+    }
+  };
+  add_zeros(wind_mps.x(), 0.0, Event::Zero::east);
+  add_zeros(wind_mps.y(), 0.5 * kPi, Event::Zero::north);
+  events[count++] = Event{kTwoPi / max_turn_rate_radps_, cos0, sin0, Event::Zero::none};  // the circle closes
+  std::sort(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(count),
+            [](const Event& a, const Event& b) { return a.t_s < b.t_s; });
+  const double radius_m = airspeed_mps_ / rate;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Event& e = events[i];
+    const Vec2 at = p + radius_m * Vec2(e.sin_h - sin0, cos0 - e.cos_h) + e.t_s * wind_mps;
     worst_m = std::max(worst_m, outside_m(room_, at));
+    const double vx = e.zero == Event::Zero::east ? 0.0 : airspeed_mps_ * e.cos_h + wind_mps.x();
+    const double vy = e.zero == Event::Zero::north ? 0.0 : airspeed_mps_ * e.sin_h + wind_mps.y();
+    if (away(vx, vy, -rate * e.sin_h, rate * e.cos_h)) break;
   }
   return worst_m;
 }

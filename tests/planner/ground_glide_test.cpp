@@ -28,6 +28,25 @@ TEST(GroundGlide, HeadTailAndCrosswindAreTheVectorTriangle) {
   EXPECT_DOUBLE_EQ(g.least_air_m(100.0), 62.5);
 }
 
+TEST(GroundGlide, ALegsAirDistanceIsItsLengthTimesAirspeedOverGroundSpeed) {
+  // air_m(from, to) is computed with one square root; it is the triangle's
+  // d V / Vg in every direction, for winds below and above the airspeed.
+  for (const double w : {0.5, 6.0, 13.0, 16.0}) {
+    for (int k = 0; k < 36; ++k) {
+      const double wind_dir = 0.3 * k, track_dir = 0.7 * k + 0.1;
+      const GroundGlide g(13.89, w * Vec2(std::cos(wind_dir), std::sin(wind_dir)));
+      const Vec2 from(40.0, -7.0), to = from + 321.0 * Vec2(std::cos(track_dir), std::sin(track_dir));
+      const double vg = g.ground_speed_mps(to - from);
+      if (vg > 1e-9) {
+        EXPECT_NEAR(g.air_m(from, to), 321.0 * 13.89 / vg, 1e-9 * 321.0 * 13.89 / vg) << w << " " << k;
+      } else {
+        EXPECT_TRUE(std::isinf(g.air_m(from, to))) << w << " " << k;
+      }
+    }
+    EXPECT_EQ(GroundGlide(13.89, Vec2(w, 0.0)).air_m(Vec2(1, 2), Vec2(1, 2)), 0.0);
+  }
+}
+
 TEST(GroundGlide, AWindAtLeastTheAirspeedStopsTheLegsItBlocks) {
   const GroundGlide g(5.0, Vec2(6.0, 0.0));
   EXPECT_EQ(g.ground_speed_mps(Vec2(-1, 0)), 0.0);       // straight upwind

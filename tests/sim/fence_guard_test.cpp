@@ -26,7 +26,7 @@ TEST(FenceGuard, AnEscapeStraightAtAnEdgeReachesOneTurnRadiusOnInStillAir) {
   for (const double side : {1.0, -1.0}) {
     EXPECT_EQ(guard.escape_excursion_m(Vec2(500.0, edge_m + kGuardRadius_m + 0.5), -0.5 * kPi, side, Vec2::Zero()), 0.0);
     EXPECT_NEAR(guard.escape_excursion_m(Vec2(500.0, edge_m + kGuardRadius_m - 10.0), -0.5 * kPi, side, Vec2::Zero()), 10.0,
-                0.1);
+                1e-9);
   }
   // Flying along the edge, or away from it, there is nothing to escape.
   EXPECT_EQ(guard.escape_excursion_m(Vec2(500.0, edge_m + 1.0), 0.0, 1.0, Vec2::Zero()), 0.0);
@@ -44,9 +44,55 @@ TEST(FenceGuard, ATailwindTowardTheEdgeNeedsTheTrochoidsRoom) {
   const Vec2 wind(0.0, -w);
   const double edge_m = FenceGuard::kMargin_m;
   EXPECT_EQ(guard.escape_excursion_m(Vec2(500.0, edge_m + reach_m + 1.0), -0.5 * kPi, 1.0, wind), 0.0);
-  EXPECT_NEAR(guard.escape_excursion_m(Vec2(500.0, edge_m + reach_m - 15.0), -0.5 * kPi, 1.0, wind), 15.0, 1.0);
+  EXPECT_NEAR(guard.escape_excursion_m(Vec2(500.0, edge_m + reach_m - 15.0), -0.5 * kPi, 1.0, wind), 15.0, 1e-9);
   // A headwind from the edge shortens it to less than one turn radius.
   EXPECT_EQ(guard.escape_excursion_m(Vec2(500.0, edge_m + kGuardRadius_m - 5.0), -0.5 * kPi, 1.0, -wind), 0.0);
+}
+
+/// The escape flown in small steps: the turn goes on until the ground velocity
+/// points away from every edge within near_m, and the excursion is the farthest
+/// it gets outside the inset fence on the way (at most one circle).
+double stepped_excursion_m(const Vec2& start, double heading, double side, const Vec2& wind, double near_m) {
+  const planner::PlanarBounds room = kGuardFence.inset(FenceGuard::kMargin_m);
+  const auto outside = [&](const Vec2& p) {
+    return std::max({room.min_m.x() - p.x(), p.x() - room.max_m.x(), room.min_m.y() - p.y(),
+                     p.y() - room.max_m.y(), 0.0});
+  };
+  const bool west = start.x() - room.min_m.x() < near_m, east = room.max_m.x() - start.x() < near_m;
+  const bool south = start.y() - room.min_m.y() < near_m, north = room.max_m.y() - start.y() < near_m;
+  constexpr double kDt_s = 1e-4;
+  Vec2 p = start;
+  double worst = outside(p);
+  for (double t = 0.0; t <= kTwoPi / kGuardRate_radps; t += kDt_s) {
+    const double h = heading + side * kGuardRate_radps * t;
+    const Vec2 ground = kGuardV_mps * Vec2(std::cos(h), std::sin(h)) + wind;
+    if ((!west || ground.x() >= 0.0) && (!east || ground.x() <= 0.0) && (!south || ground.y() >= 0.0) &&
+        (!north || ground.y() <= 0.0))
+      break;
+    p += kDt_s * ground;
+    worst = std::max(worst, outside(p));
+  }
+  return worst;
+}
+
+TEST(FenceGuard, TheClosedFormEscapeMatchesTheEscapeFlownInSmallSteps) {
+  // Near a corner and along one edge, in winds up to above the airspeed (no way
+  // out within a circle), both turn directions.
+  const FenceGuard guard(kGuardFence, kGuardV_mps, kGuardRate_radps);
+  RandomStream rng(3, "test.fence_guard.closed_form");
+  int outside = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double speed = rng.uniform(0.0, 15.0), direction = rng.uniform(-kPi, kPi);
+    const Vec2 wind = speed * Vec2(std::cos(direction), std::sin(direction));
+    const Vec2 p(rng.uniform(-20.0, 250.0), trial % 2 == 0 ? rng.uniform(-20.0, 250.0) : 500.0);
+    const double heading = rng.uniform(-kPi, kPi), side = trial % 3 == 0 ? -1.0 : 1.0;
+    // The guard's own reach: a circle's diameter and its drift.
+    const double near_m = 2.0 * kGuardRadius_m + speed * kTwoPi / kGuardRate_radps;
+    const double expected_m = stepped_excursion_m(p, heading, side, wind, near_m);
+    EXPECT_NEAR(guard.escape_excursion_m(p, heading, side, wind), expected_m, 0.01) << "trial " << trial;
+    if (expected_m > 1.0) ++outside;
+  }
+  EXPECT_GT(outside, 60);  // many cases go out: the comparison is not of zeros
 }
 
 TEST(FenceGuard, FarFromTheEdgesTheCommandStands) {

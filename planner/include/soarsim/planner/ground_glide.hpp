@@ -34,8 +34,9 @@ class GroundGlide {
   /// The air distance of ground_m along track (d in still air exactly);
   /// infinity when the track cannot be flown.
   double air_m(const Vec2& track, double ground_m) const;
-  /// The air distance from `from` to `to`.
-  double air_m(const Vec2& from, const Vec2& to) const { return air_m(to - from, (to - from).norm()); }
+  /// The air distance from `from` to `to`: air_m(to - from, |to - from|), with
+  /// one square root (the planners' inner loops call it for every leg they try).
+  double air_m(const Vec2& from, const Vec2& to) const;
   /// The air distance to meet a point offset_m away now that moves over the
   /// ground at target_mps. Through the air mass it moves at target - W, and the
   /// meeting time T solves |offset + (target - W) T| = V T: a point carried by the

@@ -109,8 +109,9 @@ soarsim_add_test(NAME sim_tests
     sim/experiments/ompl_benchmark_log_test.cpp
     sim/experiments/detection_quality_test.cpp
     sim/experiments/stress_test.cpp
+    sim/experiments/rrt_star_determinism_test.cpp
     support/temp_dir.cpp
-  LIBS soarsim::sim hdf5::hdf5)
+  LIBS soarsim::sim soarsim::ompl hdf5::hdf5)
 add_dependencies(sim_tests soarsim)
 
 add_subdirectory(architecture)

@@ -23,6 +23,7 @@
 #include "soarsim/planner/dubins_glide.hpp"
 #include "soarsim/planner/ground_glide.hpp"
 #include "soarsim/thermals/updraft.hpp"
+#include "ordered_neighbours.hpp"
 #include "space_time_check.hpp"
 #include "rrt_star.hpp"
 
@@ -148,7 +149,19 @@ struct Motion {
   std::vector<bool> done;
   JointStep step;  ///< from the parent
   double cost_m = 0.0;
+  std::size_t id = 0;  ///< creation order: ties between equally near motions go by it
 };
+
+/// The sum over the UAVs of their horizontal distances: the joint tree's metric.
+double joint_distance(const Motion* a, const Motion* b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < a->agents.size(); ++k) {
+    d += horizontal(a->agents[k].position_m - b->agents[k].position_m).norm();
+  }
+  return d;
+}
+
+std::size_t motion_id(const Motion* m) { return m->id; }
 
 /// Our RRT on OMPL's planner interface.
 class FlyableRrt : public ob::Planner {
@@ -225,13 +238,7 @@ class FlyableRrt : public ob::Planner {
     for (auto& m : motions_) si_->freeState(m->state);
     motions_.clear();
     nn_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<Motion*>>();
-    nn_->setDistanceFunction([](const Motion* a, const Motion* b) {
-      double d = 0.0;
-      for (std::size_t k = 0; k < a->agents.size(); ++k) {
-        d += horizontal(a->agents[k].position_m - b->agents[k].position_m).norm();
-      }
-      return d;
-    });
+    nn_->setDistanceFunction(joint_distance);
     auto root = std::make_unique<Motion>();
     root->agents = start;
     root->done.assign(start.size(), false);
@@ -320,7 +327,7 @@ class FlyableRrt : public ob::Planner {
       targets[k] = sample_point(k);
       probe.agents[k].position_m = Vec3(targets[k].x(), targets[k].y(), 0.0);
     }
-    Motion* from = nn_->nearest(&probe);
+    Motion* from = ordered_nearest(*nn_, &probe, joint_distance, motion_id);
     double duration = rng_.uniform(params_.min_control_s, params_.max_control_s);
     if (params_.time_quantum_s > 0.0) {
       duration = std::max(1.0, std::round(duration / params_.time_quantum_s)) * params_.time_quantum_s;
@@ -350,6 +357,7 @@ class FlyableRrt : public ob::Planner {
     m->state = si_->allocState();
     write_state(m->state, m->agents);
     Motion* added = m.get();
+    added->id = motions_.size();
     nn_->add(added);
     motions_.push_back(std::move(m));
     if (std::all_of(added->done.begin(), added->done.end(), [](bool d) { return d; })) {

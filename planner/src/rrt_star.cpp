@@ -1,8 +1,5 @@
 #include "rrt_star.hpp"
 
-#include <iostream>  // OMPL's GNAT header uses std::cout without including it
-#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,10 +10,10 @@
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
 #include "soarsim/planner/dubins_glide.hpp"
+#include "ordered_neighbours.hpp"
 
 namespace soarsim::planner {
 namespace {
-
 
 struct StarNode {
   TimedState state;  ///< the arrival, as flown from the parent
@@ -25,7 +22,14 @@ struct StarNode {
   std::vector<StarNode*> children;
   GlideEdge edge;  ///< from the parent
   bool goal = false;  ///< in the goal disc (a leaf, not in the neighbour structure)
+  std::size_t id = 0;  ///< creation order: ties between equally near nodes go by it
 };
+
+double horizontal_distance(const StarNode* a, const StarNode* b) {
+  return horizontal(a->state.position_m - b->state.position_m).norm();
+}
+
+std::size_t star_id(const StarNode* n) { return n->id; }
 
 double bearing(const Vec2& from, const Vec2& to) {
   const Vec2 d = to - from;
@@ -80,9 +84,7 @@ class StarTree {
     goals_.clear();
     best_ = nullptr;
     nn_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<StarNode*>>();
-    nn_->setDistanceFunction([](const StarNode* a, const StarNode* b) {
-      return horizontal(a->state.position_m - b->state.position_m).norm();
-    });
+    nn_->setDistanceFunction(horizontal_distance);
     nodes_.push_back(std::make_unique<StarNode>());
     root_ = nodes_.back().get();
     root_->state = uav_.start;
@@ -141,6 +143,7 @@ class StarTree {
   StarNode* add_node(StarNode* parent, GlideEdge edge, const TimedState& end) {
     nodes_.push_back(std::make_unique<StarNode>());
     StarNode* n = nodes_.back().get();
+    n->id = nodes_.size() - 1;
     n->state = end;
     n->parent = parent;
     n->cost_m = parent->cost_m + edge.length_m;
@@ -235,7 +238,7 @@ class StarTree {
     const double n = static_cast<double>(nn_->size());
     const auto k = static_cast<std::size_t>(std::ceil(tuning::kRrtStarKFactor * std::log(n + 1.0)));
     std::vector<StarNode*> near;
-    nn_->nearestK(&probe, std::max<std::size_t>(k, 1), near);
+    ordered_nearest_k(*nn_, &probe, std::max<std::size_t>(k, 1), horizontal_distance, star_id, near);
     return near;
   }
 
@@ -243,7 +246,7 @@ class StarTree {
     StarNode probe;
     const Vec2 q = sample();
     probe.state.position_m = Vec3(q.x(), q.y(), 0.0);
-    StarNode* nearest = nn_->nearest(&probe);
+    StarNode* nearest = ordered_nearest(*nn_, &probe, horizontal_distance, star_id);
     const Vec2 from = horizontal(nearest->state.position_m);
     if ((q - from).norm() < 1e-6) return;
     // Extend: the Dubins path toward the sample, heading along the bearing, cut at the range.

@@ -1,0 +1,61 @@
+// A plan depends on the case and its seed alone: not on how OMPL seeded the
+// pivot selectors of the nearest-neighbour structures (GNAT) it builds, which
+// depends on how many OMPL random generators the process made before (other
+// threads' plans, for one). CI once found an ours_rrt_star_long plan on
+// converging-many case 125 2.4 m longer when two threads built their
+// structures in another order.
+
+#include <gtest/gtest.h>
+
+#include <ompl/util/RandomNumbers.h>
+
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "soarsim/planner/deconfliction.hpp"
+#include "soarsim/sim/conflict_case.hpp"
+#include "support/paths.hpp"
+
+namespace soarsim::sim {
+namespace {
+
+std::vector<double> lengths_m(const ConflictCase& c, const planner::DeconflictionParams& params) {
+  const planner::DeconflictionResult r = planner::deconflict(c.problem, params, c.seed);
+  EXPECT_EQ(r.status, planner::DeconflictionStatus::solved);
+  return r.path_length_m;
+}
+
+void expect_independent_of_other_generators(const ConflictCase& c, const planner::DeconflictionParams& params) {
+  const std::vector<double> first = lengths_m(c, params);
+  for (int shift : {1, 7, 40}) {
+    // Each generator made here takes the next seed of OMPL's process-wide
+    // sequence, so the next plan's GNAT pivots are drawn from other seeds.
+    std::vector<std::unique_ptr<ompl::RNG>> others;
+    for (int i = 0; i < shift; ++i) others.push_back(std::make_unique<ompl::RNG>());
+    EXPECT_EQ(lengths_m(c, params), first) << shift << " generators made between the plans";
+  }
+}
+
+TEST(RrtStarDeterminism, APlanDoesNotDependOnOmplsOtherRandomGenerators) {
+  const ConflictCase c = load_conflict_case(test::source_path("scenarios/rrt_cases/case_125.yaml"));
+  planner::DeconflictionParams params = c.params;
+  params.algorithm = planner::DeconflictionAlgorithm::rrt_star;
+  params.rrt_star_improve_iterations = 3200;  // ours_rrt_star_long, where CI saw it
+  expect_independent_of_other_generators(c, params);
+}
+
+TEST(RrtStarDeterminism, SoDoesAnRrtWithShortcutsPlan) {
+  for (int k = 0; k < 180; k += 4) {  // every class, a fourth of the cases
+    char name[64];
+    std::snprintf(name, sizeof name, "scenarios/rrt_cases/case_%03d.yaml", k);
+    const ConflictCase c = load_conflict_case(test::source_path(name));
+    planner::DeconflictionParams params = c.params;
+    params.algorithm = planner::DeconflictionAlgorithm::rrt_shortcut;
+    SCOPED_TRACE(name);
+    expect_independent_of_other_generators(c, params);
+  }
+}
+
+}  // namespace
+}  // namespace soarsim::sim

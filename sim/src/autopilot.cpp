@@ -7,6 +7,7 @@
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/arc.hpp"
 #include "soarsim/planner/ground_glide.hpp"
+#include "soarsim/planner/local_path_planner.hpp"
 
 namespace soarsim::sim {
 
@@ -279,8 +280,7 @@ Vec2 Autopilot::measured_wind(const Tick& tick) const {
   // flown through the air (the turn rate from the heading's change). The
   // believed wind until there is a step to measure.
   if (!(tick.step_s > 0.0)) return wind_mps_;
-  const double rate = wrap_pi(tick.state.heading_rad - last_heading_rad_) / tick.step_s;
-  const Vec2 air_m = arc_step(last_heading_rad_, rate, glider_.airspeed_mps, tick.step_s).displacement_m;
+  const Vec2 air_m = air_path_m(last_heading_rad_, tick.state.heading_rad, glider_.airspeed_mps, tick.step_s);
   return (tick.here_m - last_here_m_ - air_m) / tick.step_s;
 }
 
@@ -369,7 +369,8 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
   // The thermal (as believed, moved by the centring) has carried the climb so
   // near the fence that its circle, or the turn away from it, would cross: it
   // ends there, as at its top (the planners keep climbs as far inside).
-  if (!circle_in_fence(believed + centring_.offset_m(), params_.orbit_radius_m + glider_.min_turn_radius_m())) {
+  if (!circle_in_fence(believed + centring_.offset_m(),
+                       planner::GlidePerformance::climb_margin_m(params_.orbit_radius_m, glider_.min_turn_radius_m()))) {
     end_climb({AutopilotEventKind::waypoint_reached, active_, wp, centring_.centred_at(believed)},
               tick, out);
     return false;

@@ -4,14 +4,9 @@
 #include <stdexcept>
 
 #include "soarsim/common/angles.hpp"
+#include "soarsim/common/arc.hpp"
 
 namespace soarsim::thermals {
-namespace {
-
-Vec2 along(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad)}; }
-
-}  // namespace
-
 WindEstimator::WindEstimator(const WindEstimatorParams& params, double airspeed_mps)
     : params_(params), airspeed_mps_(airspeed_mps) {
   if (!(airspeed_mps_ > 0.0) || params_.circles < 1 || !(params_.straight_window_s >= 0.0)) {
@@ -36,17 +31,10 @@ std::optional<WindEstimate> WindEstimator::add(const OwnSample& s, bool circling
     return std::nullopt;
   }
   const double dt_s = s.t_s - last_.t_s;
-  // The air path over the step, the heading turning at a constant rate: the exact
-  // integral of V (cos h, sin h) (the trapezoid where the turn is negligible).
+  // The air path over the step, the heading turning at a constant rate (the
+  // wind triangle's air side, as the autopilot measures the wind it flies in).
   const double dh = wrap_pi(s.heading_rad - last_.heading_rad);
-  if (std::abs(dh) > 1e-9) {
-    const double rate = dh / dt_s;
-    air_path_m_ += airspeed_mps_ / rate *
-                   Vec2(std::sin(s.heading_rad) - std::sin(last_.heading_rad),
-                        std::cos(last_.heading_rad) - std::cos(s.heading_rad));
-  } else {
-    air_path_m_ += airspeed_mps_ * dt_s * 0.5 * (along(s.heading_rad) + along(last_.heading_rad));
-  }
+  air_path_m_ += air_path_m(last_.heading_rad, s.heading_rad, airspeed_mps_, dt_s);
   turned_rad_ += dh;
   last_ = s;
   const double duration_s = s.t_s - start_.t_s;

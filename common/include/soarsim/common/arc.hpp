@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "soarsim/common/angles.hpp"
 #include "soarsim/common/geometry.hpp"
 
 namespace soarsim {
@@ -40,6 +41,15 @@ inline ArcStep arc_step(double heading_rad, double turn_rate_radps, double airsp
                                -(radius_m * (std::cos(h1) - std::cos(h0))));
   }
   return step;
+}
+
+/// The air side of the wind triangle: the path flown through the air over dt_s
+/// from heading from_rad to heading to_rad, turning at a constant rate the
+/// shorter way round (arc_step's arc). A UAV's ground displacement less this,
+/// over dt_s, is the wind it flew in. Zero when dt_s <= 0.
+inline Vec2 air_path_m(double from_rad, double to_rad, double airspeed_mps, double dt_s) {
+  if (!(dt_s > 0.0)) return Vec2::Zero();
+  return arc_step(from_rad, wrap_pi(to_rad - from_rad) / dt_s, airspeed_mps, dt_s).displacement_m;
 }
 
 /// The displacements of successive equal steps of one constant-turn-rate arc,

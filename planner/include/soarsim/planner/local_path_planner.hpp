@@ -65,8 +65,12 @@ struct GlidePerformance {
   /// g tan(max bank) / V: the tightest turn (Table I: 30 degrees at 13.89 m/s).
   double max_turn_rate_radps = paper::kMaxTurnRate_radps;
   /// How far inside the area a climb's centre stays: its circle, and the tightest
-  /// turn away from it when the climb ends.
-  double climb_margin_m() const { return orbit_radius_m + airspeed_mps / max_turn_rate_radps; }
+  /// turn away from it when the climb ends (the planner plans climbs in the area
+  /// inset by it, and the autopilot ends them there).
+  static double climb_margin_m(double orbit_radius_m, double tightest_turn_radius_m) {
+    return orbit_radius_m + tightest_turn_radius_m;
+  }
+  double climb_margin_m() const { return climb_margin_m(orbit_radius_m, airspeed_mps / max_turn_rate_radps); }
 
   double glide_slope() const { return sink_rate_mps / airspeed_mps; }
 };

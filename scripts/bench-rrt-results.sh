@@ -10,12 +10,10 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-# One case at a time. With two threads, the order in which they make their
-# nearest-neighbour structures (OMPL's GNAT, whose pivots draw from OMPL's
-# process-wide generator) changed one ours_rrt_star_long plan in the 5th digit
-# of its length (converging-many, case 125): an outcome that should not depend on
-# GNAT's pivots does, a defect not yet found; one thread keeps results/ exact.
-command=(./build/soarsim bench-rrt --dir scenarios/rrt_cases --baseline-iterations 2000 --jobs 1
+# On two threads: no plan depends on the order in which they make their
+# nearest-neighbour structures (planner/src/ordered_neighbours.hpp), so the
+# deterministic columns are those of one thread.
+command=(./build/soarsim bench-rrt --dir scenarios/rrt_cases --baseline-iterations 2000 --jobs 2
          --ompl-log results/bench_rrt.log)
 tables=$("${command[@]}")
 cpu=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo)

@@ -85,8 +85,9 @@ double FenceGuard::escape_excursion_m(const Vec2& p, double heading_rad, double 
     if (std::abs(c) > 1.0) return;
     const double a = std::acos(c), s = std::sqrt(1.0 - c * c);
     for (const double sign : {1.0, -1.0}) {
-      double turned = std::fmod(side * (phase_rad + sign * a - heading_rad), kTwoPi);
-      if (turned < 0.0) turned += kTwoPi;
+      double turned = side * (phase_rad + sign * a - heading_rad);
+      turned -= kTwoPi * std::floor(turned / kTwoPi);  // into [0, 2 pi)
+      if (turned >= kTwoPi) turned = 0.0;               // (rounding at the top)
       // cos and sin of the heading: (c, +-s) for the east zeros, (-+s, c) for the north ones.
       const double t_s = turned / max_turn_rate_radps_;
       events[count++] = zero == Event::Zero::east ? Event{t_s, c, sign * s, zero} : Event{t_s, -sign * s, c, zero};

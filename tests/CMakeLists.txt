@@ -65,7 +65,10 @@ soarsim_add_test(NAME planner_tests
     planner/dubins_glide_test.cpp
     planner/paper_rrtstar_test.cpp
     planner/ompl_seed_test.cpp
+    planner/ordered_neighbours_test.cpp
   LIBS soarsim::planner soarsim::ompl)
+# ordered_neighbours.hpp is private to planner/: its test reads it from there.
+target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
 # OMPL seeded too late (after one of its generators exists) is an error: this
 # needs a process of its own, with no test main seeding OMPL first.

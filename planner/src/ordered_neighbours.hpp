@@ -6,6 +6,7 @@
 // from a seed that depends on how many OMPL generators the process made before
 // (other threads' plans). Here equal distances are ordered by the nodes' ids
 // (their creation order), and at the k-th distance every tie is considered.
+// Only GNAT's k-nearest query is used, with more asked for than kept.
 
 #include <algorithm>
 #include <cstddef>
@@ -24,10 +25,16 @@ void ordered_nearest_k(const ompl::NearestNeighborsGNATNoThreadSafety<Node*>& nn
                        const Distance& distance, const Id& id, std::vector<Node*>& out) {
   out.clear();
   if (k == 0 || nn.size() == 0) return;
-  // One more than asked: a tie across the k-th place shows as an equal (k+1)-th.
-  nn.nearestK(probe, k + 1, out);
-  if (out.size() > k && distance(probe, out[k]) == distance(probe, out[k - 1])) {
-    nn.nearestR(probe, distance(probe, out[k - 1]), out);  // every node at most that far
+  // Ask for more until the last one returned is clearly farther than the k-th
+  // (or every node is in): then every node at the k-th distance is among them.
+  // (Not a radius query at exactly that distance: GNAT prunes by the triangle
+  // inequality in floating point, and may leave out a node lying on the radius;
+  // the relative margin keeps the k-th distance off the pruning bound.)
+  for (std::size_t asked = k + 1;; asked *= 2) {
+    nn.nearestK(probe, asked, out);
+    if (out.size() < asked) break;
+    const double kth = distance(probe, out[k - 1]);
+    if (distance(probe, out.back()) > kth + 1e-9 * (1.0 + kth)) break;
   }
   std::vector<std::pair<double, Node*>> keyed;
   keyed.reserve(out.size());

@@ -15,6 +15,9 @@
 
 #include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/sim/conflict_case.hpp"
+#include "soarsim/sim/engine.hpp"
+#include "soarsim/sim/experiments/stress.hpp"
+#include "soarsim/sim/scenario.hpp"
 #include "support/paths.hpp"
 
 namespace soarsim::sim {
@@ -55,6 +58,17 @@ TEST(RrtStarDeterminism, SoDoesAnRrtWithShortcutsPlan) {
     SCOPED_TRACE(name);
     expect_independent_of_other_generators(c, params);
   }
+}
+
+TEST(RrtStarDeterminism, AJointTreesTiedNearestIsFound) {
+  // Stress mission 194 of seed 1 ties two nodes of a joint RRT's tree for the
+  // nearest to a sample. GNAT's radius query at exactly that distance returned
+  // neither, and the planner stepped from a node that did not exist (SIGSEGV);
+  // the neighbours now come from k-nearest queries alone. Flown to its end.
+  const experiments::StressMission m = experiments::stress_mission(1, 194);
+  Engine engine(resolve_scenario(parse_scenario_text("m000194.yaml", m.yaml), {}));
+  const RunResult r = engine.run();
+  EXPECT_GT(r.summary.rrt_calls, 0);
 }
 
 }  // namespace

@@ -1,0 +1,126 @@
+// planner/src/ordered_neighbours.hpp: GNAT's neighbours in an order that
+// depends on the nodes alone, on trees full of nodes at one place.
+
+#include "ordered_neighbours.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "soarsim/common/geometry.hpp"
+#include "soarsim/common/random.hpp"
+
+namespace soarsim::planner {
+namespace {
+
+struct Point {
+  Vec2 p = Vec2::Zero();
+  std::size_t id = 0;
+};
+
+double distance(const Point* a, const Point* b) { return (a->p - b->p).norm(); }
+std::size_t id(const Point* a) { return a->id; }
+
+/// The k nearest by brute force, equal distances by id.
+std::vector<Point*> brute_nearest(std::vector<std::unique_ptr<Point>>& points, const Point& probe, std::size_t k) {
+  std::vector<Point*> all;
+  for (auto& p : points) all.push_back(p.get());
+  std::sort(all.begin(), all.end(), [&](const Point* a, const Point* b) {
+    const double da = distance(&probe, a), db = distance(&probe, b);
+    return da != db ? da < db : a->id < b->id;
+  });
+  all.resize(std::min(k, all.size()));
+  return all;
+}
+
+TEST(OrderedNeighbours, TiesGoByIdWhateverTheTreeAndTheKthPlaceHoldsEveryTie) {
+  // 3,000 points on a 12 x 12 lattice (about 20 at each place), probes on the
+  // lattice and between: ties at every distance, across the k-th place too.
+  RandomStream rng(5, "test.ordered_neighbours");
+  std::vector<std::unique_ptr<Point>> points;
+  ompl::NearestNeighborsGNATNoThreadSafety<Point*> nn;
+  nn.setDistanceFunction(distance);
+  for (std::size_t i = 0; i < 3000; ++i) {
+    points.push_back(std::make_unique<Point>(
+        Point{Vec2(10.0 * static_cast<double>(rng.uniform_index(12)), 10.0 * static_cast<double>(rng.uniform_index(12))), i}));
+    nn.add(points.back().get());
+  }
+  for (int q = 0; q < 300; ++q) {
+    Point probe{Vec2(5.0 * static_cast<double>(rng.uniform_index(25)), 5.0 * static_cast<double>(rng.uniform_index(25))),
+                0};
+    for (const std::size_t k : {std::size_t{1}, std::size_t{7}, std::size_t{30}}) {
+      std::vector<Point*> got;
+      ordered_nearest_k(nn, &probe, k, distance, id, got);
+      EXPECT_EQ(got, brute_nearest(points, probe, k)) << "probe " << q << ", k " << k;
+    }
+    EXPECT_EQ(ordered_nearest(nn, &probe, distance, id), brute_nearest(points, probe, 1).front());
+  }
+}
+
+/// A joint state of three UAVs, as the joint RRT's tree holds: its distance is
+/// the sum of theirs.
+struct Joint {
+  std::array<Vec2, 3> p{};
+  std::size_t id = 0;
+};
+
+double joint_distance(const Joint* a, const Joint* b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < 3; ++k) d += (a->p[k] - b->p[k]).norm();
+  return d;
+}
+std::size_t joint_id(const Joint* a) { return a->id; }
+
+TEST(OrderedNeighbours, EveryTieAtTheKthPlaceOfAJointTreeIsFound) {
+  // Random joint states, each at one place four times over; random probes. A
+  // radius query at exactly the tie's distance lost nodes here (stress mission
+  // 194 of seed 1 then took a nearest that did not exist).
+  RandomStream rng(11, "test.ordered_neighbours.joint");
+  std::vector<std::unique_ptr<Joint>> nodes;
+  ompl::NearestNeighborsGNATNoThreadSafety<Joint*> nn;
+  nn.setDistanceFunction(joint_distance);
+  for (std::size_t i = 0; i < 2000; ++i) {
+    Joint j;
+    if (i % 4 == 0) {
+      for (Vec2& p : j.p) p = Vec2(rng.uniform(0.0, 1500.0), rng.uniform(0.0, 1500.0));
+    } else {
+      j.p = nodes.back()->p;
+    }
+    j.id = i;
+    nodes.push_back(std::make_unique<Joint>(j));
+    nn.add(nodes.back().get());
+  }
+  for (int q = 0; q < 300; ++q) {
+    Joint probe;
+    for (Vec2& p : probe.p) p = Vec2(rng.uniform(0.0, 1500.0), rng.uniform(0.0, 1500.0));
+    std::vector<Joint*> all;
+    for (auto& n : nodes) all.push_back(n.get());
+    std::sort(all.begin(), all.end(), [&](const Joint* a, const Joint* b) {
+      const double da = joint_distance(&probe, a), db = joint_distance(&probe, b);
+      return da != db ? da < db : a->id < b->id;
+    });
+    for (const std::size_t k : {std::size_t{1}, std::size_t{6}}) {
+      std::vector<Joint*> got;
+      ordered_nearest_k(nn, &probe, k, joint_distance, joint_id, got);
+      EXPECT_EQ(got, std::vector<Joint*>(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k)))
+          << "probe " << q << ", k " << k;
+    }
+  }
+}
+
+TEST(OrderedNeighbours, AnEmptyTreeHasNoNearest) {
+  ompl::NearestNeighborsGNATNoThreadSafety<Point*> nn;
+  nn.setDistanceFunction(distance);
+  Point probe;
+  std::vector<Point*> got{&probe};
+  ordered_nearest_k(nn, &probe, 3, distance, id, got);
+  EXPECT_TRUE(got.empty());
+  EXPECT_EQ(ordered_nearest(nn, &probe, distance, id), nullptr);
+}
+
+}  // namespace
+}  // namespace soarsim::planner

@@ -26,11 +26,13 @@ double distance(const Point* a, const Point* b) { return (a->p - b->p).norm(); }
 std::size_t id(const Point* a) { return a->id; }
 
 /// The k nearest by brute force, equal distances by id.
-std::vector<Point*> brute_nearest(std::vector<std::unique_ptr<Point>>& points, const Point& probe, std::size_t k) {
-  std::vector<Point*> all;
-  for (auto& p : points) all.push_back(p.get());
-  std::sort(all.begin(), all.end(), [&](const Point* a, const Point* b) {
-    const double da = distance(&probe, a), db = distance(&probe, b);
+template <class Node, class Distance>
+std::vector<Node*> brute_nearest(std::vector<std::unique_ptr<Node>>& nodes, const Node& probe, std::size_t k,
+                                 const Distance& d) {
+  std::vector<Node*> all;
+  for (auto& n : nodes) all.push_back(n.get());
+  std::sort(all.begin(), all.end(), [&](const Node* a, const Node* b) {
+    const double da = d(&probe, a), db = d(&probe, b);
     return da != db ? da < db : a->id < b->id;
   });
   all.resize(std::min(k, all.size()));
@@ -55,9 +57,9 @@ TEST(OrderedNeighbours, TiesGoByIdWhateverTheTreeAndTheKthPlaceHoldsEveryTie) {
     for (const std::size_t k : {std::size_t{1}, std::size_t{7}, std::size_t{30}}) {
       std::vector<Point*> got;
       ordered_nearest_k(nn, &probe, k, distance, id, got);
-      EXPECT_EQ(got, brute_nearest(points, probe, k)) << "probe " << q << ", k " << k;
+      EXPECT_EQ(got, brute_nearest(points, probe, k, distance)) << "probe " << q << ", k " << k;
     }
-    EXPECT_EQ(ordered_nearest(nn, &probe, distance, id), brute_nearest(points, probe, 1).front());
+    EXPECT_EQ(ordered_nearest(nn, &probe, distance, id), brute_nearest(points, probe, 1, distance).front());
   }
 }
 
@@ -97,17 +99,10 @@ TEST(OrderedNeighbours, EveryTieAtTheKthPlaceOfAJointTreeIsFound) {
   for (int q = 0; q < 300; ++q) {
     Joint probe;
     for (Vec2& p : probe.p) p = Vec2(rng.uniform(0.0, 1500.0), rng.uniform(0.0, 1500.0));
-    std::vector<Joint*> all;
-    for (auto& n : nodes) all.push_back(n.get());
-    std::sort(all.begin(), all.end(), [&](const Joint* a, const Joint* b) {
-      const double da = joint_distance(&probe, a), db = joint_distance(&probe, b);
-      return da != db ? da < db : a->id < b->id;
-    });
     for (const std::size_t k : {std::size_t{1}, std::size_t{6}}) {
       std::vector<Joint*> got;
       ordered_nearest_k(nn, &probe, k, joint_distance, joint_id, got);
-      EXPECT_EQ(got, std::vector<Joint*>(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k)))
-          << "probe " << q << ", k " << k;
+      EXPECT_EQ(got, brute_nearest(nodes, probe, k, joint_distance)) << "probe " << q << ", k " << k;
     }
   }
 }

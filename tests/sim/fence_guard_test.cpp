@@ -60,16 +60,16 @@ double stepped_excursion_m(const Vec2& start, double heading, double side, const
   };
   const bool west = start.x() - room.min_m.x() < near_m, east = room.max_m.x() - start.x() < near_m;
   const bool south = start.y() - room.min_m.y() < near_m, north = room.max_m.y() - start.y() < near_m;
-  constexpr double kDt_s = 1e-4;
+  constexpr double kFineStep_s = 1e-4;
   Vec2 p = start;
   double worst = outside(p);
-  for (double t = 0.0; t <= kTwoPi / kGuardRate_radps; t += kDt_s) {
+  for (double t = 0.0; t <= kTwoPi / kGuardRate_radps; t += kFineStep_s) {
     const double h = heading + side * kGuardRate_radps * t;
     const Vec2 ground = kGuardV_mps * Vec2(std::cos(h), std::sin(h)) + wind;
     if ((!west || ground.x() >= 0.0) && (!east || ground.x() <= 0.0) && (!south || ground.y() >= 0.0) &&
         (!north || ground.y() <= 0.0))
       break;
-    p += kDt_s * ground;
+    p += kFineStep_s * ground;
     worst = std::max(worst, outside(p));
   }
   return worst;

@@ -36,12 +36,23 @@ struct GliderIntegrator::Impl {
   std::span<const GliderCommand> commands;
   std::vector<double> turn_rates;  ///< from the commands, constant over the step
   const AirSource* air = nullptr;
+  /// Set once the step's solution is complete (ARKODE's step post-processing
+  /// hook). ARKODE then evaluates the right-hand side once more, at the end of
+  /// the step, only to start the next step or a dense-output interpolant from it;
+  /// the next step() resets with its own command and recomputes it, and no dense
+  /// output is read, so that evaluation is left as zeros instead of sampling the
+  /// air a sixth time per step (a sixth of the integrator's air samples).
+  bool step_complete = false;
 
   // The SUNDIALS right-hand side: a thin adapter over glider_rates().
   static int rhs(sunrealtype t, N_Vector y_vec, N_Vector ydot_vec, void* user_data) {
     const auto& self = *static_cast<const Impl*>(user_data);
-    const double* y = N_VGetArrayPointer(y_vec);
     double* ydot = N_VGetArrayPointer(ydot_vec);
+    if (self.step_complete) {
+      std::fill_n(ydot, kStatesPerUav * self.uav_count, 0.0);
+      return 0;
+    }
+    const double* y = N_VGetArrayPointer(y_vec);
     for (std::size_t i = 0; i < self.uav_count; ++i) {
       const double* s = y + kStatesPerUav * i;
       const GliderState state{s[0], s[1], s[2], s[3]};
@@ -56,6 +67,11 @@ struct GliderIntegrator::Impl {
       d[2] = r.z_mps;
       d[3] = r.heading_radps;
     }
+    return 0;
+  }
+
+  static int step_done(sunrealtype /*t*/, N_Vector /*y*/, void* user_data) {
+    static_cast<Impl*>(user_data)->step_complete = true;
     return 0;
   }
 
@@ -84,6 +100,7 @@ GliderIntegrator::GliderIntegrator(const GliderParams& params, std::size_t uav_c
   m.arkode = ERKStepCreate(&Impl::rhs, 0.0, m.y, m.context);
   if (m.arkode == nullptr) throw std::runtime_error("ARKODE ERKStepCreate failed");
   check(ERKStepSetUserData(m.arkode, &m), "ERKStepSetUserData");
+  check(ERKStepSetPostprocessStepFn(m.arkode, &Impl::step_done), "ERKStepSetPostprocessStepFn");
   check(ERKStepSetTableNum(m.arkode, ARKODE_ZONNEVELD_5_3_4), "ERKStepSetTableNum");
   check(ERKStepSetFixedStep(m.arkode, dt_s), "ERKStepSetFixedStep");
 }
@@ -116,6 +133,7 @@ void GliderIntegrator::step(double t_s, std::span<GliderState> states,
   // the right-hand side it computed at the end of the last step, with the old
   // command, as this step's first stage (GliderIntegrator tests catch it).
   check(ERKStepReset(m.arkode, t_s, m.y), "ERKStepReset");
+  m.step_complete = false;
   // One internal step of the fixed size dt_s from t_s is exactly the engine step.
   sunrealtype t_reached = t_s;
   check(ERKStepEvolve(m.arkode, t_s + m.dt_s, m.y, &t_reached, ARK_ONE_STEP), "ERKStepEvolve");

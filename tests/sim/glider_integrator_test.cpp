@@ -43,6 +43,41 @@ TEST(GliderIntegrator, CommandsChangingEveryStepFollowTheExactArcs) {
   EXPECT_NEAR(std::remainder(s.heading_rad - exact.heading_rad, kTwoPi), 0.0, 1e-9);
 }
 
+/// A wind that changes in time (a t, b t^2), counting the samples it gives.
+class CountingWind final : public AirSource {
+ public:
+  static constexpr double kA = 0.05, kB = 0.002;
+  LocalAir at(double, double, double, double t_s) const override {
+    ++samples;
+    return {0.0, 0.0, kA * t_s, kB * t_s * t_s};
+  }
+  mutable int samples = 0;
+};
+
+TEST(GliderIntegrator, SamplesTheAirOncePerStageAndNeverReadsTheEndOfStepEvaluation) {
+  // Zonneveld 5-3-4 has five stages. ARKODE evaluates the right-hand side a sixth
+  // time at the end of each step, for the next step and dense output; the next
+  // step resets with its own command, so that evaluation is not sampled. The
+  // flight stays exact: a fourth-order method integrates a wind quadratic in t
+  // exactly, so any use of the unsampled evaluation would show.
+  const GliderParams p;
+  GliderIntegrator integrator(p, 1, 0.1);
+  const GliderState start{0.0, 0.0, 500.0, 0.3};
+  GliderState s = start;
+  CountingWind wind;
+  const GliderCommand c{0.0, VerticalMode::glide};
+  const int steps = 1000;
+  for (int k = 0; k < steps; ++k) {
+    integrator.step(k * 0.1, std::span<GliderState>(&s, 1), std::span<const GliderCommand>(&c, 1), wind);
+  }
+  EXPECT_EQ(wind.samples, 5 * steps);
+  const double t = steps * 0.1;
+  EXPECT_NEAR(s.x_m, start.x_m + p.airspeed_mps * t * std::cos(start.heading_rad) + CountingWind::kA * t * t / 2.0,
+              1e-8);
+  EXPECT_NEAR(s.y_m, start.y_m + p.airspeed_mps * t * std::sin(start.heading_rad) + CountingWind::kB * t * t * t / 3.0,
+              1e-8);
+}
+
 TEST(GliderIntegrator, IntegratesManyUavsIndependently) {
   const GliderParams p;
   GliderIntegrator together(p, 3, 0.1);

@@ -74,7 +74,7 @@ double FenceGuard::escape_excursion_m(const Vec2& p, double heading_rad, double 
   // or where a whole circle ends (no way out within one: the wind is too strong).
   struct Event {
     double t_s, cos_h, sin_h;
-    enum class Zero { east, north, none } zero;  ///< the component that is zero then
+    enum class Zero { east_component, north_component, none } zero;  ///< the component that is zero then
   };
   std::array<Event, 5> events{};
   std::size_t count = 0;
@@ -90,11 +90,11 @@ double FenceGuard::escape_excursion_m(const Vec2& p, double heading_rad, double 
       if (turned >= kTwoPi) turned = 0.0;               // (rounding at the top)
       // cos and sin of the heading: (c, +-s) for the east zeros, (-+s, c) for the north ones.
       const double t_s = turned / max_turn_rate_radps_;
-      events[count++] = zero == Event::Zero::east ? Event{t_s, c, sign * s, zero} : Event{t_s, -sign * s, c, zero};
+      events[count++] = zero == Event::Zero::east_component ? Event{t_s, c, sign * s, zero} : Event{t_s, -sign * s, c, zero};
     }
   };
-  add_zeros(wind_mps.x(), 0.0, Event::Zero::east);
-  add_zeros(wind_mps.y(), 0.5 * kPi, Event::Zero::north);
+  add_zeros(wind_mps.x(), 0.0, Event::Zero::east_component);
+  add_zeros(wind_mps.y(), 0.5 * kPi, Event::Zero::north_component);
   events[count++] = Event{kTwoPi / max_turn_rate_radps_, cos0, sin0, Event::Zero::none};  // the circle closes
   std::sort(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(count),
             [](const Event& a, const Event& b) { return a.t_s < b.t_s; });
@@ -103,8 +103,8 @@ double FenceGuard::escape_excursion_m(const Vec2& p, double heading_rad, double 
     const Event& e = events[i];
     const Vec2 at = p + radius_m * Vec2(e.sin_h - sin0, cos0 - e.cos_h) + e.t_s * wind_mps;
     worst_m = std::max(worst_m, outside_m(room_, at));
-    const double vx = e.zero == Event::Zero::east ? 0.0 : airspeed_mps_ * e.cos_h + wind_mps.x();
-    const double vy = e.zero == Event::Zero::north ? 0.0 : airspeed_mps_ * e.sin_h + wind_mps.y();
+    const double vx = e.zero == Event::Zero::east_component ? 0.0 : airspeed_mps_ * e.cos_h + wind_mps.x();
+    const double vy = e.zero == Event::Zero::north_component ? 0.0 : airspeed_mps_ * e.sin_h + wind_mps.y();
     if (away(vx, vy, -rate * e.sin_h, rate * e.cos_h)) break;
   }
   return worst_m;

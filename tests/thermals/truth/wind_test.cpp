@@ -57,6 +57,22 @@ TEST(Wind, TheFieldsTabulatedProfileIsTheFormula) {
   }
 }
 
+TEST(Wind, TheProfilesNodesAreTheFormulaWhateverOrderTheyAreFirstNeededIn) {
+  // The table fills as heights are asked for: nodes exact, and the same values
+  // from a field asked in any order as from a fresh one asked once.
+  for (const WindProfile profile : {WindProfile::power_law, WindProfile::logarithmic}) {
+    const WindParams p = blowing(6.0, profile);
+    const WindField shared(p, 1);
+    RandomStream rng(3, "heights");
+    for (int k = 0; k < 2000; ++k) {
+      const double z = k % 2 == 0 ? std::floor(rng.uniform(0.0, 9999.0)) : rng.uniform(0.0, 9999.0);
+      const WindField fresh(p, 1);
+      ASSERT_EQ(shared.mean_at(z), fresh.mean_at(z)) << z;
+      if (z == std::floor(z)) ASSERT_EQ(shared.mean_at(z).y(), mean_wind_speed_mps(p, z) * std::sin(kPi / 2.0)) << z;
+    }
+  }
+}
+
 TEST(Wind, BadParametersAreRefused) {
   WindParams p = blowing(5.0, WindProfile::logarithmic);
   p.reference_height_m = 0.05;  // below z0

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -87,35 +88,25 @@ WindField::WindField(const WindParams& params, std::uint64_t seed)
   constant_mps_ = params_.speed_mps * toward_;
   if (params_.profile != WindProfile::constant) {
     const auto n = static_cast<std::size_t>(kProfileTable_m) + 1;
-    profile_mps_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      profile_mps_[i] = mean_wind_speed_mps(params_, static_cast<double>(i));
-    }
+    profile_mps_.assign(n, std::numeric_limits<double>::quiet_NaN());
   }
 }
 
-const WindField::Cell& WindField::cell(std::int64_t i, std::int64_t j, std::int64_t k) const {
-  // A direct-mapped cache of lattice cells: a glider stays in one for about
+void WindField::draw_cell(Cell& c, std::int64_t i, std::int64_t j, std::int64_t k) const {
+  // The cache (cell()) is direct-mapped: a glider stays in one cell for about
   // length_scale / airspeed seconds, so its corners' normals are drawn once, not
   // at every stage of every step. The values depend on (i, j, k) alone.
-  const auto h = static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull ^
-                 static_cast<std::uint64_t>(j) * 0xC2B2AE3D27D4EB4Full ^
-                 static_cast<std::uint64_t>(k) * 0x165667B19E3779F9ull;
-  Cell& c = cache_[(h >> 32) & (kCacheSlots - 1)];
-  if (!c.valid || c.i != i || c.j != j || c.k != k) {
-    c.i = i;
-    c.j = j;
-    c.k = k;
-    c.valid = true;
-    for (int n = 0; n < 8; ++n) {
-      const auto a = static_cast<std::uint64_t>(i + (n & 1));
-      const auto b = static_cast<std::uint64_t>(j + ((n >> 1) & 1));
-      const auto e = static_cast<std::uint64_t>(k + ((n >> 2) & 1));
-      c.x[n] = hashed_normal(key_x_, a, b, e);
-      c.y[n] = hashed_normal(key_y_, a, b, e);
-    }
+  c.i = i;
+  c.j = j;
+  c.k = k;
+  c.valid = true;
+  for (int n = 0; n < 8; ++n) {
+    const auto a = static_cast<std::uint64_t>(i + (n & 1));
+    const auto b = static_cast<std::uint64_t>(j + ((n >> 1) & 1));
+    const auto e = static_cast<std::uint64_t>(k + ((n >> 2) & 1));
+    c.x[n] = hashed_normal(key_x_, a, b, e);
+    c.y[n] = hashed_normal(key_y_, a, b, e);
   }
-  return c;
 }
 
 Vec2 WindField::gust_at(double x_m, double y_m, double t_s) const {

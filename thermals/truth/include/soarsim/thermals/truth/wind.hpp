@@ -22,6 +22,7 @@
 /// they ask. Gusts are the same at every height.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -150,13 +151,15 @@ class WindField {
   /// The mean wind at z_m: a height profile is tabulated every metre up to
   /// kProfileTable_m (exact at the nodes, linear between: within 2e-3 m/s of the
   /// formula above 10 m for a 6 m/s wind and the default profiles, the worst near
-  /// the ground, tested), the formula above it.
+  /// the ground, tested), the formula above it. A node is computed when first
+  /// needed (a flight visits a few hundred of the 10,001 metres).
   Vec2 mean_at(double z_m) const {
     if (params_.profile == WindProfile::constant) return constant_mps_;
     if (z_m >= 0.0 && z_m < kProfileTable_m) {
       const auto i = static_cast<std::size_t>(z_m);
       const double f = z_m - static_cast<double>(i);
-      return (profile_mps_[i] + f * (profile_mps_[i + 1] - profile_mps_[i])) * toward_;
+      const double below = profile_node_mps(i), above = profile_node_mps(i + 1);
+      return (below + f * (above - below)) * toward_;
     }
     return mean_wind_speed_mps(params_, z_m) * toward_;
   }
@@ -172,7 +175,17 @@ class WindField {
     bool valid = false;
   };
   static constexpr std::size_t kCacheSlots = 64;
-  const Cell& cell(std::int64_t i, std::int64_t j, std::int64_t k) const;
+  /// The cell's corners, from the cache when it holds them (inline: nearly every
+  /// sample hits), else drawn into it.
+  const Cell& cell(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    const auto h = static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull ^
+                   static_cast<std::uint64_t>(j) * 0xC2B2AE3D27D4EB4Full ^
+                   static_cast<std::uint64_t>(k) * 0x165667B19E3779F9ull;
+    Cell& c = cache_[(h >> 32) & (kCacheSlots - 1)];
+    if (!c.valid || c.i != i || c.j != j || c.k != k) draw_cell(c, i, j, k);
+    return c;
+  }
+  void draw_cell(Cell& c, std::int64_t i, std::int64_t j, std::int64_t k) const;
 
   WindParams params_;
   StreamKey key_x_, key_y_;
@@ -183,7 +196,14 @@ class WindField {
   Vec2 advection_mps_ = Vec2::Zero();
   Vec2 toward_ = Vec2::UnitX();        ///< the direction the wind blows toward
   Vec2 constant_mps_ = Vec2::Zero();   ///< the mean wind of a constant profile
-  std::vector<double> profile_mps_;    ///< speed at 0, 1, ..., kProfileTable_m m (a profile)
+  /// Speed at 0, 1, ..., kProfileTable_m m (a profile), NaN until first needed:
+  /// a cache, like cache_.
+  mutable std::vector<double> profile_mps_;
+  double profile_node_mps(std::size_t i) const {
+    double& v = profile_mps_[i];
+    if (std::isnan(v)) v = mean_wind_speed_mps(params_, static_cast<double>(i));
+    return v;
+  }
 };
 
 }  // namespace soarsim::thermals::truth

@@ -7,7 +7,8 @@
 #
 # --results also installs what scripts/results.py needs (Debian's Python 3 with
 # h5py, NumPy and Matplotlib); --bench what scripts/bench-compare.sh needs
-# (Google Benchmark's compare.py and SciPy for its U test).
+# (Google Benchmark's compare.py and SciPy for its U test) and
+# scripts/bench-windy-cost.sh needs (Valgrind's callgrind).
 #
 # Builds go through ccache, with the tree's root as its base folder, so that a
 # second tree of the same sources (bench-compare.sh's build of another commit)
@@ -46,7 +47,7 @@ if [[ $want_results -eq 1 ]]; then
   packages+=(python3 python3-h5py python3-numpy python3-matplotlib)
 fi
 if [[ $want_bench -eq 1 ]]; then
-  packages+=(libbenchmark-tools python3-scipy)
+  packages+=(libbenchmark-tools python3-scipy valgrind)
 fi
 
 missing=()

@@ -30,18 +30,24 @@ void ordered_nearest_k(const ompl::NearestNeighborsGNATNoThreadSafety<Node*>& nn
   // (Not a radius query at exactly that distance: GNAT prunes by the triangle
   // inequality in floating point, and may leave out a node lying on the radius;
   // the relative margin keeps the k-th distance off the pruning bound.)
+  // GNAT returns them nearest first; each distance is computed once, here.
+  thread_local std::vector<std::pair<double, Node*>> keyed;
   for (std::size_t asked = k + 1;; asked *= 2) {
     nn.nearestK(probe, asked, out);
+    keyed.clear();
+    for (Node* n : out) keyed.emplace_back(distance(probe, n), n);
     if (out.size() < asked) break;
-    const double kth = distance(probe, out[k - 1]);
-    if (distance(probe, out.back()) > kth + 1e-9 * (1.0 + kth)) break;
+    const double kth = keyed[k - 1].first;
+    if (keyed.back().first > kth + 1e-9 * (1.0 + kth)) break;
   }
-  std::vector<std::pair<double, Node*>> keyed;
-  keyed.reserve(out.size());
-  for (Node* n : out) keyed.emplace_back(distance(probe, n), n);
-  std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first < b.first : id(a.second) < id(b.second);
-  });
+  // Equal distances (and only they) need ordering by id: sort only if any.
+  const auto tied = std::adjacent_find(keyed.begin(), keyed.end(),
+                                       [](const auto& a, const auto& b) { return !(a.first < b.first); });
+  if (tied != keyed.end()) {
+    std::sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first < b.first : id(a.second) < id(b.second);
+    });
+  }
   out.resize(std::min(k, keyed.size()));
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = keyed[i].second;
 }
@@ -50,7 +56,7 @@ void ordered_nearest_k(const ompl::NearestNeighborsGNATNoThreadSafety<Node*>& nn
 template <class Node, class Distance, class Id>
 Node* ordered_nearest(const ompl::NearestNeighborsGNATNoThreadSafety<Node*>& nn, Node* probe,
                       const Distance& distance, const Id& id) {
-  std::vector<Node*> one;
+  thread_local std::vector<Node*> one;
   ordered_nearest_k(nn, probe, 1, distance, id, one);
   return one.empty() ? nullptr : one.front();
 }

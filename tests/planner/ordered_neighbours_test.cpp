@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <initializer_list>
 #include <memory>
 #include <vector>
 
@@ -25,6 +26,21 @@ struct Point {
 double distance(const Point* a, const Point* b) { return (a->p - b->p).norm(); }
 std::size_t id(const Point* a) { return a->id; }
 
+/// Nodes and the GNAT over them, as a planner's tree.
+template <class Node>
+struct Tree {
+  template <class Distance>
+  explicit Tree(const Distance& d) {
+    nn.setDistanceFunction(d);
+  }
+  void add(const Node& n) {
+    nodes.push_back(std::make_unique<Node>(n));
+    nn.add(nodes.back().get());
+  }
+  std::vector<std::unique_ptr<Node>> nodes;
+  ompl::NearestNeighborsGNATNoThreadSafety<Node*> nn;
+};
+
 /// The k nearest by brute force, equal distances by id.
 template <class Node, class Distance>
 std::vector<Node*> brute_nearest(std::vector<std::unique_ptr<Node>>& nodes, const Node& probe, std::size_t k,
@@ -39,27 +55,33 @@ std::vector<Node*> brute_nearest(std::vector<std::unique_ptr<Node>>& nodes, cons
   return all;
 }
 
+/// ordered_nearest_k from nn, for each k, against brute force over nodes.
+template <class Node, class Distance, class Id>
+void expect_as_brute_force(const ompl::NearestNeighborsGNATNoThreadSafety<Node*>& nn,
+                           std::vector<std::unique_ptr<Node>>& nodes, Node& probe,
+                           std::initializer_list<std::size_t> ks, const Distance& d, const Id& id, int q) {
+  for (const std::size_t k : ks) {
+    std::vector<Node*> got;
+    ordered_nearest_k(nn, &probe, k, d, id, got);
+    EXPECT_EQ(got, brute_nearest(nodes, probe, k, d)) << "probe " << q << ", k " << k;
+  }
+}
+
 TEST(OrderedNeighbours, TiesGoByIdWhateverTheTreeAndTheKthPlaceHoldsEveryTie) {
   // 3,000 points on a 12 x 12 lattice (about 20 at each place), probes on the
   // lattice and between: ties at every distance, across the k-th place too.
   RandomStream rng(5, "test.ordered_neighbours");
-  std::vector<std::unique_ptr<Point>> points;
-  ompl::NearestNeighborsGNATNoThreadSafety<Point*> nn;
-  nn.setDistanceFunction(distance);
+  Tree<Point> tree(distance);
   for (std::size_t i = 0; i < 3000; ++i) {
-    points.push_back(std::make_unique<Point>(
-        Point{Vec2(10.0 * static_cast<double>(rng.uniform_index(12)), 10.0 * static_cast<double>(rng.uniform_index(12))), i}));
-    nn.add(points.back().get());
+    const auto lattice = [&] { return 10.0 * static_cast<double>(rng.uniform_index(12)); };
+    const double x = lattice();
+    tree.add(Point{Vec2(x, lattice()), i});
   }
   for (int q = 0; q < 300; ++q) {
     Point probe{Vec2(5.0 * static_cast<double>(rng.uniform_index(25)), 5.0 * static_cast<double>(rng.uniform_index(25))),
                 0};
-    for (const std::size_t k : {std::size_t{1}, std::size_t{7}, std::size_t{30}}) {
-      std::vector<Point*> got;
-      ordered_nearest_k(nn, &probe, k, distance, id, got);
-      EXPECT_EQ(got, brute_nearest(points, probe, k, distance)) << "probe " << q << ", k " << k;
-    }
-    EXPECT_EQ(ordered_nearest(nn, &probe, distance, id), brute_nearest(points, probe, 1, distance).front());
+    expect_as_brute_force(tree.nn, tree.nodes, probe, {1, 7, 30}, distance, id, q);
+    EXPECT_EQ(ordered_nearest(tree.nn, &probe, distance, id), brute_nearest(tree.nodes, probe, 1, distance).front());
   }
 }
 
@@ -82,28 +104,21 @@ TEST(OrderedNeighbours, EveryTieAtTheKthPlaceOfAJointTreeIsFound) {
   // radius query at exactly the tie's distance lost nodes here (stress mission
   // 194 of seed 1 then took a nearest that did not exist).
   RandomStream rng(11, "test.ordered_neighbours.joint");
-  std::vector<std::unique_ptr<Joint>> nodes;
-  ompl::NearestNeighborsGNATNoThreadSafety<Joint*> nn;
-  nn.setDistanceFunction(joint_distance);
+  Tree<Joint> tree(joint_distance);
   for (std::size_t i = 0; i < 2000; ++i) {
     Joint j;
     if (i % 4 == 0) {
       for (Vec2& p : j.p) p = Vec2(rng.uniform(0.0, 1500.0), rng.uniform(0.0, 1500.0));
     } else {
-      j.p = nodes.back()->p;
+      j.p = tree.nodes.back()->p;
     }
     j.id = i;
-    nodes.push_back(std::make_unique<Joint>(j));
-    nn.add(nodes.back().get());
+    tree.add(j);
   }
   for (int q = 0; q < 300; ++q) {
     Joint probe;
     for (Vec2& p : probe.p) p = Vec2(rng.uniform(0.0, 1500.0), rng.uniform(0.0, 1500.0));
-    for (const std::size_t k : {std::size_t{1}, std::size_t{6}}) {
-      std::vector<Joint*> got;
-      ordered_nearest_k(nn, &probe, k, joint_distance, joint_id, got);
-      EXPECT_EQ(got, brute_nearest(nodes, probe, k, joint_distance)) << "probe " << q << ", k " << k;
-    }
+    expect_as_brute_force(tree.nn, tree.nodes, probe, {1, 6}, joint_distance, joint_id, q);
   }
 }
 

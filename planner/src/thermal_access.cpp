@@ -112,7 +112,8 @@ bool holds_below(const StackedUav& lower, std::size_t lower_index, const Stacked
   const double dx = upper.position_m.x() - lower.position_m.x();
   const double dy = upper.position_m.y() - lower.position_m.y();
   if (!same_thermal && !orbits_meet && std::hypot(dx, dy) >= rule.horizontal_reach_m) return false;
-  return upper.climb_rate_mps < rule.nominal_climb_rate_mps - rule.keep_ahead_margin_mps;
+  return above_m < rule.minimum_gap_m ||
+         upper.climb_rate_mps < rule.nominal_climb_rate_mps - rule.keep_ahead_margin_mps;
 }
 
 }  // namespace

@@ -42,7 +42,8 @@ planner::ClimbStackRule stack_rule(const Scenario& s) {
   const SeparationParams& sep = s.separation;
   return planner::ClimbStackRule{sep.minima.horizontal_m + sep.climb_stack_margin_m,
                                  std::max(sep.minima.vertical_m, sep.d_safety_m) + sep.climb_stack_margin_m,
-                                 s.glider.climb_rate_mps, sep.climb_stack_rate_margin_mps};
+                                 s.glider.climb_rate_mps, sep.climb_stack_rate_margin_mps,
+                                 std::max(sep.minima.vertical_m, sep.d_safety_m)};
 }
 
 /// Planners every planner.period_s, spread over the period per UAV when staggered.

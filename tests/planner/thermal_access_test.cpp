@@ -96,7 +96,7 @@ StackedUav climber(int id, Vec3 at, int thermal, double rate_mps, bool climbing 
   return s;
 }
 
-TEST(HeldClimbs, AClimberIsHeldBelowASlowerOneInItsThermalAndNotBelowAFastOne) {
+TEST(HeldClimbs, AClimberIsHeldBelowASlowerOneOrOneWithinTheMinimumAndNotBelowAFastOneClearOfIt) {
   const ClimbStackRule rule;
   // 20 m below, 80 m across on the same orbit: one stack whatever the distance now.
   std::vector<StackedUav> s = {climber(0, Vec3(0, 0, 500), 1, 1.9), climber(1, Vec3(80, 0, 520), 1, 0.5)};
@@ -105,8 +105,18 @@ TEST(HeldClimbs, AClimberIsHeldBelowASlowerOneInItsThermalAndNotBelowAFastOne) {
   EXPECT_EQ(held[0]->above, UavId{1});
   EXPECT_DOUBLE_EQ(held[0]->gap_m, 20.0);
   EXPECT_FALSE(held[1].has_value());
-  // The one above climbs at the nominal rate: it keeps ahead, nobody is held.
+  // The one above climbs at the nominal rate, 30 m up (more than the minimum,
+  // within the stacking gap): it keeps ahead, nobody is held.
   s[1].climb_rate_mps = 1.9;
+  s[1].position_m.z() = 530.0;
+  EXPECT_FALSE(held_climbs(s, rule)[0].has_value());
+  // 20 m up, inside the minimum: climbing on at its rate would keep the loss,
+  // so the one below is held however fast the one above climbs.
+  s[1].position_m.z() = 520.0;
+  s[1].climb_rate_mps = 2.5;
+  ASSERT_TRUE(held_climbs(s, rule)[0].has_value());
+  EXPECT_EQ(held_climbs(s, rule)[0]->above, UavId{1});
+  s[1].position_m.z() = 500.0 + rule.minimum_gap_m;
   EXPECT_FALSE(held_climbs(s, rule)[0].has_value());
   // Above the vertical gap: free.
   s[1].climb_rate_mps = 0.5;

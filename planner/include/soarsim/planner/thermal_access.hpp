@@ -69,14 +69,20 @@ class ThermalAccess {
 /// would be caught by the climber below. So a climber is held level while a UAV
 /// above it (circling in the same thermal, within horizontal_reach_m, or on an
 /// orbit that comes within horizontal_reach_m of its own) is less
-/// than vertical_gap_m higher and not climbing nearly as fast; it climbs on once
-/// that UAV has gone or climbs again.
+/// than vertical_gap_m higher and not climbing nearly as fast, or less than
+/// minimum_gap_m higher whatever its rate (a climb already in progress can be
+/// extended past the slots others planned around, and a UAV can enter below it
+/// inside the minimum); it climbs on once that UAV has gone or climbs again.
 struct ClimbStackRule {
   double horizontal_reach_m = 65.0;  ///< the horizontal minimum plus the stacking margin
   double vertical_gap_m = 40.0;      ///< max(vertical minimum, d_safety) plus the stacking margin
   double nominal_climb_rate_mps = paper::kClimbRate_mps;
   /// The UAV above keeps ahead while its recent climb rate is within this of the nominal.
   double keep_ahead_margin_mps = 0.3;
+  /// max(vertical minimum, d_safety): a UAV above closer than this holds the
+  /// climber below whatever the two climb at (climbing on would keep the gap
+  /// below the minimum at best).
+  double minimum_gap_m = 25.0;
 };
 
 /// One UAV as the stacking rule sees it.

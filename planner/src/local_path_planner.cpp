@@ -6,9 +6,11 @@
 #include <limits>
 #include <optional>
 
+#include "soarsim/common/angles.hpp"
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
 #include "soarsim/planner/ground_glide.hpp"
+#include "soarsim/planner/guidance.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
 namespace soarsim::planner {
@@ -495,16 +497,58 @@ void head_for_nearest_task(const std::vector<Task>& tasks, const PlannerView& vi
   }
 }
 
+/// Whether a hold on the circle at offset (from the thermal's centre, radius
+/// radius_m) from slot's arrival to its entry keeps clear of every other UAV's
+/// hold at that thermal that overlaps it in time and altitude.
+bool hold_clear(const ClimbSlot& slot, const Vec2& offset, double radius_m, const PlannerView& view) {
+  if (view.access == nullptr) return true;
+  for (const ClimbSlot& o : view.access->others_in(slot.thermal, view.self.id)) {
+    if (!o.holds() || o.entry_s <= slot.hold_from_s || slot.entry_s <= o.hold_from_s) continue;
+    // Each descends from its arrival to its entry while it holds.
+    if (o.entry_z_m - slot.hold_z_m >= view.d_safety_m || slot.entry_z_m - o.hold_z_m >= view.d_safety_m) continue;
+    if ((offset - o.hold_offset_m).norm() < 2.0 * radius_m + view.horizontal_separation_m) return false;
+  }
+  return true;
+}
+
+/// Where to hold outside a thermal: on the side the UAV comes from, else turned
+/// a sixth of a turn either way, else as far again out (a circle's width and the
+/// separation minimum), on its way in: the first circle clear of the others
+/// waiting there and inside the area (none: the side it comes from).
+Vec2 hold_offset(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& from, const PlannerView& view,
+                 const LocalPlannerParams& params, const GlidePerformance& glider) {
+  const Vec2 centre = t.centre_at(slot.hold_from_s);
+  Vec2 away = from - centre;
+  away = away.norm() > 1.0 ? Vec2(away.normalized()) : Vec2(1.0, 0.0);
+  const double distance_m = t.radius_m + params.hold_offset_m;
+  const double radius_m = hold_radius_m(glider.orbit_radius_m, glider.airspeed_mps, view.wind_mps.norm(),
+                                        glider.max_turn_rate_radps * glider.airspeed_mps);
+  const double turn_m = glider.airspeed_mps / glider.max_turn_rate_radps;
+  const double spacing_m = 2.0 * radius_m + view.horizontal_separation_m;
+  for (int ring = 0; ring < 3; ++ring) {
+    for (const int k : {0, 1, -1}) {
+      const double a = k * kPi / 3.0;
+      const Vec2 offset = (distance_m + ring * spacing_m) *
+                          Vec2(std::cos(a) * away.x() - std::sin(a) * away.y(),
+                               std::sin(a) * away.x() + std::cos(a) * away.y());
+      const bool inside = !view.area || view.area->inset(radius_m + turn_m).contains(centre + offset);
+      if (inside && hold_clear(slot, offset, radius_m, view)) return offset;
+    }
+  }
+  return distance_m * away;
+}
+
 /// A climb's waypoints: a hold outside the thermal if its slot opens later than
 /// the arrival, then the entry and the exit.
-void append_climb(const Climb& c, const BelievedThermal& t, const LocalPlannerParams& params,
-                  LocalPlan& out) {
+void append_climb(const Climb& c, const BelievedThermal& t, const PlannerView& view,
+                  const LocalPlannerParams& params, const GlidePerformance& glider, LocalPlan& out) {
+  ClimbSlot slot = c.slot;
+  slot.hold_from_s = slot.entry_s;
   if (c.slot.entry_s > c.arrival_s + 1.0) {
-    const Vec2 centre = t.centre_at(c.arrival_s);
-    const Vec2 from = out.plan.waypoints.back().position_m.head<2>();
-    Vec2 away = from - centre;
-    away = away.norm() > 1.0 ? Vec2(away.normalized()) : Vec2(1.0, 0.0);
-    Waypoint hold = make_waypoint(WaypointKind::hold, centre + (t.radius_m + params.hold_offset_m) * away,
+    slot.hold_from_s = c.arrival_s;
+    slot.hold_z_m = c.arrival_z_m;
+    slot.hold_offset_m = hold_offset(slot, t, out.plan.waypoints.back().position_m.head<2>(), view, params, glider);
+    Waypoint hold = make_waypoint(WaypointKind::hold, t.centre_at(c.arrival_s) + slot.hold_offset_m,
                                   c.arrival_z_m, c.arrival_s);
     hold.drift_mps = t.drift_mps;
     hold.hold_until_s = c.slot.entry_s;
@@ -520,7 +564,7 @@ void append_climb(const Climb& c, const BelievedThermal& t, const LocalPlannerPa
   exit.eta_s = c.slot.exit_s();
   out.plan.waypoints.push_back(entry);
   out.plan.waypoints.push_back(exit);
-  out.slots.push_back(c.slot);
+  out.slots.push_back(slot);
 }
 
 /// A task's points in flying order, each with its ETA and altitude along the
@@ -601,7 +645,7 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
 
   // Waypoints: for each climb an optional hold, the entry and the exit; then the task.
   for (const Climb& c : chosen.climbs) {
-    append_climb(c, *search.usable()[static_cast<std::size_t>(c.thermal)].thermal, params_, out);
+    append_climb(c, *search.usable()[static_cast<std::size_t>(c.thermal)].thermal, view, params_, glider_, out);
   }
   if (chosen.task >= 0) {
     append_task(search.tasks()[static_cast<std::size_t>(chosen.task)], chosen, view, glider_, ground, out);

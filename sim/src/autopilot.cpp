@@ -100,6 +100,12 @@ void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
                              plan.waypoints[first].thermal == current->thermal;
   const bool same = current != nullptr && first < plan.waypoints.size() &&
                     same_target(*current, plan.waypoints[first]);
+  // A hold in progress whose new plan holds first again (replanned, its centre
+  // moved a little) stays joined: choosing the orbit's direction afresh at every
+  // replan could reverse it each time and fly the UAV straight through its hold.
+  const bool holding_on = mode_ == FlightMode::hold && current != nullptr &&
+                          current->kind == WaypointKind::hold && first < plan.waypoints.size() &&
+                          plan.waypoints[first].kind == WaypointKind::hold;
   // A plan that only says "hold where you are" leaves a hold in progress where it is.
   const bool hold_in_place = plan.kind == planner::PlanKind::hold && mode_ == FlightMode::hold;
   const Vec2 kept_centre = hold_centre_;
@@ -115,7 +121,7 @@ void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
     active_ = first + 1;  // keep climbing toward the new plan's exit
     return;
   }
-  if (same && (mode_ == FlightMode::hold || mode_ == FlightMode::glide)) return;  // same leg
+  if ((same && (mode_ == FlightMode::hold || mode_ == FlightMode::glide)) || holding_on) return;  // same leg
   mode_ = FlightMode::glide;
   start_leg(position_of(state));
   if (active_waypoint() == nullptr) begin_orbit(state, position_of(state), plan_.created_s);
@@ -207,10 +213,8 @@ double Autopilot::heading_for_course(double course_rad, const Vec2& wind_mps) co
 }
 
 double Autopilot::hold_radius_m() const {
-  if (wind_mps_.isZero(0.0)) return params_.orbit_radius_m;
-  const double fastest = glider_.airspeed_mps + wind_mps_.norm();
-  return std::max(params_.orbit_radius_m,
-                  1.2 * fastest * fastest / (kGravity_mps2 * std::tan(glider_.max_bank_rad)));
+  return planner::hold_radius_m(params_.orbit_radius_m, glider_.airspeed_mps, wind_mps_.norm(),
+                                kGravity_mps2 * std::tan(glider_.max_bank_rad));
 }
 
 Vec2 Autopilot::inside_fence(const Vec2& centre, double radius_m) const {

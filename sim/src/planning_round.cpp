@@ -79,6 +79,7 @@ planner::PlannerView PlanningRound::view_of(double t_s, std::size_t uav) const {
   v.assigner = &belief_->assigner();
   v.access = &belief_->thermal_manager().access();
   v.d_safety_m = scenario_->separation.d_safety_m;
+  v.horizontal_separation_m = scenario_->separation.minima.horizontal_m;
   v.team_size = static_cast<int>(active_count(uavs()));
   v.wind_mps = belief_->wind().for_uav(v.self.id);
   v.area = planner::PlanarBounds{Vec2::Zero(), Vec2(scenario_->environment.width_m,

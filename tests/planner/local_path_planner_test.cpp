@@ -186,17 +186,24 @@ TEST(LocalPathPlanner, AThermalSeenOnceIsClimbedOnlyWhenAltitudeIsScarceByDefaul
   EXPECT_TRUE(climbs(UnidentifiedClimbs::never, 300.0));
 }
 
-TEST(LocalPathPlanner, WaitsOutsideWhenTheThermalManagerSaysSo) {
-  World w;
+/// A far PoI, a thermal 300 m east and UAV 1 climbing in it from 150 m at
+/// t = 0: 16 m above where a UAV from the origin at 190 m arrives, so it waits.
+ClimbSlot add_busy_thermal(World& w) {
   w.points.add_poi(Vec2(30000, 0));
   w.thermals.push_back(thermal(0, Vec2(300, 0)));
   ClimbSlot busy;
   busy.uav = UavId{1};
   busy.thermal = ThermalId{0};
   busy.entry_s = 0.0;
-  busy.entry_z_m = 150.0;  // 16 m above where this UAV arrives: it must wait
+  busy.entry_z_m = 150.0;
   busy.top_m = 1000.0;
   w.access.set(UavId{1}, {busy});
+  return busy;
+}
+
+TEST(LocalPathPlanner, WaitsOutsideWhenTheThermalManagerSaysSo) {
+  World w;
+  const ClimbSlot busy = add_busy_thermal(w);
   const LocalPlan p = plan(w, Vec3(0, 0, 190));
   ASSERT_TRUE(p.feasible);
   ASSERT_GE(p.plan.waypoints.size(), 4u);
@@ -204,6 +211,44 @@ TEST(LocalPathPlanner, WaitsOutsideWhenTheThermalManagerSaysSo) {
   EXPECT_EQ(p.plan.waypoints[2].kind, WaypointKind::thermal_entry);
   ASSERT_EQ(p.slots.size(), 1u);
   EXPECT_TRUE(slots_compatible(p.slots[0], busy, 25.0 - 1e-6));
+}
+
+TEST(LocalPathPlanner, TwoWaitingAtOneThermalAtOnceHoldOnCirclesApart) {
+  // As above, and a third UAV already waits where this one would: on the side
+  // it comes from, at the same time and altitudes. This one holds on a circle
+  // clear of that one's (two hold circles and the horizontal minimum apart),
+  // outside the thermal, and its slot says where.
+  World w;
+  add_busy_thermal(w);
+  const LocalPlan alone = plan(w, Vec3(0, 0, 190));
+  ASSERT_EQ(alone.slots.size(), 1u);
+  ASSERT_TRUE(alone.slots[0].holds());
+  const Vec2 first_offset = alone.slots[0].hold_offset_m;
+  EXPECT_NEAR(first_offset.x(), -(80.0 + LocalPlannerParams{}.hold_offset_m), 1e-9);  // the side it comes from
+  EXPECT_NEAR(first_offset.y(), 0.0, 1e-9);
+  EXPECT_NEAR(alone.plan.waypoints[1].position_m.x(), 300.0 + first_offset.x(), 1e-9);
+
+  ClimbSlot waiting = alone.slots[0];
+  waiting.uav = UavId{2};
+  waiting.entry_s += 200.0;   // it waits longer, so this one's hold overlaps all of it,
+  waiting.entry_z_m -= 40.0;  // and enters below this one's climb
+  w.access.set(UavId{2}, {waiting});
+  const LocalPlan p = plan(w, Vec3(0, 0, 190));
+  ASSERT_EQ(p.slots.size(), 1u);
+  ASSERT_TRUE(p.slots[0].holds());
+  const Vec2 offset = p.slots[0].hold_offset_m;
+  const double spacing_m = 2.0 * GlidePerformance{}.orbit_radius_m + PlannerView{}.horizontal_separation_m;
+  EXPECT_GE((offset - waiting.hold_offset_m).norm(), spacing_m);
+  EXPECT_GE(offset.norm(), 80.0 + LocalPlannerParams{}.hold_offset_m - 1e-9);
+  EXPECT_NEAR((p.plan.waypoints[1].position_m.head<2>() - Vec2(300, 0) - offset).norm(), 0.0, 1e-9);
+
+  // Held far above this one's altitudes, the other is no obstacle: the side it comes from again.
+  waiting.entry_z_m = 190.0 + 25.0;
+  waiting.hold_z_m = waiting.entry_z_m + 10.0;
+  w.access.set(UavId{2}, {waiting});
+  const LocalPlan clear = plan(w, Vec3(0, 0, 190));
+  ASSERT_EQ(clear.slots.size(), 1u);
+  EXPECT_NEAR((clear.slots[0].hold_offset_m - first_offset).norm(), 0.0, 1e-9);
 }
 
 TEST(LocalPathPlanner, TiesAreBrokenByPointOrder) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -328,6 +329,40 @@ TEST(Autopilot, HoldsUntilItsTimeThenGoesOn) {
   EXPECT_LT(std::hypot(f.state.x_m, f.state.y_m), f.params.orbit_radius_m + 10.0);
   f.fly(120.0, StillAir{});
   EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 2);
+}
+
+TEST(Autopilot, AHoldReplannedEverySecondIsStillFlownAsACircle) {
+  // The planners replan every second; each new plan's hold is a metre or so
+  // from the last (the believed thermal moved). From 250 m out, in every
+  // heading, the UAV keeps the direction it joined the circle in, reaches the
+  // circle and stays on it, instead of choosing afresh at every replan (which
+  // reversed it again and again and flew it straight through its hold).
+  for (int h = 0; h < 16; ++h) {
+    const double heading = -kPi + h * kPi / 8.0;
+    Flight f(GliderState{250.0, 0.0, 500.0, heading});
+    std::optional<double> joined;
+    int reversals = 0;
+    double worst_m = 0.0;
+    for (int k = 0; k < 180; ++k) {
+      const Vec2 centre(-1.0 * k, k % 2 == 0 ? 0.5 : -0.5);
+      Waypoint hold;
+      hold.kind = WaypointKind::hold;
+      hold.position_m = Vec3(centre.x(), centre.y(), 0.0);
+      hold.hold_until_s = 1e6;
+      f.autopilot.set_plan(FlightPlan{UavId{0}, f.t_s, PlanKind::multi, {start_at(f.state), hold}}, f.state);
+      f.fly(1.0, StillAir{});
+      ASSERT_EQ(f.autopilot.mode(), FlightMode::hold);
+      const double direction = f.autopilot.circling(f.t_s)->direction;
+      reversals += joined && direction != *joined;
+      joined = direction;
+      if (f.t_s > 90.0) {
+        worst_m = std::max(worst_m, std::abs(std::hypot(f.state.x_m - centre.x(), f.state.y_m - centre.y()) -
+                                             f.params.orbit_radius_m));
+      }
+    }
+    EXPECT_EQ(reversals, 0) << "heading " << heading;
+    EXPECT_LT(worst_m, 10.0) << "heading " << heading;
+  }
 }
 
 /// A plan that holds over the origin for good.

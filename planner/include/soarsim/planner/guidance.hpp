@@ -5,6 +5,7 @@
 /// prediction of how it will fly it (planner::predict_path) read one struct:
 /// where a waypoint counts as reached, the circle flown in thermals and holds.
 
+#include <algorithm>
 #include <tuple>
 
 #include "soarsim/common/param.hpp"
@@ -73,5 +74,16 @@ struct GuidanceParams {
     };
   }
 };
+
+/// The circle a hold is flown on, for the autopilot and for the prediction of
+/// its path: the orbit in still air; in a wind the orbit or, if wider, the
+/// circle whose downwind side (ground speed airspeed + wind) needs 1/1.2 of the
+/// tightest turn's lateral acceleration (g tan(max bank)).
+inline double hold_radius_m(double orbit_radius_m, double airspeed_mps, double wind_speed_mps,
+                            double max_lateral_acceleration_mps2) {
+  if (wind_speed_mps == 0.0) return orbit_radius_m;
+  const double fastest = airspeed_mps + wind_speed_mps;
+  return std::max(orbit_radius_m, 1.2 * fastest * fastest / max_lateral_acceleration_mps2);
+}
 
 }  // namespace soarsim::planner

@@ -177,6 +177,9 @@ struct PlannerView {
   const PointAssigner* assigner = nullptr;
   const ThermalAccess* access = nullptr;
   double d_safety_m = 25.0;
+  /// The horizontal separation minimum: two UAVs waiting at one thermal at once
+  /// hold on circles at least this far apart.
+  double horizontal_separation_m = 50.0;
   int team_size = 1;  ///< active UAVs sharing the remaining PoIs
   /// The wind the UAV believes (WindBelief::for_uav): legs are costed by their air
   /// distance (ground_glide.hpp), so headwind legs take longer and lose more height.

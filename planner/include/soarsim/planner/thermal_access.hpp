@@ -7,6 +7,7 @@
 /// altitude and stay at least d_safety apart. A plan that enters a thermal gets
 /// the earliest safe entry time; the UAV circles outside and waits until then.
 
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -24,7 +25,14 @@ struct ClimbSlot {
   double entry_z_m = 0.0;
   double climb_rate_mps = paper::kClimbRate_mps;
   double top_m = 0.0;  ///< where the climb ends
+  /// The wait outside before the entry, if any (hold_from_s < entry_s): from
+  /// hold_from_s, arriving at hold_z_m, on a circle whose centre is
+  /// hold_offset_m from the thermal's (it drifts with the thermal). Infinite: no wait.
+  double hold_from_s = std::numeric_limits<double>::infinity();
+  double hold_z_m = 0.0;
+  Vec2 hold_offset_m = Vec2::Zero();
 
+  bool holds() const { return hold_from_s < entry_s; }
   double exit_s() const { return entry_s + std::max(0.0, top_m - entry_z_m) / climb_rate_mps; }
   double z_at(double t_s) const;
 };

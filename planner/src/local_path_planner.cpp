@@ -6,6 +6,8 @@
 #include <limits>
 #include <optional>
 
+#include <Eigen/Geometry>
+
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
@@ -524,15 +526,14 @@ Vec2 hold_offset(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& fr
   const double radius_m = hold_radius_m(glider.orbit_radius_m, glider.airspeed_mps, view.wind_mps.norm(),
                                         glider.max_turn_rate_radps * glider.airspeed_mps);
   const double turn_m = glider.airspeed_mps / glider.max_turn_rate_radps;
+  // Where the autopilot can fly the circle unmoved (Autopilot::inside_fence).
+  const std::optional<PlanarBounds> room =
+      view.area ? std::optional(view.area->inset(radius_m + turn_m)) : std::nullopt;
   const double spacing_m = 2.0 * radius_m + view.horizontal_separation_m;
   for (int ring = 0; ring < 3; ++ring) {
     for (const int k : {0, 1, -1}) {
-      const double a = k * kPi / 3.0;
-      const Vec2 offset = (distance_m + ring * spacing_m) *
-                          Vec2(std::cos(a) * away.x() - std::sin(a) * away.y(),
-                               std::sin(a) * away.x() + std::cos(a) * away.y());
-      const bool inside = !view.area || view.area->inset(radius_m + turn_m).contains(centre + offset);
-      if (inside && hold_clear(slot, offset, radius_m, view)) return offset;
+      const Vec2 offset = (distance_m + ring * spacing_m) * (Eigen::Rotation2Dd(k * kPi / 3.0) * away);
+      if ((!room || room->contains(centre + offset)) && hold_clear(slot, offset, radius_m, view)) return offset;
     }
   }
   return distance_m * away;
@@ -542,8 +543,7 @@ Vec2 hold_offset(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& fr
 /// the arrival, then the entry and the exit.
 void append_climb(const Climb& c, const BelievedThermal& t, const PlannerView& view,
                   const LocalPlannerParams& params, const GlidePerformance& glider, LocalPlan& out) {
-  ClimbSlot slot = c.slot;
-  slot.hold_from_s = slot.entry_s;
+  ClimbSlot slot = c.slot;  // no hold unless it waits
   if (c.slot.entry_s > c.arrival_s + 1.0) {
     slot.hold_from_s = c.arrival_s;
     slot.hold_z_m = c.arrival_z_m;

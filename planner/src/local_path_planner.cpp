@@ -390,6 +390,15 @@ double team_share_of_tour_glide_m(const std::vector<Task>& tasks, const Vec2& he
   return params.safety_coefficient * glider.glide_slope() * ground.mean_air_factor() * tour_m;
 }
 
+/// The air distance from the UAV to the nearest task's entry (0 with none).
+double nearest_task_air_m(const std::vector<Task>& tasks, const PlannerView& view, const GroundGlide& ground) {
+  double nearest = tasks.empty() ? 0.0 : kInf;
+  for (const Task& t : tasks) {
+    nearest = std::min(nearest, t.air_to_entry_m(ground, view.self.position_m.head<2>(), view.now_s));
+  }
+  return nearest;
+}
+
 /// What a metre of height costs in time when climbed at rate_mps: the climb, and
 /// in a wind flying back upwind the W / rate metres the thermal carried the UAV,
 /// whose glide also takes back part of the metre. 1 / rate in still air; when the
@@ -612,9 +621,12 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
   const GroundGlide ground(glider_.airspeed_mps, view.wind_mps);
   std::vector<Task> tasks = open_tasks(view, excluded, here, ground);
   const double need_m = team_share_of_tour_glide_m(tasks, here, view.team_size, params_, glider_, ground);
-  // Altitude is scarce when the rest of the mission needs more than the UAV has:
-  // then height gained is worth time, and so is identifying a thermal.
-  const bool scarce = view.self.position_m.z() - glider_.min_altitude_m < need_m;
+  // Altitude is scarce when the rest of the mission, or the nearest task, needs
+  // more than the UAV has: then height gained is worth time, and so is
+  // identifying a thermal (a UAV that cannot reach its next task within the
+  // margins climbs in lift seen once, whatever the team's share of the tour).
+  const double nearest_m = params_.safety_coefficient * glider_.glide_slope() * nearest_task_air_m(tasks, view, ground);
+  const bool scarce = view.self.position_m.z() - glider_.min_altitude_m < std::max(need_m, nearest_m);
   std::vector<Usable> usable = usable_thermals(view, here, need_m, scarce, params_, glider_, ground);
   const double altitude_value = scarce && !usable.empty() ? scarce_altitude_weight_s_per_m(params_, glider_, ground) : 0.0;
   const double thermal_point_bonus_s = scarce ? params_.scarce_thermal_point_bonus_s : 0.0;

@@ -186,6 +186,32 @@ TEST(LocalPathPlanner, AThermalSeenOnceIsClimbedOnlyWhenAltitudeIsScarceByDefaul
   EXPECT_TRUE(climbs(UnidentifiedClimbs::never, 300.0));
 }
 
+TEST(LocalPathPlanner, AThermalSeenOnceIsClimbedByAUavThatCannotReachItsNearestTaskWhateverItsShareOfTheTour) {
+  // Ten PoIs 2 km away, shared by a team of 20: the team's share of the tour is
+  // a few metres of height, but the nearest PoI is more than this UAV has.
+  World w;
+  for (int k = 0; k < 10; ++k) w.points.add_poi(Vec2(2000 + 10 * k, 10 * k));
+  BelievedThermal seen_once = thermal(0, Vec2(-300, 0));
+  seen_once.identified = false;
+  seen_once.passes = 1;
+  w.thermals.push_back(seen_once);
+  const GlidePerformance glider;
+  const double to_nearest_m = LocalPlannerParams{}.safety_coefficient * glider.glide_slope() * 2000.0;
+  const auto plan_at = [&](double above_m) {
+    PlannerView v = w.view(Vec3(0, 0, glider.min_altitude_m + above_m));
+    v.team_size = 20;
+    return LocalPathPlanner{LocalPlannerParams{}, glider}.plan(v);
+  };
+  // Short of the nearest PoI: it climbs in the thermal seen once, behind it.
+  const LocalPlan short_of_it = plan_at(to_nearest_m - 20.0);
+  ASSERT_EQ(short_of_it.slots.size(), 1u);
+  EXPECT_EQ(short_of_it.slots[0].thermal, ThermalId{0});
+  // With the height to reach it and the thermal reserve: it flies on.
+  const LocalPlan enough = plan_at(to_nearest_m + 150.0);
+  EXPECT_TRUE(enough.slots.empty());
+  EXPECT_EQ(enough.plan.waypoints[1].kind, WaypointKind::poi);
+}
+
 /// A far PoI, a thermal 300 m east and UAV 1 climbing in it from 150 m at
 /// t = 0: 16 m above where a UAV from the origin at 190 m arrives, so it waits.
 ClimbSlot add_busy_thermal(World& w) {

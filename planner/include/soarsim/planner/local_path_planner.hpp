@@ -12,8 +12,9 @@
 /// A plan ends at a task; its cost is the time it reaches it (the ETA), climbs
 /// and waits included, and the plan with the lowest cost wins (ties: fewer
 /// climbs, then lower ids). When altitude is scarce (the glide the remaining PoIs
-/// need, estimated from their count and spread and shared among the team, is more
-/// than the height above the minimum), the altitude a plan arrives with counts
+/// need, estimated from their count and spread and shared among the team, or the
+/// glide to the nearest of them with the safety coefficient, is more than the
+/// height above the minimum), the altitude a plan arrives with counts
 /// too (ours: without it a lone UAV saves thermals for the last moment, when its
 /// belief of them is stale). A glide is feasible when the altitude above the
 /// minimum covers the glide's loss times the safety coefficient, and, when a
@@ -48,7 +49,7 @@ namespace soarsim::planner {
 /// pass) a UAV may climb in.
 enum class UnidentifiedClimbs : std::uint8_t {
   never,        ///< the paper: a thermal is exploited once identified
-  when_scarce,  ///< ours: when the rest of the mission needs more height than the UAV has
+  when_scarce,  ///< ours: when the rest of the mission, or its nearest task, needs more height than the UAV has
   always,
 };
 inline constexpr std::array<std::string_view, 3> kUnidentifiedClimbsNames = {"never", "when_scarce", "always"};
@@ -104,10 +105,11 @@ struct LocalPlannerParams {
   /// prior times its age) and still be planned on: about the search's reach.
   double max_centre_uncertainty_m = 150.0;
   double drift_sigma_mps = 0.5;  ///< the Thermal Manager's drift prior
-  /// When altitude is scarce (below what the rest of the mission needs), a metre
-  /// gained is worth this many times what a net metre of climb costs: 1 / climb
-  /// rate in still air; in a wind also the way back upwind over the drift the
-  /// climb gave, which takes back part of the metre (3.17 times as much at 6 m/s).
+  /// When altitude is scarce (below what the rest of the mission, or its nearest
+  /// task, needs), a metre gained is worth this many times what a net metre of
+  /// climb costs: 1 / climb rate in still air; in a wind also the way back
+  /// upwind over the drift the climb gave, which takes back part of the metre
+  /// (3.17 times as much at 6 m/s).
   /// Above 1, climbing in a good thermal on the way wins.
   double scarce_altitude_weight = 1.2;
   /// ... and a thermal's points are worth this many seconds of ETA: their second
@@ -134,8 +136,8 @@ struct LocalPlannerParams {
               "exit this far below a believed top (a climb that stalled at the top)"),
         param("climb_in_unidentified", &P::climb_in_unidentified, "", R::any(),
               "climb in thermals seen once only (detected, not yet identified): `never` (the "
-              "paper's reading), `when_scarce` (ours: when the rest of the mission needs more "
-              "height than the UAV has; in a wind a second pass costs a flight back upwind) or "
+              "paper's reading), `when_scarce` (ours: when the rest of the mission, or the nearest "
+              "task, needs more height than the UAV has; in a wind a second pass costs a flight back upwind) or "
               "`always`"),
         param("hold_offset_m", &P::hold_offset_m, "m", R::closed(0.0, 5000.0),
               "wait for a safe entry this far outside a thermal's believed radius"),
@@ -150,7 +152,7 @@ struct LocalPlannerParams {
         param("scarce_altitude_weight", &P::scarce_altitude_weight, "", R::closed(0.0, 10.0),
               "ours: when the remaining PoIs need more height than the UAV has (the glide of a "
               "nearest-first tour through them, shared among the team, in the believed wind, "
-              "times `safety_coefficient`), a metre gained is worth this many times what a net "
+              "times `safety_coefficient`; or the glide to the nearest of them), a metre gained is worth this many times what a net "
               "metre of climb costs (1 / climb rate in still air; in a wind also flying back "
               "upwind the drift it gave)"),
         param("min_climb_gain_m", &P::min_climb_gain_m, "m", R::closed(0.0, 1e4),

@@ -534,7 +534,7 @@ Vec2 hold_offset(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& fr
   const double distance_m = t.radius_m + params.hold_offset_m;
   const double radius_m = hold_radius_m(glider.orbit_radius_m, glider.airspeed_mps, view.wind_mps.norm(),
                                         glider.max_turn_rate_radps * glider.airspeed_mps);
-  const double turn_m = glider.airspeed_mps / glider.max_turn_rate_radps;
+  const double turn_m = glider.tightest_turn_radius_m();
   // Where the autopilot can fly the circle unmoved (Autopilot::inside_fence).
   const std::optional<PlanarBounds> room =
       view.area ? std::optional(view.area->inset(radius_m + turn_m)) : std::nullopt;

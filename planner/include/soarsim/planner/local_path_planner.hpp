@@ -71,7 +71,9 @@ struct GlidePerformance {
   static double climb_margin_m(double orbit_radius_m, double tightest_turn_radius_m) {
     return orbit_radius_m + tightest_turn_radius_m;
   }
-  double climb_margin_m() const { return climb_margin_m(orbit_radius_m, airspeed_mps / max_turn_rate_radps); }
+  double climb_margin_m() const { return climb_margin_m(orbit_radius_m, tightest_turn_radius_m()); }
+  /// The radius of a full-bank turn: V / max turn rate (34 m for Table I).
+  double tightest_turn_radius_m() const { return airspeed_mps / max_turn_rate_radps; }
 
   double glide_slope() const { return sink_rate_mps / airspeed_mps; }
 };

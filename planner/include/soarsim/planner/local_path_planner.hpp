@@ -49,7 +49,8 @@ namespace soarsim::planner {
 /// pass) a UAV may climb in.
 enum class UnidentifiedClimbs : std::uint8_t {
   never,        ///< the paper: a thermal is exploited once identified
-  when_scarce,  ///< ours: when the rest of the mission, or its nearest task, needs more height than the UAV has
+  when_scarce,  ///< ours: when the rest of the mission, or its nearest task, needs more height
+                ///< than the UAV has
   always,
 };
 inline constexpr std::array<std::string_view, 3> kUnidentifiedClimbsNames = {"never", "when_scarce", "always"};
@@ -139,8 +140,8 @@ struct LocalPlannerParams {
         param("climb_in_unidentified", &P::climb_in_unidentified, "", R::any(),
               "climb in thermals seen once only (detected, not yet identified): `never` (the "
               "paper's reading), `when_scarce` (ours: when the rest of the mission, or the nearest "
-              "task, needs more height than the UAV has; in a wind a second pass costs a flight back upwind) or "
-              "`always`"),
+              "task, needs more height than the UAV has; in a wind a second pass costs a flight "
+              "back upwind) or `always`"),
         param("hold_offset_m", &P::hold_offset_m, "m", R::closed(0.0, 5000.0),
               "wait for a safe entry this far outside a thermal's believed radius"),
         param("min_climb_rate_mps", &P::min_climb_rate_mps, "m/s", R::closed(0.0, 20.0),
@@ -154,9 +155,9 @@ struct LocalPlannerParams {
         param("scarce_altitude_weight", &P::scarce_altitude_weight, "", R::closed(0.0, 10.0),
               "ours: when the remaining PoIs need more height than the UAV has (the glide of a "
               "nearest-first tour through them, shared among the team, in the believed wind, "
-              "times `safety_coefficient`; or the glide to the nearest of them), a metre gained is worth this many times what a net "
-              "metre of climb costs (1 / climb rate in still air; in a wind also flying back "
-              "upwind the drift it gave)"),
+              "times `safety_coefficient`; or the glide to the nearest of them), a metre gained is "
+              "worth this many times what a net metre of climb costs (1 / climb rate in still air; "
+              "in a wind also flying back upwind the drift it gave)"),
         param("min_climb_gain_m", &P::min_climb_gain_m, "m", R::closed(0.0, 1e4),
               "ours: a climb must gain at least this; otherwise a UAV just out of a thermal below "
               "the ceiling circles back for a few metres, again and again"),

@@ -1,6 +1,6 @@
 // soarsim make-rrt-cases --out DIR [--count N] [--seed S]
 // soarsim bench-rrt [--cases N] [--dir DIR] [--json] [--baseline-iterations N]
-//                   [--baseline-time S] [--ompl-log FILE] [--jobs J]
+//                   [--baseline-time S] [--ompl-log FILE] [--jobs J] [--planners A,B]
 //
 // The deconfliction benchmark (sim/experiments/deconfliction_benchmark.hpp):
 // parse the options, make the cases or run the benchmark, print, and write the
@@ -45,6 +45,7 @@ int make_cases(const MakeCasesOptions& o) {
 
 struct BenchRrtOptions {
   ex::DeconflictionBenchmarkParams design;
+  std::vector<std::string> planners;  ///< empty: every planner of the list
   bool json = false;
   std::string ompl_log;  ///< empty: none
 };
@@ -61,6 +62,10 @@ std::string command_line(const BenchRrtOptions& options) {
     << " --baseline-time " << o.baseline_time_s;
   if (o.cases > 0) s << " --cases " << o.cases;
   if (o.jobs > 1) s << " --jobs " << o.jobs;
+  if (!options.planners.empty()) {
+    s << " --planners ";
+    for (std::size_t k = 0; k < options.planners.size(); ++k) s << (k > 0 ? "," : "") << options.planners[k];
+  }
   s << " --ompl-log " << options.ompl_log;
   return s.str();
 }
@@ -98,8 +103,9 @@ void print_markdown(std::size_t files, const std::string& dir, const ex::Deconfl
             << "All cases:\n\n"
             << ex::kOverallTableBegin << ex::deconfliction_markdown_table(s.overall) << ex::kOverallTableEnd
             << "\n\nBy class:\n\n"
-            << ex::deconfliction_class_table(s) << "\n"
-            << "Anytime curve of " << ex::kAnytimePlanner
+            << ex::deconfliction_class_table(s);
+  if (anytime.empty()) return;  // its planner was not run
+  std::cout << "\nAnytime curve of " << ex::kAnytimePlanner
             << " (mean path overhead over the solved cases, all UAVs' lengths summed):\n\n"
             << ex::anytime_markdown_table(anytime);
 }
@@ -107,6 +113,27 @@ void print_markdown(std::size_t files, const std::string& dir, const ex::Deconfl
 void print_failures(const std::vector<ex::CaseRecord>& records, const std::vector<std::string>& names) {
   std::cout << "\nCases not solved flyably and separated, and why (from the data):\n\n"
             << ex::failures_markdown_table(records, names);
+}
+
+/// The planners named in `wanted` (all when it is empty), in the list's order;
+/// false, with the error printed, if a name is not in the list.
+bool select_planners(std::vector<ex::BenchmarkPlanner> all, const std::vector<std::string>& wanted,
+                     std::vector<ex::BenchmarkPlanner>& out) {
+  for (const std::string& name : wanted) {
+    if (std::none_of(all.begin(), all.end(), [&](const ex::BenchmarkPlanner& p) { return p.name == name; })) {
+      std::string known;
+      for (const ex::BenchmarkPlanner& p : all) {
+        if (!known.empty()) known += ", ";
+        known += p.name;
+      }
+      print_error("--planners: no planner named '" + name + "' (the planners: " + known + ")");
+      return false;
+    }
+  }
+  for (ex::BenchmarkPlanner& p : all) {
+    if (wanted.empty() || std::find(wanted.begin(), wanted.end(), p.name) != wanted.end()) out.push_back(std::move(p));
+  }
+  return true;
 }
 
 int bench_rrt(const BenchRrtOptions& options) {
@@ -126,16 +153,17 @@ int bench_rrt(const BenchRrtOptions& options) {
     print_error("--ompl-log: " + options.ompl_log + " is a folder");
     return kExitBadInput;
   }
+  std::vector<ex::BenchmarkPlanner> planners;
+  if (!select_planners(ex::benchmark_planners(o), options.planners, planners)) return kExitBadInput;
   planner::seed_ompl(kBenchRrtOmplSeed);
   const std::time_t started = std::time(nullptr);
-  const std::vector<ex::BenchmarkPlanner> planners = ex::benchmark_planners(o);
   std::vector<std::string> names;
   for (const ex::BenchmarkPlanner& p : planners) names.push_back(p.name);
   const std::vector<ex::CaseRecord> records = ex::run_deconfliction_benchmark(o, planners);
   const ex::DeconflictionStatistics statistics = ex::deconfliction_statistics(records, names);
   const auto named = std::find(names.begin(), names.end(), ex::kAnytimePlanner);
-  const auto anytime_planner = static_cast<std::size_t>(named - names.begin());
-  const std::vector<ex::AnytimeRow> anytime = ex::anytime_curve(records, anytime_planner);
+  std::vector<ex::AnytimeRow> anytime;  // none without the anytime planner
+  if (named != names.end()) anytime = ex::anytime_curve(records, static_cast<std::size_t>(named - names.begin()));
   if (!options.ompl_log.empty()) ex::write_ompl_benchmark_logs(options.ompl_log, planners, records, log_context(options, started));
   if (options.json) {
     std::cout << ex::to_json(statistics, anytime).dump() << "\n";
@@ -176,6 +204,9 @@ Command add_bench_rrt_command(CLI::App& app) {
   cmd->add_option("--jobs", d.jobs,
                   "Cases solved at once, on this many threads (default 1); only the times depend on it")
       ->check(CLI::Range(1, 256));
+  cmd->add_option("--planners", options->planners,
+                  "Run only these planners (comma-separated names, as in the tables; default all)")
+      ->delimiter(',');
   cmd->add_option("--ompl-log", options->ompl_log,
                   "Also write OMPL benchmark logs, one per case class: FILE's stem, _CLASS, FILE's extension");
   return [options] { return bench_rrt(*options); };

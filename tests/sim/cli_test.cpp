@@ -214,6 +214,33 @@ TEST(Cli, ResolveSolvesTheHeadOnCaseAsJson) {
   }
 }
 
+TEST(Cli, BenchRrtRunsTheNamedPlannersOnly) {
+  TempDir dir;
+  ASSERT_EQ(run_command("mkdir cases", dir.path()).status, 0);
+  dir.write("cases/case.yaml", R"(class: head-on
+uavs:
+  - {id: 0, x_m: 0, y_m: 0, z_m: 300, heading_rad: 0, goal_x_m: 2000, goal_y_m: 0}
+  - {id: 1, x_m: 2000, y_m: 0, z_m: 300, heading_rad: -3.14159, goal_x_m: 0, goal_y_m: 0}
+)");
+  const auto r = run_command(test::soarsim_exe() + " bench-rrt --dir cases --planners ours_rrt_shortcut,ours_rrt_star",
+                             dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| head-on | ours_rrt_star | 1 | 1.00 | 1.00 | 1.00 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| head-on | ours_rrt_shortcut | 1 | 1.00 | 1.00 | 1.00 |"), std::string::npos) << r.out;
+  // In the list's order, and nothing else: no paper planner, no anytime curve.
+  EXPECT_LT(r.out.find("| ours_rrt_star |"), r.out.find("| ours_rrt_shortcut |"));
+  for (const char* absent : {"paper_rrtstar", "ours_joint", "ours_rrt_star_long", "Anytime curve"}) {
+    EXPECT_EQ(r.out.find(absent), std::string::npos) << absent;
+  }
+  const auto bad = run_command(test::soarsim_exe() + " bench-rrt --dir cases --planners ours_rrt_star,rrt", dir.path());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_TRUE(bad.out.empty()) << bad.out;
+  EXPECT_NE(bad.err.find("--planners: no planner named 'rrt' (the planners: ours_rrt_star, ours_rrt_shortcut, "
+                         "ours_joint, ours_rrt_star_long, paper_rrtstar)"),
+            std::string::npos)
+      << bad.err;
+}
+
 TEST(Cli, ResolveBadCaseExitsTwoNamingTheKey) {
   TempDir dir;
   dir.write("case.yaml", "uavs:\n  - {id: 0, x_m: 0, y_m: 0, z_m: 300, heading_rad: 0, goal_x_m: 20}\n");

@@ -780,6 +780,32 @@ class Fallback {
 
 }  // namespace
 
+namespace {
+
+/// Positions along a trajectory at times that never decrease: state_at's
+/// position (the same arithmetic, so the same doubles), found by walking
+/// forward instead of a search per time.
+class TrajectoryWalk {
+ public:
+  explicit TrajectoryWalk(const Trajectory& t) : t_(t) {}
+
+  Vec3 position_at(double t_s) {
+    if (t_s <= t_.front().t_s) return t_.front().position_m;
+    if (t_s >= t_.back().t_s) return t_.back().position_m;
+    while (!(t_s < t_[next_].t_s)) ++next_;  // the first sample after t_s (upper_bound)
+    const TimedState& a = t_[next_ - 1];
+    const TimedState& b = t_[next_];
+    const double f = (t_s - a.t_s) / (b.t_s - a.t_s);
+    return a.position_m + f * (b.position_m - a.position_m);
+  }
+
+ private:
+  const Trajectory& t_;
+  std::size_t next_ = 1;
+};
+
+}  // namespace
+
 double min_separation(const std::vector<Trajectory>& trajectories,
                       const std::vector<PredictedPath>& others, const SeparationMinima& minima,
                       double step_s) {
@@ -792,19 +818,25 @@ double min_separation(const std::vector<Trajectory>& trajectories,
     t0 = std::min(t0, t->front().t_s);
     t1 = std::max(t1, t->back().t_s);
   }
+  std::vector<TrajectoryWalk> walks;
+  for (const Trajectory* t : all) walks.emplace_back(*t);
+  std::vector<Vec3> at(all.size());
   double best = kInf;
   for (double t = t0; t <= t1 + 1e-9; t += step_s) {
+    // Each trajectory's position at t, once, where some pair below needs it.
+    for (std::size_t j = 0; j < all.size(); ++j) {
+      if (!all[j]->empty() && t <= all[j]->back().t_s && (j < trajectories.size() || t >= all[j]->front().t_s)) {
+        at[j] = walks[j].position_at(t);
+      }
+    }
     for (std::size_t i = 0; i < trajectories.size(); ++i) {
       const Trajectory& a = trajectories[i];
       if (a.empty() || t > a.back().t_s) continue;
-      const TimedState sa = state_at(a, t);
-      for (std::size_t j = 0; j < all.size(); ++j) {
-        if (j <= i && j < trajectories.size()) continue;
+      for (std::size_t j = i + 1; j < all.size(); ++j) {
         const Trajectory& b = *all[j];
         if (b.empty() || t > b.back().t_s || t < b.front().t_s) continue;
-        const TimedState sb = state_at(b, t);
-        if (std::abs(sa.position_m.z() - sb.position_m.z()) < minima.vertical_m) {
-          best = std::min(best, horizontal(sa.position_m - sb.position_m).norm());
+        if (std::abs(at[i].z() - at[j].z()) < minima.vertical_m) {
+          best = std::min(best, horizontal(at[i] - at[j]).norm());
         }
       }
     }

@@ -359,6 +359,37 @@ TEST(DeconflictionRrtStar, MoreImprovementNeverLengthensThePlan) {
   }
 }
 
+TEST(Deconfliction, MinSeparationIsTheClosestApproachAtEveryStep) {
+  // Walked forward instead of searched per step: the same doubles as state_at
+  // gives, here on trajectories of uneven steps that start and end at other times.
+  std::vector<Trajectory> planned(2);
+  std::vector<PredictedPath> others(1);
+  for (int i = 0; i <= 60; ++i) {
+    const double t = 0.37 * i + 0.001 * (i % 7);
+    planned[0].push_back(TimedState{t, Vec3(14.0 * t, 3.0 * std::sin(t), 300.0 - 0.8 * t), 0.0, ThermalId::none()});
+    planned[1].push_back(TimedState{t + 1.3, Vec3(300.0 - 13.0 * t, 40.0 - t, 290.0), kPi, ThermalId::none()});
+    others[0].samples.push_back(TimedState{2.0 * t - 5.0, Vec3(150.0 + t, 8.0 * t - 60.0, 295.0), 1.5, ThermalId::none()});
+  }
+  const SeparationMinima minima;
+  for (const double step_s : {0.25, 0.1, 1.0}) {
+    double expected = std::numeric_limits<double>::infinity();
+    std::vector<const Trajectory*> all{&planned[0], &planned[1], &others[0].samples};
+    const double t1 = others[0].samples.back().t_s;
+    for (double t = planned[0].front().t_s; t <= t1 + 1e-9; t += step_s) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        if (t > all[i]->back().t_s) continue;
+        for (std::size_t j = i + 1; j < all.size(); ++j) {
+          if (t > all[j]->back().t_s || t < all[j]->front().t_s) continue;
+          const Vec3 a = state_at(*all[i], t).position_m, b = state_at(*all[j], t).position_m;
+          if (std::abs(a.z() - b.z()) < minima.vertical_m) expected = std::min(expected, horizontal(a - b).norm());
+        }
+      }
+    }
+    ASSERT_TRUE(std::isfinite(expected));
+    EXPECT_EQ(min_separation(planned, others, minima, step_s), expected) << step_s;
+  }
+}
+
 TEST(DeconflictionRrtStar, PlansStayInsideTheArea) {
   // Head-on in a corridor 240 m wide: the detour must stay in it.
   DeconflictionProblem p = head_on();

@@ -62,6 +62,7 @@ soarsim_add_test(NAME planner_tests
     planner/conflict_resolver_test.cpp
     planner/path_index_test.cpp
     planner/deconfliction_test.cpp
+    planner/rrt_star_test.cpp
     planner/dubins_glide_test.cpp
     planner/paper_rrtstar_test.cpp
     planner/ompl_seed_test.cpp
@@ -113,6 +114,7 @@ soarsim_add_test(NAME sim_tests
     sim/experiments/detection_quality_test.cpp
     sim/experiments/stress_test.cpp
     sim/experiments/rrt_star_determinism_test.cpp
+    sim/experiments/rrt_star_cases_test.cpp
     support/temp_dir.cpp
   LIBS soarsim::sim soarsim::ompl hdf5::hdf5)
 add_dependencies(sim_tests soarsim)

@@ -622,6 +622,31 @@ bool plan_one_after_another(const DeconflictionProblem& p, const DeconflictionPa
   return true;
 }
 
+double total_m(const std::vector<double>& lengths_m) {
+  double sum = 0.0;
+  for (const double l : lengths_m) sum += l;
+  return sum;
+}
+
+/// rrt_star, planned one after another: whoever is planned first flies its
+/// direct path and the others give way, so when that costs more than
+/// tuning::kRrtStarReverseOverhead over the direct paths, the reverse order is
+/// planned too and the shorter plan kept (out's counts include both).
+void keep_shorter_reversed(const DeconflictionProblem& p, const DeconflictionParams& params,
+                           const std::vector<std::size_t>& reversed, std::uint64_t seed, DeconflictionResult& out) {
+  if (total_m(out.path_length_m) <= (1.0 + tuning::kRrtStarReverseOverhead) * total_m(out.direct_length_m)) return;
+  DeconflictionResult other = out;
+  const bool planned = plan_one_after_another(p, params, reversed, seed, other);
+  if (planned && total_m(other.path_length_m) < total_m(out.path_length_m)) {
+    other.method = DeconflictionMethod::sequential_reversed;
+    out = std::move(other);
+    return;
+  }
+  out.iterations = other.iterations;
+  out.rewires = other.rewires;
+  out.rewires_refused = other.rewires_refused;
+}
+
 /// The strategy's attempts in turn (sequential: in order, reversed, then jointly;
 /// joint: jointly, then in order); the first that plans sets out.method.
 bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& params,
@@ -635,8 +660,11 @@ bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& 
     return planned;
   };
   if (params.strategy == DeconflictionStrategy::sequential) {
-    return attempt(plan_one_after_another(p, params, order, seed, out), DeconflictionMethod::sequential) ||
-           (n > 1 && attempt(plan_one_after_another(p, params, reversed, seed, out),
+    if (attempt(plan_one_after_another(p, params, order, seed, out), DeconflictionMethod::sequential)) {
+      if (params.algorithm == DeconflictionAlgorithm::rrt_star && n > 1) keep_shorter_reversed(p, params, reversed, seed, out);
+      return true;
+    }
+    return (n > 1 && attempt(plan_one_after_another(p, params, reversed, seed, out),
                              DeconflictionMethod::sequential_reversed)) ||
            (n > 1 && attempt(plan_group(p, params, order, p.others, seed, out, out.progress),
                              DeconflictionMethod::joint));

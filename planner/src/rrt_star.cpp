@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -63,7 +64,8 @@ class StarTree {
     reset();
     try_goal(root_);
     if (best_ != nullptr) return finish(out);  // the direct path is clear
-    int budget = params_.restart_iterations, since_restart = 0, after_solution = 0;
+    int budget = params_.restart_iterations, since_restart = 0;
+    int& after_solution = after_solution_;  // iterations since the first solution
     while (iterations_ < params_.max_iterations) {
       ++iterations_;
       if (best_ != nullptr && ++after_solution > params_.rrt_star_improve_iterations) break;
@@ -74,11 +76,18 @@ class StarTree {
       }
       grow_once();
       note_progress(after_solution);
+      if (stalled()) break;
     }
     return best_ != nullptr && finish(out);
   }
 
  private:
+  /// No shorter solution in the last rrt_star_stall_iterations (0: never stalls).
+  bool stalled() const {
+    const int stall = params_.rrt_star_stall_iterations;
+    return stall > 0 && best_ != nullptr && after_solution_ - progress_.back().iterations > stall;
+  }
+
   void reset() {
     nodes_.clear();
     goals_.clear();
@@ -186,22 +195,39 @@ class StarTree {
       lo = lo.cwiseMax(p_.area->min_m);
       hi = hi.cwiseMin(p_.area->max_m);
     }
-    if (best_ != nullptr) {
-      if (const auto q = informed_sample(lo, hi)) return *q;
+    if (const double bound_m = ground_bound_m(); std::isfinite(bound_m)) {
+      if (const auto q = informed_sample(lo, hi, bound_m)) return *q;
     }
     return Vec2(rng_.uniform(lo.x(), hi.x()), rng_.uniform(lo.y(), hi.y()));
   }
 
-  /// Informed sampling (Gammell et al. 2014): once a solution is known, only
-  /// points q with |start - q| + |q - goal| below its cost plus the goal disc's
-  /// radius can lie on a shorter one (a Dubins path is at least the straight
-  /// line), so samples are drawn uniformly in that ellipse, within the box (a
-  /// few tries; none when the ellipse hardly meets the box).
-  std::optional<Vec2> informed_sample(const Vec2& lo, const Vec2& hi) {
+  /// The most ground a path that can still help may cover (infinite: no bound):
+  /// shorter than the best solution, and, where no lift is believed, not longer
+  /// than the glide from the start's height above the minimum. Over the ground
+  /// a path of air length L covers at most L (V + |wind|) / V.
+  double ground_bound_m() const {
+    double air_m = best_cost();
+    if (p_.thermals.empty()) air_m = std::min(air_m, glide_air_m(uav_.start.position_m.z()));
+    return air_m * ground_per_air();
+  }
+
+  /// The air path a glide from altitude z_m flies before the minimum altitude (no lift).
+  double glide_air_m(double z_m) const {
+    return (z_m - p_.glider.min_altitude_m) / std::max(p_.glider.glide_slope(), 1e-9);
+  }
+
+  double ground_per_air() const { return 1.0 + p_.wind_mps.norm() / p_.glider.airspeed_mps; }
+
+  /// Informed sampling (Gammell et al. 2014): only points q with |start - q| +
+  /// |q - goal| below the ground bound plus the goal disc's radius can lie on a
+  /// path that helps (a Dubins path is at least the straight line), so samples
+  /// are drawn uniformly in that ellipse, within the box (a few tries; none when
+  /// the ellipse hardly meets the box).
+  std::optional<Vec2> informed_sample(const Vec2& lo, const Vec2& hi, double bound_m) {
     const Vec2 a = horizontal(uav_.start.position_m);
     const Vec2 ab = uav_.goal_m - a;
     const double focal_m = ab.norm();
-    const double major_m = 0.5 * (best_->cost_m + p_.goal_radius_m);
+    const double major_m = 0.5 * (bound_m + p_.goal_radius_m);
     if (!(major_m > 0.5 * focal_m)) return std::nullopt;
     const double minor_m = std::sqrt(major_m * major_m - 0.25 * focal_m * focal_m);
     const Vec2 u = focal_m > 1e-9 ? Vec2(ab / focal_m) : Vec2(1.0, 0.0);
@@ -259,8 +285,10 @@ class StarTree {
     TimedState end;
     StarNode* parent = choose_parent(target, heading, near, edge, end);
     if (parent == nullptr) return;
-    // Node rejection: it cannot beat the best solution.
+    // Node rejection: it cannot beat the best solution, or (no lift believed) it
+    // is too low to glide on to the goal above the minimum.
     if (params_.node_rejection && parent->cost_m + edge.length_m + cost_to_go(target) >= best_cost()) return;
+    if (p_.thermals.empty() && cost_to_go(target) > glide_air_m(end.position_m.z()) * ground_per_air()) return;
     StarNode* fresh = add_node(parent, std::move(edge), end);
     if (at_goal(fresh->state)) return;
     rewire(fresh, near);
@@ -281,24 +309,39 @@ class StarTree {
   }
 
   /// The neighbour giving the lowest cost to (target, heading) with a valid edge.
+  /// Candidates are taken cheapest first by a lazy queue: keyed first by the
+  /// straight line (a lower bound on the Dubins path), and given their Dubins
+  /// length only when they come to the front; so only the few that can win are
+  /// steered, and the order is that of the Dubins costs (ties by node id).
   StarNode* choose_parent(const Vec2& target, double heading, const std::vector<StarNode*>& near,
                           GlideEdge& edge, TimedState& end) {
     struct Option {
-      StarNode* node;
       double cost_m;
+      std::size_t id;
+      StarNode* node;
+      bool exact;  ///< cost_m is the Dubins cost, not the line's bound
+      bool operator>(const Option& o) const { return cost_m != o.cost_m ? cost_m > o.cost_m : id > o.id; }
     };
-    std::vector<Option> options;
+    thread_local std::vector<Option> queue;
+    queue.clear();
     const double reach_m = params_.extend_m * tuning::kRrtStarNeighbourReach;
     for (StarNode* n : near) {
-      // The straight line is a lower bound on the Dubins path: skip what it rules out.
       const double line_m = (horizontal(n->state.position_m) - target).norm();
-      if (line_m > reach_m || n->cost_m + line_m >= best_cost()) continue;
-      const double l = steer_.length_m(horizontal(n->state.position_m), n->state.heading_rad, target, heading);
-      if (l <= reach_m) options.push_back({n, n->cost_m + l});
+      if (line_m <= reach_m && n->cost_m + line_m < best_cost()) queue.push_back({n->cost_m + line_m, n->id, n, false});
     }
-    std::sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.cost_m < b.cost_m; });
-    for (const Option& o : options) {
+    std::make_heap(queue.begin(), queue.end(), std::greater<>());
+    while (!queue.empty()) {
+      std::pop_heap(queue.begin(), queue.end(), std::greater<>());
+      Option o = queue.back();
+      queue.pop_back();
       if (o.cost_m >= best_cost()) return nullptr;
+      if (!o.exact) {
+        const double l = steer_.length_m(horizontal(o.node->state.position_m), o.node->state.heading_rad, target, heading);
+        if (l > reach_m) continue;
+        queue.push_back({o.node->cost_m + l, o.id, o.node, true});
+        std::push_heap(queue.begin(), queue.end(), std::greater<>());
+        continue;
+      }
       GlideEdge e = quantised(steer(o.node->state, target, heading));
       TimedState arrival;
       if (!fly(o.node->state, e, arrival)) continue;
@@ -386,13 +429,124 @@ class StarTree {
     }
   }
 
-  /// The best solution's maneuver, re-flown from the start and checked again.
+  /// A path to polish: the poses it steers through after the start, then the goal.
+  using Waypoints = std::vector<Pose2>;
+
+  /// The best solution's poses between the start and the goal disc.
+  Waypoints best_waypoints() const {
+    Waypoints w;
+    for (const StarNode* n = best_->parent; n != root_; n = n->parent) {
+      w.push_back(Pose2{horizontal(n->state.position_m), n->state.heading_rad});
+    }
+    std::reverse(w.begin(), w.end());
+    return w;
+  }
+
+  /// A path through waypoints as flown: each edge steered from where the one
+  /// before really ended (with a time quantum, near its pose) to the next pose,
+  /// then for the goal; every step checked.
+  struct Flight {
+    std::vector<TimedState> arrivals;  ///< at each waypoint, then in the goal disc
+    std::vector<GlideEdge> edges;
+    double length_m = 0.0;
+  };
+
+  /// Flies w from waypoint `first` on, after f's arrivals before it (f holds at
+  /// least those); false, f unspecified, if a step is invalid or the goal is not reached.
+  bool fly_waypoints(const Waypoints& w, std::size_t first, Flight& f) const {
+    f.arrivals.resize(first);
+    f.edges.resize(first);
+    f.length_m = 0.0;
+    for (const GlideEdge& e : f.edges) f.length_m += e.length_m;
+    for (std::size_t k = first; k <= w.size(); ++k) {
+      const TimedState& from = k == 0 ? uav_.start : f.arrivals[k - 1];
+      const bool last = k == w.size();
+      const Vec2 here = horizontal(from.position_m);
+      GlideEdge e = quantised(last ? steer(from, uav_.goal_m, bearing(here, uav_.goal_m))
+                                   : steer(from, w[k].position_m, w[k].heading_rad));
+      TimedState end;
+      if (!fly(from, e, end, last)) return false;
+      f.length_m += e.length_m;
+      f.arrivals.push_back(end);
+      f.edges.push_back(std::move(e));
+    }
+    return at_goal(f.arrivals.back());
+  }
+
+  /// Keeps `candidate` if it flies validly and shorter than `best` (flown), which
+  /// agrees with it before waypoint `first`.
+  bool improves(const Waypoints& candidate, std::size_t first, Waypoints& w, Flight& best) const {
+    Flight f = best;
+    if (!fly_waypoints(candidate, first, f) || f.length_m >= best.length_m - 1e-6) return false;
+    w = candidate;
+    best = std::move(f);
+    return true;
+  }
+
+  /// Shortcuts (as a path simplifier's, but in space-time: every later edge is
+  /// re-flown at its new times): from each waypoint, straight for the goal, else
+  /// to the farthest later waypoint that stays valid.
+  void shortcut(Waypoints& w, Flight& flown) const {
+    for (std::size_t i = 0; i <= w.size(); ++i) {  // from the start (i = 0) or waypoint i - 1
+      for (std::size_t j = w.size(); j > i; --j) {  // on to waypoint j (j = w.size(): the goal)
+        Waypoints c(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(i));
+        c.insert(c.end(), w.begin() + static_cast<std::ptrdiff_t>(j), w.end());
+        if (improves(c, i, w, flown)) break;
+      }
+    }
+  }
+
+  /// Waypoint relaxation: each waypoint in turn moved toward the chord between
+  /// its neighbours (all the way, then a half, a quarter, an eighth), its heading along
+  /// the chord, while that flies validly and shorter; rounds until none moves.
+  void relax(Waypoints& w, Flight& flown) const {
+    for (int round = 0; round < tuning::kRrtStarRelaxRounds; ++round) {
+      bool moved = false;
+      for (std::size_t m = 0; m < w.size(); ++m) {
+        const Vec2 a = m == 0 ? Vec2(horizontal(uav_.start.position_m)) : w[m - 1].position_m;
+        const Vec2 b = m + 1 == w.size() ? uav_.goal_m : w[m + 1].position_m;
+        const Vec2 ab = b - a;
+        if (ab.squaredNorm() < 1e-9) continue;
+        const double f = std::clamp((w[m].position_m - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        const Vec2 toward = a + f * ab - w[m].position_m;
+        for (const double step : {1.0, 0.5, 0.25, 0.125}) {
+          Waypoints c = w;
+          c[m] = Pose2{w[m].position_m + step * toward, std::atan2(ab.y(), ab.x())};
+          if (improves(c, m, w, flown)) {
+            moved = true;
+            break;
+          }
+        }
+      }
+      if (!moved) break;
+    }
+  }
+
+  /// The best solution, shortcut and relaxed, as a maneuver, re-flown from the
+  /// start and checked again.
   bool finish(RrtStarPlan& out) {
+    Waypoints w = best_waypoints();
+    Flight flown;
+    if (!fly_waypoints(w, 0, flown)) return tree_solution(out);  // a time quantum's drift: the tree's own edges
+    shortcut(w, flown);
+    relax(w, flown);
+    out.maneuver.clear();
+    for (const GlideEdge& e : flown.edges) append_merged(out.maneuver, e.segments);
+    return checked(out);
+  }
+
+  /// The best solution's own edges, as the tree holds them.
+  bool tree_solution(RrtStarPlan& out) {
     std::vector<const StarNode*> chain;
     for (const StarNode* n = best_; n != root_; n = n->parent) chain.push_back(n);
     std::reverse(chain.begin(), chain.end());
     out.maneuver.clear();
     for (const StarNode* n : chain) append_merged(out.maneuver, n->edge.segments);
+    return checked(out);
+  }
+
+  /// out's maneuver flown from the start and checked again; its length and progress.
+  bool checked(RrtStarPlan& out) {
     out.trajectory = {uav_.start};
     bool valid = true;
     fly_segments(uav_.start, out.maneuver, params_.check_step_s, p_, [&](const TimedState& s) {
@@ -404,6 +558,9 @@ class StarTree {
     for (const ManeuverSegment& seg : out.maneuver) out.length_m += seg.duration_s * p_.glider.airspeed_mps;
     out.iterations = iterations_;
     out.progress = progress_.empty() ? std::vector<AnytimePoint>{{0, out.length_m}} : progress_;
+    if (out.length_m < out.progress.back().length_m - 1e-9) {
+      out.progress.push_back(AnytimePoint{after_solution_, out.length_m});  // the polish's gain, at the end
+    }
     return valid;
   }
 
@@ -422,6 +579,7 @@ class StarTree {
   double best_heuristic_ = kInf;
   std::vector<AnytimePoint> progress_;
   std::int64_t iterations_ = 0;
+  int after_solution_ = 0;  ///< iterations since the first solution
   std::int64_t rewires_ = 0;
   std::int64_t rewires_refused_ = 0;
 };

@@ -327,6 +327,7 @@ TEST(DeconflictionRrtStar, RewiresAndImprovesAndStaysFlyableAndSeparated) {
   DeconflictionParams params;
   params.algorithm = DeconflictionAlgorithm::rrt_star;
   params.rrt_star_improve_iterations = 1500;
+  params.rrt_star_stall_iterations = 0;
   const DeconflictionProblem p = converging(5);
   const DeconflictionResult r = deconflict(p, params, 3);
   expect_good(p, r);
@@ -346,6 +347,7 @@ TEST(DeconflictionRrtStar, RewiresAndImprovesAndStaysFlyableAndSeparated) {
 TEST(DeconflictionRrtStar, MoreImprovementNeverLengthensThePlan) {
   DeconflictionParams params;
   params.algorithm = DeconflictionAlgorithm::rrt_star;
+  params.rrt_star_stall_iterations = 0;  // the whole budget each time
   const DeconflictionProblem p = converging(4);
   double previous_m = std::numeric_limits<double>::infinity();
   for (const int improve : {0, 200, 1600}) {

@@ -50,7 +50,10 @@ PlannerRun run_ours(ConflictCase c, planner::DeconflictionStrategy strategy, pla
                     int improve_iterations) {
   c.params.strategy = strategy;
   c.params.algorithm = algorithm;
-  if (improve_iterations >= 0) improve_budget(c.params, algorithm) = improve_iterations;
+  if (improve_iterations >= 0) {
+    improve_budget(c.params, algorithm) = improve_iterations;
+    c.params.rrt_star_stall_iterations = 0;  // the whole budget: what further iterations buy
+  }
   const planner::DeconflictionResult r = planner::deconflict(c.problem, c.params, c.seed);
   return {r.status == planner::DeconflictionStatus::solved, r.trajectories, r.iterations, r.progress, {}, {}};
 }
@@ -76,12 +79,13 @@ PlannerRun run_paper(const ConflictCase& c, planner::PaperRrtStarParams params) 
   return run;
 }
 
-/// improve_iterations < 0: the case's own.
+/// improve_iterations < 0: the case's own; otherwise that many, and no stall rule.
 BenchmarkPlanner ours(std::string name, planner::DeconflictionStrategy strategy,
                       planner::DeconflictionAlgorithm algorithm, int improve_iterations = -1) {
   const std::string s(name_of(strategy)), a(name_of(algorithm));
   std::vector<std::pair<std::string, std::string>> settings{{"strategy", s}, {"algorithm", a}};
   if (improve_iterations >= 0) {
+    if (algorithm == planner::DeconflictionAlgorithm::rrt_star) settings.emplace_back("rrt_star_stall_iterations", "0");
     settings.emplace_back(algorithm == planner::DeconflictionAlgorithm::rrt_star ? "rrt_star_improve_iterations"
                                                                                  : "improve_iterations",
                           std::to_string(improve_iterations));

@@ -32,6 +32,7 @@ TEST(DeconflictionBenchmark, ThePlannerListIsOursThreeWaysAndThePapers) {
                                       "paper_rrtstar"}));
   EXPECT_EQ(planners[3].name, kAnytimePlanner);
   EXPECT_EQ(planners[3].settings.back(), (std::pair<std::string, std::string>{"rrt_star_improve_iterations", "3200"}));
+  EXPECT_EQ(planners[3].settings[2], (std::pair<std::string, std::string>{"rrt_star_stall_iterations", "0"}));
   EXPECT_EQ(planners[4].settings.front(), (std::pair<std::string, std::string>{"iterations_per_uav", "1234"}));
   for (const BenchmarkPlanner& p : planners) EXPECT_TRUE(static_cast<bool>(p.solve)) << p.name;
 }

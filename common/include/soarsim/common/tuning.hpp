@@ -41,6 +41,11 @@ inline constexpr double kRrtStarNeighbourReach = 1.5;
 /// A rewire whose retimed subtree needs more check steps than this is skipped
 /// (bounds the work of one iteration).
 inline constexpr std::int64_t kRrtStarRetimeCheckLimit = 20000;
+/// Rounds of waypoint relaxation on our RRT*'s solution (each tries every waypoint once).
+inline constexpr int kRrtStarRelaxRounds = 4;
+/// Our RRT* planning one after another tries the reverse order too when its plan
+/// is longer than the direct paths by more than this fraction (results/bench_rrt.md).
+inline constexpr double kRrtStarReverseOverhead = 0.05;
 /// rrt_star: draws tried for an informed sample inside the sampling box before
 /// falling back to the box.
 inline constexpr int kInformedSampleAttempts = 8;

@@ -17,8 +17,15 @@
 /// bias toward believed thermals near the start-goal segment, node rejection
 /// (cost-to-come plus the straight line to the goal cannot beat the best). The
 /// direct Dubins path first; restarts while nothing is found; after the first
-/// solution, rrt_star_improve_iterations with informed sampling (Gammell et al.
-/// 2014: samples only where a shorter path can pass; anytime).
+/// solution, rrt_star_improve_iterations (fewer if rrt_star_stall_iterations
+/// pass without a shorter one) with informed sampling (Gammell et al. 2014:
+/// samples only where a shorter path can pass; anytime). Where no lift is
+/// believed, the glide from the start bounds the samples and a node too low to
+/// glide on to the goal is dropped. The solution is then shortcut and its
+/// waypoints relaxed toward straighter lines, every change re-flown at its new
+/// times and kept only if valid and shorter. Planned one after another, a plan
+/// more than 5 % longer than the direct paths is also tried in the reverse
+/// order, and the shorter kept.
 ///
 /// rrt_shortcut (the default; FlyableRrt): an RRT whose extension holds a turn rate within the
 /// bank limit for 2 to 5 s (exact arcs), with a steering sampler, restarts and,
@@ -113,6 +120,8 @@ struct DeconflictionParams {
   /// can pass (informed sampling): half the RRT's budget measures shorter and
   /// sooner (results/bench_rrt.md).
   int rrt_star_improve_iterations = 200;
+  /// rrt_star: ... but stops sooner, after this many without a shorter one; 0: never.
+  int rrt_star_stall_iterations = 25;
   double goal_bias = 0.1;
   double thermal_bias = 0.05;
   bool node_rejection = true;
@@ -149,6 +158,9 @@ struct DeconflictionParams {
         param("rrt_star_improve_iterations", &P::rrt_star_improve_iterations, "", R::closed(0, 10000000),
               "rrt_star: iterations spent improving after the first solution, sampled where a "
               "shorter path can pass (informed sampling) and rewiring"),
+        param("rrt_star_stall_iterations", &P::rrt_star_stall_iterations, "", R::closed(0, 10000000),
+              "rrt_star: improving stops sooner, after this many iterations without a shorter "
+              "solution (0: never); the solution is then shortcut and relaxed"),
         param("check_step_s", &P::check_step_s, "s", R::closed(0.01, 5.0),
               "validity is checked this often along every edge (at least 0.01 s: a finer step "
               "only multiplies the checks)"),

@@ -63,8 +63,8 @@ std::vector<BenchmarkPlanner> benchmark_planners(const DeconflictionBenchmarkPar
 /// The planner whose anytime curve bench-rrt tabulates.
 inline constexpr std::string_view kAnytimePlanner = "ours_rrt_star_long";
 /// ... which is ours_rrt_star given this many improvement iterations (16x the
-/// default rrt_star_improve_iterations), so that its curve shows what further
-/// iterations buy.
+/// default rrt_star_improve_iterations) and no stall rule, so that its curve
+/// shows what further iterations buy.
 inline constexpr int kAnytimeImproveIterations = 3200;
 
 /// One planner on one case, checked the same way for every planner.

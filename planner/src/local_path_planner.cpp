@@ -390,13 +390,31 @@ double team_share_of_tour_glide_m(const std::vector<Task>& tasks, const Vec2& he
   return params.safety_coefficient * glider.glide_slope() * ground.mean_air_factor() * tour_m;
 }
 
-/// The air distance from the UAV to the nearest task's entry (0 with none).
-double nearest_task_air_m(const std::vector<Task>& tasks, const PlannerView& view, const GroundGlide& ground) {
-  double nearest = tasks.empty() ? 0.0 : kInf;
-  for (const Task& t : tasks) {
-    nearest = std::min(nearest, t.air_to_entry_m(ground, view.self.position_m.head<2>(), view.now_s));
+/// The task whose entry is nearest the UAV by air, and that air distance
+/// (index -1 and infinity with none); with in_area_only, of those whose thermal
+/// points are still inside the area when it gets there. Ties: the first.
+struct NearestTask {
+  int index = -1;
+  double air_m = kInf;
+};
+NearestTask nearest_task(const std::vector<Task>& tasks, const PlannerView& view, const GlidePerformance& glider,
+                         const GroundGlide& ground, bool in_area_only) {
+  const Vec2 here = view.self.position_m.head<2>();
+  NearestTask nearest;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const double d = tasks[i].air_to_entry_m(ground, here, view.now_s);
+    if (d < nearest.air_m &&
+        (!in_area_only || thermal_points_in_area(tasks[i], view.now_s + d / glider.airspeed_mps, view, glider))) {
+      nearest = NearestTask{static_cast<int>(i), d};
+    }
   }
   return nearest;
+}
+
+/// The air distance to the nearest task's entry, wherever its points are (0 with none).
+double nearest_task_air_m(const std::vector<Task>& tasks, const PlannerView& view, const GlidePerformance& glider,
+                          const GroundGlide& ground) {
+  return tasks.empty() ? 0.0 : nearest_task(tasks, view, glider, ground, false).air_m;
 }
 
 /// What a metre of height costs in time when climbed at rate_mps: the climb, and
@@ -495,17 +513,11 @@ std::optional<Climb> climb_in_progress(const PlannerView& view, const std::vecto
 /// Nothing reachable within the margins: the nearest task anyway.
 void head_for_nearest_task(const std::vector<Task>& tasks, const PlannerView& view,
                            const GlidePerformance& glider, const GroundGlide& ground, Candidate& chosen) {
-  const Vec2 here = view.self.position_m.head<2>();
-  double nearest = kInf;
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const double d = tasks[i].air_to_entry_m(ground, here, view.now_s);
-    if (d < nearest && thermal_points_in_area(tasks[i], view.now_s + d / glider.airspeed_mps, view, glider)) {
-      nearest = d;
-      chosen.task = static_cast<int>(i);
-      chosen.eta_s = view.now_s + d / glider.airspeed_mps;
-      chosen.arrival_z_m = view.self.position_m.z() - glider.glide_slope() * d;
-    }
-  }
+  const NearestTask nearest = nearest_task(tasks, view, glider, ground, true);
+  if (nearest.index < 0) return;
+  chosen.task = nearest.index;
+  chosen.eta_s = view.now_s + nearest.air_m / glider.airspeed_mps;
+  chosen.arrival_z_m = view.self.position_m.z() - glider.glide_slope() * nearest.air_m;
 }
 
 /// Whether a hold on the circle at offset (from the thermal's centre, radius
@@ -625,7 +637,7 @@ LocalPlan LocalPathPlanner::plan(const PlannerView& view, std::span<const PointI
   // more than the UAV has: then height gained is worth time, and so is
   // identifying a thermal (a UAV that cannot reach its next task within the
   // margins climbs in lift seen once, whatever the team's share of the tour).
-  const double nearest_m = params_.safety_coefficient * glider_.glide_slope() * nearest_task_air_m(tasks, view, ground);
+  const double nearest_m = params_.safety_coefficient * glider_.glide_slope() * nearest_task_air_m(tasks, view, glider_, ground);
   const bool scarce = view.self.position_m.z() - glider_.min_altitude_m < std::max(need_m, nearest_m);
   std::vector<Usable> usable = usable_thermals(view, here, need_m, scarce, params_, glider_, ground);
   const double altitude_value = scarce && !usable.empty() ? scarce_altitude_weight_s_per_m(params_, glider_, ground) : 0.0;

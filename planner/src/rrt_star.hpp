@@ -4,7 +4,10 @@
 // the k nearest (k = e (1 + 1/3) ln n, RRT*'s bound for the three-dimensional
 // plane-and-heading space), and rewiring that re-flies and re-checks every
 // descendant whose times change, refusing the rewire if any of them would
-// become invalid.
+// become invalid. Improving stops at its budget or when it stalls; without
+// believed lift, the glide from the start bounds the samples and the nodes.
+// The solution is then shortcut and its waypoints relaxed, each change re-flown
+// at its new times and kept only if valid and shorter.
 
 #include <cstdint>
 #include <vector>
@@ -26,7 +29,8 @@ struct RrtStarPlan {
 };
 
 /// Plans problem UAV `uav` against check's obstacles; false if nothing was found
-/// within the budget (params.max_iterations, restarts, rrt_star_improve_iterations).
+/// within the budget (params.max_iterations, restarts, rrt_star_improve_iterations,
+/// rrt_star_stall_iterations).
 bool plan_rrt_star(const DeconflictionProblem& problem, const DeconflictionParams& params,
                    std::size_t uav, const SpaceTimeCheck& check, std::uint64_t seed, RrtStarPlan& out);
 

@@ -399,9 +399,11 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
     }
   }
   if (stalled(tick)) {
-    AutopilotEvent stall{AutopilotEventKind::climb_stalled, active_, wp,
-                         centring_.centred_at(believed)};
+    // A climb that lost the lift (off the thermal, or the thermal died) does not
+    // know where the centre is: only one that stalled at the top reports it.
+    AutopilotEvent stall{AutopilotEventKind::climb_stalled, active_, wp, std::nullopt};
     stall.lost = centring_.last_lift_offset() > 0.3;
+    if (!stall.lost) stall.centred_m = centring_.centred_at(believed);
     end_climb(stall, tick, out);
     return false;
   }

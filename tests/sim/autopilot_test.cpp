@@ -43,6 +43,25 @@ class DiscThermal final : public AirSource {
   Vec2 drift_, wind_;
 };
 
+/// A disc of lift that ends at a top (as the paper's thermals do) and dies at
+/// dies_s, drifting with the wind that blows everywhere.
+class ToppedThermal final : public AirSource {
+ public:
+  ToppedThermal(Vec2 centre, double radius_m, double w_mps, double top_m, double dies_s, Vec2 wind_mps)
+      : centre_(centre), radius_(radius_m), w_(w_mps), top_(top_m), dies_(dies_s), wind_(wind_mps) {}
+  LocalAir at(double x, double y, double z, double t) const override {
+    const Vec2 c = centre_ + wind_ * t;
+    const bool in = std::hypot(x - c.x(), y - c.y()) <= radius_ && z < top_ && t < dies_;
+    const double lift = in ? w_ : 0.0;
+    return {lift, lift, wind_.x(), wind_.y()};
+  }
+
+ private:
+  Vec2 centre_;
+  double radius_, w_, top_, dies_;
+  Vec2 wind_;
+};
+
 /// One UAV flown by its autopilot, step by step.
 struct Flight {
   GliderParams glider;
@@ -273,6 +292,50 @@ TEST(Autopilot, AbandonsAClimbThatGainsNothing) {
       EXPECT_TRUE(e.lost);
     }
   }
+}
+
+// At a thermal's top the glider climbs below it and sinks above it, round and
+// round, and the climb stalls there: at its top, not lost, with the centre it
+// circled (in a wind, drifting with it) for the Thermal Manager.
+TEST(Autopilot, AClimbThatStallsAtTheThermalsTopReportsTheCentreItClimbedRound) {
+  const Vec2 wind(4.6, 3.9);
+  for (double top_m : {330.0, 352.0, 371.0}) {
+    Flight f(GliderState{-150.0, 0.0, 300.0, 0.0});
+    const auto [entry, exit] = climb_waypoints(5, 0.0, 0.0, 300.0, 1400.0, wind);
+    f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                         f.state);
+    const ToppedThermal air(Vec2(0.0, 0.0), 140.0, 3.0, top_m, 1e9, wind);
+    while (f.count(AutopilotEventKind::climb_stalled) == 0 && f.t_s < 600.0) f.fly(0.1, air);
+    ASSERT_EQ(f.count(AutopilotEventKind::climb_stalled), 1) << "top " << top_m;
+    const AutopilotEvent& stall = f.events.back();
+    ASSERT_EQ(stall.kind, AutopilotEventKind::climb_stalled);
+    EXPECT_FALSE(stall.lost) << "top " << top_m;  // at the top, not off the thermal
+    EXPECT_NEAR(f.state.z_m, top_m, 5.0);
+    ASSERT_TRUE(stall.centred_m.has_value()) << "top " << top_m;
+    // The true centre is under the circle: within its radius, with the drift held.
+    EXPECT_LT((*stall.centred_m - wind * f.t_s).norm(), 40.0) << "top " << top_m;
+    // It stalls within two stall windows of reaching the top, as a climb that gains nothing.
+    EXPECT_LT(f.t_s - (top_m - 300.0) / f.glider.climb_rate_mps, 15.0 + 2.0 * f.params.stall_window_s);
+  }
+}
+
+// A thermal that dies under a circling UAV: the climb stalls with its lift lost,
+// and a lost climb knows no centre to report. It used to report the circle's, and
+// the Thermal Manager, taking that as the thermal seen again, cleared the "lost"
+// the stall had just set: at 6 m/s of wind (stress of paper_table3, run 98) the
+// UAV was sent straight back to the dead thermal and searched it for 150 s.
+TEST(Autopilot, AClimbWhoseThermalDiesStallsLostAndReportsNoCentre) {
+  const Vec2 wind(4.6, 3.9);
+  Flight f(GliderState{-150.0, 0.0, 300.0, 0.0});
+  const auto [entry, exit] = climb_waypoints(6, 0.0, 0.0, 300.0, 1400.0, wind);
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  const ToppedThermal air(Vec2(0.0, 0.0), 140.0, 3.0, 2000.0, 120.0, wind);
+  while (f.count(AutopilotEventKind::climb_stalled) == 0 && f.t_s < 600.0) f.fly(0.1, air);
+  ASSERT_EQ(f.count(AutopilotEventKind::climb_stalled), 1);
+  const AutopilotEvent& stall = f.events.back();
+  EXPECT_TRUE(stall.lost);
+  EXPECT_FALSE(stall.centred_m.has_value());
 }
 
 TEST(Autopilot, SearchFindsAThermalAwayFromItsBeliefAndCentresOnIt) {

@@ -76,7 +76,8 @@ struct AutopilotEvent {
   AutopilotEventKind kind = AutopilotEventKind::waypoint_reached;
   std::size_t waypoint_index = 0;
   planner::Waypoint waypoint;
-  /// When a climb ends: the centre of the circle it had centred on, if it centred.
+  /// When a climb ends: the centre of the circle it had centred on, if it centred
+  /// and did not lose the lift.
   std::optional<Vec2> centred_m = std::nullopt;
   /// A stalled climb whose last orbit felt lift on one side only: off the thermal,
   /// not at its top (at the top the little lift left is all round the circle).

@@ -175,15 +175,16 @@ class DubinsNearest : public ompl::NearestNeighborsLinear<T> {
 class GlideValidator : public ob::MotionValidator {
  public:
   GlideValidator(const ob::SpaceInformationPtr& si, const GlideSpace& space, const DeconflictionProblem& p,
-                 const SpaceTimeCheck& check, bool area, double check_step_s)
-      : ob::MotionValidator(si), space_(space), p_(p), check_(check), area_(area), step_s_(check_step_s) {}
+                 const SpaceTimeCheck& check, double allowed_out_m, double check_step_s)
+      : ob::MotionValidator(si), space_(space), p_(p), check_(check), allowed_out_m_(allowed_out_m),
+        step_s_(check_step_s) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     const GlideEdge e = space_.edge(s1, s2);
     bool ok = true, completed = false;
     SpaceTimeCheck::Verdict v = SpaceTimeCheck::Verdict::valid;
     const TimedState end = fly_segments(GlideSpace::timed(s1), e.segments, step_s_, p_, [&](const TimedState& s) {
-      v = check_.verdict(s, area_);
+      v = check_.verdict(s, allowed_out_m_);
       ok = v == SpaceTimeCheck::Verdict::valid;
       return ok;
     }, &completed);
@@ -214,7 +215,7 @@ class GlideValidator : public ob::MotionValidator {
   const GlideSpace& space_;
   const DeconflictionProblem& p_;
   const SpaceTimeCheck& check_;
-  bool area_;
+  double allowed_out_m_;
   double step_s_;
   mutable std::array<std::int64_t, 4> rejected_{};
 };
@@ -223,13 +224,13 @@ class GlideValidator : public ob::MotionValidator {
 /// before the validator has flown to them.
 class GlideStateValidity : public ob::StateValidityChecker {
  public:
-  GlideStateValidity(const ob::SpaceInformationPtr& si, const SpaceTimeCheck& check, bool area)
-      : ob::StateValidityChecker(si), check_(check), area_(area) {}
-  bool isValid(const ob::State* s) const override { return check_.valid(GlideSpace::timed(s), area_); }
+  GlideStateValidity(const ob::SpaceInformationPtr& si, const SpaceTimeCheck& check, double allowed_out_m)
+      : ob::StateValidityChecker(si), check_(check), allowed_out_m_(allowed_out_m) {}
+  bool isValid(const ob::State* s) const override { return check_.valid(GlideSpace::timed(s), allowed_out_m_); }
 
  private:
   const SpaceTimeCheck& check_;
-  bool area_;
+  double allowed_out_m_;
 };
 
 /// The goal disc, sampled at its centre with headings within 45 degrees of the
@@ -377,8 +378,8 @@ SingleRun plan_one(const DeconflictionProblem& p, const PaperRrtStarParams& para
     return std::make_shared<GlideSampler>(sp, p, u, params.thermal_bias, s);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<GlideStateValidity>(si, check, area));
-  auto validator = std::make_shared<GlideValidator>(si, *space, p, check, area, params.check_step_s);
+  si->setStateValidityChecker(std::make_shared<GlideStateValidity>(si, check, check.allowed_out_m(a)));
+  auto validator = std::make_shared<GlideValidator>(si, *space, p, check, check.allowed_out_m(a), params.check_step_s);
   si->setMotionValidator(validator);
   si->setup();
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);

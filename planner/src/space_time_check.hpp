@@ -1,11 +1,13 @@
 #pragma once
 // Validity of planned UAV states in space-time (private to planner/): each
-// state above the minimum altitude, inside the area (for a UAV that starts in
-// it), and clear of the obstacles (traffic and UAVs planned before, as predicted
+// state above the minimum altitude, inside the area (a UAV that starts outside
+// it no farther out than its start and one full-bank turn's radius: the most a
+// turn back in can swing out), and clear of the obstacles (traffic and UAVs planned before, as predicted
 // paths) and of the other planned states at the same time, by the separation
 // minima plus a margin for the distance flown between checks.
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "soarsim/planner/deconfliction.hpp"
@@ -21,18 +23,31 @@ class SpaceTimeCheck {
         minima_{p.separation.horizontal_m + margin_m, p.separation.vertical_m + margin_m},
         index_(obstacles_, minima_) {}
 
-  /// Whether the area constrains UAV a of the problem (it starts inside it).
+  /// Whether UAV a of the problem starts inside the area (its samples are drawn there).
   bool area_applies(std::size_t a) const {
     return problem_.area.has_value() && problem_.area->contains(horizontal(problem_.uavs[a].start.position_m));
+  }
+
+  /// How far out of the area UAV a's states may be: 0 if it starts inside; for
+  /// a UAV already out, as far as it is plus a full-bank turn's radius (a turn
+  /// back in swings out by at most that); infinite without an area.
+  double allowed_out_m(std::size_t a) const {
+    if (!problem_.area) return std::numeric_limits<double>::infinity();
+    const double out_m = problem_.area->distance_outside_m(horizontal(problem_.uavs[a].start.position_m));
+    if (out_m <= 0.0) return 0.0;
+    return out_m + problem_.glider.airspeed_mps / problem_.max_turn_rate_radps;
   }
 
   /// What a state breaks first, if anything.
   enum class Verdict { valid, below_minimum, outside_area, separation };
 
-  /// One UAV's state against the altitude, the area (if it applies) and the obstacles.
-  Verdict verdict(const TimedState& s, bool area_applies) const {
+  /// One UAV's state against the altitude, the area (at most allowed_out_m out)
+  /// and the obstacles.
+  Verdict verdict(const TimedState& s, double allowed_out_m) const {
     if (s.position_m.z() < problem_.glider.min_altitude_m) return Verdict::below_minimum;
-    if (area_applies && !problem_.area->contains(horizontal(s.position_m))) return Verdict::outside_area;
+    if (problem_.area && problem_.area->distance_outside_m(horizontal(s.position_m)) > allowed_out_m) {
+      return Verdict::outside_area;
+    }
     // Only the obstacles near it then (PathIndex), each at its position at s's time.
     const bool lost = index_.any(s.position_m, s.t_s, [&](std::size_t k) {
       return separation_lost(s.position_m, position_at(obstacles_[k].samples, s.t_s), minima_);
@@ -40,7 +55,7 @@ class SpaceTimeCheck {
     return lost ? Verdict::separation : Verdict::valid;
   }
 
-  bool valid(const TimedState& s, bool area_applies) const { return verdict(s, area_applies) == Verdict::valid; }
+  bool valid(const TimedState& s, double allowed_out_m) const { return verdict(s, allowed_out_m) == Verdict::valid; }
 
   /// The states of several UAVs (agents[i] is problem UAV uav_index[i]) at one
   /// time; a UAV done (at its goal) is no longer checked.
@@ -48,7 +63,7 @@ class SpaceTimeCheck {
              const std::vector<std::size_t>& uav_index) const {
     for (std::size_t i = 0; i < agents.size(); ++i) {
       if (done[i]) continue;
-      if (!valid(agents[i], area_applies(uav_index[i]))) return false;
+      if (!valid(agents[i], allowed_out_m(uav_index[i]))) return false;
       for (std::size_t j = i + 1; j < agents.size(); ++j) {
         if (!done[j] && separation_lost(agents[i].position_m, agents[j].position_m, minima_)) return false;
       }

@@ -407,6 +407,35 @@ TEST(DeconflictionRrtStar, PlansStayInsideTheArea) {
   }
 }
 
+// A UAV that starts just outside the area (the fence guard lets it graze the
+// edge) used to be free of the area altogether: in stress a maneuver planned for
+// one 4 cm out took it 99 m out. Now it may be no farther out than its start and
+// one full-bank turn's radius (34 m here), the most a turn back in swings out.
+TEST(Deconfliction, AUavStartingOutsideTheAreaGoesNoFartherOutThanATurnBackIn) {
+  DeconflictionProblem p;
+  // Head-on in a corridor 30 m wide, one UAV 5 m south of it: they can pass only
+  // with that one outside, and not much more than 39 m out.
+  p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, -125, 300), 0.0, ThermalId::none()}, Vec2(2000, -125)},
+            {UavId{1}, TimedState{0.0, Vec3(2000, -105, 300), wrap_pi(-3.14159), ThermalId::none()},
+             Vec2(0, -105)}};
+  p.area = PlanarBounds{Vec2(-200.0, -120.0), Vec2(2200.0, -90.0)};
+  const double turn_radius_m = p.glider.airspeed_mps / p.max_turn_rate_radps;
+  for (const auto algorithm : {DeconflictionAlgorithm::rrt_star, DeconflictionAlgorithm::rrt_shortcut}) {
+    DeconflictionParams params;
+    params.algorithm = algorithm;
+    const DeconflictionResult r = deconflict(p, params, 4);
+    ASSERT_NE(r.status, DeconflictionStatus::failed) << name_of(algorithm);
+    double farthest_m = 0.0;
+    for (const TimedState& s : r.trajectories[0]) {
+      farthest_m = std::max(farthest_m, p.area->distance_outside_m(horizontal(s.position_m)));
+    }
+    EXPECT_LE(farthest_m, 5.0 + turn_radius_m + 1e-9) << name_of(algorithm);
+    for (const TimedState& s : r.trajectories[1]) {
+      ASSERT_TRUE(p.area->contains(horizontal(s.position_m))) << name_of(algorithm);
+    }
+  }
+}
+
 TEST(DeconflictionRrtStar, ItsManeuversReplayToItsTrajectories) {
   // What the autopilot flies (the maneuver, from the start) is what was checked.
   DeconflictionParams params;

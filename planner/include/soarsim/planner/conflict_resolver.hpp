@@ -116,8 +116,9 @@ class ConflictResolver {
   /// @param minima the separation minima (unbuffered); d_safety_m the Thermal
   /// Manager's vertical minimum in a shared thermal; goal_radius_m how close to
   /// its goal a maneuver ends (the autopilot's waypoint radius); area the
-  /// mission area, a constraint on every maneuver and fallback of a UAV that
-  /// starts inside it (absent: none).
+  /// mission area, a constraint on every maneuver and fallback (a UAV that
+  /// starts outside it goes no farther out than a turn back in takes it; absent:
+  /// none).
   ConflictResolver(const ConflictResolutionParams& params, const SeparationMinima& minima,
                    double d_safety_m, const GlidePerformance& glider, double max_turn_rate_radps,
                    double goal_radius_m, std::optional<PlanarBounds> area);

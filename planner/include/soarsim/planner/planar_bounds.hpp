@@ -8,13 +8,17 @@
 namespace soarsim::planner {
 
 /// An axis-aligned rectangle the planned trajectories must stay in (the mission
-/// area): a plan leaving it is invalid, except for a UAV that starts outside it,
-/// for which the area is not a constraint.
+/// area): a plan leaving it is invalid; a UAV that starts outside it may not go
+/// much farther out (planner/src/space_time_check.hpp).
 struct PlanarBounds {
   Vec2 min_m = Vec2::Zero();
   Vec2 max_m = Vec2::Zero();
   bool contains(const Vec2& p) const {
     return p.x() >= min_m.x() && p.y() >= min_m.y() && p.x() <= max_m.x() && p.y() <= max_m.y();
+  }
+  /// How far p lies outside (0 inside or on the edge).
+  double distance_outside_m(const Vec2& p) const {
+    return (min_m - p).cwiseMax(p - max_m).cwiseMax(0.0).norm();
   }
   /// The points at least margin_m inside: where a circle of that radius round
   /// them stays in. Along an axis narrower than twice the margin, its middle.

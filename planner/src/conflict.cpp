@@ -52,8 +52,10 @@ class PathPrediction {
  public:
   PathPrediction(const UavReport& uav, const FlightPlan& plan, const GlidePerformance& glider,
                  const GuidanceParams& guidance, std::size_t first,
-                 const std::optional<Circling>& circling, const Vec2& wind_mps)
+                 const std::optional<Circling>& circling, const Vec2& wind_mps,
+                 const BelievedLift& believed_lift)
       : plan_(plan), glider_(glider), guidance_(guidance), circling_(circling), wind_mps_(wind_mps),
+        believed_lift_(believed_lift),
         state_{uav.t_s, uav.position_m, uav.heading_rad, ThermalId::none()},
         // No tighter than the orbit: the rate the autopilot circles at.
         max_rate_radps_(glider.airspeed_mps / std::max(guidance.orbit_radius_m, 1.0)),
@@ -65,8 +67,12 @@ class PathPrediction {
     const double end = state_.t_s + horizon_s;
     while (state_.t_s < end - 1e-9) {
       const double dt = std::min(step_s, end - state_.t_s);
-      const std::optional<StepCommand> c = command(dt);
+      std::optional<StepCommand> c = command(dt);
       if (!c) continue;  // a waypoint reached: the next one decides this step
+      // Gliding or holding, the glider rises and sinks with the air it believes in.
+      if (believed_lift_ && !state_.climbing_in.valid()) {
+        c->vertical_mps += believed_lift_(horizontal(state_.position_m), state_.t_s);
+      }
       if (on_circle_) {
         fly_autopilot_circle(c->vertical_mps, dt);
       } else {
@@ -181,6 +187,7 @@ class PathPrediction {
   const GuidanceParams& guidance_;
   std::optional<Circling> circling_;  ///< the autopilot's now, then each climb's as it begins
   Vec2 wind_mps_;
+  const BelievedLift& believed_lift_;
   TimedState state_;
   double max_rate_radps_;
   std::size_t active_;
@@ -192,10 +199,11 @@ class PathPrediction {
 PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
                            const GlidePerformance& glider, const GuidanceParams& guidance,
                            double horizon_s, double step_s, std::size_t first,
-                           const std::optional<Circling>& circling, const Vec2& wind_mps) {
+                           const std::optional<Circling>& circling, const Vec2& wind_mps,
+                           const BelievedLift& believed_lift) {
   PredictedPath path;
   path.uav = uav.id;
-  path.samples = PathPrediction(uav, plan, glider, guidance, first, circling, wind_mps)
+  path.samples = PathPrediction(uav, plan, glider, guidance, first, circling, wind_mps, believed_lift)
                      .run(horizon_s, step_s);
   return path;
 }

@@ -114,8 +114,16 @@ void PlanningRound::plan_cooperatively(double t_s, const std::vector<std::size_t
 }
 
 const planner::PredictedPath& PlanningRound::check_path(std::size_t i) {
-  if (!check_paths_[i]) check_paths_[i] = predicted_path(uavs()[i], glide_, scenario_->deconfliction.plan_check_s);
+  if (!check_paths_[i]) {
+    check_paths_[i] = predicted_path(uavs()[i], glide_, scenario_->deconfliction.plan_check_s, believed_lift());
+  }
   return *check_paths_[i];
+}
+
+planner::BelievedLift PlanningRound::believed_lift() const {
+  return [&believed = belief_->thermal_manager().thermals()](const Vec2& p, double t_s) {
+    return planner::believed_vertical_wind(believed, p, t_s);
+  };
 }
 
 // A UAV that can reach nothing is logged once per episode.
@@ -147,7 +155,7 @@ bool PlanningRound::defer(double t_s, std::size_t uav, const planner::FlightPlan
   }
   const planner::PredictedPath next =
       planner::predict_path(u.report, plan, glide_, u.autopilot.params(), cfg.plan_check_s, 1.0, 1,
-                            std::nullopt, u.autopilot.wind_estimate());
+                            std::nullopt, u.autopilot.wind_estimate(), believed_lift());
   if (!resolver_.turns_into_traffic(next, check_path(uav), others)) {
     u.deferred_since_s = -1.0;
     return false;
@@ -162,11 +170,12 @@ void PlanningRound::resolve_conflicts(std::int64_t tick, double t_s) {
   if (!scenario_->deconfliction.enabled || active_count(uavs()) < 2) return;  // nobody to meet
   const double t = t_s;
   std::vector<planner::TrafficUav> traffic;
+  const planner::BelievedLift lift = believed_lift();
   for (const Uav& u : uavs()) {
     if (u.failed) continue;
     const planner::TimedState now{t, u.report.position_m, u.report.heading_rad, ThermalId::none()};
-    traffic.push_back({u.id, now, predicted_path(u, glide_, scenario_->deconfliction.horizon_s), u.activity(t),
-                       u.autopilot.wind_estimate()});
+    traffic.push_back({u.id, now, predicted_path(u, glide_, scenario_->deconfliction.horizon_s, lift),
+                       u.activity(t), u.autopilot.wind_estimate()});
   }
   const std::uint64_t round_seed = scenario_->simulation.seed ^ mix64(static_cast<std::uint64_t>(tick));
   for (const planner::ConflictGroup& group : resolver_.groups(t, traffic)) {

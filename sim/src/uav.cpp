@@ -17,13 +17,13 @@ std::size_t active_count(std::span<const Uav> uavs) {
 }
 
 planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerformance& glide,
-                                      double horizon_s) {
+                                      double horizon_s, const planner::BelievedLift& believed_lift) {
   const double t = uav.report.t_s;
   const Autopilot& ap = uav.autopilot;
   const planner::Trajectory& m = uav.maneuver_path;
   if (!ap.maneuvering(t) || m.empty()) {
     return planner::predict_path(uav.report, ap.plan(), glide, ap.params(), horizon_s, 1.0, ap.active_index(),
-                                 ap.circling(t), ap.wind_estimate());
+                                 ap.circling(t), ap.wind_estimate(), believed_lift);
   }
   // The rest of the maneuver, then the plan from where it ends, on the same 1 s
   // grid as every other prediction (conflicts compare paths sample by sample).
@@ -36,7 +36,7 @@ planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerfor
   if (t + horizon_s > end.t_s) {
     const planner::UavReport from{uav.report.id, end.t_s, end.position_m, end.heading_rad, true};
     rest = planner::predict_path(from, ap.plan(), glide, ap.params(), t + horizon_s - end.t_s, 1.0,
-                                 ap.active_index(), std::nullopt, ap.wind_estimate())
+                                 ap.active_index(), std::nullopt, ap.wind_estimate(), believed_lift)
                .samples;
   }
   planner::PredictedPath p;

@@ -55,6 +55,46 @@ TEST(Conflict, PredictedHeadOnPathsConflictAndParallelOnesDoNot) {
   EXPECT_NEAR(s[10].position_m.z(), 300.0 - 11.1, 1e-6);
 }
 
+// A UAV gliding through a thermal it believes in rises with it, as the autopilot
+// will fly it and as maneuvers are planned. In stress a UAV gliding under one
+// circling in a shared thermal was predicted to sink, climbed at 1.5 m/s into
+// its height band and lost separation (mission 6383: 14 m apart, 25 m below).
+TEST(Conflict, APredictionGlidesThroughTheLiftItIsGivenAndClimbsAtTheGlidersRate) {
+  const GlidePerformance g;
+  const UavReport a{UavId{0}, 0.0, Vec3(0, 0, 300), 0.0, true};
+  // 2 m/s of lift between x = 100 m and 300 m (as the UAV flies east at 13.89 m/s).
+  const BelievedLift lift = [](const Vec2& p, double) { return p.x() >= 100.0 && p.x() < 300.0 ? 2.0 : 0.0; };
+  const Trajectory still = predict_path(a, straight_to({2000, 0}), g, GuidanceParams{}, 40, 1).samples;
+  const Trajectory lifted =
+      predict_path(a, straight_to({2000, 0}), g, GuidanceParams{}, 40, 1, 1, std::nullopt, Vec2::Zero(), lift).samples;
+  ASSERT_EQ(still.size(), lifted.size());
+  // Steps begun in the lift (x at the step's start in [100, 300)) gain 2 m each.
+  int lifted_steps = 0;
+  for (std::size_t k = 1; k < still.size(); ++k) {
+    const double x = lifted[k - 1].position_m.x();
+    lifted_steps += x >= 100.0 && x < 300.0;
+    EXPECT_EQ(lifted[k].position_m.head<2>(), still[k].position_m.head<2>());  // the same track
+  }
+  EXPECT_EQ(lifted_steps, 14);  // x = 111.1 ... 291.7: 14 steps start inside
+  EXPECT_NEAR(lifted.back().position_m.z() - still.back().position_m.z(), 2.0 * lifted_steps, 1e-9);
+  // A climb's rate is the glider's, not the lift's: circling in a thermal ignores it.
+  FlightPlan climb;
+  Waypoint start, entry, exit;
+  start.kind = WaypointKind::start;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.thermal = ThermalId{3};
+  entry.position_m = Vec3(0, 0, 300);
+  exit = entry;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m.z() = 1000.0;
+  climb.waypoints = {start, entry, exit};
+  const Trajectory circled =
+      predict_path(a, climb, g, GuidanceParams{}, 20, 1, 1, std::nullopt, Vec2::Zero(),
+                   [](const Vec2&, double) { return 5.0; })
+          .samples;
+  EXPECT_NEAR(circled.back().position_m.z() - 300.0, 20.0 * g.climb_rate_mps, 1e-9);
+}
+
 TEST(Conflict, APredictionFollowsTheCircleBeingFlownAndStartsAtTheActiveWaypoint) {
   const GlidePerformance g;
   // A search circle of 100 m round (0, 0), growing 1.5 m/s up to 130 m, drifting east.

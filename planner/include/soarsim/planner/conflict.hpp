@@ -7,6 +7,7 @@
 /// pairs that would lose separation are conflicts. Two UAVs circling in the same
 /// thermal are the Thermal Manager's: its vertical rules apply to them instead.
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
@@ -87,11 +88,17 @@ struct Circling {
 /// moves at its ground velocity; in a climb or a hold near a thermal its circle
 /// is flown in the air carried with the thermal's drift (the waypoint's), a
 /// trochoid over the ground; at the end of the plan it circles where it is.
+///
+/// With `believed_lift` (the vertical air the UAV believes in at a point and
+/// time), a UAV that glides or holds rises and sinks with it, as the autopilot
+/// will fly it and as deconfliction maneuvers are planned; a climb's own rate is
+/// the glider's.
+using BelievedLift = std::function<double(const Vec2& position_m, double t_s)>;
 PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
                            const GlidePerformance& glider, const GuidanceParams& guidance,
                            double horizon_s, double step_s, std::size_t first = 1,
                            const std::optional<Circling>& circling = std::nullopt,
-                           const Vec2& wind_mps = Vec2::Zero());
+                           const Vec2& wind_mps = Vec2::Zero(), const BelievedLift& believed_lift = {});
 
 struct Conflict {
   UavId a, b;             ///< a < b

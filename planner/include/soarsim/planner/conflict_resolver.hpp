@@ -63,9 +63,9 @@ struct ConflictResolutionParams {
               "this, since flown paths differ from predicted ones by metres; losses are still "
               "counted at the minimum"),
         param("vertical_buffer_m", &P::vertical_buffer_m, "m", R::closed(0.0, 1e4),
-              "... and the vertical minimum by this (predictions ignore the lift and noise of the "
-              "air: two UAVs kept apart by height alone drift several metres together in ten "
-              "seconds)"),
+              "... and the vertical minimum by this (predictions know only the lift the UAVs "
+              "believe in, and none of the air's noise: two UAVs kept apart by height alone "
+              "drift several metres together in ten seconds)"),
         param("plan_check_s", &P::plan_check_s, "s", R::closed(0.0, 3600.0),
               "ours: a new plan that would lose the buffered separation within this many "
               "seconds, where the plan being flown would not, waits (the UAV keeps its plan until "

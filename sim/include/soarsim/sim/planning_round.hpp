@@ -54,6 +54,8 @@ class PlanningRound {
   bool defer(double t_s, std::size_t uav, const planner::FlightPlan& plan);
   /// UAV i's path over plan_check_s, predicted once per round until its plan changes.
   const planner::PredictedPath& check_path(std::size_t i);
+  /// The vertical air the team believes in (its thermals), for predicted paths.
+  planner::BelievedLift believed_lift() const;
   void resolve_conflicts(std::int64_t tick, double t_s);
   void apply(double t_s, const planner::GroupResolution& r, double wall_us);
   std::vector<Uav>& uavs() { return *uavs_; }

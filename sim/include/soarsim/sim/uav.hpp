@@ -63,8 +63,9 @@ struct Uav {
 std::size_t active_count(std::span<const Uav> uavs);
 
 /// The UAV's path over horizon_s on a 1 s grid from its report: the rest of its
-/// maneuver (if it flies one), then its plan from where the maneuver ends.
+/// maneuver (if it flies one), then its plan from where the maneuver ends,
+/// gliding through the lift believed_lift says (none if empty).
 planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerformance& glide,
-                                      double horizon_s);
+                                      double horizon_s, const planner::BelievedLift& believed_lift = {});
 
 }  // namespace soarsim::sim

@@ -2,9 +2,10 @@
 // Validity of planned UAV states in space-time (private to planner/): each
 // state above the minimum altitude, inside the area (a UAV that starts outside
 // it no farther out than its start and one full-bank turn's radius: the most a
-// turn back in can swing out), and clear of the obstacles (traffic and UAVs planned before, as predicted
-// paths) and of the other planned states at the same time, by the separation
-// minima plus a margin for the distance flown between checks.
+// turn back in can swing out), and clear of the obstacles (traffic and UAVs
+// planned before, as predicted paths) and of the other planned states at the
+// same time, by the separation minima plus a margin for the distance flown
+// between checks.
 
 #include <algorithm>
 #include <limits>
@@ -21,7 +22,9 @@ class SpaceTimeCheck {
       : problem_(p),
         obstacles_(std::move(obstacles)),
         minima_{p.separation.horizontal_m + margin_m, p.separation.vertical_m + margin_m},
-        index_(obstacles_, minima_) {}
+        index_(obstacles_, minima_) {
+    for (std::size_t a = 0; a < p.uavs.size(); ++a) allowed_out_m_.push_back(allowance_m(a));
+  }
 
   /// Whether UAV a of the problem starts inside the area (its samples are drawn there).
   bool area_applies(std::size_t a) const {
@@ -31,12 +34,7 @@ class SpaceTimeCheck {
   /// How far out of the area UAV a's states may be: 0 if it starts inside; for
   /// a UAV already out, as far as it is plus a full-bank turn's radius (a turn
   /// back in swings out by at most that); infinite without an area.
-  double allowed_out_m(std::size_t a) const {
-    if (!problem_.area) return std::numeric_limits<double>::infinity();
-    const double out_m = problem_.area->distance_outside_m(horizontal(problem_.uavs[a].start.position_m));
-    if (out_m <= 0.0) return 0.0;
-    return out_m + problem_.glider.airspeed_mps / problem_.max_turn_rate_radps;
-  }
+  double allowed_out_m(std::size_t a) const { return allowed_out_m_[a]; }
 
   /// What a state breaks first, if anything.
   enum class Verdict { valid, below_minimum, outside_area, separation };
@@ -45,8 +43,11 @@ class SpaceTimeCheck {
   /// and the obstacles.
   Verdict verdict(const TimedState& s, double allowed_out_m) const {
     if (s.position_m.z() < problem_.glider.min_altitude_m) return Verdict::below_minimum;
-    if (problem_.area && problem_.area->distance_outside_m(horizontal(s.position_m)) > allowed_out_m) {
-      return Verdict::outside_area;
+    if (problem_.area) {
+      const Vec2 p = horizontal(s.position_m);
+      const bool out = allowed_out_m == 0.0 ? !problem_.area->contains(p)
+                                            : problem_.area->distance_outside_m(p) > allowed_out_m;
+      if (out) return Verdict::outside_area;
     }
     // Only the obstacles near it then (PathIndex), each at its position at s's time.
     const bool lost = index_.any(s.position_m, s.t_s, [&](std::size_t k) {
@@ -74,6 +75,13 @@ class SpaceTimeCheck {
   const DeconflictionProblem& problem() const { return problem_; }
 
  private:
+  double allowance_m(std::size_t a) const {
+    if (!problem_.area) return std::numeric_limits<double>::infinity();
+    const double out_m = problem_.area->distance_outside_m(horizontal(problem_.uavs[a].start.position_m));
+    if (out_m <= 0.0) return 0.0;
+    return out_m + problem_.glider.airspeed_mps / problem_.max_turn_rate_radps;
+  }
+
   /// The position on t at t_s, linear between samples (t_s within t's span).
   static Vec3 position_at(const Trajectory& t, double t_s) {
     const auto it = std::upper_bound(t.begin(), t.end(), t_s, [](double v, const TimedState& x) { return v < x.t_s; });
@@ -88,6 +96,7 @@ class SpaceTimeCheck {
   std::vector<PredictedPath> obstacles_;
   SeparationMinima minima_;
   PathIndex index_;
+  std::vector<double> allowed_out_m_;  ///< per problem UAV: allowed_out_m
 };
 
 }  // namespace soarsim::planner

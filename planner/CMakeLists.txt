@@ -8,6 +8,7 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/ground_glide.cpp
     src/cooperative_planner.cpp
     src/deconfliction.cpp
+    src/fence_guard.cpp
     src/dubins_glide.cpp
     src/rrt_star.cpp
     src/local_path_planner.cpp

@@ -7,7 +7,6 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/belief_scoring.cpp
     src/conflict_case.cpp
     src/engine.cpp
-    src/fence_guard.cpp
     src/experiments/conflict_cases.cpp
     src/experiments/deconfliction_benchmark.cpp
     src/experiments/ompl_benchmark_log.cpp

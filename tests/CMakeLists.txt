@@ -62,6 +62,7 @@ soarsim_add_test(NAME planner_tests
     planner/conflict_resolver_test.cpp
     planner/path_index_test.cpp
     planner/deconfliction_test.cpp
+    planner/fence_guard_test.cpp
     planner/rrt_star_test.cpp
     planner/dubins_glide_test.cpp
     planner/paper_rrtstar_test.cpp
@@ -88,7 +89,6 @@ soarsim_add_test(NAME sim_tests
     sim/uav_test.cpp
     sim/deconfliction_flight_test.cpp
     sim/autopilot_test.cpp
-    sim/fence_guard_test.cpp
     sim/thermal_centring_test.cpp
     sim/scenario_test.cpp
     sim/conflict_case_test.cpp

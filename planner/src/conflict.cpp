@@ -53,9 +53,9 @@ class PathPrediction {
   PathPrediction(const UavReport& uav, const FlightPlan& plan, const GlidePerformance& glider,
                  const GuidanceParams& guidance, std::size_t first,
                  const std::optional<Circling>& circling, const Vec2& wind_mps,
-                 const BelievedLift& believed_lift)
+                 const BelievedLift& believed_lift, const std::optional<FenceGuard>& fence)
       : plan_(plan), glider_(glider), guidance_(guidance), circling_(circling), wind_mps_(wind_mps),
-        believed_lift_(believed_lift),
+        believed_lift_(believed_lift), fence_(fence),
         state_{uav.t_s, uav.position_m, uav.heading_rad, ThermalId::none()},
         // No tighter than the orbit: the rate the autopilot circles at.
         max_rate_radps_(glider.airspeed_mps / std::max(guidance.orbit_radius_m, 1.0)),
@@ -76,7 +76,7 @@ class PathPrediction {
       if (on_circle_) {
         fly_autopilot_circle(c->vertical_mps, dt);
       } else {
-        fly_arc(*c, dt);
+        fly_guarded(*c, dt);
       }
       samples.push_back(state_);
     }
@@ -167,9 +167,34 @@ class PathPrediction {
       const double heading = heading_for_course(course, relative, glider_.airspeed_mps);
       const double rate = c.direction * glider_.airspeed_mps / r +
                           guidance_.heading_gain_per_s * wrap_pi(heading - state_.heading_rad);
-      fly_arc(StepCommand{std::clamp(rate, -glider_.max_turn_rate_radps, glider_.max_turn_rate_radps),
-                          vertical_mps, wind_mps_},
-              step);
+      const double bounded = std::clamp(rate, -glider_.max_turn_rate_radps, glider_.max_turn_rate_radps);
+      fly_arc(StepCommand{guarded_rate(bounded, step), vertical_mps, wind_mps_}, step);
+    }
+  }
+
+  /// The turn rate the autopilot's fence guard lets it fly for dt (the rate
+  /// asked for without a fence, or in a climb, whose circle the plan keeps inside).
+  double guarded_rate(double rate_radps, double dt) {
+    if (!fence_ || state_.climbing_in.valid()) return rate_radps;
+    return fence_->turn_rate(horizontal(state_.position_m), state_.heading_rad, rate_radps, dt, wind_mps_);
+  }
+
+  /// One step of a leg, as the autopilot flies it near the fence: where an
+  /// escape may be needed within the step, the guard decides every kCircleStep_s
+  /// (the autopilot's at every engine step), so a turn away from the edge, the
+  /// long way round included, is followed.
+  void fly_guarded(StepCommand c, double dt) {
+    if (!fence_ || state_.climbing_in.valid() || fence_->clear(horizontal(state_.position_m), wind_mps_, dt)) {
+      c.turn_rate_radps = guarded_rate(c.turn_rate_radps, dt);
+      fly_arc(c, dt);
+      return;
+    }
+    const double asked_radps = c.turn_rate_radps;
+    const double end_s = state_.t_s + dt;
+    while (state_.t_s < end_s - 1e-9) {
+      const double step = std::min(kCircleStep_s, end_s - state_.t_s);
+      c.turn_rate_radps = guarded_rate(asked_radps, step);
+      fly_arc(c, step);
     }
   }
 
@@ -188,6 +213,7 @@ class PathPrediction {
   std::optional<Circling> circling_;  ///< the autopilot's now, then each climb's as it begins
   Vec2 wind_mps_;
   const BelievedLift& believed_lift_;
+  std::optional<FenceGuard> fence_;  ///< the autopilot's, as it is now (its escape side too)
   TimedState state_;
   double max_rate_radps_;
   std::size_t active_;
@@ -200,10 +226,10 @@ PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
                            const GlidePerformance& glider, const GuidanceParams& guidance,
                            double horizon_s, double step_s, std::size_t first,
                            const std::optional<Circling>& circling, const Vec2& wind_mps,
-                           const BelievedLift& believed_lift) {
+                           const BelievedLift& believed_lift, const std::optional<FenceGuard>& fence) {
   PredictedPath path;
   path.uav = uav.id;
-  path.samples = PathPrediction(uav, plan, glider, guidance, first, circling, wind_mps, believed_lift)
+  path.samples = PathPrediction(uav, plan, glider, guidance, first, circling, wind_mps, believed_lift, fence)
                      .run(horizon_s, step_s);
   return path;
 }

@@ -23,7 +23,7 @@ planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerfor
   const planner::Trajectory& m = uav.maneuver_path;
   if (!ap.maneuvering(t) || m.empty()) {
     return planner::predict_path(uav.report, ap.plan(), glide, ap.params(), horizon_s, 1.0, ap.active_index(),
-                                 ap.circling(t), ap.wind_estimate(), believed_lift);
+                                 ap.circling(t), ap.wind_estimate(), believed_lift, ap.fence_guard());
   }
   // The rest of the maneuver, then the plan from where it ends, on the same 1 s
   // grid as every other prediction (conflicts compare paths sample by sample).
@@ -36,7 +36,7 @@ planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerfor
   if (t + horizon_s > end.t_s) {
     const planner::UavReport from{uav.report.id, end.t_s, end.position_m, end.heading_rad, true};
     rest = planner::predict_path(from, ap.plan(), glide, ap.params(), t + horizon_s - end.t_s, 1.0,
-                                 ap.active_index(), std::nullopt, ap.wind_estimate(), believed_lift)
+                                 ap.active_index(), std::nullopt, ap.wind_estimate(), believed_lift, ap.fence_guard())
                .samples;
   }
   planner::PredictedPath p;

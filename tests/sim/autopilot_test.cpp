@@ -733,6 +733,44 @@ TEST(Autopilot, NearTheFenceItTurnsTheLongWayWhenTheShortWaySwingsThroughIt) {
   EXPECT_GT(west_on_the_way_m(start, Vec2(50.0, 950.0), false), 3.0);
 }
 
+/// The farthest a fenced autopilot's flight from start to target strays, over
+/// the 6 s of an escape turn, from its conflict prediction made at the start with
+/// (or without) its fence guard.
+double prediction_error_near_the_fence_m(const GliderState& start, const Vec2& target, bool guard_in_prediction) {
+  Flight f(start);
+  f.autopilot = Autopilot(f.params, f.glider, kFence);
+  const FlightPlan plan{UavId{0}, 0.0, PlanKind::to_point, {start_at(f.state), point(target.x(), target.y(), 0)}};
+  f.autopilot.set_plan(plan, f.state);
+  planner::GlidePerformance g;
+  g.airspeed_mps = f.glider.airspeed_mps;
+  g.sink_rate_mps = f.glider.sink_rate_mps();
+  g.orbit_radius_m = f.params.orbit_radius_m;
+  g.max_turn_rate_radps = f.glider.max_turn_rate_radps();
+  const planner::UavReport report{UavId{0}, 0.0, Vec3(f.state.x_m, f.state.y_m, f.state.z_m), f.state.heading_rad,
+                                  true};
+  const std::optional<planner::FenceGuard> guard =
+      guard_in_prediction ? f.autopilot.fence_guard() : std::optional<planner::FenceGuard>{};
+  const planner::PredictedPath path =
+      planner::predict_path(report, plan, g, f.params, 6.0, 1.0, 1, std::nullopt, Vec2::Zero(), {}, guard);
+  double worst_m = 0.0;
+  for (std::size_t k = 1; k < path.samples.size(); ++k) {
+    f.fly(1.0, StillAir{});
+    worst_m = std::max(worst_m, std::hypot(f.state.x_m - path.samples[k].position_m.x(),
+                                           f.state.y_m - path.samples[k].position_m.y()));
+  }
+  return worst_m;
+}
+
+TEST(Autopilot, ItsPredictionNearTheFenceTurnsTheLongWayAsTheGuardMakesItTurn) {
+  // The long-way turn above (the shorter one swings through the fence): predicted
+  // without the guard, the path turns right, through the edge, and within 6 s is
+  // 80 m from where the UAV flies; with it, within 3.2 m (measured). In stress
+  // mission 966 such a prediction hid a UAV turning back toward another.
+  const GliderState start{50.0, 300.0, 500.0, -2.4};
+  EXPECT_LT(prediction_error_near_the_fence_m(start, Vec2(50.0, 950.0), true), 5.0);
+  EXPECT_GT(prediction_error_near_the_fence_m(start, Vec2(50.0, 950.0), false), 50.0);
+}
+
 TEST(Autopilot, ASearchForLiftNearTheFenceGrowsNoFurtherThanIt) {
   for (const bool fenced : {false, true}) {
     // Believed 100 m from the west edge, and not there: the search circle grows

@@ -16,6 +16,7 @@
 #include "soarsim/common/ids.hpp"
 #include "soarsim/common/paper.hpp"
 #include "soarsim/common/param.hpp"
+#include "soarsim/planner/fence_guard.hpp"
 #include "soarsim/planner/flight_plan.hpp"
 #include "soarsim/planner/guidance.hpp"
 #include "soarsim/planner/points.hpp"
@@ -93,12 +94,18 @@ struct Circling {
 /// time), a UAV that glides or holds rises and sinks with it, as the autopilot
 /// will fly it and as deconfliction maneuvers are planned; a climb's own rate is
 /// the glider's.
+///
+/// With `fence` (the autopilot's FenceGuard, copied as it is now), every step
+/// outside a climb is flown as the guard lets the autopilot fly it: near the
+/// area's edge the escape turn it forces, which may be the long way round, is
+/// what the UAV will really do.
 using BelievedLift = std::function<double(const Vec2& position_m, double t_s)>;
 PredictedPath predict_path(const UavReport& uav, const FlightPlan& plan,
                            const GlidePerformance& glider, const GuidanceParams& guidance,
                            double horizon_s, double step_s, std::size_t first = 1,
                            const std::optional<Circling>& circling = std::nullopt,
-                           const Vec2& wind_mps = Vec2::Zero(), const BelievedLift& believed_lift = {});
+                           const Vec2& wind_mps = Vec2::Zero(), const BelievedLift& believed_lift = {},
+                           const std::optional<FenceGuard>& fence = std::nullopt);
 
 struct Conflict {
   UavId a, b;             ///< a < b

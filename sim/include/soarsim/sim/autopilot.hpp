@@ -36,7 +36,7 @@
 #include "soarsim/planner/guidance.hpp"
 #include "soarsim/planner/planar_bounds.hpp"
 #include "soarsim/planner/wind_belief.hpp"
-#include "soarsim/sim/fence_guard.hpp"
+#include "soarsim/planner/fence_guard.hpp"
 #include "soarsim/sim/glider.hpp"
 #include "soarsim/sim/thermal_centring.hpp"
 
@@ -155,6 +155,8 @@ class Autopilot {
 
   /// The wind it flies with (zero in still air): predictions of its path read it.
   const Vec2& wind_estimate() const { return wind_mps_; }
+  /// The fence guard as it is now (none without a fence): predictions fly with a copy.
+  const std::optional<planner::FenceGuard>& fence_guard() const { return guard_; }
 
   /// The guidance it flies with (what predictions of its path read).
   const AutopilotParams& params() const { return params_; }
@@ -189,7 +191,7 @@ class Autopilot {
   bool circle_in_fence(const Vec2& centre, double radius_m) const;
   Vec2 wind_mps_ = Vec2::Zero();
   std::optional<planner::PlanarBounds> fence_;
-  std::optional<FenceGuard> guard_;  ///< with a fence
+  std::optional<planner::FenceGuard> guard_;  ///< with a fence
   Vec2 last_here_m_ = Vec2::Zero();
   double last_heading_rad_ = 0.0;
   bool wind_believed_ = false;         ///< set_wind_estimate was called

@@ -1,6 +1,6 @@
 // FenceGuard: the escape's geometry in still air and in a wind, and the
 // invariant it exists for (whatever the autopilot asks, the UAV stays inside).
-#include "soarsim/sim/fence_guard.hpp"
+#include "soarsim/planner/fence_guard.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "soarsim/common/arc.hpp"
 #include "soarsim/common/random.hpp"
 
-namespace soarsim::sim {
+namespace soarsim::planner {
 namespace {
 
 constexpr double kGuardV_mps = 13.89;
@@ -131,4 +131,4 @@ TEST(FenceGuard, WhateverTheAutopilotAsksTheUavStaysInside) {
 }
 
 }  // namespace
-}  // namespace soarsim::sim
+}  // namespace soarsim::planner

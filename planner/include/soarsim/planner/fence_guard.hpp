@@ -15,13 +15,13 @@
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/planner/planar_bounds.hpp"
 
-namespace soarsim::sim {
+namespace soarsim::planner {
 
 class FenceGuard {
  public:
   /// The glider's airspeed and full-bank turn rate; margin_m: how far inside the
   /// fence an escape must stay (the steps between checks, gusts).
-  FenceGuard(const planner::PlanarBounds& fence, double airspeed_mps, double max_turn_rate_radps,
+  FenceGuard(const PlanarBounds& fence, double airspeed_mps, double max_turn_rate_radps,
              double margin_m = kMargin_m);
 
   /// The turn rate to fly for dt_s from (here, heading) in wind_mps: rate_radps,
@@ -33,6 +33,10 @@ class FenceGuard {
   /// -1 right) from (p, heading) takes the UAV before its ground track points
   /// back into the area: 0 when it stays inside.
   double escape_excursion_m(const Vec2& p, double heading_rad, double side, const Vec2& wind_mps) const;
+
+  /// Far enough from every edge that no command flown for dt_s from p needs an
+  /// escape (turn_rate then returns the command unchanged).
+  bool clear(const Vec2& p, const Vec2& wind_mps, double dt_s) const { return clear_of_every_edge(p, wind_mps, dt_s); }
 
   /// The last escape was to this side (0: the command was kept).
   double escaping_side() const { return side_; }
@@ -46,11 +50,11 @@ class FenceGuard {
   /// Far enough from each edge that no escape is needed within a step.
   bool clear_of_every_edge(const Vec2& p, const Vec2& wind_mps, double dt_s) const;
 
-  planner::PlanarBounds room_;  ///< the fence less the margin
+  PlanarBounds room_;  ///< the fence less the margin
   double margin_m_;
   double airspeed_mps_;
   double max_turn_rate_radps_;
   double side_ = 0.0;
 };
 
-}  // namespace soarsim::sim
+}  // namespace soarsim::planner

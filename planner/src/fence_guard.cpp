@@ -1,4 +1,4 @@
-#include "soarsim/sim/fence_guard.hpp"
+#include "soarsim/planner/fence_guard.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,18 +8,18 @@
 #include "soarsim/common/angles.hpp"
 #include "soarsim/common/arc.hpp"
 
-namespace soarsim::sim {
+namespace soarsim::planner {
 
 namespace {
 
 /// How far p is outside the box (0 inside).
-double outside_m(const planner::PlanarBounds& box, const Vec2& p) {
+double outside_m(const PlanarBounds& box, const Vec2& p) {
   return std::max({box.min_m.x() - p.x(), p.x() - box.max_m.x(), box.min_m.y() - p.y(), p.y() - box.max_m.y(), 0.0});
 }
 
 }  // namespace
 
-FenceGuard::FenceGuard(const planner::PlanarBounds& fence, double airspeed_mps, double max_turn_rate_radps,
+FenceGuard::FenceGuard(const PlanarBounds& fence, double airspeed_mps, double max_turn_rate_radps,
                        double margin_m)
     : room_(fence.inset(margin_m)), margin_m_(margin_m), airspeed_mps_(airspeed_mps),
       max_turn_rate_radps_(max_turn_rate_radps) {}
@@ -139,4 +139,4 @@ double FenceGuard::turn_rate(const Vec2& here, double heading_rad, double rate_r
   return side_ * max_turn_rate_radps_;
 }
 
-}  // namespace soarsim::sim
+}  // namespace soarsim::planner

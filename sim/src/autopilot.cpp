@@ -123,6 +123,7 @@ void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
   }
   if ((same && (mode_ == FlightMode::hold || mode_ == FlightMode::glide)) || holding_on) return;  // same leg
   mode_ = FlightMode::glide;
+  waiting_outside_ = false;
   start_leg(position_of(state));
   if (active_waypoint() == nullptr) begin_orbit(state, position_of(state), plan_.created_s);
 }
@@ -347,7 +348,13 @@ void Autopilot::glide_toward(const Tick& tick, const Vec2& target, AutopilotOutp
 bool Autopilot::fly_to_entry(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {
   const Vec2 target = wp.horizontal_at(tick.t_s);
   start_leg(target);  // a drifting centre: pursue it
-  if ((target - tick.here_m).norm() <= params_.orbit_radius_m) {
+  const bool reached = (target - tick.here_m).norm() <= params_.orbit_radius_m;
+  if (entry_clearance_m_ && (reached || waiting_outside_)) {
+    wait_outside(tick, wp, target, out);
+    return true;
+  }
+  waiting_outside_ = false;
+  if (reached) {
     out.events.push_back({AutopilotEventKind::waypoint_reached, active_, wp, std::nullopt});
     out.events.push_back({AutopilotEventKind::climb_started, active_, wp, std::nullopt});
     start_climb(tick.state, tick.t_s);
@@ -356,6 +363,19 @@ bool Autopilot::fly_to_entry(const Tick& tick, const Waypoint& wp, AutopilotOutp
   }
   glide_toward(tick, target, out);
   return true;
+}
+
+void Autopilot::wait_outside(const Tick& tick, const Waypoint& wp, const Vec2& centre, AutopilotOutput& out) {
+  if (!waiting_outside_) {
+    const Vec2 from = tick.here_m - centre;
+    const Vec2 away = from.norm() > 1.0 ? Vec2(from.normalized())
+                                        : Vec2(-std::cos(tick.state.heading_rad), -std::sin(tick.state.heading_rad));
+    const double distance_m = params_.orbit_radius_m + *entry_clearance_m_ + hold_radius_m();
+    begin_orbit(tick.state, centre + distance_m * away, tick.t_s);
+    waiting_outside_ = true;
+    out.events.push_back({AutopilotEventKind::entry_refused, active_, wp, std::nullopt});
+  }
+  out.command.bank_rad = bank_for_turn_rate(orbit_turn_rate(tick.state, hold_centre_, hold_radius_m(), Vec2::Zero()));
 }
 
 bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {

@@ -266,6 +266,7 @@ void Engine::plan() { planning_.run(tick_, time_s()); }
 void Engine::control() {
   const double t = time_s();
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    gate_thermal_entry(i);
     AutopilotOutput out = uavs_[i].autopilot.update(t, gliders_[i]);
     commands_[i] = out.command;
     on_autopilot_events(i, out);
@@ -275,6 +276,29 @@ void Engine::control() {
     if (overrides_[i] && !uavs_[i].failed) commands_[i] = *overrides_[i];
     overrides_[i].reset();
   }
+}
+
+// The Thermal Manager lets no UAV into a thermal where another circles within
+// the vertical minimum of it (paper §V; d_safety counts too): the slots were
+// planned, but a climber held by the stack, or a UAV whose maneuvers kept an old
+// plan, can be where no slot put it. The gate is read as the UAV's autopilot
+// steps, so a UAV that entered earlier in the tick counts.
+void Engine::gate_thermal_entry(std::size_t i) {
+  Uav& u = uavs_[i];
+  const planner::Waypoint* w = u.autopilot.active_waypoint();
+  std::optional<double> clearance;
+  if (!u.failed && w != nullptr && w->kind == planner::WaypointKind::thermal_entry) {
+    for (std::size_t k = 0; k < uavs_.size(); ++k) {
+      if (k == i || uavs_[k].failed) continue;
+      const std::optional<ClimbState> climb = uavs_[k].autopilot.climb_state();
+      if (climb && climb->thermal == w->thermal &&
+          std::abs(gliders_[k].z_m - gliders_[i].z_m) < stack_rule_.minimum_gap_m) {
+        clearance = scenario_.separation.minima.horizontal_m;
+        break;
+      }
+    }
+  }
+  u.autopilot.gate_entry(clearance);
 }
 
 void Engine::override_command(std::size_t uav, GliderCommand command) {

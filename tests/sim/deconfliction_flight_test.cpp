@@ -112,6 +112,23 @@ thermals: {count: 5, seed: 6, radius_m: 80, peak_mps: 3.0, max_altitude_m: [800,
   EXPECT_EQ(r.summary.separation_losses, 0);
 }
 
+TEST(DeconflictionFlight, NoUavEntersAThermalWhereAnotherCirclesWithinTheVerticalMinimum) {
+  // Stress mission 1016 (seed 1): twelve UAVs in 888 m, one strong thermal, 4 m/s
+  // of wind. UAV 7 flew maneuvers for 31 s keeping a climb slot planned at 65 s,
+  // and reached its entry at 116.5 s 3.7 m above UAV 0, which the stack held
+  // level there; both circled one thermal, and 4 s later they were 49.7 m apart.
+  // The Thermal Manager's gate now makes such a UAV wait outside.
+  const RunResult r = Engine(load_scenario(test::source_path("tests/data/stress/mission_1016.yaml"), {})).run();
+  EXPECT_EQ(r.summary.separation_losses, 0);
+  EXPECT_TRUE(r.summary.mission_complete);
+  const EventTable& reached = r.log.table("waypoint_reached");
+  int refused = 0;
+  for (std::size_t k = 0; k < reached.rows(); ++k) {
+    refused += reached.at(k, reached.column("event")) == static_cast<double>(AutopilotEventKind::entry_refused);
+  }
+  EXPECT_GE(refused, 1);
+}
+
 TEST(DeconflictionFlight, WithoutDeconflictionTheSameMissionLosesSeparation) {
   // Five UAVs starting at one altitude (seed 5): with the deconfliction off one
   // pair loses separation, and it is counted; with it on, none does.

@@ -79,8 +79,10 @@ class ThermalAccess {
 /// orbit that comes within horizontal_reach_m of its own) is less
 /// than vertical_gap_m higher and not climbing nearly as fast, or less than
 /// minimum_gap_m higher whatever its rate (a climb already in progress can be
-/// extended past the slots others planned around, and a UAV can enter below it
-/// inside the minimum); it climbs on once that UAV has gone or climbs again.
+/// extended past the slots others planned around); it climbs on once that UAV
+/// has gone or climbs again. No UAV enters a thermal where another circles less
+/// than minimum_gap_m above or below it (the engine's entry gate,
+/// sim::Autopilot::gate_entry): it waits outside.
 struct ClimbStackRule {
   double horizontal_reach_m = 65.0;  ///< the horizontal minimum plus the stacking margin
   double vertical_gap_m = 40.0;      ///< max(vertical minimum, d_safety) plus the stacking margin

@@ -65,9 +65,10 @@ enum class AutopilotEventKind : std::uint8_t {
   waypoint_reached,  ///< the active waypoint was reached
   climb_started,     ///< reached a thermal entry: circling and climbing
   climb_stalled,     ///< left a thermal early: no height gained over the stall window
+  entry_refused,     ///< reached a thermal entry the Thermal Manager closed: waits outside
 };
-inline constexpr std::array<std::string_view, 3> kAutopilotEventKindNames = {
-    "waypoint_reached", "climb_started", "climb_stalled"};
+inline constexpr std::array<std::string_view, 4> kAutopilotEventKindNames = {
+    "waypoint_reached", "climb_started", "climb_stalled", "entry_refused"};
 constexpr std::span<const std::string_view> enum_names(AutopilotEventKind) {
   return kAutopilotEventKindNames;
 }
@@ -125,6 +126,14 @@ class Autopilot {
   /// or releases it. While held the autopilot circles on and learns nothing from
   /// its altitude: the stall window and any search for lift wait.
   void hold_climb(bool held) { held_ = held && climb_state().has_value(); }
+
+  /// The Thermal Manager's gate on the thermal entry ahead (paper §V: no UAV
+  /// enters a thermal where the vertical separation would be violated). Closed
+  /// (clearance_m set), a UAV that reaches its entry does not start its climb:
+  /// it circles outside, on the side it came from, its circle clearance_m clear
+  /// of the climbers' circle round the thermal's believed centre, until the gate
+  /// opens (then it flies back in) or a new plan takes it elsewhere. Open: nullopt.
+  void gate_entry(std::optional<double> clearance_m) { entry_clearance_m_ = clearance_m; }
 
   /// The UAV is out of the mission: the command is frozen from now on.
   void fail() { mode_ = FlightMode::failed; }
@@ -214,6 +223,8 @@ class Autopilot {
   void circle_at_end_of_plan(const Tick& tick, AutopilotOutput& out);
   bool fly_to_point(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
   bool fly_to_entry(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
+  /// The entry's gate is closed: circle outside it (gate_entry).
+  void wait_outside(const Tick& tick, const planner::Waypoint& wp, const Vec2& centre, AutopilotOutput& out);
   bool climb_to_exit(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
   bool hold_at(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
 
@@ -258,6 +269,8 @@ class Autopilot {
   double climb_entry_z_m_ = 0.0;
   double stall_window_start_s_ = 0.0;
   bool held_ = false;  ///< hold_climb(true): see there
+  std::optional<double> entry_clearance_m_;  ///< gate_entry: closed, wait this far clear
+  bool waiting_outside_ = false;        ///< circling outside a closed entry
   double stall_window_start_z_m_ = 0.0;
 };
 

@@ -149,6 +149,7 @@ class Engine {
   void log_tracks();
 
   void hold_stacked_climbers();
+  void gate_thermal_entry(std::size_t uav);
   void on_autopilot_events(std::size_t uav, const AutopilotOutput& out);
   void visit_points();
   void check_end();

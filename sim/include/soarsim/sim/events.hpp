@@ -65,7 +65,9 @@ struct WaypointReachedEvent {
   static constexpr auto fields() {
     using R = WaypointReachedEvent;
     return std::tuple{time_field<R>(), field("uav", &R::uav, "", ""),
-                      field("event", &R::event, "", "reached, climb started or climb stalled"),
+                      field("event", &R::event, "",
+                            "reached, climb started, climb stalled or entry refused (the Thermal Manager "
+                            "closed it: waiting outside)"),
                       field("kind", &R::kind, "", "the waypoint's kind"),
                       field("point", &R::point, "", "its PoI or thermal point"),
                       field("thermal", &R::thermal, "", "its believed thermal"),

@@ -179,17 +179,19 @@ class PathPrediction {
     return fence_->turn_rate(horizontal(state_.position_m), state_.heading_rad, rate_radps, dt, wind_mps_);
   }
 
-  /// One step of a leg, as the autopilot flies it near the fence: where an
+  /// One step of a leg, as the autopilot flies it with its fence guard: where an
   /// escape may be needed within the step, the guard decides every kCircleStep_s
   /// (the autopilot's at every engine step), so a turn away from the edge, the
-  /// long way round included, is followed.
+  /// long way round included, is followed; elsewhere the step is one arc.
   void fly_guarded(StepCommand c, double dt) {
-    if (!fence_ || state_.climbing_in.valid() || fence_->clear(horizontal(state_.position_m), wind_mps_, dt)) {
-      c.turn_rate_radps = guarded_rate(c.turn_rate_radps, dt);
+    const bool near_edge =
+        fence_ && !state_.climbing_in.valid() && !fence_->clear(horizontal(state_.position_m), wind_mps_, dt);
+    const double asked_radps = c.turn_rate_radps;
+    if (!near_edge) {
+      c.turn_rate_radps = guarded_rate(asked_radps, dt);
       fly_arc(c, dt);
       return;
     }
-    const double asked_radps = c.turn_rate_radps;
     const double end_s = state_.t_s + dt;
     while (state_.t_s < end_s - 1e-9) {
       const double step = std::min(kCircleStep_s, end_s - state_.t_s);

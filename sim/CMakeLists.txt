@@ -18,6 +18,7 @@ soarsim_add_library(NAME sim DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/glider.cpp
     src/glider_integrator.cpp
     src/hdf5_file.cpp
+    src/excursion_review.cpp
     src/landout_review.cpp
     src/mission_account.cpp
     src/planning_round.cpp

@@ -100,6 +100,7 @@ soarsim_add_test(NAME sim_tests
     sim/run_output_test.cpp
     sim/run_digest_test.cpp
     sim/mission_account_test.cpp
+    sim/excursion_review_test.cpp
     sim/landout_review_test.cpp
     sim/schema_test.cpp
     sim/sweep_test.cpp

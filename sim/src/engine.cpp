@@ -11,6 +11,7 @@
 #include "soarsim/common/random.hpp"
 #include "soarsim/common/statistics.hpp"
 #include "soarsim/sim/field_air.hpp"
+#include "soarsim/sim/excursion_review.hpp"
 #include "soarsim/sim/landout_review.hpp"
 
 namespace soarsim::sim {
@@ -492,16 +493,26 @@ void Engine::record_track_sample(std::size_t uav) {
                               account_.tally(uav).climb_rate_mps, uavs_[uav].autopilot.mode()});
 }
 
+// Which land-outs and excursions nothing could have avoided, judged from each
+// UAV's start on the truth (landout_review.hpp, excursion_review.hpp).
+void Engine::review_unavoidable(RunSummary& s) const {
+  const planner::PlanarBounds area{Vec2::Zero(), Vec2(scenario_.environment.width_m, scenario_.environment.height_m)};
+  for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    const GliderState& start = scenario_.uav_starts[i];
+    s.landouts_unavoidable +=
+        uavs_[i].failed && !lift_in_reach(start, 0.0, field_.ever_lived(), scenario_.glider, wind_);
+    s.excursions_unavoidable +=
+        area_watch_.has_left(i) && excursion_forced(start, area, wind_.mean_at(start.z_m), scenario_.glider);
+  }
+}
+
 RunSummary Engine::summarize(double wall_s) const {
   RunSummary s;
   s.pois_total = static_cast<std::int64_t>(scenario_.poi_positions.size());
   s.pois_visited = s.pois_total - static_cast<std::int64_t>(belief_.points().unvisited_pois());
   s.uavs = static_cast<std::int64_t>(uavs_.size());
   s.uavs_failed = s.uavs - static_cast<std::int64_t>(active_count(uavs_));
-  for (std::size_t i = 0; i < uavs_.size(); ++i) {
-    s.landouts_unavoidable += uavs_[i].failed && !lift_in_reach(scenario_.uav_starts[i], 0.0, field_.ever_lived(),
-                                                                  scenario_.glider, wind_);
-  }
+  review_unavoidable(s);
   s.mission_complete = belief_.points().unvisited_pois() == 0 && s.uavs_failed == 0;
   s.elapsed_s = belief_.points().unvisited_pois() == 0 ? account_.last_visit_s() : time_s();
   s.detections = scorer_.detections();

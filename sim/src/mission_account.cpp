@@ -94,7 +94,7 @@ std::vector<SeparationLossEvent> SeparationMonitor::check(double t_s,
 }
 
 AreaWatch::AreaWatch(std::size_t uavs, double width_m, double height_m)
-    : width_m_(width_m), height_m_(height_m), outside_(uavs, false) {}
+    : width_m_(width_m), height_m_(height_m), outside_(uavs, false), left_(uavs, false) {}
 
 std::vector<AreaExitEvent> AreaWatch::check(double t_s, std::span<const GliderState> gliders,
                                             std::span<const Uav> uavs) {
@@ -111,6 +111,7 @@ std::vector<AreaExitEvent> AreaWatch::check(double t_s, std::span<const GliderSt
     }
     if (out) farthest_m_ = std::max(farthest_m_, std::hypot(dx, dy));
     outside_[i] = out;
+    left_[i] = left_[i] || out;
   }
   return begun;
 }

@@ -91,6 +91,23 @@ pois: {list: [{x_m: 1500, y_m: 1000}, {x_m: 500, y_m: 1500}]}
   EXPECT_EQ(r.summary.end_reason, EndReason::all_pois_visited);
 }
 
+TEST(Engine, AnExcursionFromAStartNoTurnCouldKeepInIsCountedUnavoidable) {
+  // UAV 0 starts 10 m from the east edge heading east: a turn back in swings 34 m
+  // out. UAV 1 starts 60 m from the west edge heading west: it can turn in.
+  const RunResult r = Engine(scenario(R"(
+environment: {width_m: 2000, height_m: 2000}
+thermals: {still_air: true}
+uavs: {list: [{x_m: 1990, y_m: 1000, z_m: 600, heading_rad: 0},
+              {x_m: 60, y_m: 1000, z_m: 600, heading_rad: 3.14159}]}
+pois: {list: [{x_m: 1000, y_m: 1000}]}
+)")).run();
+  EXPECT_GE(r.summary.area_excursions, 1);
+  EXPECT_EQ(r.summary.excursions_unavoidable, 1);
+  const EventTable& exits = r.log.table("area_exit");
+  ASSERT_GE(exits.rows(), 1u);
+  EXPECT_EQ(exits.at(0, exits.column("uav")), 0.0);
+}
+
 TEST(Engine, StopsAtTheDurationLimit) {
   const RunResult r = Engine(scenario(R"(
 simulation: {duration_limit_s: 30}

@@ -117,8 +117,8 @@ std::string tenths(double v) { return text_of(std::round(10.0 * v) / 10.0); }
 
 /// The totals and the closest approaches' distribution.
 void write_totals(const std::vector<StressRecord>& records, std::ostringstream& md) {
-  std::int64_t losses = 0, lossy = 0, excursions = 0, outside = 0, landouts = 0, landed = 0, unavoidable = 0,
-               calls = 0, failures = 0, fallbacks = 0, complete = 0;
+  std::int64_t losses = 0, lossy = 0, excursions = 0, outside = 0, forced = 0, landouts = 0, landed = 0,
+               unavoidable = 0, calls = 0, failures = 0, fallbacks = 0, complete = 0;
   double farthest = 0.0;
   std::vector<double> closest;
   for (const StressRecord& r : records) {
@@ -127,6 +127,7 @@ void write_totals(const std::vector<StressRecord>& records, std::ostringstream& 
     lossy += s.separation_losses > 0;
     excursions += s.area_excursions;
     outside += s.area_excursions > 0;
+    forced += s.excursions_unavoidable;
     farthest = std::max(farthest, s.max_excursion_m);
     landouts += s.uavs_failed;
     landed += s.uavs_failed > 0;
@@ -141,6 +142,8 @@ void write_totals(const std::vector<StressRecord>& records, std::ostringstream& 
      << "| losses of separation (any distance below the minima) | " << losses << " | " << lossy << " |\n"
      << "| excursions out of the area (farthest " << tenths(farthest) << " m) | " << excursions << " | " << outside
      << " |\n"
+     << "| ... unavoidable (no full-bank turn from the start keeps it in: sim/excursion_review.hpp) | " << forced
+     << " | |\n"
      << "| land-outs (UAVs below the minimum altitude) | " << landouts << " | " << landed << " |\n"
      << "| ... unavoidable (no lift within glide of the start: sim/landout_review.hpp) | " << unavoidable << " | |\n"
      << "| deconfliction calls | " << calls << " | |\n"
@@ -161,15 +164,17 @@ void write_totals(const std::vector<StressRecord>& records, std::ostringstream& 
 /// Every mission that lost separation, left the area, landed out or fell back.
 void write_missions(const std::vector<StressRecord>& records, std::ostringstream& md) {
   md << "\nMissions with a loss, an excursion, a land-out or a fallback:\n\n"
-     << "| mission | UAVs | side_m | barometer | wind_mps | losses | closest_m | excursions | farthest_m | land-outs "
-        "(unavoidable) | fallbacks |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| mission | UAVs | side_m | barometer | wind_mps | losses | closest_m | excursions (unavoidable) | "
+        "farthest_m | land-outs (unavoidable) | fallbacks |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const StressRecord& r : records) {
     const RunSummary& s = r.summary;
     if (s.separation_losses == 0 && s.area_excursions == 0 && s.uavs_failed == 0 && s.rrt_fallbacks == 0) continue;
     md << "| " << r.mission.index << " | " << s.uavs << " | " << text_of(r.mission.side_m) << " | "
        << (r.mission.barometer ? "on" : "off") << " | " << text_of(r.mission.wind_mps) << " | " << s.separation_losses
        << " | " << (std::isnan(s.closest_approach_m) ? std::string("-") : tenths(s.closest_approach_m)) << " | "
-       << s.area_excursions << " | " << tenths(s.max_excursion_m) << " | " << s.uavs_failed;
+       << s.area_excursions;
+    if (s.area_excursions > 0) md << " (" << s.excursions_unavoidable << ")";
+    md << " | " << tenths(s.max_excursion_m) << " | " << s.uavs_failed;
     if (s.uavs_failed > 0) md << " (" << s.landouts_unavoidable << ")";
     md << " | " << s.rrt_fallbacks << " |\n";
   }

@@ -156,6 +156,7 @@ class Engine {
   void fail_uav(std::size_t uav);
   void record_track_sample(std::size_t uav);
   RunSummary summarize(double wall_s) const;
+  void review_unavoidable(RunSummary& s) const;
   /// The result with this summary and log: the points and thermals as they are now.
   RunResult result_of(RunSummary summary, RunLog log) const;
 

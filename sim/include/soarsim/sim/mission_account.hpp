@@ -83,10 +83,13 @@ class AreaWatch {
   std::vector<AreaExitEvent> check(double t_s, std::span<const GliderState> gliders, std::span<const Uav> uavs);
   std::int64_t excursions() const { return excursions_; }
   double farthest_m() const { return farthest_m_; }
+  /// UAV uav has been out of the area at least once.
+  bool has_left(std::size_t uav) const { return left_[uav]; }
 
  private:
   double width_m_, height_m_;
   std::vector<bool> outside_;
+  std::vector<bool> left_;
   std::int64_t excursions_ = 0;
   double farthest_m_ = 0.0;
 };

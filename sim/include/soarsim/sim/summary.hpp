@@ -81,6 +81,7 @@ struct RunSummary {
   std::int64_t separation_losses = 0;
   double closest_approach_m = 0.0;
   std::int64_t area_excursions = 0;
+  std::int64_t excursions_unavoidable = 0;
   double max_excursion_m = 0.0;
   std::int64_t wind_estimates = 0;
   double wind_estimate_error_mps = 0.0;
@@ -125,6 +126,9 @@ struct RunSummary {
               "smallest horizontal distance between two UAVs closer than the vertical minimum "
               "(NaN: never that close)"),
         field("area_excursions", &R::area_excursions, "", "flights out of the mission area (per UAV, each once)"),
+        field("excursions_unavoidable", &R::excursions_unavoidable, "",
+              "UAVs that left the area from a start no full-bank turn could keep inside "
+              "(sim/excursion_review.hpp): a first excursion no guidance could have prevented"),
         field("max_excursion_m", &R::max_excursion_m, "m", "the farthest any UAV went out of it"),
         field("wind_estimates", &R::wind_estimates, "", "wind estimates the UAVs made from their circles"),
         field("wind_estimate_error_mps", &R::wind_estimate_error_mps, "m/s",

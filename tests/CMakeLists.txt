@@ -61,6 +61,7 @@ soarsim_add_test(NAME planner_tests
     planner/conflict_test.cpp
     planner/conflict_resolver_test.cpp
     planner/path_index_test.cpp
+    planner/space_time_check_test.cpp
     planner/deconfliction_test.cpp
     planner/fence_guard_test.cpp
     planner/rrt_star_test.cpp

@@ -105,7 +105,18 @@ Vec2 ConflictResolver::goal_along(const TrafficUav& uav, double now_s) const {
   // onto its plan where the maneuver ends.
   const Vec2 size = area_->max_m - area_->min_m;
   const double inset_m = std::min(2.0 * turn_m, 0.25 * size.minCoeff());
-  return goal.cwiseMax(area_->min_m + Vec2::Constant(inset_m)).cwiseMin(area_->max_m - Vec2::Constant(inset_m));
+  const auto inside = [&](const Vec2& p) {
+    return p.cwiseMax(area_->min_m + Vec2::Constant(inset_m)).cwiseMin(area_->max_m - Vec2::Constant(inset_m));
+  };
+  const Vec2 kept = inside(goal);
+  if ((kept - start).norm() >= 4.0 * turn_m) return kept;
+  // Kept in, the goal is next to the UAV (its path heads out near an edge or a
+  // corner): the maneuver would reach it at once, and could end heading out,
+  // where no turn keeps the UAV in. Toward the area's middle instead.
+  const Vec2 middle = 0.5 * (area_->min_m + area_->max_m);
+  const Vec2 to_middle = middle - start;
+  if (to_middle.norm() < 1e-9) return kept;
+  return inside(start + std::min(params_.min_goal_distance_m, to_middle.norm()) * to_middle.normalized());
 }
 
 DeconflictionProblem ConflictResolver::problem_for(double now_s, std::span<const UavId> members,

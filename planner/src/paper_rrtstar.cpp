@@ -175,8 +175,8 @@ class DubinsNearest : public ompl::NearestNeighborsLinear<T> {
 class GlideValidator : public ob::MotionValidator {
  public:
   GlideValidator(const ob::SpaceInformationPtr& si, const GlideSpace& space, const DeconflictionProblem& p,
-                 const SpaceTimeCheck& check, double allowed_out_m, double check_step_s)
-      : ob::MotionValidator(si), space_(space), p_(p), check_(check), allowed_out_m_(allowed_out_m),
+                 const SpaceTimeCheck& check, std::size_t uav, double check_step_s)
+      : ob::MotionValidator(si), space_(space), p_(p), check_(check), uav_(uav),
         step_s_(check_step_s) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
@@ -184,7 +184,7 @@ class GlideValidator : public ob::MotionValidator {
     bool ok = true, completed = false;
     SpaceTimeCheck::Verdict v = SpaceTimeCheck::Verdict::valid;
     const TimedState end = fly_segments(GlideSpace::timed(s1), e.segments, step_s_, p_, [&](const TimedState& s) {
-      v = check_.verdict(s, allowed_out_m_);
+      v = check_.verdict(s, uav_);
       ok = v == SpaceTimeCheck::Verdict::valid;
       return ok;
     }, &completed);
@@ -215,7 +215,7 @@ class GlideValidator : public ob::MotionValidator {
   const GlideSpace& space_;
   const DeconflictionProblem& p_;
   const SpaceTimeCheck& check_;
-  double allowed_out_m_;
+  std::size_t uav_;  ///< in the problem
   double step_s_;
   mutable std::array<std::int64_t, 4> rejected_{};
 };
@@ -224,13 +224,13 @@ class GlideValidator : public ob::MotionValidator {
 /// before the validator has flown to them.
 class GlideStateValidity : public ob::StateValidityChecker {
  public:
-  GlideStateValidity(const ob::SpaceInformationPtr& si, const SpaceTimeCheck& check, double allowed_out_m)
-      : ob::StateValidityChecker(si), check_(check), allowed_out_m_(allowed_out_m) {}
-  bool isValid(const ob::State* s) const override { return check_.valid(GlideSpace::timed(s), allowed_out_m_); }
+  GlideStateValidity(const ob::SpaceInformationPtr& si, const SpaceTimeCheck& check, std::size_t uav)
+      : ob::StateValidityChecker(si), check_(check), uav_(uav) {}
+  bool isValid(const ob::State* s) const override { return check_.valid(GlideSpace::timed(s), uav_); }
 
  private:
   const SpaceTimeCheck& check_;
-  double allowed_out_m_;
+  std::size_t uav_;
 };
 
 /// The goal disc, sampled at its centre with headings within 45 degrees of the
@@ -378,8 +378,8 @@ SingleRun plan_one(const DeconflictionProblem& p, const PaperRrtStarParams& para
     return std::make_shared<GlideSampler>(sp, p, u, params.thermal_bias, s);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<GlideStateValidity>(si, check, check.allowed_out_m(a)));
-  auto validator = std::make_shared<GlideValidator>(si, *space, p, check, check.allowed_out_m(a), params.check_step_s);
+  si->setStateValidityChecker(std::make_shared<GlideStateValidity>(si, check, a));
+  auto validator = std::make_shared<GlideValidator>(si, *space, p, check, a, params.check_step_s);
   si->setMotionValidator(validator);
   si->setup();
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);

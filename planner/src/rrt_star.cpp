@@ -53,7 +53,7 @@ class StarTree {
   StarTree(const DeconflictionProblem& p, const DeconflictionParams& params, std::size_t uav,
            const SpaceTimeCheck& check, std::uint64_t seed)
       : p_(p), params_(params), uav_(p.uavs[uav]), check_(check), area_(check.area_applies(uav)),
-        allowed_out_m_(check.allowed_out_m(uav)),
+        uav_index_(uav),
         steer_(p.glider.airspeed_mps, p.max_turn_rate_radps), rng_(seed, "planner.rrt_star") {}
 
   std::int64_t iterations() const { return iterations_; }
@@ -61,7 +61,7 @@ class StarTree {
   std::int64_t rewires_refused() const { return rewires_refused_; }
 
   bool solve(RrtStarPlan& out) {
-    if (!check_.valid(uav_.start, allowed_out_m_)) return false;
+    if (!check_.valid(uav_.start, uav_index_)) return false;
     reset();
     try_goal(root_);
     if (best_ != nullptr) return finish(out);  // the direct path is clear
@@ -137,7 +137,7 @@ class StarTree {
     bool reached = false, completed = false;
     double flown_s = 0.0;
     end = fly_segments(from, edge.segments, params_.check_step_s, p_, [&](const TimedState& s) {
-      if (!check_.valid(s, allowed_out_m_)) return false;
+      if (!check_.valid(s, uav_index_)) return false;
       flown_s = s.t_s - from.t_s;
       reached = stop_at_goal && at_goal(s);
       return !reached;
@@ -552,7 +552,7 @@ class StarTree {
     bool valid = true;
     fly_segments(uav_.start, out.maneuver, params_.check_step_s, p_, [&](const TimedState& s) {
       out.trajectory.push_back(s);
-      valid = valid && check_.valid(s, allowed_out_m_);
+      valid = valid && check_.valid(s, uav_index_);
       return true;
     });
     out.length_m = 0.0;
@@ -570,7 +570,7 @@ class StarTree {
   const DeconflictionUav& uav_;
   const SpaceTimeCheck& check_;
   bool area_;  ///< it starts in the area: samples are drawn there
-  double allowed_out_m_;
+  std::size_t uav_index_;  ///< in the problem (the check's area rule is per UAV)
   DubinsGlide steer_;
   RandomStream rng_;
   std::vector<std::unique_ptr<StarNode>> nodes_;

@@ -1,17 +1,23 @@
 #pragma once
 // Validity of planned UAV states in space-time (private to planner/): each
-// state above the minimum altitude, inside the area (a UAV that starts outside
+// state above the minimum altitude; inside the area (a UAV that starts outside
 // it no farther out than its start and one full-bank turn's radius: the most a
-// turn back in can swing out), and clear of the obstacles (traffic and UAVs
+// turn back in can swing out), and, for a UAV that starts where it can still
+// turn away from the edges, still so: one the autopilot's fence guard can turn
+// away from them without leaving (planner/fence_guard.hpp, in the problem's
+// wind), so that a maneuver never passes, or ends, where the UAV must leave the
+// area whatever it flies next; and clear of the obstacles (traffic and UAVs
 // planned before, as predicted paths) and of the other planned states at the
 // same time, by the separation minima plus a margin for the distance flown
 // between checks.
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "soarsim/planner/deconfliction.hpp"
+#include "soarsim/planner/fence_guard.hpp"
 #include "soarsim/planner/path_index.hpp"
 
 namespace soarsim::planner {
@@ -21,9 +27,15 @@ class SpaceTimeCheck {
   SpaceTimeCheck(const DeconflictionProblem& p, double margin_m, std::vector<PredictedPath> obstacles)
       : problem_(p),
         obstacles_(std::move(obstacles)),
+        guard_(p.area ? std::optional<FenceGuard>(std::in_place, *p.area, p.glider.airspeed_mps, p.max_turn_rate_radps)
+                      : std::nullopt),
         minima_{p.separation.horizontal_m + margin_m, p.separation.vertical_m + margin_m},
         index_(obstacles_, minima_) {
-    for (std::size_t a = 0; a < p.uavs.size(); ++a) allowed_out_m_.push_back(allowance_m(a));
+    for (std::size_t a = 0; a < p.uavs.size(); ++a) {
+      allowed_out_m_.push_back(allowance_m(a));
+      const TimedState& start = p.uavs[a].start;
+      recover_.push_back(guard_ && allowed_out_m_.back() == 0.0 && recoverable(horizontal(start.position_m), start.heading_rad));
+    }
   }
 
   /// Whether UAV a of the problem starts inside the area (its samples are drawn there).
@@ -39,13 +51,16 @@ class SpaceTimeCheck {
   /// What a state breaks first, if anything.
   enum class Verdict { valid, below_minimum, outside_area, separation };
 
-  /// One UAV's state against the altitude, the area (at most allowed_out_m out)
-  /// and the obstacles.
-  Verdict verdict(const TimedState& s, double allowed_out_m) const {
+  /// A state of problem UAV a against the altitude, the area (at most
+  /// allowed_out_m(a) out; inside and recoverable for a UAV that starts so: one
+  /// whose start is inside but past recovery, the guard already escaping, is
+  /// held inside only) and the obstacles.
+  Verdict verdict(const TimedState& s, std::size_t a) const {
     if (s.position_m.z() < problem_.glider.min_altitude_m) return Verdict::below_minimum;
     if (problem_.area) {
       const Vec2 p = horizontal(s.position_m);
-      const bool out = allowed_out_m == 0.0 ? !problem_.area->contains(p)
+      const double allowed_out_m = allowed_out_m_[a];
+      const bool out = allowed_out_m == 0.0 ? !problem_.area->contains(p) || (recover_[a] && !recoverable(p, s.heading_rad))
                                             : problem_.area->distance_outside_m(p) > allowed_out_m;
       if (out) return Verdict::outside_area;
     }
@@ -56,7 +71,7 @@ class SpaceTimeCheck {
     return lost ? Verdict::separation : Verdict::valid;
   }
 
-  bool valid(const TimedState& s, double allowed_out_m) const { return verdict(s, allowed_out_m) == Verdict::valid; }
+  bool valid(const TimedState& s, std::size_t a) const { return verdict(s, a) == Verdict::valid; }
 
   /// The states of several UAVs (agents[i] is problem UAV uav_index[i]) at one
   /// time; a UAV done (at its goal) is no longer checked.
@@ -64,7 +79,7 @@ class SpaceTimeCheck {
              const std::vector<std::size_t>& uav_index) const {
     for (std::size_t i = 0; i < agents.size(); ++i) {
       if (done[i]) continue;
-      if (!valid(agents[i], allowed_out_m(uav_index[i]))) return false;
+      if (!valid(agents[i], uav_index[i])) return false;
       for (std::size_t j = i + 1; j < agents.size(); ++j) {
         if (!done[j] && separation_lost(agents[i].position_m, agents[j].position_m, minima_)) return false;
       }
@@ -82,6 +97,14 @@ class SpaceTimeCheck {
     return out_m + problem_.glider.airspeed_mps / problem_.max_turn_rate_radps;
   }
 
+  /// A full-bank turn one way or the other turns the UAV away from the edges it
+  /// is near without leaving the area (the fence guard's margin inside).
+  bool recoverable(const Vec2& p, double heading_rad) const {
+    if (guard_->clear(p, problem_.wind_mps, 0.0)) return true;
+    return guard_->escape_excursion_m(p, heading_rad, 1.0, problem_.wind_mps) <= 0.0 ||
+           guard_->escape_excursion_m(p, heading_rad, -1.0, problem_.wind_mps) <= 0.0;
+  }
+
   /// The position on t at t_s, linear between samples (t_s within t's span).
   static Vec3 position_at(const Trajectory& t, double t_s) {
     const auto it = std::upper_bound(t.begin(), t.end(), t_s, [](double v, const TimedState& x) { return v < x.t_s; });
@@ -94,9 +117,11 @@ class SpaceTimeCheck {
 
   const DeconflictionProblem& problem_;
   std::vector<PredictedPath> obstacles_;
+  std::optional<FenceGuard> guard_;  ///< with an area
   SeparationMinima minima_;
   PathIndex index_;
   std::vector<double> allowed_out_m_;  ///< per problem UAV: allowed_out_m
+  std::vector<bool> recover_;          ///< per problem UAV: its states must be recoverable
 };
 
 }  // namespace soarsim::planner

@@ -79,5 +79,23 @@ TEST(ConflictResolver, AUavAlreadyOutIsLedBackInAndTheOtherStaysIn) {
   for (const TimedState& s : g.result.trajectories[1]) EXPECT_TRUE(kArea.contains(horizontal(s.position_m)));
 }
 
+TEST(ConflictResolver, AGoalKeptInNextToAUavHeadingIntoACornerMovesTowardTheMiddle) {
+  const ConflictResolver r = resolver(kArea);
+  const double turn_m = GlidePerformance{}.airspeed_mps / paper::kMaxTurnRate_radps;
+  // 78 m and 85 m from the west and south edges, heading south-south-west: its
+  // path's goal, kept 68 m inside, would be 20 m away.
+  const TrafficUav corner = straight(0, 78.0, 85.0, 400.0, -1.85, 60.0);
+  const Vec2 start(78.0, 85.0);
+  const Vec2 goal = r.goal_along(corner, 0.0);
+  const Vec2 to_middle = (Vec2(500.0, 500.0) - start).normalized();
+  EXPECT_NEAR((goal - start).norm(), ConflictResolutionParams{}.min_goal_distance_m, 1e-9);
+  EXPECT_NEAR((goal - start).normalized().dot(to_middle), 1.0, 1e-12);
+  EXPECT_GT((goal - start).norm(), 4.0 * turn_m);
+  // In the middle, the goal is on the path ahead.
+  const Vec2 ahead = r.goal_along(straight(1, 300.0, 500.0, 400.0, 0.0, 60.0), 0.0);
+  EXPECT_DOUBLE_EQ(ahead.y(), 500.0);
+  EXPECT_GE(ahead.x() - 300.0, ConflictResolutionParams{}.min_goal_distance_m);
+}
+
 }  // namespace
 }  // namespace soarsim::planner

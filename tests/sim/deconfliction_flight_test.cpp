@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "soarsim/common/angles.hpp"
 #include "soarsim/planner/deconfliction.hpp"
@@ -112,19 +114,54 @@ thermals: {count: 5, seed: 6, radius_m: 80, peak_mps: 3.0, max_altitude_m: [800,
   EXPECT_EQ(r.summary.separation_losses, 0);
 }
 
+/// Altitude of a logged track at t_s, linear between its samples.
+double altitude_at(const std::vector<TrackSample>& track, double t_s) {
+  for (std::size_t k = 1; k < track.size(); ++k) {
+    if (track[k].t_s >= t_s) {
+      const double f = (t_s - track[k - 1].t_s) / (track[k].t_s - track[k - 1].t_s);
+      return track[k - 1].z_m + f * (track[k].z_m - track[k - 1].z_m);
+    }
+  }
+  return track.back().z_m;
+}
+
 TEST(DeconflictionFlight, NoUavEntersAThermalWhereAnotherCirclesWithinTheVerticalMinimum) {
-  // Stress mission 1016 (seed 1): twelve UAVs in 888 m, one strong thermal, 4 m/s
-  // of wind. UAV 7 flew maneuvers for 31 s keeping a climb slot planned at 65 s,
-  // and reached its entry at 116.5 s 3.7 m above UAV 0, which the stack held
-  // level there; both circled one thermal, and 4 s later they were 49.7 m apart.
-  // The Thermal Manager's gate now makes such a UAV wait outside.
-  const RunResult r = Engine(load_scenario(test::source_path("tests/data/stress/mission_1016.yaml"), {})).run();
+  // Stress mission 3947 (seed 1): three UAVs, one strong thermal. UAV 0 reaches
+  // its entry at 91 s some 14 m below UAV 2, which has circled in that thermal
+  // since 59 s. The Thermal Manager's gate makes it wait outside; it climbs once
+  // UAV 2 is far enough above.
+  const Scenario s = load_scenario(test::source_path("tests/data/stress/mission_3947.yaml"), {});
+  const RunResult r = Engine(s).run();
   EXPECT_EQ(r.summary.separation_losses, 0);
   EXPECT_TRUE(r.summary.mission_complete);
+  const double gap_m = std::max(s.separation.minima.vertical_m, s.separation.d_safety_m);
   const EventTable& reached = r.log.table("waypoint_reached");
+  const EventTable& entered = r.log.table("thermal_entered");
+  const EventTable& exited = r.log.table("thermal_exited");
   int refused = 0;
   for (std::size_t k = 0; k < reached.rows(); ++k) {
-    refused += reached.at(k, reached.column("event")) == static_cast<double>(AutopilotEventKind::entry_refused);
+    if (reached.at(k, reached.column("event")) != static_cast<double>(AutopilotEventKind::entry_refused)) continue;
+    ++refused;
+    const double t = reached.at(k, reached.column("t_s")), z = reached.at(k, reached.column("z_m"));
+    const double thermal = reached.at(k, reached.column("thermal"));
+    const double uav = reached.at(k, reached.column("uav"));
+    // Another UAV circles in that thermal then, within the vertical minimum.
+    bool closed = false;
+    for (std::size_t e = 0; e < entered.rows(); ++e) {
+      const double other = entered.at(e, entered.column("uav"));
+      if (other == uav || entered.at(e, entered.column("thermal")) != thermal ||
+          entered.at(e, entered.column("t_s")) > t) {
+        continue;
+      }
+      bool out = false;
+      for (std::size_t x = 0; x < exited.rows(); ++x) {
+        out = out || (exited.at(x, exited.column("uav")) == other && exited.at(x, exited.column("t_s")) <= t &&
+                      exited.at(x, exited.column("t_s")) >= entered.at(e, entered.column("t_s")));
+      }
+      const double other_z = altitude_at(r.log.tracks[static_cast<std::size_t>(other)], t);
+      closed = closed || (!out && std::abs(other_z - z) < gap_m);
+    }
+    EXPECT_TRUE(closed) << "refused at " << t;
   }
   EXPECT_GE(refused, 1);
 }

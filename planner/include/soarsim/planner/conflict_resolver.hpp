@@ -57,7 +57,9 @@ struct ConflictResolutionParams {
               "watched (a UAV flying a maneuver does not replan, and the plans would likely "
               "change a conflict a minute ahead)"),
         param("min_goal_distance_m", &P::min_goal_distance_m, "m", R::open_closed(0.0, 1e5),
-              "a resolution's goal is the predicted position this far along (or ahead)"),
+              "a resolution's goal is the predicted position this far along (or ahead), kept a "
+              "turn's diameter inside the area; where that would be next to the UAV (its path "
+              "heads out near an edge or a corner), this far toward the area's middle"),
         param("horizontal_buffer_m", &P::horizontal_buffer_m, "m", R::closed(0.0, 1e4),
               "ours: conflicts are predicted and resolved with the horizontal minimum grown by "
               "this, since flown paths differ from predicted ones by metres; losses are still "
@@ -144,12 +146,17 @@ class ConflictResolver {
   bool turns_into_traffic(const PredictedPath& next, const PredictedPath& current,
                           std::span<const PredictedPath> others) const;
 
+  /// Where uav's maneuver leads: its predicted path's point min_goal_distance_m
+  /// along (or half the horizon ahead), kept a turn's diameter inside the area's
+  /// edges; when that is next to the UAV (its path heads out near an edge or a
+  /// corner), min_goal_distance_m toward the area's middle instead.
+  Vec2 goal_along(const TrafficUav& uav, double now_s) const;
+
  private:
   DeconflictionProblem problem_for(double now_s, std::span<const UavId> members,
                                    std::span<const TrafficUav> traffic,
                                    std::span<const BelievedThermal> thermals,
                                    const SeparationMinima& separation) const;
-  Vec2 goal_along(const TrafficUav& uav, double now_s) const;
 
   ConflictResolutionParams params_;
   SeparationMinima minima_;

@@ -34,7 +34,8 @@ class SpaceTimeCheck {
     for (std::size_t a = 0; a < p.uavs.size(); ++a) {
       allowed_out_m_.push_back(allowance_m(a));
       const TimedState& start = p.uavs[a].start;
-      recover_.push_back(guard_ && allowed_out_m_.back() == 0.0 && recoverable(horizontal(start.position_m), start.heading_rad));
+      recover_.push_back(guard_ && allowed_out_m_.back() == 0.0 &&
+                         guard_->recoverable(horizontal(start.position_m), start.heading_rad, p.wind_mps));
     }
   }
 
@@ -60,8 +61,10 @@ class SpaceTimeCheck {
     if (problem_.area) {
       const Vec2 p = horizontal(s.position_m);
       const double allowed_out_m = allowed_out_m_[a];
-      const bool out = allowed_out_m == 0.0 ? !problem_.area->contains(p) || (recover_[a] && !recoverable(p, s.heading_rad))
-                                            : problem_.area->distance_outside_m(p) > allowed_out_m;
+      const bool out =
+          allowed_out_m == 0.0
+              ? !problem_.area->contains(p) || (recover_[a] && !guard_->recoverable(p, s.heading_rad, problem_.wind_mps))
+              : problem_.area->distance_outside_m(p) > allowed_out_m;
       if (out) return Verdict::outside_area;
     }
     // Only the obstacles near it then (PathIndex), each at its position at s's time.
@@ -95,14 +98,6 @@ class SpaceTimeCheck {
     const double out_m = problem_.area->distance_outside_m(horizontal(problem_.uavs[a].start.position_m));
     if (out_m <= 0.0) return 0.0;
     return out_m + problem_.glider.airspeed_mps / problem_.max_turn_rate_radps;
-  }
-
-  /// A full-bank turn one way or the other turns the UAV away from the edges it
-  /// is near without leaving the area (the fence guard's margin inside).
-  bool recoverable(const Vec2& p, double heading_rad) const {
-    if (guard_->clear(p, problem_.wind_mps, 0.0)) return true;
-    return guard_->escape_excursion_m(p, heading_rad, 1.0, problem_.wind_mps) <= 0.0 ||
-           guard_->escape_excursion_m(p, heading_rad, -1.0, problem_.wind_mps) <= 0.0;
   }
 
   /// The position on t at t_s, linear between samples (t_s within t's span).

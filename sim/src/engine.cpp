@@ -131,8 +131,7 @@ Engine::Engine(Scenario scenario)
       recorder_(gliders_.size()),
       planning_(scenario_, glide_, uavs_, gliders_, belief_, recorder_, *clock_) {
   const Autopilot autopilot(scenario_.autopilot, scenario_.glider,
-                            planner::PlanarBounds{Vec2::Zero(), Vec2(scenario_.environment.width_m,
-                                                                     scenario_.environment.height_m)});
+                            scenario_.environment.area());
   const thermals::ThermalDetector detector(scenario_.detection.detector);
   for (std::size_t i = 0; i < gliders_.size(); ++i) {
     Uav& u = uavs_.emplace_back(UavId{static_cast<std::int64_t>(i)}, autopilot, detector,
@@ -496,7 +495,7 @@ void Engine::record_track_sample(std::size_t uav) {
 // Which land-outs and excursions nothing could have avoided, judged from each
 // UAV's start on the truth (landout_review.hpp, excursion_review.hpp).
 void Engine::review_unavoidable(RunSummary& s) const {
-  const planner::PlanarBounds area{Vec2::Zero(), Vec2(scenario_.environment.width_m, scenario_.environment.height_m)};
+  const planner::PlanarBounds area = scenario_.environment.area();
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
     const GliderState& start = scenario_.uav_starts[i];
     s.landouts_unavoidable +=

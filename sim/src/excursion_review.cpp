@@ -1,7 +1,5 @@
 #include "soarsim/sim/excursion_review.hpp"
 
-#include <algorithm>
-
 #include "soarsim/planner/fence_guard.hpp"
 
 namespace soarsim::sim {
@@ -12,8 +10,7 @@ bool excursion_forced(const GliderState& start, const planner::PlanarBounds& are
   if (!area.contains(p)) return true;
   // The autopilot's own viability test, at the fence itself (no margin), in the true wind.
   const planner::FenceGuard guard(area, glider.airspeed_mps, glider.max_turn_rate_radps(), 0.0);
-  return std::min(guard.escape_excursion_m(p, start.heading_rad, 1.0, wind_mps),
-                  guard.escape_excursion_m(p, start.heading_rad, -1.0, wind_mps)) > 0.0;
+  return !guard.recoverable(p, start.heading_rad, wind_mps);
 }
 
 }  // namespace soarsim::sim

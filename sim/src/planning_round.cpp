@@ -17,7 +17,7 @@ PlanningRound::PlanningRound(const Scenario& scenario, const planner::GlidePerfo
       resolver_(scenario.deconfliction, scenario.separation.minima,
                 scenario.separation.d_safety_m, glide, scenario.glider.max_turn_rate_radps(),
                 scenario.autopilot.waypoint_radius_m,
-                planner::PlanarBounds{Vec2::Zero(), Vec2(scenario.environment.width_m, scenario.environment.height_m)}),
+                scenario.environment.area()),
       uavs_(&uavs),
       gliders_(&gliders),
       belief_(&belief),
@@ -82,8 +82,7 @@ planner::PlannerView PlanningRound::view_of(double t_s, std::size_t uav) const {
   v.horizontal_separation_m = scenario_->separation.minima.horizontal_m;
   v.team_size = static_cast<int>(active_count(uavs()));
   v.wind_mps = belief_->wind().for_uav(v.self.id);
-  v.area = planner::PlanarBounds{Vec2::Zero(), Vec2(scenario_->environment.width_m,
-                                                    scenario_->environment.height_m)};
+  v.area = scenario_->environment.area();
   return v;
 }
 

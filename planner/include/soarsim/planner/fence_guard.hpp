@@ -34,6 +34,14 @@ class FenceGuard {
   /// back into the area: 0 when it stays inside.
   double escape_excursion_m(const Vec2& p, double heading_rad, double side, const Vec2& wind_mps) const;
 
+  /// A full-bank turn to one side or the other from (p, heading) brings the
+  /// ground track back to point into the area without leaving the (margin-inset)
+  /// fence: the state is one the guard can still save.
+  bool recoverable(const Vec2& p, double heading_rad, const Vec2& wind_mps) const {
+    return clear(p, wind_mps, 0.0) || escape_excursion_m(p, heading_rad, 1.0, wind_mps) <= 0.0 ||
+           escape_excursion_m(p, heading_rad, -1.0, wind_mps) <= 0.0;
+  }
+
   /// Far enough from every edge that no command flown for dt_s from p needs an
   /// escape (turn_rate then returns the command unchanged).
   bool clear(const Vec2& p, const Vec2& wind_mps, double dt_s) const { return clear_of_every_edge(p, wind_mps, dt_s); }

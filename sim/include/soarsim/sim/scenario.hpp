@@ -25,6 +25,7 @@
 #include "soarsim/planner/deconfliction.hpp"
 #include "soarsim/planner/local_path_planner.hpp"
 #include "soarsim/planner/mission_planner.hpp"
+#include "soarsim/planner/planar_bounds.hpp"
 #include "soarsim/planner/thermal_manager.hpp"
 #include "soarsim/sim/altimeter.hpp"
 #include "soarsim/sim/autopilot.hpp"
@@ -80,6 +81,8 @@ struct EnvironmentParams {
               "Table I: wind-map cell (at most `width_m` and `height_m`)"),
     };
   }
+  /// The mission area, from the origin: what planners keep to and the fence.
+  planner::PlanarBounds area() const { return {Vec2::Zero(), Vec2(width_m, height_m)}; }
 };
 
 /// UAVs: an explicit list, or a count placed at random (uniform in the area,

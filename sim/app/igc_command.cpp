@@ -1,5 +1,5 @@
 // soarsim igc FLIGHT.igc [--flight K] [--json] [--out FLIGHT.h5] [--scenario OUT.yaml] [--step S]
-//                        [--signal plain|total_energy] [--sink S] [--h-threshold H]
+//                        [--signal plain|total_energy] [--sink S] [--h-threshold H] [--sustained-climb S]
 // soarsim real-flights FILE.igc... [--out TABLE.md]
 
 #include <filesystem>
@@ -35,6 +35,7 @@ struct IgcOptions {
   std::string signal = "total_energy";
   double sink_mps = fl::AnalysisParams{}.sink_rate_mps;
   double h_threshold_m = thermals::DetectorParams{}.h_threshold_m;
+  double sustained_climb_s = *fl::flight_detector().sustained_climb_s;
   std::string command_line;
 };
 
@@ -68,6 +69,8 @@ int igc(const IgcOptions& o) {
   fl::AnalysisParams params;
   params.sink_rate_mps = o.sink_mps;
   params.detector.h_threshold_m = o.h_threshold_m;
+  params.detector.sustained_climb_s =
+      o.sustained_climb_s > 0.0 ? std::optional<double>(o.sustained_climb_s) : std::nullopt;
   params.resample_step_s = o.step_s;
   fl::IgcFile file;
   fl::FlightAnalysis a;
@@ -151,6 +154,10 @@ Command add_igc_command(CLI::App& app) {
   cmd->add_option("--h-threshold", o->h_threshold_m, "Algorithm 1's H_threshold (m, default 2)")
       ->check(finite_number())
       ->check(CLI::Range(0.001, 1000.0));
+  cmd->add_option("--sustained-climb", o->sustained_climb_s,
+                  "Detect a climb still going on after this long (s, default 20; 0: at its end, as Algorithm 1)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 3600.0));
   return [o] {
     std::ostringstream c;
     c << "soarsim igc " << o->file << " --flight " << o->flight << " --scenario " << o->scenario;

@@ -95,14 +95,29 @@ TEST(Analysis, EveryDetectionIsEstimatedBothWays) {
   }
 }
 
-// The target on the real sailplane flights that log at 1 to 3 s: the
-// total-energy Algorithm 1 detects at least 80 % of the scored climbs.
-TEST(Analysis, TotalEnergyDetectsFourInFiveClimbsOnTheDenseLogs) {
-  for (const char* name : {"new_zealand.igc", "napret.igc", "flight_with_middle_landing.igc"}) {
+// The target on the real sailplane flights: the total-energy Algorithm 1
+// detects at least 80 % of the scored climbs, Olsztyn's 8 s log included.
+TEST(Analysis, TotalEnergyDetectsFourInFiveClimbsOnEverySailplaneFlight) {
+  for (const char* name : {"new_zealand.igc", "napret.igc", "flight_with_middle_landing.igc", "olsztyn.igc"}) {
     const FlightAnalysis a = analyse_flight(read_flight(read_igc(igc_data(name)), 0));
     EXPECT_GE(a.total_energy_scores.recall, 0.8) << name;
     EXPECT_GT(a.total_energy_scores.climbs, 5) << name;
   }
+}
+
+// Why the analysis detects climbs that go on: at Olsztyn's 8 s cadence the total
+// energy rises through a whole climb, so Algorithm 1 as written detects it only
+// when it ends, minutes after the glider began to circle.
+TEST(Analysis, AtEightSecondsTheTotalEnergyOfAClimbFallsOnlyAtItsEnd) {
+  const Flight f = read_flight(read_igc(igc_data("olsztyn.igc")), 0);
+  AnalysisParams at_end;
+  at_end.detector.sustained_climb_s.reset();
+  const FlightAnalysis written = analyse_flight(f, at_end);
+  const FlightAnalysis sustained = analyse_flight(f);
+  EXPECT_LT(written.total_energy_scores.recall, 0.5);
+  EXPECT_GE(sustained.total_energy_scores.recall, written.total_energy_scores.recall + 0.4);
+  // Each climb is still one thermal: no more unconfirmed detections than 1.5 times.
+  EXPECT_LT(sustained.total_energy_scores.unconfirmed_per_hour, 1.5 * written.total_energy_scores.unconfirmed_per_hour);
 }
 
 }  // namespace

@@ -106,6 +106,25 @@ TEST(CliIgc, TheScenarioOfTheDayLoadsAndRuns) {
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "run.h5"));
 }
 
+TEST(CliIgc, SustainedClimbZeroIsAlgorithmOneAsWrittenAndBadValuesAreRefused) {
+  TempDir dir;
+  const auto recall = [&](const std::string& option) {
+    const auto r = run_command(test::soarsim_exe() + " igc " + test::igc_data("olsztyn.igc") + " --json" + option,
+                               dir.path());
+    EXPECT_EQ(r.status, 0) << r.err;
+    return nlohmann::json::parse(r.out)["scores"]["recall"].get<double>();
+  };
+  const double written = recall(" --sustained-climb 0"), sustained = recall("");
+  EXPECT_LT(written, 0.5);
+  EXPECT_GE(sustained, 0.8);
+  for (const char* bad : {"-1", "nan", "4000", "x"}) {
+    const auto r = run_command(test::soarsim_exe() + " igc " + test::igc_data("olsztyn.igc") +
+                                   " --sustained-climb " + bad, dir.path());
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--sustained-climb"), std::string::npos) << r.err;
+  }
+}
+
 TEST(CliIgc, RealFlightsTabulatesEveryFlight) {
   TempDir dir;
   const auto r = run_command(test::soarsim_exe() + " real-flights " + test::igc_data("napret.igc") + " " +

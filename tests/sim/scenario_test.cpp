@@ -126,6 +126,16 @@ TEST(ScenarioErrors, SensorsBadInput) {
   expect_error("sensors: {gps: {}}\n", "sensors.gps", 1, 11, "unknown key");
 }
 
+TEST(Scenario, TheDetectorDetectsAtAClimbsEndUnlessASustainedTimeIsGiven) {
+  const Scenario paper = resolve_scenario(parse_scenario_text("d.yaml", "uavs: {count: 1}\n"), {});
+  EXPECT_FALSE(paper.detection.detector.sustained_climb_s.has_value());
+  const Scenario s =
+      resolve_scenario(parse_scenario_text("s.yaml", "detection: {sustained_climb_s: 25}\n"), {});
+  ASSERT_TRUE(s.detection.detector.sustained_climb_s.has_value());
+  EXPECT_DOUBLE_EQ(*s.detection.detector.sustained_climb_s, 25.0);
+  expect_error("detection: {sustained_climb_s: 0}\n", "detection.sustained_climb_s", 1, 13, "must be > 0");
+}
+
 TEST(Scenario, EkfNoisesAreStandardDeviations) {
   const Scenario s = resolve_scenario(parse_scenario_text("ekf.yaml", R"(
 detection:

@@ -62,6 +62,40 @@ TEST(Detector, ShortDipsSplitAClimb) {
   EXPECT_TRUE(feed(d, h).empty());
 }
 
+TEST(Detector, ASustainedClimbIsDetectedWhileItGoesOnAndItsRestIsAClimbOfItsOwn) {
+  DetectorParams params{2.0, 15.0};
+  params.sustained_climb_s = 2.0;
+  ThermalDetector d(params);
+  // 50 steps of +0.1 m (5 s): detected after 2 s of climb with the gain so far,
+  // again 2 s later from where the first stopped, and the last 0.9 m is below the
+  // threshold at the descent.
+  const auto passes = feed(d, glide_climb_glide(500.0, 50, 50, 0.1, 20));
+  ASSERT_EQ(passes.size(), 2u);
+  const Pass& first = passes[0];
+  EXPECT_NEAR(first.detected_s, 5.0 + 2.0, 1e-9);  // the first climbing sample is at 5.0 s
+  // The origin here is the last gliding sample (Algorithm 1's origin follows a descent): 21 steps.
+  EXPECT_NEAR(first.gain_m, 2.1, 1e-6);
+  EXPECT_EQ(first.climb_end, first.samples.size());  // no descent yet: the pass ends at the newest sample
+  EXPECT_EQ(first.climb_end - first.climb_begin, 21u);
+  const Pass& second = passes[1];
+  EXPECT_NEAR(second.detected_s, 9.0, 1e-9);
+  EXPECT_NEAR(second.origin_altitude_m, first.final_altitude_m, 1e-9);  // where the first stopped
+  EXPECT_NEAR(second.gain_m, 2.0, 1e-6);
+}
+
+TEST(Detector, AClimbShorterThanTheSustainedTimeIsDetectedAtItsEndAsWritten) {
+  DetectorParams params{2.0, 15.0};
+  params.sustained_climb_s = 10.0;
+  ThermalDetector with(params), without(DetectorParams{2.0, 15.0});
+  const auto h = glide_climb_glide(500.0, 50, 30, 0.1, 20);
+  const auto a = feed(with, h), b = feed(without, h);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(a[0].detected_s, b[0].detected_s);
+  EXPECT_EQ(a[0].gain_m, b[0].gain_m);
+  EXPECT_EQ(a[0].climb_end, b[0].climb_end);
+}
+
 TEST(Detector, ResetForgetsTheCandidate) {
   ThermalDetector d(DetectorParams{2.0, 15.0});
   const auto h = glide_climb_glide(500.0, 10, 30, 0.1, 20);

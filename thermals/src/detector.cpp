@@ -9,6 +9,18 @@ void ThermalDetector::clear_candidate() {
   climb_open_ = false;
 }
 
+Pass ThermalDetector::pass_until(double t_s, std::size_t climb_end) const {
+  Pass pass;
+  pass.detected_s = t_s;
+  pass.origin_altitude_m = *origin_;
+  pass.gain_m = gain_m_;
+  pass.final_altitude_m = final_m_;
+  pass.samples.assign(window_.begin(), window_.end());
+  pass.climb_begin = climb_begin_;
+  pass.climb_end = climb_end;
+  return pass;
+}
+
 void ThermalDetector::reset() {
   clear_candidate();
   previous_.reset();
@@ -41,18 +53,20 @@ std::optional<Pass> ThermalDetector::step(const AltitudeSample& sample) {
       }
       gain_m_ = h - *origin_;
       final_m_ = std::max(final_m_, h);
+      const std::optional<double>& sustained_s = params_.sustained_climb_s;
+      if (sustained_s && gain_m_ > params_.h_threshold_m &&
+          sample.t_s - window_[climb_begin_].t_s >= *sustained_s) {
+        detected = pass_until(sample.t_s, window_.size());  // a climb still going on:
+        origin_ = h;                                       // the rest is a climb of its own
+        gain_m_ = 0.0;
+        final_m_ = h;
+        climb_begin_ = window_.size() - 1;
+      }
     }
   } else if ((origin_ && h < *origin_) || h < final_m_) {  // line 11: a descent after a climb
     if (gain_m_ > params_.h_threshold_m) {          // line 12
-      Pass pass;                                    // line 13: thermal detected
-      pass.detected_s = sample.t_s;
-      pass.origin_altitude_m = *origin_;
-      pass.gain_m = gain_m_;
-      pass.final_altitude_m = final_m_;
-      pass.samples.assign(window_.begin(), window_.end());
-      pass.climb_begin = climb_begin_;
-      pass.climb_end = window_.size() - 1;  // this first descending sample ends it
-      detected = std::move(pass);
+      // line 13: thermal detected; this first descending sample ends the climb
+      detected = pass_until(sample.t_s, window_.size() - 1);
     }
     clear_candidate();                              // lines 14, 16
   } else {

@@ -114,7 +114,10 @@ std::vector<RealFlightRow> real_flight_rows(const std::string& path, const fl::A
   const fl::LocalFrame frame(file.fixes.front().latitude_deg, file.fixes.front().longitude_deg);
   const std::size_t flights = fl::split_flights(fl::samples_of(file, frame)).size();
   for (std::size_t k = 0; k < flights; ++k) {
-    const fl::FlightAnalysis a = fl::analyse_flight(fl::read_flight(file, static_cast<int>(k)), params);
+    const fl::Flight flight = fl::read_flight(file, static_cast<int>(k));
+    const fl::FlightAnalysis a = fl::analyse_flight(flight, params);
+    fl::AnalysisParams at_end = params;
+    at_end.detector.sustained_climb_s.reset();
     RealFlightRow r;
     r.file = std::filesystem::path(path).filename().string();
     r.flight = static_cast<int>(k) + 1;
@@ -128,6 +131,7 @@ std::vector<RealFlightRow> real_flight_rows(const std::string& path, const fl::A
     r.scored_climbs = a.plain_scores.climbs;
     r.plain = a.plain_scores;
     r.total_energy = a.total_energy_scores;
+    r.total_energy_at_end = fl::analyse_flight(flight, at_end).total_energy_scores;
     r.scatter_centroid_m = fl::centre_scatter_m(a.climbs, a.total_energy, false, params.scores);
     r.scatter_ekf_m = fl::centre_scatter_m(a.climbs, a.total_energy, true, params.scores);
     r.wind_mps = a.wind_mps;
@@ -136,7 +140,9 @@ std::vector<RealFlightRow> real_flight_rows(const std::string& path, const fl::A
   return rows;
 }
 
-std::string real_flights_markdown(const std::vector<RealFlightRow>& rows, const std::string& command) {
+std::string real_flights_markdown(const std::vector<RealFlightRow>& rows, const std::string& command,
+                                  const fl::AnalysisParams& params) {
+  const std::optional<double>& sustained_s = params.detector.sustained_climb_s;
   std::ostringstream o;
   o << "# Real flights through Algorithm 1 (soarsim real-flights)\n\n    " << command << "\n\n"
     << "Every flight of every IGC file (../shared/data/igc, copied in tests/data/igc). Climbs: circling\n"
@@ -145,17 +151,22 @@ std::string real_flights_markdown(const std::vector<RealFlightRow>& rows, const 
     << "the glider then within 300 m of the climb's first circle. Unconfirmed: detections with no climb\n"
     << "starting within 120 s and outside every climb (per hour of flight). Plain: on the altitude;\n"
     << "total energy: altitude + v^2/2g, v the logged TAS, else the ground speed less the wind.\n"
+    << (sustained_s ? "Algorithm 1 also detects a climb still going on after " + fixed(*sustained_s, 0) +
+                          " s (a circling glider climbs until\nthe lift ends); "
+                    : std::string("Algorithm 1 detects a climb at its end only; "))
+    << "'at its end' is Algorithm 1 as the paper writes it, on the total energy.\n"
     << "Scatter: the median over climbs of the RMS spread of the centre estimates of the passes\n"
     << "detected in one climb (total-energy signal). Wind: the circles' mean drift.\n\n"
     << "| file | flight | duration | fixes | cadence | altitude | TAS | climbs | scored | recall plain | "
-       "recall total energy | unconfirmed/h plain | unconfirmed/h total energy | scatter centroid | "
+       "recall total energy | recall total energy at its end | unconfirmed/h plain | unconfirmed/h total energy | scatter centroid | "
        "scatter EKF | wind (east, north) |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RealFlightRow& r : rows) {
     o << "| " << r.file << " | " << r.flight << " of " << r.flights_in_file << " | " << fixed(r.duration_s / 3600.0, 2)
       << " h | " << r.fixes << " | " << fixed(r.cadence_s, 0) << " s | " << name_of(r.altitude_source) << " | "
       << (r.airspeed_logged ? "yes" : "no") << " | " << r.climbs << " | " << r.scored_climbs << " | "
-      << recall_text(r.plain) << " | " << recall_text(r.total_energy) << " | "
+      << recall_text(r.plain) << " | " << recall_text(r.total_energy) << " | " << recall_text(r.total_energy_at_end)
+      << " | "
       << fixed(r.plain.unconfirmed_per_hour, 1) << " | " << fixed(r.total_energy.unconfirmed_per_hour, 1) << " | "
       << optional_m(r.scatter_centroid_m) << " | " << optional_m(r.scatter_ekf_m) << " | "
       << (r.wind_mps ? "(" + fixed(r.wind_mps->x(), 1) + ", " + fixed(r.wind_mps->y(), 1) + ") m/s" : "-")

@@ -49,8 +49,16 @@ struct ScoreParams {
   double min_climb_mps = 0.5;
 };
 
+/// Algorithm 1 for a circling glider: a climb is detected once it has lasted most of
+/// a sailplane's circle (20 to 30 s), not only when it ends (detector.hpp).
+inline thermals::DetectorParams flight_detector() {
+  thermals::DetectorParams d;
+  d.sustained_climb_s = 20.0;
+  return d;
+}
+
 struct AnalysisParams {
-  thermals::DetectorParams detector;
+  thermals::DetectorParams detector = flight_detector();
   thermals::CentroidParams centroid;
   thermals::EkfParams ekf;
   CirclingParams circling;

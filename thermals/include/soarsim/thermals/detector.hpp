@@ -13,6 +13,12 @@
 /// An unset origin plays the pseudocode's "thermal_origin = 0"; a reset clears the
 /// origin, h_gain and h_final.
 ///
+/// Algorithm 1 detects when the climb ends, as it does for the paper's UAVs, which
+/// fly straight through a thermal. A glider that circles in lift climbs until the
+/// thermal weakens: with `sustained_climb_s` set, a climb that has gained more than
+/// H_threshold and lasted that long is detected while it goes on (once: its end is
+/// then not detected again). Absent, as in the paper.
+///
 /// On a detection the detector hands out the pass: the climb and the samples
 /// around it, for an estimator (pass_estimate.hpp, ekf.hpp) to turn into a
 /// centre, strength and radius.
@@ -40,6 +46,8 @@ struct DetectorParams {
   double h_threshold_m = 2.0;
   /// Samples kept before the climb starts and after it ends, for the estimators.
   double context_s = 15.0;
+  /// Detect a climb still going on once it has lasted this long (see above).
+  std::optional<double> sustained_climb_s;
 
   static constexpr auto params() {
     using P = DetectorParams;
@@ -48,6 +56,8 @@ struct DetectorParams {
               "Algorithm 1's H_threshold (see below)"),
         param("context_s", &P::context_s, "s", ParamRange::closed(0.0, 600.0),
               "samples kept before a climb, for the estimators"),
+        param("sustained_climb_s", &P::sustained_climb_s, "s", ParamRange::open_closed(0.0, 3600.0),
+              "detect a climb still going on after this long (absent: at its end, as Algorithm 1)"),
     };
   }
 };
@@ -61,7 +71,7 @@ struct PassSample {
 
 /// A detected climb: Algorithm 1's saved data.
 struct Pass {
-  double detected_s = 0.0;      ///< when the climb ended
+  double detected_s = 0.0;      ///< when the climb ended (or had lasted sustained_climb_s)
   double origin_altitude_m = 0.0;  ///< thermal_origin
   double gain_m = 0.0;          ///< h_gain
   double final_altitude_m = 0.0;   ///< h_final
@@ -84,6 +94,8 @@ class ThermalDetector {
 
  private:
   void clear_candidate();
+  /// The candidate as a detected pass at t_s, its climb ending before climb_end.
+  Pass pass_until(double t_s, std::size_t climb_end) const;
 
   DetectorParams params_;
   std::optional<AltitudeSample> previous_;

@@ -31,6 +31,8 @@ struct RealFlightRow {
   int climbs = 0;         ///< all circling climbs
   int scored_climbs = 0;  ///< at least 60 s at 0.5 m/s or more
   flightlog::Scores plain, total_energy;
+  /// Total energy through Algorithm 1 as the paper writes it: a climb detected only at its end.
+  flightlog::Scores total_energy_at_end;
   std::optional<double> scatter_centroid_m, scatter_ekf_m;
   std::optional<Vec2> wind_mps;
 };
@@ -39,7 +41,9 @@ struct RealFlightRow {
 std::vector<RealFlightRow> real_flight_rows(const std::string& path, const flightlog::AnalysisParams& params = {});
 
 /// The table of results/real_flights.md (markdown), with the command line that made it.
-std::string real_flights_markdown(const std::vector<RealFlightRow>& rows, const std::string& command);
+/// params: those the rows were made with.
+std::string real_flights_markdown(const std::vector<RealFlightRow>& rows, const std::string& command,
+                                  const flightlog::AnalysisParams& params = {});
 
 /// A scenario (YAML text) of the day of a flight: its climbs as thermals (centre,
 /// strength = climb rate + sink, radius_m each, alive from a minute before the

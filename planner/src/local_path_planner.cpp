@@ -98,7 +98,7 @@ class Search {
          std::vector<Task> tasks, std::vector<Usable> usable, double altitude_value_s_per_m,
          double thermal_point_bonus_s)
       : params_(params), glider_(glider), view_(view), ground_(glider.airspeed_mps, view.wind_mps),
-        climbs_in_(view.area ? std::optional(view.area->inset(glider.climb_margin_m())) : std::nullopt),
+        climbs_in_(view.area ? std::optional(view.area->inset(glider.climb_margin_m(view.wind_mps.norm()))) : std::nullopt),
         tasks_(std::move(tasks)),
         usable_(std::move(usable)), altitude_value_(altitude_value_s_per_m),
         thermal_point_bonus_s_(thermal_point_bonus_s) {

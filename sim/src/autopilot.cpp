@@ -394,7 +394,8 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
   // near the fence that its circle, or the turn away from it, would cross: it
   // ends there, as at its top (the planners keep climbs as far inside).
   if (!circle_in_fence(believed + centring_.offset_m(),
-                       planner::GlidePerformance::climb_margin_m(params_.orbit_radius_m, glider_.min_turn_radius_m()))) {
+                       planner::GlidePerformance::climb_margin_m(params_.orbit_radius_m, glider_.min_turn_radius_m(),
+                                                                 wind_mps_.norm(), glider_.airspeed_mps))) {
     end_climb({AutopilotEventKind::waypoint_reached, active_, wp, centring_.centred_at(believed)},
               tick, out);
     return false;

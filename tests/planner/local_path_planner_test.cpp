@@ -319,11 +319,21 @@ TEST(LocalPathPlanner, AClimbEndsWhereItsThermalDriftsOutOfTheArea) {
   const Waypoint& exit = bounded.plan.waypoints[2];
   EXPECT_LT(exit.position_m.z(), 700.0);
   EXPECT_GT(exit.position_m.z(), 400.0);
-  const double margin_m = GlidePerformance{}.climb_margin_m();  // 40 m circle, 34 m turn
+  const double margin_m = GlidePerformance{}.climb_margin_m(0.0);  // 40 m circle, 34 m turn
   EXPECT_NEAR(margin_m, 40.0 + 13.89 / paper::kMaxTurnRate_radps, 1e-12);
   EXPECT_NEAR(exit.horizontal_at(exit.eta_s).x(), 1000.0 - margin_m, 1e-6);
   ASSERT_EQ(bounded.slots.size(), 1u);
   EXPECT_DOUBLE_EQ(bounded.slots[0].top_m, exit.position_m.z());
+  // In a wind the turn away drifts toward the edge: half a full-bank turn's time
+  // of it more (3 m/s x pi x 34 m / 13.89 m/s = 23 m).
+  v.wind_mps = Vec2(3.0, 0.0);
+  const double windy_margin_m = GlidePerformance{}.climb_margin_m(3.0);
+  EXPECT_NEAR(windy_margin_m - margin_m, 3.0 * kPi / paper::kMaxTurnRate_radps, 1e-12);
+  const LocalPlan windy = planner.plan(v);
+  ASSERT_EQ(windy.plan.kind, PlanKind::thermal);
+  EXPECT_NEAR(windy.plan.waypoints[2].horizontal_at(windy.plan.waypoints[2].eta_s).x(), 1000.0 - windy_margin_m,
+              1e-6);
+  v.wind_mps = Vec2::Zero();
   // A thermal already drifting out before the UAV gets there is not climbed in.
   v.area = PlanarBounds{Vec2(-1000, -1000), Vec2(320, 1000)};
   EXPECT_FALSE(planner.plan(v).feasible);

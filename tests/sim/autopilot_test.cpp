@@ -841,6 +841,33 @@ TEST(Autopilot, AClimbTheThermalCarriesOutOfTheAreaEndsAtTheFence) {
   EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 3);  // then on to the PoI
 }
 
+TEST(Autopilot, InAWindAClimbEndsAsFarInsideAsTheTurnAwayDrifts) {
+  // The air moves east at 4 m/s and the thermal with it: the turn away from the
+  // edge when the climb ends drifts on, so the climb ends that much earlier.
+  Flight f(GliderState{700.0, 500.0, 300.0, 0.0});
+  f.autopilot = Autopilot(f.params, f.glider, kFence);
+  const Vec2 wind(4.0, 0.0);
+  const auto [entry, exit] = climb_waypoints(3, 800.0, 500.0, 290.0, 3000.0, wind);
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal_to_point,
+                                  {start_at(f.state), entry, exit, point(300.0, 500.0, 1)}},
+                       f.state);
+  const DiscThermal air(Vec2(800.0, 500.0), 100.0, 3.0, wind, wind);
+  double east_m = 0.0;
+  double ended_s = -1.0;
+  while (f.t_s < 120.0) {
+    f.fly(0.1, air);
+    east_m = std::max(east_m, f.state.x_m);
+    if (ended_s < 0.0 && f.count(AutopilotEventKind::waypoint_reached) == 2) ended_s = f.t_s;
+  }
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
+  const double margin_m = planner::GlidePerformance::climb_margin_m(
+      f.params.orbit_radius_m, f.glider.min_turn_radius_m(), wind.norm(), f.glider.airspeed_mps);
+  EXPECT_NEAR(margin_m - f.params.orbit_radius_m - f.glider.min_turn_radius_m(),
+              4.0 * kPi * f.glider.min_turn_radius_m() / f.glider.airspeed_mps, 1e-12);
+  EXPECT_NEAR(ended_s, (200.0 - margin_m) / 4.0, 0.5);
+  EXPECT_LE(east_m, 1000.0);  // it never crossed the fence
+}
+
 TEST(Autopilot, FailedAutopilotFreezesTheGlider) {
   Flight f(GliderState{0.0, 0.0, 500.0, 0.0});
   f.autopilot.fail();

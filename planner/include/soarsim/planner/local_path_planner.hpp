@@ -33,6 +33,7 @@
 #include <tuple>
 #include <vector>
 
+#include "soarsim/common/angles.hpp"
 #include "soarsim/common/paper.hpp"
 #include "soarsim/common/param.hpp"
 
@@ -67,12 +68,16 @@ struct GlidePerformance {
   /// g tan(max bank) / V: the tightest turn (Table I: 30 degrees at 13.89 m/s).
   double max_turn_rate_radps = paper::kMaxTurnRate_radps;
   /// How far inside the area a climb's centre stays: its circle, and the tightest
-  /// turn away from it when the climb ends (the planner plans climbs in the area
-  /// inset by it, and the autopilot ends them there).
-  static double climb_margin_m(double orbit_radius_m, double tightest_turn_radius_m) {
-    return orbit_radius_m + tightest_turn_radius_m;
+  /// turn away from it when the climb ends, over which a wind of wind_mps carries
+  /// the UAV on (a half turn, pi r / V; the planner plans climbs in the area inset
+  /// by it, in the believed wind, and the autopilot ends them there).
+  static double climb_margin_m(double orbit_radius_m, double tightest_turn_radius_m, double wind_mps,
+                               double airspeed_mps) {
+    return orbit_radius_m + tightest_turn_radius_m + wind_mps * kPi * tightest_turn_radius_m / airspeed_mps;
   }
-  double climb_margin_m() const { return climb_margin_m(orbit_radius_m, tightest_turn_radius_m()); }
+  double climb_margin_m(double wind_mps) const {
+    return climb_margin_m(orbit_radius_m, tightest_turn_radius_m(), wind_mps, airspeed_mps);
+  }
   /// The radius of a full-bank turn: V / max turn rate (34 m for Table I).
   double tightest_turn_radius_m() const { return airspeed_mps / max_turn_rate_radps; }
 

@@ -816,56 +816,60 @@ TEST(Autopilot, ASearchForLiftNearTheFenceGrowsNoFurtherThanIt) {
   }
 }
 
-TEST(Autopilot, AClimbTheThermalCarriesOutOfTheAreaEndsAtTheFence) {
-  Flight f(GliderState{700.0, 500.0, 300.0, 0.0});
+/// A climb in a thermal 200 m from the fence's east edge, drifting east: when the
+/// climb ended and how far east the UAV went, in 200 s of flight.
+struct FenceClimb {
+  double ended_s = -1.0;
+  double east_m = 0.0;
+  int climbs = 0;
+  int waypoints = 0;
+  Flight flight{GliderState{700.0, 500.0, 300.0, 0.0}};
+};
+
+void climb_toward_the_fence(FenceClimb& c, const Vec2& drift, const Vec2& wind) {
+  Flight& f = c.flight;
   f.autopilot = Autopilot(f.params, f.glider, kFence);
-  const Vec2 drift(2.0, 0.0);  // the thermal drifts east, out of the area at t = 100 s
   // The exit far above what it can reach before.
   const auto [entry, exit] = climb_waypoints(3, 800.0, 500.0, 290.0, 3000.0, drift);
   f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal_to_point,
                                   {start_at(f.state), entry, exit, point(300.0, 500.0, 1)}},
                        f.state);
-  const DiscThermal air(Vec2(800.0, 500.0), 100.0, 3.0, drift);
-  double east_m = 0.0;
-  double ended_s = -1.0;
+  const DiscThermal air(Vec2(800.0, 500.0), 100.0, 3.0, drift, wind);
   while (f.t_s < 200.0) {
     f.fly(0.1, air);
-    east_m = std::max(east_m, f.state.x_m);
-    if (ended_s < 0.0 && f.count(AutopilotEventKind::waypoint_reached) == 2) ended_s = f.t_s;
+    c.east_m = std::max(c.east_m, f.state.x_m);
+    if (c.ended_s < 0.0 && f.count(AutopilotEventKind::waypoint_reached) == 2) c.ended_s = f.t_s;
   }
-  EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
+  c.climbs = f.count(AutopilotEventKind::climb_started);
+  c.waypoints = f.count(AutopilotEventKind::waypoint_reached);
+}
+
+TEST(Autopilot, AClimbTheThermalCarriesOutOfTheAreaEndsAtTheFence) {
+  // The thermal drifts east at 2 m/s in still air, out of the area at t = 100 s.
+  FenceClimb c;
+  climb_toward_the_fence(c, Vec2(2.0, 0.0), Vec2::Zero());
+  EXPECT_EQ(c.climbs, 1);
   // When the believed centre came within a circle and a tightest turn of the edge.
-  const double margin_m = f.params.orbit_radius_m + f.glider.min_turn_radius_m();
-  EXPECT_NEAR(ended_s, (200.0 - margin_m) / 2.0, 0.2);
-  EXPECT_LE(east_m, 1000.0);  // it never crossed the fence
-  EXPECT_EQ(f.count(AutopilotEventKind::waypoint_reached), 3);  // then on to the PoI
+  const double margin_m = c.flight.params.orbit_radius_m + c.flight.glider.min_turn_radius_m();
+  EXPECT_NEAR(c.ended_s, (200.0 - margin_m) / 2.0, 0.2);
+  EXPECT_LE(c.east_m, 1000.0);  // it never crossed the fence
+  EXPECT_EQ(c.waypoints, 3);    // then on to the PoI
 }
 
 TEST(Autopilot, InAWindAClimbEndsAsFarInsideAsTheTurnAwayDrifts) {
   // The air moves east at 4 m/s and the thermal with it: the turn away from the
   // edge when the climb ends drifts on, so the climb ends that much earlier.
-  Flight f(GliderState{700.0, 500.0, 300.0, 0.0});
-  f.autopilot = Autopilot(f.params, f.glider, kFence);
   const Vec2 wind(4.0, 0.0);
-  const auto [entry, exit] = climb_waypoints(3, 800.0, 500.0, 290.0, 3000.0, wind);
-  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal_to_point,
-                                  {start_at(f.state), entry, exit, point(300.0, 500.0, 1)}},
-                       f.state);
-  const DiscThermal air(Vec2(800.0, 500.0), 100.0, 3.0, wind, wind);
-  double east_m = 0.0;
-  double ended_s = -1.0;
-  while (f.t_s < 120.0) {
-    f.fly(0.1, air);
-    east_m = std::max(east_m, f.state.x_m);
-    if (ended_s < 0.0 && f.count(AutopilotEventKind::waypoint_reached) == 2) ended_s = f.t_s;
-  }
-  EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
+  FenceClimb c;
+  climb_toward_the_fence(c, wind, wind);
+  EXPECT_EQ(c.climbs, 1);
+  const Flight& f = c.flight;
   const double margin_m = planner::GlidePerformance::climb_margin_m(
       f.params.orbit_radius_m, f.glider.min_turn_radius_m(), wind.norm(), f.glider.airspeed_mps);
   EXPECT_NEAR(margin_m - f.params.orbit_radius_m - f.glider.min_turn_radius_m(),
               4.0 * kPi * f.glider.min_turn_radius_m() / f.glider.airspeed_mps, 1e-12);
-  EXPECT_NEAR(ended_s, (200.0 - margin_m) / 4.0, 0.5);
-  EXPECT_LE(east_m, 1000.0);  // it never crossed the fence
+  EXPECT_NEAR(c.ended_s, (200.0 - margin_m) / 4.0, 0.5);
+  EXPECT_LE(c.east_m, 1000.0);  // it never crossed the fence
 }
 
 TEST(Autopilot, FailedAutopilotFreezesTheGlider) {

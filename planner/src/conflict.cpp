@@ -120,7 +120,9 @@ class PathPrediction {
     StepCommand c{max_rate_radps_, -glider_.sink_rate_mps};
     if (w != nullptr && w->kind == WaypointKind::thermal_exit) {
       state_.climbing_in = w->thermal;
-      c.vertical_mps = glider_.climb_rate_mps;
+      // The climb flown now rises as fast as it does; a climb begun later at the glider's rate.
+      c.vertical_mps = on_circle_ && circling_ && circling_->vertical_mps ? *circling_->vertical_mps
+                                                                         : glider_.climb_rate_mps;
       c.carried_mps = w->drift_mps;
       if (state_.position_m.z() >= w->position_m.z()) ++active_;
     } else if (w != nullptr && w->kind == WaypointKind::hold) {

@@ -64,6 +64,12 @@ std::optional<ClimbState> Autopilot::climb_state() const {
   return ClimbState{w->thermal, climb_entry_s_, climb_entry_z_m_, w->position_m.z()};
 }
 
+double Autopilot::measured_climb_mps() const {
+  // Over the stall window so far (a circle's lift varies round it), else the last step.
+  const double window_s = last_t_s_ - stall_window_start_s_;
+  return window_s >= kClimbMeasure_s ? (last_z_m_ - stall_window_start_z_m_) / window_s : climb_rate_mps_;
+}
+
 std::optional<planner::Circling> Autopilot::circling(double t_s) const {
   planner::Circling c;
   c.t_s = t_s;
@@ -73,6 +79,7 @@ std::optional<planner::Circling> Autopilot::circling(double t_s) const {
   if (mode_ == FlightMode::climb && w != nullptr && w->kind == WaypointKind::thermal_exit) {
     c.centre_m = w->horizontal_at(t_s) + centring_.offset_m();
     c.drift_mps = w->drift_mps + centring_.drift_mps();
+    c.vertical_mps = measured_climb_mps();
     if (centring_.searching()) {
       c.radius_m = climbing_radius_m(t_s, c.centre_m);
       c.growth_mps = params_.search_growth_mps;

@@ -132,6 +132,32 @@ TEST(Conflict, APredictionFollowsTheCircleBeingFlownAndStartsAtTheActiveWaypoint
   EXPECT_GT(horizontal(from_start.samples.back().position_m).norm(), 300.0);
 }
 
+TEST(Conflict, AClimbInProgressIsPredictedRisingAsFastAsItsAutopilotMeasuresIt) {
+  // A UAV circling in a climb but still searching for the core sinks: predicted
+  // at its measured rate while this circle lasts, not at the glider's climb rate
+  // (stress mission 4595: the climb predicted rising passed 25 m under a UAV it
+  // was sinking onto). A later climb rises at the glider's rate.
+  const GlidePerformance g;
+  Circling c;
+  c.centre_m = Vec2(0, 0);
+  c.radius_m = 40.0;
+  c.vertical_mps = -1.1;
+  FlightPlan p;
+  Waypoint start, entry, exit;
+  start.kind = WaypointKind::start;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.position_m = Vec3(0, 0, 0);
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m = Vec3(0, 0, 1000);
+  p.waypoints = {start, entry, exit};
+  const UavReport u{UavId{0}, 0.0, Vec3(40, 0, 300), 0.5 * kPi, true};
+  const PredictedPath sinking = predict_path(u, p, g, GuidanceParams{}, 20.0, 1.0, 2, c);
+  EXPECT_NEAR(sinking.samples.back().position_m.z(), 300.0 - 1.1 * 20.0, 1e-9);
+  c.vertical_mps.reset();
+  const PredictedPath nominal = predict_path(u, p, g, GuidanceParams{}, 20.0, 1.0, 2, c);
+  EXPECT_NEAR(nominal.samples.back().position_m.z(), 300.0 + 20.0 * g.climb_rate_mps, 1e-9);
+}
+
 TEST(Conflict, AClimbAheadIsPredictedRoundTheThermalCentreAsTheAutopilotCirclesIt) {
   // Gliding east to a thermal 400 m ahead (believed centre (500, 0), drifting
   // north): once its entry is reached (40 m short of the centre) the autopilot

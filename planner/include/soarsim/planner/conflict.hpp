@@ -72,6 +72,10 @@ struct Circling {
   double growth_mps = 0.0;         ///< radius growth (a search) ...
   double max_radius_m = 0.0;       ///< ... up to this
   double direction = 1.0;          ///< +1 anticlockwise, -1 clockwise
+  /// How fast a climb on this circle is rising now, as its autopilot measures it
+  /// (a UAV still searching for the core, or off it, sinks); none: the glider's
+  /// climb rate. Predicted for as long as this circle lasts.
+  std::optional<double> vertical_mps;
 };
 
 /// The path a UAV flies along its plan over horizon_s, every step_s, as its

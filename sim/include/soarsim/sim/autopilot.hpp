@@ -239,6 +239,9 @@ class Autopilot {
                                AutopilotOutput& out) const;
 
   double measure_climb_rate(double t_s, const GliderState& state);
+  /// How fast the climb in progress rises now (for its prediction, circling()).
+  double measured_climb_mps() const;
+  static constexpr double kClimbMeasure_s = 2.0;  ///< shortest window measured over
   double turn_rate_to(const GliderState& state, const Vec2& target) const;
   double course_along_leg(const GliderState& state, const Vec2& target) const;
   void start_leg(const Vec2& from);

@@ -25,6 +25,19 @@ TEST(Conflict, CylinderGeometryIsExact) {
   EXPECT_FALSE(separation_lost(a, Vec3(50, 0, 300), m));  // strictly below
 }
 
+/// A climb plan: start, the entry at entry_m (passed once the climb is on), the exit at exit_m.
+FlightPlan climb_plan(const Vec3& entry_m, const Vec3& exit_m) {
+  FlightPlan p;
+  Waypoint start, entry, exit;
+  start.kind = WaypointKind::start;
+  entry.kind = WaypointKind::thermal_entry;
+  entry.position_m = entry_m;
+  exit.kind = WaypointKind::thermal_exit;
+  exit.position_m = exit_m;
+  p.waypoints = {start, entry, exit};
+  return p;
+}
+
 FlightPlan straight_to(const Vec2& goal) {
   FlightPlan p;
   Waypoint start;
@@ -104,14 +117,7 @@ TEST(Conflict, APredictionFollowsTheCircleBeingFlownAndStartsAtTheActiveWaypoint
   c.radius_m = 100.0;
   c.growth_mps = 1.5;
   c.max_radius_m = 130.0;
-  FlightPlan p;
-  Waypoint start, entry, exit;
-  start.kind = WaypointKind::start;
-  entry.kind = WaypointKind::thermal_entry;  // already passed: the climb is on
-  entry.position_m = Vec3(500, 500, 0);
-  exit.kind = WaypointKind::thermal_exit;
-  exit.position_m = Vec3(0, 0, 1000);
-  p.waypoints = {start, entry, exit};
+  const FlightPlan p = climb_plan(Vec3(500, 500, 0), Vec3(0, 0, 1000));  // the entry passed: the climb is on
   const UavReport u{UavId{0}, 0.0, Vec3(100, 0, 300), 0.5 * kPi, true};
   const PredictedPath path = predict_path(u, p, g, GuidanceParams{}, 40.0, 1.0, 2, c);
   ASSERT_EQ(path.samples.size(), 41u);
@@ -142,14 +148,7 @@ TEST(Conflict, AClimbInProgressIsPredictedRisingAsFastAsItsAutopilotMeasuresIt) 
   c.centre_m = Vec2(0, 0);
   c.radius_m = 40.0;
   c.vertical_mps = -1.1;
-  FlightPlan p;
-  Waypoint start, entry, exit;
-  start.kind = WaypointKind::start;
-  entry.kind = WaypointKind::thermal_entry;
-  entry.position_m = Vec3(0, 0, 0);
-  exit.kind = WaypointKind::thermal_exit;
-  exit.position_m = Vec3(0, 0, 1000);
-  p.waypoints = {start, entry, exit};
+  const FlightPlan p = climb_plan(Vec3(0, 0, 0), Vec3(0, 0, 1000));
   const UavReport u{UavId{0}, 0.0, Vec3(40, 0, 300), 0.5 * kPi, true};
   const PredictedPath sinking = predict_path(u, p, g, GuidanceParams{}, 20.0, 1.0, 2, c);
   EXPECT_NEAR(sinking.samples.back().position_m.z(), 300.0 - 1.1 * 20.0, 1e-9);

@@ -114,10 +114,7 @@ std::vector<RealFlightRow> real_flight_rows(const std::string& path, const fl::A
   const fl::LocalFrame frame(file.fixes.front().latitude_deg, file.fixes.front().longitude_deg);
   const std::size_t flights = fl::split_flights(fl::samples_of(file, frame)).size();
   for (std::size_t k = 0; k < flights; ++k) {
-    const fl::Flight flight = fl::read_flight(file, static_cast<int>(k));
-    const fl::FlightAnalysis a = fl::analyse_flight(flight, params);
-    fl::AnalysisParams at_end = params;
-    at_end.detector.sustained_climb_s.reset();
+    const fl::FlightAnalysis a = fl::analyse_flight(fl::read_flight(file, static_cast<int>(k)), params);
     RealFlightRow r;
     r.file = std::filesystem::path(path).filename().string();
     r.flight = static_cast<int>(k) + 1;
@@ -131,7 +128,13 @@ std::vector<RealFlightRow> real_flight_rows(const std::string& path, const fl::A
     r.scored_climbs = a.plain_scores.climbs;
     r.plain = a.plain_scores;
     r.total_energy = a.total_energy_scores;
-    r.total_energy_at_end = fl::analyse_flight(flight, at_end).total_energy_scores;
+    // Algorithm 1 as written: the same climbs and wind, only the detector differs.
+    fl::AnalysisParams at_end = params;
+    at_end.detector.sustained_climb_s.reset();
+    r.total_energy_at_end =
+        fl::score(a.climbs,
+                  fl::detect_thermals(a.flight, fl::AltitudeSignal::total_energy, at_end, a.wind_mps.value_or(Vec2::Zero())),
+                  a.flight.duration_s(), params.scores);
     r.scatter_centroid_m = fl::centre_scatter_m(a.climbs, a.total_energy, false, params.scores);
     r.scatter_ekf_m = fl::centre_scatter_m(a.climbs, a.total_energy, true, params.scores);
     r.wind_mps = a.wind_mps;

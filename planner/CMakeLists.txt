@@ -11,6 +11,7 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/fence_guard.cpp
     src/dubins_glide.cpp
     src/rrt_star.cpp
+    src/roundabout.cpp
     src/local_path_planner.cpp
     src/point_assigner.cpp
     src/thermal_access.cpp

@@ -65,12 +65,13 @@ soarsim_add_test(NAME planner_tests
     planner/deconfliction_test.cpp
     planner/fence_guard_test.cpp
     planner/rrt_star_test.cpp
+    planner/roundabout_test.cpp
     planner/dubins_glide_test.cpp
     planner/paper_rrtstar_test.cpp
     planner/ompl_seed_test.cpp
     planner/ordered_neighbours_test.cpp
   LIBS soarsim::planner soarsim::ompl)
-# ordered_neighbours.hpp is private to planner/: its test reads it from there.
+# ordered_neighbours.hpp and roundabout.hpp are private to planner/: their tests read them from there.
 target_include_directories(planner_tests PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
 # OMPL seeded too late (after one of its generators exists) is an error: this

@@ -24,8 +24,9 @@
 #include "soarsim/planner/ground_glide.hpp"
 #include "soarsim/thermals/updraft.hpp"
 #include "ordered_neighbours.hpp"
-#include "space_time_check.hpp"
+#include "roundabout.hpp"
 #include "rrt_star.hpp"
+#include "space_time_check.hpp"
 
 namespace soarsim::planner {
 
@@ -647,6 +648,41 @@ void keep_shorter_reversed(const DeconflictionProblem& p, const DeconflictionPar
   out.rewires_refused = other.rewires_refused;
 }
 
+/// The roundabout's plan (roundabout.hpp) in out, whose counts (iterations,
+/// rewires) stay those of the attempts made before it.
+void adopt_roundabout(DeconflictionResult& out, DeconflictionResult&& round) {
+  out.trajectories = std::move(round.trajectories);
+  out.maneuvers = std::move(round.maneuvers);
+  out.path_length_m = std::move(round.path_length_m);
+  out.progress = {AnytimePoint{0, total_m(out.path_length_m)}};
+  out.method = DeconflictionMethod::roundabout;
+}
+
+/// rrt_star, one after another, for two or more UAVs: whoever is planned first
+/// flies its direct path and the others give way, so the roundabout, which
+/// shares the detour, is tried first (if params.roundabout) and kept if it is within
+/// tuning::kRoundaboutAcceptOverhead of the direct paths; else the UAVs are
+/// planned in turn (and reversed, keep_shorter_reversed), and the roundabout
+/// kept if shorter, or if they cannot be.
+bool plan_star_in_turn(const DeconflictionProblem& p, const DeconflictionParams& params,
+                       const std::vector<std::size_t>& order, std::uint64_t seed, DeconflictionResult& out) {
+  DeconflictionResult round = out;
+  const bool circled = params.roundabout && plan_roundabout(p, params, round);
+  const double round_m = circled ? total_m(round.path_length_m) : kInf;
+  if (round_m <= (1.0 + tuning::kRoundaboutAcceptOverhead) * total_m(out.direct_length_m)) {
+    adopt_roundabout(out, std::move(round));
+    return true;
+  }
+  if (plan_one_after_another(p, params, order, seed, out)) {
+    out.method = DeconflictionMethod::sequential;
+    keep_shorter_reversed(p, params, {order.rbegin(), order.rend()}, seed, out);
+    if (round_m < total_m(out.path_length_m)) adopt_roundabout(out, std::move(round));
+    return true;
+  }
+  if (circled) adopt_roundabout(out, std::move(round));
+  return circled;
+}
+
 /// The strategy's attempts in turn (sequential: in order, reversed, then jointly;
 /// joint: jointly, then in order); the first that plans sets out.method.
 bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& params,
@@ -660,8 +696,9 @@ bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& 
     return planned;
   };
   if (params.strategy == DeconflictionStrategy::sequential) {
-    if (attempt(plan_one_after_another(p, params, order, seed, out), DeconflictionMethod::sequential)) {
-      if (params.algorithm == DeconflictionAlgorithm::rrt_star && n > 1) keep_shorter_reversed(p, params, reversed, seed, out);
+    const bool star = params.algorithm == DeconflictionAlgorithm::rrt_star && n > 1;
+    if (star ? plan_star_in_turn(p, params, order, seed, out)
+             : attempt(plan_one_after_another(p, params, order, seed, out), DeconflictionMethod::sequential)) {
       return true;
     }
     return (n > 1 && attempt(plan_one_after_another(p, params, reversed, seed, out),

@@ -48,6 +48,9 @@ void append_merged(std::vector<ManeuverSegment>& out, const std::vector<Maneuver
   }
 }
 
+/// A path to polish: the poses it steers through after the start, then the goal.
+using Waypoints = std::vector<Pose2>;
+
 class StarTree {
  public:
   StarTree(const DeconflictionProblem& p, const DeconflictionParams& params, std::size_t uav,
@@ -430,8 +433,6 @@ class StarTree {
     }
   }
 
-  /// A path to polish: the poses it steers through after the start, then the goal.
-  using Waypoints = std::vector<Pose2>;
 
   /// The best solution's poses between the start and the goal disc.
   Waypoints best_waypoints() const {
@@ -526,15 +527,25 @@ class StarTree {
   /// The best solution, shortcut and relaxed, as a maneuver, re-flown from the
   /// start and checked again.
   bool finish(RrtStarPlan& out) {
-    Waypoints w = best_waypoints();
+    return polished(best_waypoints(), true, out) || tree_solution(out);  // else a time quantum's drift: the tree's own edges
+  }
+
+ public:
+  /// The path from the start through the poses w to the goal, shortcut and
+  /// relaxed if polish, as a maneuver, re-flown and checked; false if it is not valid.
+  bool polished(Waypoints w, bool polish, RrtStarPlan& out) {
     Flight flown;
-    if (!fly_waypoints(w, 0, flown)) return tree_solution(out);  // a time quantum's drift: the tree's own edges
-    shortcut(w, flown);
-    relax(w, flown);
+    if (!fly_waypoints(w, 0, flown)) return false;
+    if (polish) {
+      shortcut(w, flown);
+      relax(w, flown);
+    }
     out.maneuver.clear();
     for (const GlideEdge& e : flown.edges) append_merged(out.maneuver, e.segments);
     return checked(out);
   }
+
+ private:
 
   /// The best solution's own edges, as the tree holds them.
   bool tree_solution(RrtStarPlan& out) {
@@ -596,6 +607,12 @@ bool plan_rrt_star(const DeconflictionProblem& problem, const DeconflictionParam
   out.rewires = tree.rewires();
   out.rewires_refused = tree.rewires_refused();
   return solved;
+}
+
+bool plan_through(const DeconflictionProblem& problem, const DeconflictionParams& params, std::size_t uav,
+                  const SpaceTimeCheck& check, const std::vector<Pose2>& waypoints, bool polish, RrtStarPlan& out) {
+  StarTree tree(problem, params, uav, check, 0);
+  return check.valid(problem.uavs[uav].start, uav) && tree.polished(waypoints, polish, out);
 }
 
 }  // namespace soarsim::planner

@@ -34,4 +34,11 @@ struct RrtStarPlan {
 bool plan_rrt_star(const DeconflictionProblem& problem, const DeconflictionParams& params,
                    std::size_t uav, const SpaceTimeCheck& check, std::uint64_t seed, RrtStarPlan& out);
 
+/// Flies problem UAV `uav` from its start through the poses `waypoints` (each
+/// edge steered from where the one before ended) to its goal against check's
+/// obstacles, then, if polish, shortcuts and relaxes that path as a solution of
+/// plan_rrt_star is; false if the path flown is not valid or misses the goal.
+bool plan_through(const DeconflictionProblem& problem, const DeconflictionParams& params, std::size_t uav,
+                  const SpaceTimeCheck& check, const std::vector<Pose2>& waypoints, bool polish, RrtStarPlan& out);
+
 }  // namespace soarsim::planner

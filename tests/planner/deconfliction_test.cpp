@@ -326,6 +326,7 @@ namespace {
 TEST(DeconflictionRrtStar, RewiresAndImprovesAndStaysFlyableAndSeparated) {
   DeconflictionParams params;
   params.algorithm = DeconflictionAlgorithm::rrt_star;
+  params.roundabout = false;  // the tree itself
   params.rrt_star_improve_iterations = 1500;
   params.rrt_star_stall_iterations = 0;
   const DeconflictionProblem p = converging(5);
@@ -347,6 +348,7 @@ TEST(DeconflictionRrtStar, RewiresAndImprovesAndStaysFlyableAndSeparated) {
 TEST(DeconflictionRrtStar, MoreImprovementNeverLengthensThePlan) {
   DeconflictionParams params;
   params.algorithm = DeconflictionAlgorithm::rrt_star;
+  params.roundabout = false;  // the tree itself
   params.rrt_star_stall_iterations = 0;  // the whole budget each time
   const DeconflictionProblem p = converging(4);
   double previous_m = std::numeric_limits<double>::infinity();

@@ -13,6 +13,7 @@ namespace {
 DeconflictionParams rrt_star() {
   DeconflictionParams params;
   params.algorithm = DeconflictionAlgorithm::rrt_star;
+  params.roundabout = false;  // the tree itself
   return params;
 }
 

@@ -67,8 +67,9 @@ TEST(Schema, WallClockValuesAreMarkedWhereverTheyAre) {
 TEST(Schema, EnumFieldsListTheirNames) {
   const FieldInfo* method = find_field(run_file_schema(), "/events/rrt_resolution", "method");
   ASSERT_NE(method, nullptr);
-  ASSERT_EQ(method->enum_names.size(), 6u);
+  ASSERT_EQ(method->enum_names.size(), 7u);
   EXPECT_EQ(method->enum_names[1], "sequential_reversed");
+  EXPECT_EQ(method->enum_names[6], "roundabout");  // new methods go at the end: old files keep their codes
   const nlohmann::json j = to_json(run_file_schema());
   ASSERT_TRUE(j.is_array());
   EXPECT_EQ(j.front()["path"], "/meta");

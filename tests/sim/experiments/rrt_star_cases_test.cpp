@@ -1,6 +1,6 @@
 // Our RRT* on the benchmark's own conflict cases (scenarios/rrt_cases), where
 // results/bench_rrt.md measures it: what the glide bound, the polish of the
-// solution and the reverse order each change.
+// solution, the reverse order and the roundabout each change.
 
 #include <gtest/gtest.h>
 
@@ -20,6 +20,7 @@ ConflictCase rrt_star_case(int k) {
   std::snprintf(name, sizeof name, "scenarios/rrt_cases/case_%03d.yaml", k);
   ConflictCase c = load_conflict_case(test::source_path(name));
   c.params.algorithm = planner::DeconflictionAlgorithm::rrt_star;
+  c.params.roundabout = false;  // the tree, planned in turn (the roundabout's own tests below)
   return c;
 }
 
@@ -75,6 +76,23 @@ TEST(RrtStarCases, WhenGivingWayCostsMuchTheShorterOrderIsKeptWhicheverWayTheUav
   expect_good(listed, s);
   EXPECT_EQ(s.method, planner::DeconflictionMethod::sequential);
   EXPECT_DOUBLE_EQ(total_m(s.path_length_m), total_m(r.path_length_m));
+}
+
+TEST(RrtStarCases, ARoundaboutSharesWhatGivingWayInTurnCostsUavsConvergingOnOneThermal) {
+  // The same case 126: planned in turn, the shorter order still leaves the
+  // plan more than 5 % longer than the direct paths. Around the thermal, every
+  // UAV keeping it on its left, no UAV flies more than 3 % farther.
+  ConflictCase c = rrt_star_case(126);
+  const planner::DeconflictionResult in_turn = planner::deconflict(c.problem, c.params, c.seed);
+  c.params.roundabout = true;
+  const planner::DeconflictionResult round = planner::deconflict(c.problem, c.params, c.seed);
+  expect_good(c, round);
+  EXPECT_EQ(round.method, planner::DeconflictionMethod::roundabout);
+  EXPECT_GT(total_m(in_turn.path_length_m), 1.05 * total_m(in_turn.direct_length_m));
+  EXPECT_LT(total_m(round.path_length_m), total_m(in_turn.path_length_m));
+  for (std::size_t k = 0; k < round.path_length_m.size(); ++k) {
+    EXPECT_LT(round.path_length_m[k], 1.03 * round.direct_length_m[k]) << "UAV " << k;
+  }
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstdint>
 /// @file
 /// Tuning constants, in one documented place (after OMPL's MagicConstants.h):
@@ -46,6 +47,14 @@ inline constexpr int kRrtStarRelaxRounds = 4;
 /// Our RRT* planning one after another tries the reverse order too when its plan
 /// is longer than the direct paths by more than this fraction (results/bench_rrt.md).
 inline constexpr double kRrtStarReverseOverhead = 0.05;
+/// The roundabout's radii tried, smallest first, as multiples of the radius at
+/// which its waypoints are a horizontal minimum apart (planner/src/roundabout.hpp).
+inline constexpr std::array<double, 6> kRoundaboutRadii = {1.0, 1.1, 1.25, 1.45, 1.7, 2.0};
+/// A roundabout within this fraction of the direct paths is taken without
+/// planning the UAVs in turn (planner/src/deconfliction.cpp, results/bench_rrt.md).
+inline constexpr double kRoundaboutAcceptOverhead = 0.01;
+/// Two UAVs whose directions are closer than this do not limit the roundabout's radius.
+inline constexpr double kRoundaboutParallel_rad = 0.2;
 /// rrt_star: draws tried for an informed sample inside the sampling box before
 /// falling back to the box.
 inline constexpr int kInformedSampleAttempts = 8;

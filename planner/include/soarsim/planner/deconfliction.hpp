@@ -122,6 +122,9 @@ struct DeconflictionParams {
   int rrt_star_improve_iterations = 200;
   /// rrt_star: ... but stops sooner, after this many without a shorter one; 0: never.
   int rrt_star_stall_iterations = 25;
+  /// rrt_star, sequential, two UAVs or more: the roundabout is tried first
+  /// (every UAV keeps the conflict's centre on its left; planner/src/roundabout.hpp).
+  bool roundabout = true;
   double goal_bias = 0.1;
   double thermal_bias = 0.05;
   bool node_rejection = true;
@@ -161,6 +164,10 @@ struct DeconflictionParams {
         param("rrt_star_stall_iterations", &P::rrt_star_stall_iterations, "", R::closed(0, 10000000),
               "rrt_star: improving stops sooner, after this many iterations without a shorter "
               "solution (0: never); the solution is then shortcut and relaxed"),
+        param("roundabout", &P::roundabout, "", R::any(),
+              "rrt_star, sequential: first try the roundabout, every UAV keeping the conflict's "
+              "centre on its left at the smallest radius that separates them, taken if within 1 % "
+              "of the direct paths, else kept if shorter than planning the UAVs in turn"),
         param("check_step_s", &P::check_step_s, "s", R::closed(0.01, 5.0),
               "validity is checked this often along every edge (at least 0.01 s: a finer step "
               "only multiplies the checks)"),
@@ -205,9 +212,10 @@ enum class DeconflictionMethod : std::uint8_t {
   hold,                 ///< the fallback: one UAV holds (a circle, or straight on)
   none,                 ///< nothing found: the UAVs fly on
   escape,               ///< the fallback: a full-bank turn onto another heading, then straight
+  roundabout,           ///< every UAV keeps the conflict's centre on its left (rrt_star, sequential)
 };
-inline constexpr std::array<std::string_view, 6> kDeconflictionMethodNames = {
-    "sequential", "sequential_reversed", "joint", "hold", "none", "escape"};
+inline constexpr std::array<std::string_view, 7> kDeconflictionMethodNames = {
+    "sequential", "sequential_reversed", "joint", "hold", "none", "escape", "roundabout"};
 constexpr std::span<const std::string_view> enum_names(DeconflictionMethod) {
   return kDeconflictionMethodNames;
 }

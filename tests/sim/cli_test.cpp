@@ -229,14 +229,14 @@ uavs:
   EXPECT_NE(r.out.find("| head-on | ours_rrt_shortcut | 1 | 1.00 | 1.00 | 1.00 |"), std::string::npos) << r.out;
   // In the list's order, and nothing else: no paper planner, no anytime curve.
   EXPECT_LT(r.out.find("| ours_rrt_star |"), r.out.find("| ours_rrt_shortcut |"));
-  for (const char* absent : {"paper_rrtstar", "ours_joint", "ours_rrt_star_long", "Anytime curve"}) {
+  for (const char* absent : {"paper_rrtstar", "ours_joint", "ours_rrt_star_long", "ours_rrt_star_in_turn", "Anytime curve"}) {
     EXPECT_EQ(r.out.find(absent), std::string::npos) << absent;
   }
   const auto bad = run_command(test::soarsim_exe() + " bench-rrt --dir cases --planners ours_rrt_star,rrt", dir.path());
   EXPECT_EQ(bad.status, 2);
   EXPECT_TRUE(bad.out.empty()) << bad.out;
-  EXPECT_NE(bad.err.find("--planners: no planner named 'rrt' (the planners: ours_rrt_star, ours_rrt_shortcut, "
-                         "ours_joint, ours_rrt_star_long, paper_rrtstar)"),
+  EXPECT_NE(bad.err.find("--planners: no planner named 'rrt' (the planners: ours_rrt_star, ours_rrt_star_in_turn, "
+                         "ours_rrt_shortcut, ours_joint, ours_rrt_star_long, paper_rrtstar)"),
             std::string::npos)
       << bad.err;
 }

@@ -47,9 +47,10 @@ int& improve_budget(planner::DeconflictionParams& params, planner::Deconfliction
 }
 
 PlannerRun run_ours(ConflictCase c, planner::DeconflictionStrategy strategy, planner::DeconflictionAlgorithm algorithm,
-                    int improve_iterations) {
+                    int improve_iterations, bool roundabout) {
   c.params.strategy = strategy;
   c.params.algorithm = algorithm;
+  c.params.roundabout = roundabout;
   if (improve_iterations >= 0) {
     improve_budget(c.params, algorithm) = improve_iterations;
     c.params.rrt_star_stall_iterations = 0;  // the whole budget: what further iterations buy
@@ -81,17 +82,18 @@ PlannerRun run_paper(const ConflictCase& c, planner::PaperRrtStarParams params) 
 
 /// improve_iterations < 0: the case's own; otherwise that many, and no stall rule.
 BenchmarkPlanner ours(std::string name, planner::DeconflictionStrategy strategy,
-                      planner::DeconflictionAlgorithm algorithm, int improve_iterations = -1) {
+                      planner::DeconflictionAlgorithm algorithm, int improve_iterations = -1, bool roundabout = true) {
   const std::string s(name_of(strategy)), a(name_of(algorithm));
   std::vector<std::pair<std::string, std::string>> settings{{"strategy", s}, {"algorithm", a}};
+  if (algorithm == planner::DeconflictionAlgorithm::rrt_star) settings.emplace_back("roundabout", roundabout ? "true" : "false");
   if (improve_iterations >= 0) {
     if (algorithm == planner::DeconflictionAlgorithm::rrt_star) settings.emplace_back("rrt_star_stall_iterations", "0");
     settings.emplace_back(algorithm == planner::DeconflictionAlgorithm::rrt_star ? "rrt_star_improve_iterations"
                                                                                  : "improve_iterations",
                           std::to_string(improve_iterations));
   }
-  return {std::move(name), std::move(settings), [strategy, algorithm, improve_iterations](const ConflictCase& c) {
-            return run_ours(c, strategy, algorithm, improve_iterations);
+  return {std::move(name), std::move(settings), [strategy, algorithm, improve_iterations, roundabout](const ConflictCase& c) {
+            return run_ours(c, strategy, algorithm, improve_iterations, roundabout);
           }};
 }
 
@@ -156,10 +158,11 @@ std::vector<BenchmarkPlanner> benchmark_planners(const DeconflictionBenchmarkPar
   paper.time_budget_s = params.baseline_time_s;
   return {
       ours("ours_rrt_star", DeconflictionStrategy::sequential, DeconflictionAlgorithm::rrt_star),
+      ours("ours_rrt_star_in_turn", DeconflictionStrategy::sequential, DeconflictionAlgorithm::rrt_star, -1, false),
       ours("ours_rrt_shortcut", DeconflictionStrategy::sequential, DeconflictionAlgorithm::rrt_shortcut),
       ours("ours_joint", DeconflictionStrategy::joint, DeconflictionAlgorithm::rrt_shortcut),
       ours(std::string(kAnytimePlanner), DeconflictionStrategy::sequential, DeconflictionAlgorithm::rrt_star,
-           kAnytimeImproveIterations),
+           kAnytimeImproveIterations, false),
       {"paper_rrtstar",
        {{"iterations_per_uav", std::to_string(paper.iterations)},
         {"time_budget_per_uav_s", std::to_string(paper.time_budget_s)}},

@@ -23,17 +23,21 @@ std::vector<std::string> names_of(const std::vector<BenchmarkPlanner>& planners)
   return names;
 }
 
-TEST(DeconflictionBenchmark, ThePlannerListIsOursThreeWaysAndThePapers) {
+TEST(DeconflictionBenchmark, ThePlannerListIsOursFourWaysAndThePapers) {
   DeconflictionBenchmarkParams params;
   params.baseline_iterations = 1234;
   const std::vector<BenchmarkPlanner> planners = benchmark_planners(params);
   EXPECT_EQ(names_of(planners),
-            (std::vector<std::string>{"ours_rrt_star", "ours_rrt_shortcut", "ours_joint", "ours_rrt_star_long",
-                                      "paper_rrtstar"}));
-  EXPECT_EQ(planners[3].name, kAnytimePlanner);
-  EXPECT_EQ(planners[3].settings.back(), (std::pair<std::string, std::string>{"rrt_star_improve_iterations", "3200"}));
-  EXPECT_EQ(planners[3].settings[2], (std::pair<std::string, std::string>{"rrt_star_stall_iterations", "0"}));
-  EXPECT_EQ(planners[4].settings.front(), (std::pair<std::string, std::string>{"iterations_per_uav", "1234"}));
+            (std::vector<std::string>{"ours_rrt_star", "ours_rrt_star_in_turn", "ours_rrt_shortcut", "ours_joint",
+                                      "ours_rrt_star_long", "paper_rrtstar"}));
+  using Setting = std::pair<std::string, std::string>;
+  EXPECT_EQ(planners[0].settings[2], (Setting{"roundabout", "true"}));
+  EXPECT_EQ(planners[1].settings[2], (Setting{"roundabout", "false"}));
+  EXPECT_EQ(planners[4].name, kAnytimePlanner);  // the tree's curve: without the roundabout
+  EXPECT_EQ(planners[4].settings[2], (Setting{"roundabout", "false"}));
+  EXPECT_EQ(planners[4].settings.back(), (Setting{"rrt_star_improve_iterations", "3200"}));
+  EXPECT_EQ(planners[4].settings[3], (Setting{"rrt_star_stall_iterations", "0"}));
+  EXPECT_EQ(planners[5].settings.front(), (Setting{"iterations_per_uav", "1234"}));
   for (const BenchmarkPlanner& p : planners) EXPECT_TRUE(static_cast<bool>(p.solve)) << p.name;
 }
 

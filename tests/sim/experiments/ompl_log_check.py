@@ -17,7 +17,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ompl_log_reader import read_log  # noqa: E402
 
-PLANNERS = ["ours_rrt_star", "ours_rrt_shortcut", "ours_joint", "ours_rrt_star_long", "paper_rrtstar"]
+PLANNERS = ["ours_rrt_star", "ours_rrt_star_in_turn", "ours_rrt_shortcut", "ours_joint", "ours_rrt_star_long", "paper_rrtstar"]
 REQUIRED = {"time": "REAL", "solved": "BOOLEAN", "status": "ENUM", "solution_length": "REAL",
             "iterations": "INTEGER", "flyable": "BOOLEAN", "separated": "BOOLEAN", "path_overhead": "REAL"}
 

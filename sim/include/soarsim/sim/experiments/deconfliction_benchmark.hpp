@@ -55,16 +55,17 @@ struct BenchmarkPlanner {
   std::function<PlannerRun(const ConflictCase&)> solve;
 };
 
-/// ours_rrt_star, ours_rrt_shortcut (the default), ours_joint, ours_rrt_star_long and
-/// paper_rrtstar (planner/paper_rrtstar.hpp, iterations and time budget from
-/// params): adding a planner is one entry here.
+/// ours_rrt_star (with the roundabout), ours_rrt_star_in_turn (without: RRT* for
+/// one UAV after another only), ours_rrt_shortcut (the default), ours_joint,
+/// ours_rrt_star_long and paper_rrtstar (planner/paper_rrtstar.hpp, iterations
+/// and time budget from params): adding a planner is one entry here.
 std::vector<BenchmarkPlanner> benchmark_planners(const DeconflictionBenchmarkParams& params);
 
 /// The planner whose anytime curve bench-rrt tabulates.
 inline constexpr std::string_view kAnytimePlanner = "ours_rrt_star_long";
-/// ... which is ours_rrt_star given this many improvement iterations (16x the
-/// default rrt_star_improve_iterations) and no stall rule, so that its curve
-/// shows what further iterations buy.
+/// ... which is ours_rrt_star_in_turn given this many improvement iterations (16x
+/// the default rrt_star_improve_iterations) and no stall rule, so that its curve
+/// shows what further iterations buy the tree.
 inline constexpr int kAnytimeImproveIterations = 3200;
 
 /// One planner on one case, checked the same way for every planner.

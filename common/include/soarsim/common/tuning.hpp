@@ -52,7 +52,7 @@ inline constexpr double kRrtStarReverseOverhead = 0.05;
 inline constexpr std::array<double, 6> kRoundaboutRadii = {1.0, 1.1, 1.25, 1.45, 1.7, 2.0};
 /// A roundabout within this fraction of the direct paths is taken without
 /// planning the UAVs in turn (planner/src/deconfliction.cpp, results/bench_rrt.md).
-inline constexpr double kRoundaboutAcceptOverhead = 0.01;
+inline constexpr double kRoundaboutAcceptOverhead = 0.02;
 /// Two UAVs whose directions are closer than this do not limit the roundabout's radius.
 inline constexpr double kRoundaboutParallel_rad = 0.2;
 /// rrt_star: draws tried for an informed sample inside the sampling box before

@@ -166,7 +166,7 @@ struct DeconflictionParams {
               "solution (0: never); the solution is then shortcut and relaxed"),
         param("roundabout", &P::roundabout, "", R::any(),
               "rrt_star, sequential: first try the roundabout, every UAV keeping the conflict's "
-              "centre on its left at the smallest radius that separates them, taken if within 1 % "
+              "centre on its left at the smallest radius that separates them, taken if within 2 % "
               "of the direct paths, else kept if shorter than planning the UAVs in turn"),
         param("check_step_s", &P::check_step_s, "s", R::closed(0.01, 5.0),
               "validity is checked this often along every edge (at least 0.01 s: a finer step "

@@ -665,7 +665,8 @@ void adopt_roundabout(DeconflictionResult& out, DeconflictionResult&& round) {
 /// planned in turn (and reversed, keep_shorter_reversed), and the roundabout
 /// kept if shorter, or if they cannot be.
 bool plan_star_in_turn(const DeconflictionProblem& p, const DeconflictionParams& params,
-                       const std::vector<std::size_t>& order, std::uint64_t seed, DeconflictionResult& out) {
+                       const std::vector<std::size_t>& order, const std::vector<std::size_t>& reversed,
+                       std::uint64_t seed, DeconflictionResult& out) {
   DeconflictionResult round = out;
   const bool circled = params.roundabout && plan_roundabout(p, params, round);
   const double round_m = circled ? total_m(round.path_length_m) : kInf;
@@ -675,7 +676,7 @@ bool plan_star_in_turn(const DeconflictionProblem& p, const DeconflictionParams&
   }
   if (plan_one_after_another(p, params, order, seed, out)) {
     out.method = DeconflictionMethod::sequential;
-    keep_shorter_reversed(p, params, {order.rbegin(), order.rend()}, seed, out);
+    keep_shorter_reversed(p, params, reversed, seed, out);
     if (round_m < total_m(out.path_length_m)) adopt_roundabout(out, std::move(round));
     return true;
   }
@@ -697,7 +698,7 @@ bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& 
   };
   if (params.strategy == DeconflictionStrategy::sequential) {
     const bool star = params.algorithm == DeconflictionAlgorithm::rrt_star && n > 1;
-    if (star ? plan_star_in_turn(p, params, order, seed, out)
+    if (star ? plan_star_in_turn(p, params, order, reversed, seed, out)
              : attempt(plan_one_after_another(p, params, order, seed, out), DeconflictionMethod::sequential)) {
       return true;
     }

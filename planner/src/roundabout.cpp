@@ -16,13 +16,19 @@ Vec2 direction(const DeconflictionUav& u) {
   return n > 1e-9 ? Vec2(d / n) : Vec2(std::cos(u.start.heading_rad), std::sin(u.start.heading_rad));
 }
 
-/// UAV a's waypoint: on its right of the centre by radius_m, heading along its
-/// direct path; none if it reaches its goal before the centre's time.
-std::vector<Pose2> waypoints(const DeconflictionUav& u, const Vec2& centre, double radius_m) {
+/// Whether the centre lies ahead of u along its direct path, short of its goal
+/// (else u flies straight to its goal, as the roundabout does not concern it).
+bool passes_centre(const DeconflictionUav& u, const Vec2& centre) {
   const Vec2 start = horizontal(u.start.position_m);
+  const double along_m = (centre - start).dot(direction(u));
+  return along_m > 0.0 && along_m < (u.goal_m - start).norm();
+}
+
+/// u's waypoint: on its right of the centre by radius_m, heading along its
+/// direct path; none if it does not pass the centre.
+std::vector<Pose2> waypoints(const DeconflictionUav& u, const Vec2& centre, double radius_m) {
+  if (!passes_centre(u, centre)) return {};
   const Vec2 d = direction(u);
-  const double along_m = (centre - start).dot(d);
-  if (along_m <= 0.0 || along_m >= (u.goal_m - start).norm()) return {};
   const Vec2 right(d.y(), -d.x());
   return {Pose2{centre + radius_m * right, std::atan2(d.y(), d.x())}};
 }
@@ -72,7 +78,7 @@ bool plan_at(const DeconflictionProblem& p, const DeconflictionParams& params, c
 double smallest_radius_m(const DeconflictionProblem& p, const Vec2& centre) {
   std::vector<Vec2> right;
   for (const DeconflictionUav& u : p.uavs) {
-    if (waypoints(u, centre, 0.0).empty()) continue;
+    if (!passes_centre(u, centre)) continue;
     const Vec2 d = direction(u);
     right.emplace_back(d.y(), -d.x());
   }

@@ -13,6 +13,7 @@
 #include "soarsim/common/statistics.hpp"
 #include "soarsim/sim/engine.hpp"
 #include "soarsim/sim/run_output.hpp"
+#include "written_decimal.hpp"
 
 namespace soarsim::sim::experiments {
 namespace {
@@ -20,22 +21,11 @@ namespace {
 /// Pass seeds are kept below this prime, as they were when passes were YAML text.
 constexpr std::uint64_t kRunSeedModulus = 1000000007;
 
-/// Each pass's coordinates rounded to 10 significant digits, as the first version
-/// of this experiment wrote them into a scenario's YAML text. Kept so that the
-/// same seed still gives the same file: the statistics are sensitive to the
-/// inputs at that level (with full precision a few passes' second passes differ,
-/// which moves the ekf medians by up to 1 m).
-constexpr int kWrittenDigits = 10;
-
-double as_written(double v) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, v, std::chars_format::general, kWrittenDigits).ptr;
-  double parsed = 0.0;
-  std::from_chars(text, end, parsed);
-  return parsed;
-}
-
-Vec2 as_written(const Vec2& v) { return Vec2(as_written(v.x()), as_written(v.y())); }
+// Each pass's coordinates are rounded to 10 significant digits (as_written), as
+// the first version of this experiment wrote them into a scenario's YAML text.
+// Kept so that the same seed still gives the same file: the statistics are
+// sensitive to the inputs at that level (with full precision a few passes'
+// second passes differ, which moves the ekf medians by up to 1 m).
 
 /// The scenario's single thermal, as its list gives it: id 0, Table I otherwise.
 constexpr double kThermalTruthId = 0.0;

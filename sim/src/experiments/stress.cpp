@@ -7,14 +7,16 @@
 
 #include "soarsim/common/random.hpp"
 #include "soarsim/common/statistics.hpp"
+#include "soarsim/sim/excursion_review.hpp"
 #include "soarsim/sim/sweep.hpp"
+#include "written_decimal.hpp"
 
 namespace soarsim::sim::experiments {
 namespace {
 
 std::string text_of(double v) {
   std::ostringstream s;
-  s.precision(10);
+  s.precision(kWrittenDigits);
   s << v;
   return s.str();
 }
@@ -41,6 +43,34 @@ void near_an_edge(RandomStream& rng, double side_m, double& x, double& y) {
   }
 }
 
+/// The UAVs' starts as the scenario's `uavs.list`: low, spread over the area, at
+/// least kStartSpacing_m apart (the list is not spaced for us): closer, two UAVs
+/// starting head-on at one height lose separation before any turn could part
+/// them, a start no planner can save. For the same reason a start from which no
+/// full-bank turn keeps the UAV in the area (near an edge heading out, or into a
+/// corner, in the wind) is drawn again: its excursion is decided before the
+/// first step (excursion_review.hpp), judged on the values the file will hold.
+void write_starts(RandomStream& rng, const StressMission& m, double wind_direction, std::ostringstream& y) {
+  std::vector<std::pair<double, double>> starts;
+  const planner::PlanarBounds area{Vec2::Zero(), Vec2(m.side_m, m.side_m)};
+  const Vec2 wind_mps = as_written(m.wind_mps) * Vec2(std::cos(as_written(wind_direction)),
+                                                      std::sin(as_written(wind_direction)));
+  while (static_cast<int>(starts.size()) < m.uavs) {
+    const double x = rng.uniform(40.0, m.side_m - 40.0), yy = rng.uniform(40.0, m.side_m - 40.0);
+    const double z = std::round(rng.uniform(250.0, 600.0));
+    const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
+    const bool spaced = std::all_of(starts.begin(), starts.end(), [&](const auto& s) {
+      return std::hypot(s.first - x, s.second - yy) >= kStartSpacing_m;
+    });
+    if (!spaced) continue;
+    const GliderState start{as_written(x), as_written(yy), z, as_written(heading)};
+    if (excursion_forced(start, area, wind_mps, GliderParams{})) continue;
+    starts.emplace_back(x, yy);
+    y << "    - {x_m: " << text_of(x) << ", y_m: " << text_of(yy) << ", z_m: " << text_of(z) << ", heading_rad: " << text_of(heading)
+      << "}\n";
+  }
+}
+
 }  // namespace
 
 StressMission stress_mission(std::uint64_t seed, int index) {
@@ -60,22 +90,7 @@ StressMission stress_mission(std::uint64_t seed, int index) {
     << "}\n"
     << "environment: {width_m: " << text_of(m.side_m) << ", height_m: " << text_of(m.side_m) << ", cell_size_m: 10}\n"
     << "uavs:\n  list:\n";
-  // Starts low, spread over the area, at least kStartSpacing_m apart (the list is
-  // not spaced for us): closer, two UAVs starting head-on at one height lose
-  // separation before any turn could part them, a start no planner can save.
-  std::vector<std::pair<double, double>> starts;
-  while (static_cast<int>(starts.size()) < m.uavs) {
-    const double x = rng.uniform(40.0, m.side_m - 40.0), yy = rng.uniform(40.0, m.side_m - 40.0);
-    const double z = std::round(rng.uniform(250.0, 600.0));
-    const double heading = rng.uniform(-std::numbers::pi, std::numbers::pi);
-    const bool spaced = std::all_of(starts.begin(), starts.end(), [&](const auto& s) {
-      return std::hypot(s.first - x, s.second - yy) >= kStartSpacing_m;
-    });
-    if (!spaced) continue;
-    starts.emplace_back(x, yy);
-    y << "    - {x_m: " << text_of(x) << ", y_m: " << text_of(yy) << ", z_m: " << text_of(z) << ", heading_rad: " << text_of(heading)
-      << "}\n";
-  }
+  write_starts(rng, m, wind_direction, y);
   y << "pois:\n  list:\n";
   for (int k = 0; k < pois; ++k) {
     double x = 0.0, yy = 0.0;

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <set>
 
+#include "soarsim/sim/excursion_review.hpp"
 #include "soarsim/sim/scenario.hpp"
+#include "soarsim/thermals/truth/wind.hpp"
 
 namespace soarsim::sim::experiments {
 namespace {
@@ -49,6 +51,32 @@ TEST(StressFamily, EveryMissionIsAScenarioWithinTheFamilysBounds) {
   EXPECT_LT(barometer, 200);
   EXPECT_GT(windy, 100);
   EXPECT_LT(windy, 200);
+}
+
+TEST(StressFamily, EveryStartIsOneAFullBankTurnKeepsInTheAreaInTheMissionsWind) {
+  // Read back from the scenario as the engine reads it: the area, the glider and
+  // the true mean wind at each start's height. Seed 1's missions 1240 and 5165
+  // drew such starts before they were drawn again (results/stress.md had 20).
+  int windy_near_edge = 0;
+  for (const int i : {1240, 5165, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9}) {
+    const Scenario s = resolve_scenario(parse_scenario_text("m.yaml", stress_mission(1, i).yaml), {});
+    const thermals::truth::WindField wind(s.atmosphere.wind, 0);
+    for (const GliderState& start : s.uav_starts) {
+      EXPECT_FALSE(excursion_forced(start, s.environment.area(), wind.mean_at(start.z_m), s.glider))
+          << "mission " << i << " start (" << start.x_m << ", " << start.y_m << ")";
+      windy_near_edge += s.atmosphere.wind.speed_mps > 0.0 &&
+                         std::min({start.x_m, start.y_m, s.environment.width_m - start.x_m,
+                                   s.environment.height_m - start.y_m}) < 100.0;
+    }
+  }
+  EXPECT_GT(windy_near_edge, 0);  // starts near the edges are still drawn, only not those
+  for (int i = 0; i < 2000; ++i) {
+    const Scenario s = resolve_scenario(parse_scenario_text("m.yaml", stress_mission(2, i).yaml), {});
+    const thermals::truth::WindField wind(s.atmosphere.wind, 0);
+    for (const GliderState& start : s.uav_starts) {
+      ASSERT_FALSE(excursion_forced(start, s.environment.area(), wind.mean_at(start.z_m), s.glider)) << i;
+    }
+  }
 }
 
 }  // namespace

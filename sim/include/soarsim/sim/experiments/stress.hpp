@@ -7,7 +7,9 @@
 ///
 /// The family: 2 to 12 UAVs started low (250 to 600 m) at random headings in a
 /// small area (0.8 to 2 km a side), at least 150 m apart (closer, a head-on start
-/// is lost before any turn could part them); PoIs (the UAV count to three times it) that
+/// is lost before any turn could part them), each where a full-bank turn keeps it
+/// in the area in the mission's wind (excursion_review.hpp: a start heading out
+/// a few tens of metres from an edge has left before any guidance acts); PoIs (the UAV count to three times it) that
 /// converge on the area's centre, a quarter of them within 100 m of an edge (so
 /// conflicts happen at the edges); one strong thermal at the centre shared by all
 /// (3 to 4 m/s, 120 to 160 m, top 1200 to 1600 m, alive the whole mission) and a

@@ -9,17 +9,11 @@
 #include "soarsim/common/statistics.hpp"
 #include "soarsim/sim/excursion_review.hpp"
 #include "soarsim/sim/sweep.hpp"
+#include "soarsim/thermals/truth/wind.hpp"
 #include "written_decimal.hpp"
 
 namespace soarsim::sim::experiments {
 namespace {
-
-std::string text_of(double v) {
-  std::ostringstream s;
-  s.precision(kWrittenDigits);
-  s << v;
-  return s.str();
-}
 
 /// A point near the centre (the PoIs converge), inside [margin, side - margin].
 double converging(RandomStream& rng, double side_m, double margin_m) {
@@ -53,8 +47,10 @@ void near_an_edge(RandomStream& rng, double side_m, double& x, double& y) {
 void write_starts(RandomStream& rng, const StressMission& m, double wind_direction, std::ostringstream& y) {
   std::vector<std::pair<double, double>> starts;
   const planner::PlanarBounds area{Vec2::Zero(), Vec2(m.side_m, m.side_m)};
-  const Vec2 wind_mps = as_written(m.wind_mps) * Vec2(std::cos(as_written(wind_direction)),
-                                                      std::sin(as_written(wind_direction)));
+  thermals::truth::WindParams wind_params;  // as the scenario's atmosphere.wind will read
+  wind_params.speed_mps = as_written(m.wind_mps);
+  wind_params.direction_rad = as_written(wind_direction);
+  const thermals::truth::WindField wind(wind_params, 0);
   while (static_cast<int>(starts.size()) < m.uavs) {
     const double x = rng.uniform(40.0, m.side_m - 40.0), yy = rng.uniform(40.0, m.side_m - 40.0);
     const double z = std::round(rng.uniform(250.0, 600.0));
@@ -64,9 +60,9 @@ void write_starts(RandomStream& rng, const StressMission& m, double wind_directi
     });
     if (!spaced) continue;
     const GliderState start{as_written(x), as_written(yy), z, as_written(heading)};
-    if (excursion_forced(start, area, wind_mps, GliderParams{})) continue;
+    if (excursion_forced(start, area, wind.mean_at(z), GliderParams{})) continue;
     starts.emplace_back(x, yy);
-    y << "    - {x_m: " << text_of(x) << ", y_m: " << text_of(yy) << ", z_m: " << text_of(z) << ", heading_rad: " << text_of(heading)
+    y << "    - {x_m: " << written_text(x) << ", y_m: " << written_text(yy) << ", z_m: " << written_text(z) << ", heading_rad: " << written_text(heading)
       << "}\n";
   }
 }
@@ -88,7 +84,7 @@ StressMission stress_mission(std::uint64_t seed, int index) {
   y << "# stress mission " << index << " of seed " << seed << " (soarsim stress; sim/experiments/stress.hpp)\n"
     << "simulation: {dt_s: 0.1, duration_limit_s: 1800, seed: " << stream_key(seed, "stress.run", index).value
     << "}\n"
-    << "environment: {width_m: " << text_of(m.side_m) << ", height_m: " << text_of(m.side_m) << ", cell_size_m: 10}\n"
+    << "environment: {width_m: " << written_text(m.side_m) << ", height_m: " << written_text(m.side_m) << ", cell_size_m: 10}\n"
     << "uavs:\n  list:\n";
   write_starts(rng, m, wind_direction, y);
   y << "pois:\n  list:\n";
@@ -100,16 +96,16 @@ StressMission stress_mission(std::uint64_t seed, int index) {
       x = converging(rng, m.side_m, 20.0);
       yy = converging(rng, m.side_m, 20.0);
     }
-    y << "    - {x_m: " << text_of(x) << ", y_m: " << text_of(yy) << "}\n";
+    y << "    - {x_m: " << written_text(x) << ", y_m: " << written_text(yy) << "}\n";
   }
   y << "thermals:\n  model: paper\n  count: " << rng.uniform_index(4) << "\n  min_separation_m: 300\n"
-    << "  list:\n    - {x_m: " << text_of(centre) << ", y_m: " << text_of(centre)
-    << ", peak_mps: " << text_of(std::round(10.0 * rng.uniform(3.0, 4.0)) / 10.0)
-    << ", radius_m: " << text_of(std::round(rng.uniform(120.0, 160.0)))
-    << ", max_altitude_m: " << text_of(std::round(rng.uniform(1200.0, 1600.0))) << ", lifetime_s: 3600}\n";
+    << "  list:\n    - {x_m: " << written_text(centre) << ", y_m: " << written_text(centre)
+    << ", peak_mps: " << written_text(std::round(10.0 * rng.uniform(3.0, 4.0)) / 10.0)
+    << ", radius_m: " << written_text(std::round(rng.uniform(120.0, 160.0)))
+    << ", max_altitude_m: " << written_text(std::round(rng.uniform(1200.0, 1600.0))) << ", lifetime_s: 3600}\n";
   if (m.barometer) y << "sensors: {barometer: {enabled: true}}\n";
   if (m.wind_mps > 0.0) {
-    y << "atmosphere: {wind: {speed_mps: " << text_of(m.wind_mps) << ", direction_rad: " << text_of(wind_direction) << "}}\n";
+    y << "atmosphere: {wind: {speed_mps: " << written_text(m.wind_mps) << ", direction_rad: " << written_text(wind_direction) << "}}\n";
   }
   m.yaml = y.str();
   return m;
@@ -119,8 +115,8 @@ std::string stress_csv(const std::vector<StressRecord>& records) {
   std::ostringstream csv;
   csv << "mission,family_uavs,side_m,barometer,wind_mps," << summary_csv_keys() << "\n";
   for (const StressRecord& r : records) {
-    csv << r.mission.index << ',' << r.mission.uavs << ',' << text_of(r.mission.side_m) << ','
-        << (r.mission.barometer ? 1 : 0) << ',' << text_of(r.mission.wind_mps) << ',' << summary_csv_values(r.summary)
+    csv << r.mission.index << ',' << r.mission.uavs << ',' << written_text(r.mission.side_m) << ','
+        << (r.mission.barometer ? 1 : 0) << ',' << written_text(r.mission.wind_mps) << ',' << summary_csv_values(r.summary)
         << '\n';
   }
   return csv.str();
@@ -128,7 +124,7 @@ std::string stress_csv(const std::vector<StressRecord>& records) {
 
 namespace {
 
-std::string tenths(double v) { return text_of(std::round(10.0 * v) / 10.0); }
+std::string tenths(double v) { return written_text(std::round(10.0 * v) / 10.0); }
 
 /// The totals and the closest approaches' distribution.
 void write_totals(const std::vector<StressRecord>& records, std::ostringstream& md) {
@@ -184,8 +180,8 @@ void write_missions(const std::vector<StressRecord>& records, std::ostringstream
   for (const StressRecord& r : records) {
     const RunSummary& s = r.summary;
     if (s.separation_losses == 0 && s.area_excursions == 0 && s.uavs_failed == 0 && s.rrt_fallbacks == 0) continue;
-    md << "| " << r.mission.index << " | " << s.uavs << " | " << text_of(r.mission.side_m) << " | "
-       << (r.mission.barometer ? "on" : "off") << " | " << text_of(r.mission.wind_mps) << " | " << s.separation_losses
+    md << "| " << r.mission.index << " | " << s.uavs << " | " << written_text(r.mission.side_m) << " | "
+       << (r.mission.barometer ? "on" : "off") << " | " << written_text(r.mission.wind_mps) << " | " << s.separation_losses
        << " | " << (std::isnan(s.closest_approach_m) ? std::string("-") : tenths(s.closest_approach_m)) << " | "
        << s.area_excursions;
     if (s.area_excursions > 0) md << " (" << s.excursions_unavoidable << ")";

@@ -6,6 +6,7 @@
 /// scenario file it writes gives the same decision.
 
 #include <charconv>
+#include <string>
 
 #include "soarsim/common/geometry.hpp"
 
@@ -13,12 +14,18 @@ namespace soarsim::sim::experiments {
 
 inline constexpr int kWrittenDigits = 10;
 
-/// v after writing it with kWrittenDigits significant digits and reading it back.
-inline double as_written(double v) {
+/// v as scenario text: kWrittenDigits significant digits (printf's %.10g).
+inline std::string written_text(double v) {
   char text[32];
   const auto end = std::to_chars(text, text + sizeof text, v, std::chars_format::general, kWrittenDigits).ptr;
+  return std::string(text, end);
+}
+
+/// v after writing it as written_text and reading it back.
+inline double as_written(double v) {
+  const std::string text = written_text(v);
   double parsed = 0.0;
-  std::from_chars(text, end, parsed);
+  std::from_chars(text.data(), text.data() + text.size(), parsed);
   return parsed;
 }
 

@@ -493,7 +493,7 @@ void realise(const DeconflictionProblem& p, const DeconflictionParams& params,
 bool plan_star(const DeconflictionProblem& p, const DeconflictionParams& params, std::size_t a,
                const std::vector<PredictedPath>& obstacles, std::uint64_t seed, DeconflictionResult& out,
                std::vector<AnytimePoint>& progress) {
-  const SpaceTimeCheck check(p, params.margin_m, obstacles);
+  const SpaceTimeCheck check(p, params.margin_m, obstacles, params.recovery_s);
   RrtStarPlan plan;
   const bool solved = plan_rrt_star(p, params, a, check, mix64(seed ^ static_cast<std::uint64_t>(p.uavs[a].id.value())),
                                     plan);
@@ -518,7 +518,7 @@ bool plan_group(const DeconflictionProblem& p, const DeconflictionParams& params
     return true;
   }
   // The RRT with shortcuts: asked for, jointly, or when RRT* found nothing.
-  const SpaceTimeCheck separation(p, params.margin_m, obstacles);
+  const SpaceTimeCheck separation(p, params.margin_m, obstacles, params.recovery_s);
   double horizon = 0.0;
   for (const std::size_t a : agents) {
     horizon = std::max(horizon, 3.0 * (horizontal(p.uavs[a].start.position_m) - p.uavs[a].goal_m).norm() /
@@ -718,7 +718,7 @@ bool plan_by_strategy(const DeconflictionProblem& p, const DeconflictionParams& 
 class Fallback {
  public:
   Fallback(const DeconflictionProblem& p, const DeconflictionParams& params)
-      : p_(p), params_(params), check_(p, params.margin_m, p.others), all_(p.uavs.size()),
+      : p_(p), params_(params), check_(p, params.margin_m, p.others, params.recovery_s), all_(p.uavs.size()),
         hold_s_(hold_duration_s()), candidates_(make_candidates()) {
     for (std::size_t a = 0; a < all_.size(); ++a) all_[a] = a;
   }

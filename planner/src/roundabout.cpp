@@ -40,7 +40,7 @@ bool polish_one(const DeconflictionProblem& p, const DeconflictionParams& params
   for (std::size_t b = 0; b < paths.size(); ++b) {
     if (b != a) obstacles.push_back(PredictedPath{p.uavs[b].id, paths[b]});
   }
-  const SpaceTimeCheck check(p, params.margin_m, std::move(obstacles));
+  const SpaceTimeCheck check(p, params.margin_m, std::move(obstacles), params.recovery_s);
   return plan_through(p, params, a, check, w, true, plan);
 }
 
@@ -126,7 +126,7 @@ bool plan_roundabout(const DeconflictionProblem& p, const DeconflictionParams& p
   const std::optional<Vec2> centre = roundabout_centre(p);
   if (!centre) return false;
   const double smallest_m = smallest_radius_m(p, *centre);
-  const SpaceTimeCheck alone(p, params.margin_m, p.others);
+  const SpaceTimeCheck alone(p, params.margin_m, p.others, params.recovery_s);
   for (const double k : tuning::kRoundaboutRadii) {
     if (plan_at(p, params, alone, *centre, k * smallest_m, out)) return true;
   }

@@ -9,7 +9,10 @@
 // area whatever it flies next; and clear of the obstacles (traffic and UAVs
 // planned before, as predicted paths) and of the other planned states at the
 // same time, by the separation minima plus a margin for the distance flown
-// between checks.
+// between checks. A pair that starts closer than that (it can: the planner is
+// called on a conflict, and lift nobody knew of moves a glider) must open its
+// horizontal distance back up instead: no closer than at the start, and the
+// minimum back in full after recovery_s; its vertical gap is not its to choose.
 
 #include <algorithm>
 #include <limits>
@@ -24,13 +27,16 @@ namespace soarsim::planner {
 
 class SpaceTimeCheck {
  public:
-  SpaceTimeCheck(const DeconflictionProblem& p, double margin_m, std::vector<PredictedPath> obstacles)
+  SpaceTimeCheck(const DeconflictionProblem& p, double margin_m, std::vector<PredictedPath> obstacles,
+                 double recovery_s = 0.0)
       : problem_(p),
         obstacles_(std::move(obstacles)),
         guard_(p.area ? std::optional<FenceGuard>(std::in_place, *p.area, p.glider.airspeed_mps, p.max_turn_rate_radps)
                       : std::nullopt),
         minima_{p.separation.horizontal_m + margin_m, p.separation.vertical_m + margin_m},
-        index_(obstacles_, minima_) {
+        index_(obstacles_, minima_),
+        recovery_s_(recovery_s) {
+    if (recovery_s_ > 0.0) note_starts_within_minima();
     for (std::size_t a = 0; a < p.uavs.size(); ++a) {
       allowed_out_m_.push_back(allowance_m(a));
       const TimedState& start = p.uavs[a].start;
@@ -69,7 +75,8 @@ class SpaceTimeCheck {
     }
     // Only the obstacles near it then (PathIndex), each at its position at s's time.
     const bool lost = index_.any(s.position_m, s.t_s, [&](std::size_t k) {
-      return separation_lost(s.position_m, position_at(obstacles_[k].samples, s.t_s), minima_);
+      return separation_lost(s.position_m, position_at(obstacles_[k].samples, s.t_s),
+                             minima_at(start_gap_m(a, problem_.uavs.size() + k), s.t_s));
     });
     return lost ? Verdict::separation : Verdict::valid;
   }
@@ -84,7 +91,9 @@ class SpaceTimeCheck {
       if (done[i]) continue;
       if (!valid(agents[i], uav_index[i])) return false;
       for (std::size_t j = i + 1; j < agents.size(); ++j) {
-        if (!done[j] && separation_lost(agents[i].position_m, agents[j].position_m, minima_)) return false;
+        if (done[j]) continue;
+        const SeparationMinima m = minima_at(start_gap_m(uav_index[i], uav_index[j]), agents[i].t_s);
+        if (separation_lost(agents[i].position_m, agents[j].position_m, m)) return false;
       }
     }
     return true;
@@ -98,6 +107,40 @@ class SpaceTimeCheck {
     const double out_m = problem_.area->distance_outside_m(horizontal(problem_.uavs[a].start.position_m));
     if (out_m <= 0.0) return 0.0;
     return out_m + problem_.glider.airspeed_mps / problem_.max_turn_rate_radps;
+  }
+
+  /// Problem UAV a and party b (a problem UAV, or problem().uavs.size() + an
+  /// obstacle's index): their horizontal distance at the start if they start
+  /// within the checked minima, else negative.
+  double start_gap_m(std::size_t a, std::size_t b) const {
+    if (start_gaps_.empty()) return -1.0;
+    const auto it = std::find_if(start_gaps_.begin(), start_gaps_.end(), [&](const StartGap& g) {
+      return (g.a == a && g.b == b) || (g.a == b && g.b == a);
+    });
+    return it == start_gaps_.end() ? -1.0 : it->horizontal_m;
+  }
+
+  /// The minima at t_s for a pair that started gap_m apart (negative: apart).
+  SeparationMinima minima_at(double gap_m, double t_s) const {
+    if (gap_m < 0.0) return minima_;
+    const double f = std::clamp((t_s - start_s_) / recovery_s_, 0.0, 1.0);
+    return {gap_m + f * (minima_.horizontal_m - gap_m), minima_.vertical_m};
+  }
+
+  void note_starts_within_minima() {
+    const std::size_t n = problem_.uavs.size();
+    start_s_ = problem_.uavs.front().start.t_s;
+    for (std::size_t a = 0; a < n; ++a) {
+      const Vec3& here = problem_.uavs[a].start.position_m;
+      const auto note = [&](std::size_t b, const Vec3& there) {
+        if (separation_lost(here, there, minima_)) start_gaps_.push_back({a, b, horizontal(here - there).norm()});
+      };
+      for (std::size_t b = a + 1; b < n; ++b) note(b, problem_.uavs[b].start.position_m);
+      for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+        const Trajectory& t = obstacles_[k].samples;
+        if (!t.empty() && t.front().t_s <= start_s_ && start_s_ <= t.back().t_s) note(n + k, position_at(t, start_s_));
+      }
+    }
   }
 
   /// The position on t at t_s, linear between samples (t_s within t's span).
@@ -115,6 +158,13 @@ class SpaceTimeCheck {
   std::optional<FenceGuard> guard_;  ///< with an area
   SeparationMinima minima_;
   PathIndex index_;
+  double recovery_s_ = 0.0;  ///< 0: a pair that starts within the minima is invalid
+  double start_s_ = 0.0;
+  struct StartGap {
+    std::size_t a, b;  ///< as start_gap_m's
+    double horizontal_m;
+  };
+  std::vector<StartGap> start_gaps_;  ///< the pairs that start within the minima
   std::vector<double> allowed_out_m_;  ///< per problem UAV: allowed_out_m
   std::vector<bool> recover_;          ///< per problem UAV: its states must be recoverable
 };

@@ -117,15 +117,18 @@ TEST(Deconfliction, ManeuversAreQuantisedToTheEngineStep) {
 }
 
 TEST(Deconfliction, AnUnsolvableConflictGetsASafeFallbackOrNothingThatCollides) {
-  // Two UAVs already 40 m apart at one altitude: every plan starts in conflict.
+  // Two UAVs already 40 m apart at one altitude: every plan starts in conflict,
+  // and with no recovery time (recovery_s 0) none is valid.
   DeconflictionProblem p;
   p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()}, Vec2(1500, 0)},
             {UavId{1}, TimedState{0.0, Vec3(0, 40, 300), 0.0, ThermalId::none()}, Vec2(1500, 40)}};
   DeconflictionParams params;
   params.max_iterations = 3000;
+  params.recovery_s = 0.0;
   const DeconflictionResult r = deconflict(p, params, 1);
   EXPECT_EQ(r.status, DeconflictionStatus::failed);
   EXPECT_EQ(r.method, DeconflictionMethod::none);
+  params.recovery_s = DeconflictionParams{}.recovery_s;
   // Head-on, 700 m apart and closing at 28 m/s, with no budget to plan: the
   // fallback. UAV 1 circling where it is would be met within the minute, so it
   // escapes: a full-bank reverse turn (7.7 s), then straight, away from UAV 0.
@@ -158,6 +161,32 @@ TEST(Deconfliction, AnUnsolvableConflictGetsASafeFallbackOrNothingThatCollides) 
   EXPECT_EQ(a.maneuvers[1][0].turn_rate_radps, abreast.max_turn_rate_radps);
   EXPECT_NEAR(a.min_separation_m, 200.0, 1e-9);
   EXPECT_TRUE(check_flyable(a.trajectories[1], abreast).flyable);
+}
+
+TEST(Deconfliction, UavsThatStartWithinTheMinimaTurnApartAndNeverCloser) {
+  // 40 m apart across, 26 m in height (inside 50 + 4 and 25 + 4 m), side by side
+  // with goals ahead: lift nobody knew of can put two gliders there. They open
+  // the gap back up: never closer across than at the start while within the
+  // checked vertical minimum, the full horizontal minimum from recovery_s on.
+  DeconflictionProblem p;
+  p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0, 0, 300), 0.0, ThermalId::none()}, Vec2(1500, 0)},
+            {UavId{1}, TimedState{0.0, Vec3(0, 40, 326), 0.0, ThermalId::none()}, Vec2(1500, 40)}};
+  for (const auto algorithm : {DeconflictionAlgorithm::rrt_star, DeconflictionAlgorithm::rrt_shortcut}) {
+    DeconflictionParams params;
+    params.algorithm = algorithm;
+    const DeconflictionResult r = deconflict(p, params, 1);
+    ASSERT_EQ(r.status, DeconflictionStatus::solved) << name_of(r.method);
+    const double margin_m = params.margin_m;
+    for (double t = 0.0; t <= 60.0; t += 0.25) {
+      const TimedState a = state_at(r.trajectories[0], t);
+      const TimedState b = state_at(r.trajectories[1], t);
+      if (std::abs(a.position_m.z() - b.position_m.z()) >= p.separation.vertical_m + margin_m) continue;
+      const double across = horizontal(a.position_m - b.position_m).norm();
+      EXPECT_GE(across, 40.0 - 0.5) << "at " << t << " s";
+      if (t >= params.recovery_s) EXPECT_GE(across, p.separation.horizontal_m) << "at " << t << " s";
+    }
+    for (std::size_t k = 0; k < 2; ++k) EXPECT_TRUE(check_flyable(r.trajectories[k], p).flyable);
+  }
 }
 
 TEST(Deconfliction, WhenNoHoldIsClearTheFallbackEscapesOntoAnotherHeading) {

@@ -49,5 +49,48 @@ TEST(SpaceTimeCheck, AUavThatStartsOutsideIsHeldOnlyToItsAllowance) {
   EXPECT_EQ(check.verdict(at(990.0, 500.0, 0.0), 0), SpaceTimeCheck::Verdict::valid);
 }
 
+TEST(SpaceTimeCheck, APairThatStartsWithinTheMinimaMayOnlyOpenItsHorizontalDistanceBackUp) {
+  // Two UAVs 40 m apart across and 26 m apart in height: inside the checked
+  // minima (50 + 4 m, 25 + 4 m) from the start, as lift nobody knew of can put them.
+  DeconflictionProblem p;
+  p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0.0, 0.0, 400.0), 0.0, ThermalId::none()}, Vec2(500.0, 0.0)},
+            {UavId{1}, TimedState{0.0, Vec3(0.0, 40.0, 426.0), 0.0, ThermalId::none()}, Vec2(500.0, 40.0)}};
+  const std::vector<std::size_t> both = {0, 1};
+  const std::vector<bool> going = {false, false};
+  const auto pair_at = [](double t_s, double gap_m, double dz_m) {
+    return std::vector<TimedState>{TimedState{t_s, Vec3(10.0 * t_s, 0.0, 400.0), 0.0, ThermalId::none()},
+                                   TimedState{t_s, Vec3(10.0 * t_s, gap_m, 400.0 + dz_m), 0.0, ThermalId::none()}};
+  };
+  // Without a recovery time such a start has no plan.
+  const SpaceTimeCheck strict(p, 4.0, {});
+  EXPECT_FALSE(strict.valid(pair_at(0.0, 40.0, 26.0), going, both));
+  // With one: no closer than at the start, and the full 54 m again after 10 s,
+  // linearly (47 m at 5 s). Apart in height by the checked minimum, anything goes.
+  const SpaceTimeCheck check(p, 4.0, {}, 10.0);
+  EXPECT_TRUE(check.valid(pair_at(0.0, 40.0, 26.0), going, both));
+  EXPECT_FALSE(check.valid(pair_at(0.0, 39.5, 26.0), going, both));
+  EXPECT_TRUE(check.valid(pair_at(5.0, 47.5, 26.0), going, both));
+  EXPECT_FALSE(check.valid(pair_at(5.0, 46.5, 26.0), going, both));
+  EXPECT_TRUE(check.valid(pair_at(20.0, 54.5, 20.0), going, both));
+  EXPECT_FALSE(check.valid(pair_at(20.0, 53.5, 20.0), going, both));
+  EXPECT_TRUE(check.valid(pair_at(2.0, 10.0, 29.5), going, both));
+  // The same holds against traffic: a predicted path the UAV starts 40 m from.
+  DeconflictionProblem alone = p;
+  alone.uavs.pop_back();
+  PredictedPath traffic;
+  traffic.uav = UavId{1};
+  for (int k = 0; k <= 30; ++k) {
+    traffic.samples.push_back(TimedState{double(k), Vec3(10.0 * k, 40.0, 426.0), 0.0, ThermalId::none()});
+  }
+  const SpaceTimeCheck against(alone, 4.0, {traffic}, 10.0);
+  const auto me_at = [](double t_s, double y_m) {
+    return TimedState{t_s, Vec3(10.0 * t_s, y_m, 400.0), 0.0, ThermalId::none()};
+  };
+  EXPECT_EQ(against.verdict(me_at(0.0, 0.0), 0), SpaceTimeCheck::Verdict::valid);
+  EXPECT_EQ(against.verdict(me_at(5.0, 0.0), 0), SpaceTimeCheck::Verdict::separation);
+  EXPECT_EQ(against.verdict(me_at(5.0, -8.0), 0), SpaceTimeCheck::Verdict::valid);
+  EXPECT_EQ(SpaceTimeCheck(alone, 4.0, {traffic}).verdict(me_at(0.0, 0.0), 0), SpaceTimeCheck::Verdict::separation);
+}
+
 }  // namespace
 }  // namespace soarsim::planner

@@ -111,6 +111,10 @@ struct DeconflictionParams {
   DeconflictionAlgorithm algorithm = DeconflictionAlgorithm::rrt_shortcut;
   double check_step_s = 0.25;   ///< validity is checked this often along every edge
   double margin_m = 4.0;        ///< added to the minima: two UAVs close 3.5 m in half a check step
+  /// Two UAVs that start within the minima (plus the margin) may be no closer
+  /// horizontally than at the start, and are held to the full minimum again after
+  /// this long (0: such a start has no plan).
+  double recovery_s = 10.0;
   double min_control_s = 2.0;
   double max_control_s = 5.0;
   int max_iterations = 20000;   ///< per tree, all restarts included
@@ -173,6 +177,10 @@ struct DeconflictionParams {
               "only multiplies the checks)"),
         param("margin_m", &P::margin_m, "m", R::closed(0.0, 1000.0),
               "added to the minima: two UAVs close 3.5 m in half a 0.25 s check step"),
+        param("recovery_s", &P::recovery_s, "s", R::closed(0.0, 600.0),
+              "ours: two UAVs that start within the minima (plus the margin) may be no closer "
+              "horizontally than at the start, and are held to the full minimum again after this "
+              "long, linearly (0: such a start has no plan)"),
         param("min_control_s", &P::min_control_s, "s", R::open_closed(0.0, 600.0),
               "a maneuver's turn rate is held at least this long ..."),
         param("max_control_s", &P::max_control_s, "s", R::open_closed(0.0, 600.0),

@@ -355,8 +355,12 @@ void Autopilot::glide_toward(const Tick& tick, const Vec2& target, AutopilotOutp
 bool Autopilot::fly_to_entry(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {
   const Vec2 target = wp.horizontal_at(tick.t_s);
   start_leg(target);  // a drifting centre: pursue it
-  const bool reached = (target - tick.here_m).norm() <= params_.orbit_radius_m;
-  if (entry_clearance_m_ && (reached || waiting_outside_)) {
+  const double to_centre_m = (target - tick.here_m).norm();
+  const bool reached = to_centre_m <= params_.orbit_radius_m;
+  // A closed gate stops the UAV where its circle outside begins, before it is
+  // over the climbers it waits for.
+  if (entry_clearance_m_ &&
+      (waiting_outside_ || to_centre_m <= params_.orbit_radius_m + *entry_clearance_m_ + 2.0 * hold_radius_m() + glider_.min_turn_radius_m())) {
     wait_outside(tick, wp, target, out);
     return true;
   }

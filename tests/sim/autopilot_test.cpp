@@ -268,9 +268,10 @@ TEST(Autopilot, AClimbJustBegunIsPredictedAsTheAutopilotFliesOntoItsCircle) {
 
 TEST(Autopilot, AClosedEntryIsWaitedOutsideAndFlownIntoOnceOpen) {
   // The Thermal Manager closes the entry (another UAV circles there within the
-  // vertical minimum): the UAV reaches it, starts no climb and circles outside,
-  // its circle 50 m clear of the climbers' circle round the thermal. Opened, it
-  // flies back in and climbs.
+  // vertical minimum): the UAV stops where its circle outside begins, starts no
+  // climb and circles outside, 50 m clear of the climbers' circle round the
+  // thermal all the way (it never flies in over them first). Opened, it flies
+  // back in and climbs.
   Flight f(GliderState{-600.0, 0.0, 400.0, 0.0});
   const auto [entry, exit] = climb_waypoints(4, 0.0, 0.0, 380.0, 5000.0);
   f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}}, f.state);
@@ -279,14 +280,14 @@ TEST(Autopilot, AClosedEntryIsWaitedOutsideAndFlownIntoOnceOpen) {
   double closest_m = 1e9;
   for (int k = 0; k < 1500; ++k) {  // 150 s: there at about 40 s, then waiting
     f.fly(0.1, air);
-    if (f.t_s > 80.0) closest_m = std::min(closest_m, std::hypot(f.state.x_m, f.state.y_m));
+    closest_m = std::min(closest_m, std::hypot(f.state.x_m, f.state.y_m));
   }
   EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 0);
   EXPECT_EQ(f.count(AutopilotEventKind::entry_refused), 1);
   EXPECT_EQ(f.autopilot.mode(), FlightMode::hold);
-  // Once on its circle it keeps the climbers' 40 m circle 50 m away (less the
-  // vector field's overshoot onto it).
-  EXPECT_GT(closest_m, f.params.orbit_radius_m + 50.0 - 3.0);
+  // It keeps the climbers' 40 m circle 50 m away (less the vector field's
+  // overshoot onto its own circle).
+  EXPECT_GT(closest_m, f.params.orbit_radius_m + 50.0 - 3.0) << closest_m;
   f.autopilot.gate_entry(std::nullopt);
   f.fly(60.0, air);
   EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);

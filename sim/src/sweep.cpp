@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "csv.hpp"
+#include "experiments/written_decimal.hpp"
 #include "hdf5_file.hpp"
 #include "soarsim/common/enum_names.hpp"
 #include "soarsim/common/parallel.hpp"
@@ -155,10 +156,7 @@ std::string csv_cell(const M& v) {
   } else if constexpr (std::is_same_v<M, std::string>) {
     return v;
   } else if constexpr (std::is_same_v<M, double>) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
+    return experiments::written_text(v);
   } else {
     return std::to_string(v);
   }

@@ -421,7 +421,8 @@ PaperRrtStarResult paper_rrtstar(const DeconflictionProblem& p, const PaperRrtSt
   out.solved = true;
   std::vector<PredictedPath> obstacles = p.others;
   for (std::size_t a = 0; a < p.uavs.size(); ++a) {
-    const SpaceTimeCheck check(p, params.margin_m, obstacles);
+    // The paper's rule: a start within the minima has no valid state (no recovery).
+    const SpaceTimeCheck check(p, params.margin_m, obstacles, /*recovery_s=*/0.0);
     SingleRun run = plan_one(p, params, a, check);
     out.iterations += run.iterations;
     out.rejected = run.rejected;

@@ -357,10 +357,12 @@ bool Autopilot::fly_to_entry(const Tick& tick, const Waypoint& wp, AutopilotOutp
   start_leg(target);  // a drifting centre: pursue it
   const double to_centre_m = (target - tick.here_m).norm();
   const bool reached = to_centre_m <= params_.orbit_radius_m;
-  // A closed gate stops the UAV where its circle outside begins, before it is
-  // over the climbers it waits for.
-  if (entry_clearance_m_ &&
-      (waiting_outside_ || to_centre_m <= params_.orbit_radius_m + *entry_clearance_m_ + 2.0 * hold_radius_m() + glider_.min_turn_radius_m())) {
+  // A closed gate stops the UAV where its circle outside begins (its far side,
+  // and a turn's width to join it), before it is over the climbers it waits for.
+  const auto wait_from_m = [&] {
+    return params_.orbit_radius_m + *entry_clearance_m_ + 2.0 * hold_radius_m() + glider_.min_turn_radius_m();
+  };
+  if (entry_clearance_m_ && (waiting_outside_ || to_centre_m <= wait_from_m())) {
     wait_outside(tick, wp, target, out);
     return true;
   }

@@ -129,11 +129,11 @@ class Autopilot {
 
   /// The Thermal Manager's gate on the thermal entry ahead (paper §V: no UAV
   /// enters a thermal where the vertical separation would be violated). Closed
-  /// (clearance_m set), a UAV that comes to where that circle would begin (or is
-  /// nearer) does not fly on to its entry: it circles outside, on the side it
-  /// came from, its circle clearance_m clear
-  /// of the climbers' circle round the thermal's believed centre, until the gate
-  /// opens (then it flies back in) or a new plan takes it elsewhere. Open: nullopt.
+  /// (clearance_m set), a UAV does not fly on to its entry: it circles outside,
+  /// on the side it came from, its circle clearance_m clear of the climbers'
+  /// circle round the thermal's believed centre, from where that circle begins
+  /// (or at once, if it is nearer), until the gate opens (then it flies back in)
+  /// or a new plan takes it elsewhere. Open: nullopt.
   void gate_entry(std::optional<double> clearance_m) { entry_clearance_m_ = clearance_m; }
 
   /// The UAV is out of the mission: the command is frozen from now on.

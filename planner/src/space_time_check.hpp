@@ -27,8 +27,10 @@ namespace soarsim::planner {
 
 class SpaceTimeCheck {
  public:
+  /// recovery_s: how long a pair that starts within the minima has to open its
+  /// horizontal distance back up (0: such a start is invalid, the paper's rule).
   SpaceTimeCheck(const DeconflictionProblem& p, double margin_m, std::vector<PredictedPath> obstacles,
-                 double recovery_s = 0.0)
+                 double recovery_s)
       : problem_(p),
         obstacles_(std::move(obstacles)),
         guard_(p.area ? std::optional<FenceGuard>(std::in_place, *p.area, p.glider.airspeed_mps, p.max_turn_rate_radps)

@@ -24,7 +24,7 @@ TimedState at(double x, double y, double heading_rad) {
 TEST(SpaceTimeCheck, AStateInsideFromWhichEveryTurnLeavesTheAreaIsOutside) {
   const PlanarBounds area{Vec2::Zero(), Vec2(1000.0, 1000.0)};
   const DeconflictionProblem p = one_uav_in(area, Vec2(500.0, 500.0));
-  const SpaceTimeCheck check(p, 0.0, {});
+  const SpaceTimeCheck check(p, 0.0, {}, 0.0);
   ASSERT_EQ(check.allowed_out_m(0), 0.0);
   const double r = p.glider.airspeed_mps / p.max_turn_rate_radps;  // 34 m
   // Straight at the east edge: a turn back advances one radius, and the guard
@@ -43,7 +43,7 @@ TEST(SpaceTimeCheck, AStateInsideFromWhichEveryTurnLeavesTheAreaIsOutside) {
 TEST(SpaceTimeCheck, AUavThatStartsOutsideIsHeldOnlyToItsAllowance) {
   const PlanarBounds area{Vec2::Zero(), Vec2(1000.0, 1000.0)};
   const DeconflictionProblem p = one_uav_in(area, Vec2(1005.0, 500.0));
-  const SpaceTimeCheck check(p, 0.0, {});
+  const SpaceTimeCheck check(p, 0.0, {}, 0.0);
   ASSERT_GT(check.allowed_out_m(0), 5.0);
   // Heading out, 10 m inside: no turn keeps it in, but it may go out by its allowance.
   EXPECT_EQ(check.verdict(at(990.0, 500.0, 0.0), 0), SpaceTimeCheck::Verdict::valid);
@@ -62,7 +62,7 @@ TEST(SpaceTimeCheck, APairThatStartsWithinTheMinimaMayOnlyOpenItsHorizontalDista
                                    TimedState{t_s, Vec3(10.0 * t_s, gap_m, 400.0 + dz_m), 0.0, ThermalId::none()}};
   };
   // Without a recovery time such a start has no plan.
-  const SpaceTimeCheck strict(p, 4.0, {});
+  const SpaceTimeCheck strict(p, 4.0, {}, 0.0);
   EXPECT_FALSE(strict.valid(pair_at(0.0, 40.0, 26.0), going, both));
   // With one: no closer than at the start, and the full 54 m again after 10 s,
   // linearly (47 m at 5 s). Apart in height by the checked minimum, anything goes.
@@ -89,7 +89,7 @@ TEST(SpaceTimeCheck, APairThatStartsWithinTheMinimaMayOnlyOpenItsHorizontalDista
   EXPECT_EQ(against.verdict(me_at(0.0, 0.0), 0), SpaceTimeCheck::Verdict::valid);
   EXPECT_EQ(against.verdict(me_at(5.0, 0.0), 0), SpaceTimeCheck::Verdict::separation);
   EXPECT_EQ(against.verdict(me_at(5.0, -8.0), 0), SpaceTimeCheck::Verdict::valid);
-  EXPECT_EQ(SpaceTimeCheck(alone, 4.0, {traffic}).verdict(me_at(0.0, 0.0), 0), SpaceTimeCheck::Verdict::separation);
+  EXPECT_EQ(SpaceTimeCheck(alone, 4.0, {traffic}, 0.0).verdict(me_at(0.0, 0.0), 0), SpaceTimeCheck::Verdict::separation);
 }
 
 }  // namespace

@@ -63,6 +63,9 @@ Box day_box(const fl::Flight& f, const std::vector<DayThermal>& thermals, double
   return b;
 }
 
+/// A point's keys as scenario text.
+std::string xy_text(const Vec2& p) { return "x_m: " + written_text(p.x()) + ", y_m: " + written_text(p.y()); }
+
 /// The height the pilot had to work with: the launch (a hill) or the top of the
 /// first climb (after a tow or a winch launch), whichever is higher; without a
 /// climb, the highest point of the first ten minutes.
@@ -96,10 +99,10 @@ void write_thermals(std::ostream& o, const std::vector<DayThermal>& thermals, co
     << "                          # Table I's 25 min (longer climbs: their time + 2 min), centred on its use\n";
   for (const DayThermal& th : thermals) {
     const Vec2 at = th.at_birth_m - box.lo;
-    o << "    - {x_m: " << written_text(at.x()) << ", y_m: " << written_text(at.y()) << ", peak_mps: " << written_text(th.peak_mps)
-      << ", radius_m: " << written_text(th.radius_m) << ", max_altitude_m: " << written_text(th.top_m) << ", lifetime_s: "
-      << written_text(th.lifetime_s) << ", drift_x_mps: " << written_text(th.drift_mps.x()) << ", drift_y_mps: "
-      << written_text(th.drift_mps.y()) << ", birth_s: " << written_text(th.birth_s) << "}\n";
+    o << "    - {" << xy_text(at) << ", peak_mps: " << written_text(th.peak_mps)
+      << ", radius_m: " << written_text(th.radius_m) << ", max_altitude_m: " << written_text(th.top_m)
+      << ", lifetime_s: " << written_text(th.lifetime_s) << ", drift_x_mps: " << written_text(th.drift_mps.x())
+      << ", drift_y_mps: " << written_text(th.drift_mps.y()) << ", birth_s: " << written_text(th.birth_s) << "}\n";
   }
 }
 
@@ -120,19 +123,22 @@ std::string day_scenario_yaml(const fl::IgcFile& file, const fl::FlightAnalysis&
   o << "# The day of " << file.path << ", flight " << f.index + 1 << ", as a scenario.\n"
     << "# Made by: " << command << "\n"
     << "# Thermals are the flight's circling climbs where and when they were used; the\n"
-    << "# radius is max(" << written_text(p.thermal_radius_m) << " m, twice the pilot's circling radius): a sailplane\n"
+    << "# radius is max(" << written_text(p.thermal_radius_m)
+    << " m, twice the pilot's circling radius): a sailplane\n"
     << "# circles in the core, so lift beat its sink at that radius. Horizontal wind is not\n"
     << "# modelled yet: the thermals drift with the drift of the circles instead.\n"
-    << "simulation:\n  dt_s: 0.1\n  duration_limit_s: " << written_text(std::ceil(f.duration_s())) << "\n  seed: 1\n"
+    << "simulation:\n  dt_s: 0.1\n  duration_limit_s: " << written_text(std::ceil(f.duration_s()))
+    << "\n  seed: 1\n"
     << "environment:\n  width_m: " << written_text(std::ceil(box.hi.x() - box.lo.x())) << "\n  height_m: "
     << written_text(std::ceil(box.hi.y() - box.lo.y())) << "\n  cell_size_m: " << written_text(kCellSize_m)
     << "\n  origin: {latitude_deg: " << written_text(lat) << ", longitude_deg: " << written_text(lon) << "}\n"
-    << "uavs:\n  min_altitude_m: " << written_text(floor_m) << "   # the lowest the pilot flew (no terrain model)\n"
+    << "uavs:\n  min_altitude_m: " << written_text(floor_m)
+    << "   # the lowest the pilot flew (no terrain model)\n"
     << "  climb_model: physical\n  list:                   # where the flight started, at its launch or first climb's top\n";
   for (int k = 0; k < p.uavs; ++k) {
     const double side = (k % 2 == 0 ? 1.0 : -1.0) * kUavSpacing_m * ((k + 1) / 2);
     const Vec2 at = (start + Vec2(side, 0.0)).cwiseMax(Vec2::Zero()).cwiseMin(box.hi - box.lo);
-    o << "    - {x_m: " << written_text(at.x()) << ", y_m: " << written_text(at.y()) << ", z_m: " << written_text(start_z + 30.0 * k)
+    o << "    - {" << xy_text(at) << ", z_m: " << written_text(start_z + 30.0 * k)
       << ", heading_rad: " << written_text(f.samples.size() > 1 ? f.samples[1].track_rad : 0.0) << "}\n";
   }
   o << "pois:                     # the pilot's route, a point every 2 km along the track\n  list:\n";
@@ -142,10 +148,10 @@ std::string day_scenario_yaml(const fl::IgcFile& file, const fl::FlightAnalysis&
     if ((horizontal(s.position_m) - last).norm() < 2000.0) continue;
     last = horizontal(s.position_m);
     const Vec2 at = last - box.lo;
-    o << "    - {x_m: " << written_text(at.x()) << ", y_m: " << written_text(at.y()) << "}\n";
+    o << "    - {" << xy_text(at) << "}\n";
     ++pois;
   }
-  if (pois == 0) o << "    - {x_m: " << written_text(start.x()) << ", y_m: " << written_text(start.y()) << "}\n";
+  if (pois == 0) o << "    - {" << xy_text(start) << "}\n";
   write_thermals(o, thermals, box);
   return o.str();
 }

@@ -24,5 +24,6 @@ soarsim_add_library(NAME planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/shared_belief.cpp
     src/thermal_manager.cpp
     src/wind_belief.cpp
+    src/wind_cost_to_go.cpp
   PUBLIC_DEPS soarsim::thermals soarsim::common
   PRIVATE_DEPS soarsim::ompl)

@@ -58,6 +58,7 @@ soarsim_add_test(NAME planner_tests
     planner/planar_bounds_test.cpp
     planner/ground_glide_test.cpp
     planner/wind_belief_test.cpp
+    planner/wind_cost_to_go_test.cpp
     planner/conflict_test.cpp
     planner/conflict_resolver_test.cpp
     planner/path_index_test.cpp

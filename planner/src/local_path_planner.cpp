@@ -12,6 +12,7 @@
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
 #include "soarsim/planner/ground_glide.hpp"
+#include "soarsim/planner/wind_cost_to_go.hpp"
 #include "soarsim/planner/guidance.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
@@ -92,6 +93,17 @@ struct Candidate {
   double cost = kInf;         ///< ETA, less the value of altitude when it is scarce
 };
 
+/// What the wind adds to the tour left after each task (0 in still air, or off).
+WindCostToGo wind_cost_to_go(const std::vector<Task>& tasks, const PlannerView& view,
+                             const LocalPlannerParams& params, const GlidePerformance& glider) {
+  WindCostToGo to_go(params.wind_cost_to_go ? view.wind_mps : Vec2::Zero(), glider.airspeed_mps);
+  for (const Task& t : tasks) {
+    to_go.include(t.entry);
+    to_go.include(t.last);
+  }
+  return to_go;
+}
+
 class Search {
  public:
   Search(const LocalPlannerParams& params, const GlidePerformance& glider, const PlannerView& view,
@@ -99,8 +111,8 @@ class Search {
          double thermal_point_bonus_s)
       : params_(params), glider_(glider), view_(view), ground_(glider.airspeed_mps, view.wind_mps),
         climbs_in_(view.area ? std::optional(view.area->inset(glider.climb_margin_m(view.wind_mps.norm()))) : std::nullopt),
-        tasks_(std::move(tasks)),
-        usable_(std::move(usable)), altitude_value_(altitude_value_s_per_m),
+        tasks_(std::move(tasks)), to_go_(wind_cost_to_go(tasks_, view, params, glider)),
+        least_to_go_s_(to_go_.least_s()), usable_(std::move(usable)), altitude_value_(altitude_value_s_per_m),
         thermal_point_bonus_s_(thermal_point_bonus_s) {
     // Each thermal's nearest task now, for bounds (drift allowed for where used).
     for (const Usable& u : usable_) {
@@ -119,7 +131,7 @@ class Search {
       const double d = task.air_to_entry_m(ground_, s.position, s.t_s);  // through the air mass
       const double eta = s.t_s + d / glider_.airspeed_mps;
       const double cost = eta - altitude_value_ * (s.z_m - slope * d) -
-                          (task.thermal_points ? thermal_point_bonus_s_ : 0.0);
+                          (task.thermal_points ? thermal_point_bonus_s_ : 0.0) + to_go_.at_s(task.last);
       if (cost >= best_.cost || eta >= limit_eta_s(task)) continue;
       if (!thermal_points_in_area(task, eta, view_, glider_)) continue;
       // Arrive at the next thermal (if any is believed) with the reserve to find its
@@ -149,7 +161,7 @@ class Search {
           std::max(0.0, nearest_task_from_[j] - 2.0 * cand.thermal->drift_mps.norm() *
                                                     (earliest_top_s - view_.now_s));
       if (earliest_top_s + ground_.least_air_m(nearest_after) / glider_.airspeed_mps -
-                  altitude_value_ * cand.exit_m >=
+                  altitude_value_ * cand.exit_m + least_to_go_s_ >=
               best_.cost &&
           !climb_only_wanted()) {
         continue;
@@ -162,7 +174,7 @@ class Search {
                       climb->slot.exit_s()};
       // Bound: nothing after this climb arrives sooner (or higher) than this.
       const double bound = top.t_s + ground_.least_air_m(nearest_task_m(top.position, top.t_s)) / glider_.airspeed_mps -
-                           altitude_value_ * top.z_m;
+                           altitude_value_ * top.z_m + least_to_go_s_;
       if (bound >= best_.cost) continue;
       chain_.push_back(*climb);
       run(top, depth_left - 1, static_cast<int>(j));
@@ -281,6 +293,8 @@ class Search {
   /// away from it (none without an area).
   std::optional<PlanarBounds> climbs_in_;
   std::vector<Task> tasks_;
+  WindCostToGo to_go_;  ///< what the wind adds to the tour left after a task
+  double least_to_go_s_ = 0.0;
   std::vector<Usable> usable_;
   std::vector<Climb> chain_;
   mutable std::vector<ClimbSlot> others_;  ///< scratch for try_climb

@@ -342,6 +342,30 @@ TEST(LocalPathPlanner, AClimbEndsWhereItsThermalDriftsOutOfTheArea) {
 TEST(LocalPathPlanner, InAWindTheDownwindPoiIsNearerAndItsEtaIsAtGroundSpeed) {
   // Two PoIs 500 m away either side; 4 m/s toward +x: the downwind one is reached
   // at 13.89 + 4 m/s, and its altitude loss is the sink over that shorter time.
+  // By ETA alone (no cost to go) it is the one planned.
+  World w;
+  w.points.add_poi(Vec2(-500, 0));
+  w.points.add_poi(Vec2(500, 0));
+  PlannerView v = w.view(Vec3(0, 0, 500));
+  v.wind_mps = Vec2(4.0, 0.0);
+  LocalPlannerParams by_eta;
+  by_eta.wind_cost_to_go = false;
+  const LocalPlan p = LocalPathPlanner{by_eta, GlidePerformance{}}.plan(v);
+  ASSERT_EQ(p.plan.waypoints.size(), 2u);
+  EXPECT_EQ(p.plan.waypoints[1].point, PointId{1});
+  EXPECT_NEAR(p.proposals.at(0).eta_s, 500.0 / 17.89, 1e-9);
+  EXPECT_NEAR(p.plan.waypoints[1].position_m.z(), 500.0 - 1.11 * 500.0 / 17.89, 1e-9);
+  // Against the wind it would be the other one.
+  v.wind_mps = Vec2(-4.0, 0.0);
+  const LocalPlan q = LocalPathPlanner{by_eta, GlidePerformance{}}.plan(v);
+  EXPECT_EQ(q.plan.waypoints.at(1).point, PointId{0});
+}
+
+TEST(LocalPathPlanner, InAWindTheUpwindPoiComesFirstWhenTheTourThroughBothIsQuickerSo) {
+  // The same two PoIs in 4 m/s toward +x. Upwind first takes 500 / 9.89 +
+  // 1000 / 17.89 = 106.5 s for both, downwind first 500 / 17.89 + 1000 / 9.89 =
+  // 129.1 s: with the wind's cost to go the plan takes the upwind one, though it
+  // is further by air, and its ETA is still its own (at 9.89 m/s).
   World w;
   w.points.add_poi(Vec2(-500, 0));
   w.points.add_poi(Vec2(500, 0));
@@ -349,13 +373,12 @@ TEST(LocalPathPlanner, InAWindTheDownwindPoiIsNearerAndItsEtaIsAtGroundSpeed) {
   v.wind_mps = Vec2(4.0, 0.0);
   const LocalPlan p = LocalPathPlanner{LocalPlannerParams{}, GlidePerformance{}}.plan(v);
   ASSERT_EQ(p.plan.waypoints.size(), 2u);
-  EXPECT_EQ(p.plan.waypoints[1].point, PointId{1});
-  EXPECT_NEAR(p.proposals.at(0).eta_s, 500.0 / 17.89, 1e-9);
-  EXPECT_NEAR(p.plan.waypoints[1].position_m.z(), 500.0 - 1.11 * 500.0 / 17.89, 1e-9);
-  // Against the wind it would be the other one.
+  EXPECT_EQ(p.plan.waypoints[1].point, PointId{0});
+  EXPECT_NEAR(p.proposals.at(0).eta_s, 500.0 / 9.89, 1e-9);
+  // Against the wind the upwind one is the other.
   v.wind_mps = Vec2(-4.0, 0.0);
   const LocalPlan q = LocalPathPlanner{LocalPlannerParams{}, GlidePerformance{}}.plan(v);
-  EXPECT_EQ(q.plan.waypoints.at(1).point, PointId{0});
+  EXPECT_EQ(q.plan.waypoints.at(1).point, PointId{1});
 }
 
 TEST(LocalPathPlanner, AHeadwindLegThatStillAirWouldReachIsOutOfReach) {
@@ -433,6 +456,7 @@ TEST(LocalPathPlanner, InAWindAScarceUavClimbsThoughTheThermalCarriesItFromItsPo
 
 TEST(LocalPathPlanner, ThermalPointsCarriedOutOfTheAreaAreNotFlown) {
   // The line would be met east of x = 700: outside the area, so the PoI instead.
+  // (By ETA alone, with no cost to go, the line downwind is the nearer task.)
   World w;
   const Vec2 wind(6.0, 0.0);
   w.points.add_poi(Vec2(-600, 0));
@@ -440,7 +464,9 @@ TEST(LocalPathPlanner, ThermalPointsCarriedOutOfTheAreaAreNotFlown) {
                               UavId::none(), 0.0);
   PlannerView v = w.view(Vec3(0, 0, 500), 20.0);
   v.wind_mps = wind;
-  const LocalPathPlanner planner{LocalPlannerParams{}, GlidePerformance{}};
+  LocalPlannerParams by_eta;
+  by_eta.wind_cost_to_go = false;
+  const LocalPathPlanner planner{by_eta, GlidePerformance{}};
   ASSERT_EQ(planner.plan(v).plan.waypoints.at(1).kind, WaypointKind::thermal_point);
   v.area = PlanarBounds{Vec2(-1000, -1000), Vec2(700, 1000)};
   const LocalPlan p = planner.plan(v);

@@ -11,7 +11,9 @@
 ///
 /// A plan ends at a task; its cost is the time it reaches it (the ETA), climbs
 /// and waits included, and the plan with the lowest cost wins (ties: fewer
-/// climbs, then lower ids). When altitude is scarce (the glide the remaining PoIs
+/// climbs, then lower ids). In a wind, ours, the cost adds what the wind adds to
+/// the tour left after that task (wind_cost_to_go.hpp): without it a UAV works
+/// downwind first and leaves the PoIs upwind for last. When altitude is scarce (the glide the remaining PoIs
 /// need, estimated from their count and spread and shared among the team, or the
 /// glide to the nearest of them with the safety coefficient, is more than the
 /// height above the minimum), the altitude a plan arrives with counts
@@ -124,6 +126,10 @@ struct LocalPlannerParams {
   /// pass identifies a thermal the UAV may then climb in (ours: the paper gives
   /// thermal points no priority).
   double scarce_thermal_point_bonus_s = 60.0;
+  /// In a wind, a plan's cost adds what the wind adds to the least time of the
+  /// tour left after its task (ours; wind_cost_to_go.hpp). Without it, measured
+  /// on Table III's lone UAV in 6 m/s, 27 of 100 missions land out.
+  bool wind_cost_to_go = true;
 
   /// The scenario's planner keys (exit_tolerance_m and drift_sigma_mps are copied
   /// from the autopilot and the detection sections).
@@ -170,6 +176,10 @@ struct LocalPlannerParams {
               R::closed(0.0, 1e5),
               "ours: ... and a thermal's points count this many seconds nearer, since their "
               "second pass identifies a thermal to climb in"),
+        param("wind_cost_to_go", &P::wind_cost_to_go, "", R::any(),
+              "ours: in a wind, a plan's cost adds what the wind adds to the least time of the "
+              "tour left after its task (reaching both ends of the remaining PoIs along the wind), "
+              "so a UAV does not work downwind first and leave the PoIs upwind for last"),
     };
   }
 };

@@ -434,9 +434,12 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
   }
   if (stalled(tick)) {
     // A climb that lost the lift (off the thermal, or the thermal died) does not
-    // know where the centre is: only one that stalled at the top reports it.
+    // know where the centre is: only one that stalled at the top reports it. At
+    // a top the circle holds its height; one that sank through the window, with
+    // lift even all round (none), was in a thermal that died.
     AutopilotEvent stall{AutopilotEventKind::climb_stalled, active_, wp, std::nullopt};
-    stall.lost = centring_.last_lift_offset() > 0.3;
+    const bool sank = tick.state.z_m - stall_window_start_z_m_ < -params_.stall_min_gain_m;
+    stall.lost = centring_.last_lift_offset() > 0.3 || sank;
     if (!stall.lost) stall.centred_m = centring_.centred_at(believed);
     end_climb(stall, tick, out);
     return false;

@@ -62,6 +62,23 @@ class ToppedThermal final : public AirSource {
   Vec2 wind_;
 };
 
+/// Lift strongest at the centre and none at radius_m (so each orbit off the core
+/// feels more lift on one side), in still air, until dies_s.
+class ConeThermal final : public AirSource {
+ public:
+  ConeThermal(Vec2 centre, double radius_m, double w_mps, double dies_s)
+      : centre_(centre), radius_(radius_m), w_(w_mps), dies_(dies_s) {}
+  LocalAir at(double x, double y, double, double t) const override {
+    const double r = std::hypot(x - centre_.x(), y - centre_.y());
+    const double lift = t < dies_ ? w_ * std::max(0.0, 1.0 - r / radius_) : 0.0;
+    return {lift, lift, 0.0, 0.0};
+  }
+
+ private:
+  Vec2 centre_;
+  double radius_, w_, dies_;
+};
+
 /// One UAV flown by its autopilot, step by step.
 struct Flight {
   GliderParams glider;
@@ -361,6 +378,27 @@ TEST(Autopilot, AClimbWhoseThermalDiesStallsLostAndReportsNoCentre) {
   const ToppedThermal air(Vec2(0.0, 0.0), 140.0, 3.0, 2000.0, 120.0, wind);
   while (f.count(AutopilotEventKind::climb_stalled) == 0 && f.t_s < 600.0) f.fly(0.1, air);
   ASSERT_EQ(f.count(AutopilotEventKind::climb_stalled), 1);
+  const AutopilotEvent& stall = f.events.back();
+  EXPECT_TRUE(stall.lost);
+  EXPECT_FALSE(stall.centred_m.has_value());
+}
+
+// The same once the climb has centred (lift felt on one side, then even round
+// the core): with the fixed climb rate of the paper's model every orbit after the
+// death sinks evenly, and the last centring said the circle was on the core. It
+// used to report that as a stall at the top, the believed top came down to where
+// it stalled, and a UAV below it was sent back to the dead thermal to search it
+// (Table III's lone UAV in 6 m/s lost 186 m so, run 2 of 100).
+TEST(Autopilot, AClimbThatCentredThenSankWhenItsThermalDiedStallsLost) {
+  Flight f(GliderState{-150.0, 0.0, 300.0, 0.0});
+  ASSERT_EQ(f.glider.climb_model, ClimbModel::fixed_rate);
+  const auto [entry, exit] = climb_waypoints(7, 0.0, 0.0, 300.0, 1400.0);
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  const ConeThermal air(Vec2(25.0, 0.0), 160.0, 4.0, 150.0);
+  while (f.count(AutopilotEventKind::climb_stalled) == 0 && f.t_s < 600.0) f.fly(0.1, air);
+  ASSERT_EQ(f.count(AutopilotEventKind::climb_stalled), 1);
+  EXPECT_GT(f.state.z_m, 400.0);  // it climbed before the death
   const AutopilotEvent& stall = f.events.back();
   EXPECT_TRUE(stall.lost);
   EXPECT_FALSE(stall.centred_m.has_value());

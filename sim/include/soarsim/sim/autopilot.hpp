@@ -80,8 +80,10 @@ struct AutopilotEvent {
   /// When a climb ends: the centre of the circle it had centred on, if it centred
   /// and did not lose the lift.
   std::optional<Vec2> centred_m = std::nullopt;
-  /// A stalled climb whose last orbit felt lift on one side only: off the thermal,
-  /// not at its top (at the top the little lift left is all round the circle).
+  /// A stalled climb whose last orbit felt lift on one side only (off the thermal),
+  /// or that sank by more than stall_min_gain_m over its window (the thermal
+  /// died): not at its top, where the circle holds its height with the little
+  /// lift left all round it.
   bool lost = false;
 };
 

@@ -36,6 +36,8 @@ double leaves_area_s(const BelievedThermal& t, double from_s, const PlanarBounds
 /// A PoI, or the open thermal points of one believed thermal in flying order.
 /// Thermal points move with their thermal's believed drift: entry and last are
 /// where they are at the plan's time, drift_mps how they move.
+constexpr double kNotYet = std::numeric_limits<double>::quiet_NaN();
+
 struct Task {
   std::array<std::size_t, 3> points{};  ///< indices into the view's points
   int count = 0;
@@ -45,6 +47,7 @@ struct Task {
   mutable double limit_eta_s = -1.0;  ///< beat this ETA to take it from its holder; < 0: not yet known
   Vec2 last = Vec2::Zero();  ///< its last point
   mutable double onward_m = -1.0;  ///< air distance to the nearest usable thermal from last; < 0: not yet known
+  mutable double to_go_s = kNotYet;  ///< what the wind adds to the tour left after it; NaN: not yet known
   bool thermal_points = false;     ///< a thermal's points, not a PoI
   Vec2 drift_mps = Vec2::Zero();   ///< zero for a PoI
   double now_s = 0.0;              ///< the time entry and last are given at
@@ -96,10 +99,12 @@ struct Candidate {
 /// What the wind adds to the tour left after each task (0 in still air, or off).
 WindCostToGo wind_cost_to_go(const std::vector<Task>& tasks, const PlannerView& view,
                              const LocalPlannerParams& params, const GlidePerformance& glider) {
-  WindCostToGo to_go(params.wind_cost_to_go ? view.wind_mps : Vec2::Zero(), glider.airspeed_mps);
+  const Vec2 wind_mps = params.wind_cost_to_go ? view.wind_mps : Vec2::Zero();
+  WindCostToGo to_go(wind_mps, glider.airspeed_mps);
+  if (wind_mps.isZero()) return to_go;  // still air: nothing to add
   for (const Task& t : tasks) {
     to_go.include(t.entry);
-    to_go.include(t.last);
+    if (t.thermal_points) to_go.include(t.last);  // a PoI's is its entry
   }
   return to_go;
 }
@@ -123,31 +128,7 @@ class Search {
   /// Depth-first from s with depth_left actions; last = the thermal just climbed in.
   void run(const State& s, int depth_left, int last) {
     ++nodes_;
-    const double slope = glider_.glide_slope();
-    const double k = params_.safety_coefficient;
-    // Go to a task: the nearest feasible by ETA.
-    for (std::size_t i = 0; i < tasks_.size(); ++i) {
-      const Task& task = tasks_[i];
-      const double d = task.air_to_entry_m(ground_, s.position, s.t_s);  // through the air mass
-      const double eta = s.t_s + d / glider_.airspeed_mps;
-      const double cost = eta - altitude_value_ * (s.z_m - slope * d) -
-                          (task.thermal_points ? thermal_point_bonus_s_ : 0.0) + to_go_.at_s(task.last);
-      if (cost >= best_.cost || eta >= limit_eta_s(task)) continue;
-      if (!thermal_points_in_area(task, eta, view_, glider_)) continue;
-      // Arrive at the next thermal (if any is believed) with the reserve to find its
-      // lift; after the last task the mission is over, and nothing is onward.
-      const bool last_task = tasks_.size() == 1;
-      const double onward = last_task ? 0.0 : onward_m(task);
-      const double reserve = usable_.empty() || last_task ? 0.0 : params_.thermal_reserve_m;
-      if (s.z_m - k * slope * (d + task.line_m + onward) < glider_.min_altitude_m + reserve) {
-        continue;
-      }
-      best_.climbs = chain_;
-      best_.task = static_cast<int>(i);
-      best_.eta_s = eta;
-      best_.arrival_z_m = s.z_m - slope * d;
-      best_.cost = cost;
-    }
+    go_to_a_task(s);
     if (depth_left < 2) return;  // a climb needs a task after it
     // Climb in a thermal first.
     for (std::size_t j = 0; j < usable_.size(); ++j) {
@@ -239,6 +220,38 @@ class Search {
   }
 
  private:
+  /// Go to a task from s: the best feasible, by cost, becomes the best plan.
+  void go_to_a_task(const State& s) {
+    const double slope = glider_.glide_slope();
+    const double k = params_.safety_coefficient;
+    for (std::size_t i = 0; i < tasks_.size(); ++i) {
+      const Task& task = tasks_[i];
+      const double d = task.air_to_entry_m(ground_, s.position, s.t_s);  // through the air mass
+      const double eta = s.t_s + d / glider_.airspeed_mps;
+      // The cost to go last: its least first bounds it, and it is worked out for
+      // a task once.
+      const double before_to_go = eta - altitude_value_ * (s.z_m - slope * d) -
+                                  (task.thermal_points ? thermal_point_bonus_s_ : 0.0);
+      if (before_to_go + least_to_go_s_ >= best_.cost || eta >= limit_eta_s(task)) continue;
+      const double cost = before_to_go + to_go_s(task);
+      if (cost >= best_.cost) continue;
+      if (!thermal_points_in_area(task, eta, view_, glider_)) continue;
+      // Arrive at the next thermal (if any is believed) with the reserve to find its
+      // lift; after the last task the mission is over, and nothing is onward.
+      const bool last_task = tasks_.size() == 1;
+      const double onward = last_task ? 0.0 : onward_m(task);
+      const double reserve = usable_.empty() || last_task ? 0.0 : params_.thermal_reserve_m;
+      if (s.z_m - k * slope * (d + task.line_m + onward) < glider_.min_altitude_m + reserve) {
+        continue;
+      }
+      best_.climbs = chain_;
+      best_.task = static_cast<int>(i);
+      best_.eta_s = eta;
+      best_.arrival_z_m = s.z_m - slope * d;
+      best_.cost = cost;
+    }
+  }
+
   void note_climb_only(const Climb& c) {
     // The paper's 3-waypoint plan: the highest exit, then the earliest.
     const double exit_s = c.slot.exit_s();
@@ -252,6 +265,11 @@ class Search {
     climb_only_.climbs = {c};
     climb_only_.task = -1;
     climb_only_.arrival_z_m = top_m;
+  }
+
+  double to_go_s(const Task& task) const {
+    if (std::isnan(task.to_go_s)) task.to_go_s = to_go_.at_s(task.last);
+    return task.to_go_s;
   }
 
   double limit_eta_s(const Task& task) const {
@@ -293,8 +311,8 @@ class Search {
   /// away from it (none without an area).
   std::optional<PlanarBounds> climbs_in_;
   std::vector<Task> tasks_;
-  WindCostToGo to_go_;  ///< what the wind adds to the tour left after a task
-  double least_to_go_s_ = 0.0;
+  WindCostToGo to_go_;          ///< what the wind adds to the tour left after a task
+  double least_to_go_s_ = 0.0;  ///< ... and its least, for bounds
   std::vector<Usable> usable_;
   std::vector<Climb> chain_;
   mutable std::vector<ClimbSlot> others_;  ///< scratch for try_climb

@@ -31,14 +31,6 @@ WindCostToGo::WindCostToGo(const Vec2& wind_mps, double airspeed_mps) : airspeed
   downwind_mps_ = airspeed_mps + w;
 }
 
-void WindCostToGo::include(const Vec2& point_m) {
-  if (!on_) return;
-  const double a = downwind_.dot(point_m);
-  lowest_m_ = any_ ? std::min(lowest_m_, a) : a;
-  highest_m_ = any_ ? std::max(highest_m_, a) : a;
-  any_ = true;
-}
-
 double WindCostToGo::at_along_s(double along_m) const {
   return least_tour_s(along_m, lowest_m_, highest_m_, upwind_mps_, downwind_mps_) -
          least_tour_s(along_m, lowest_m_, highest_m_, airspeed_mps_, airspeed_mps_);

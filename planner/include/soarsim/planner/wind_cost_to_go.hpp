@@ -27,8 +27,14 @@ class WindCostToGo {
  public:
   WindCostToGo(const Vec2& wind_mps, double airspeed_mps);
 
-  /// A point still to be visited.
-  void include(const Vec2& point_m);
+  /// A point still to be visited (inline: the planner calls it for every task).
+  void include(const Vec2& point_m) {
+    if (!on_) return;
+    const double a = downwind_.dot(point_m);
+    lowest_m_ = any_ && lowest_m_ < a ? lowest_m_ : a;
+    highest_m_ = any_ && highest_m_ > a ? highest_m_ : a;
+    any_ = true;
+  }
 
   /// The cost to go, in seconds, of a plan that ends at p (a point between the
   /// ends of the span along the wind); 0 when inactive.

@@ -12,8 +12,8 @@
 #include "soarsim/common/geometry.hpp"
 #include "soarsim/common/tuning.hpp"
 #include "soarsim/planner/ground_glide.hpp"
-#include "soarsim/planner/wind_cost_to_go.hpp"
 #include "soarsim/planner/guidance.hpp"
+#include "soarsim/planner/wind_cost_to_go.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
 namespace soarsim::planner {
@@ -33,11 +33,11 @@ double leaves_area_s(const BelievedThermal& t, double from_s, const PlanarBounds
 }
 
 
+constexpr double kNotYet = std::numeric_limits<double>::quiet_NaN();  ///< a lazy value not yet worked out
+
 /// A PoI, or the open thermal points of one believed thermal in flying order.
 /// Thermal points move with their thermal's believed drift: entry and last are
 /// where they are at the plan's time, drift_mps how they move.
-constexpr double kNotYet = std::numeric_limits<double>::quiet_NaN();
-
 struct Task {
   std::array<std::size_t, 3> points{};  ///< indices into the view's points
   int count = 0;
@@ -93,7 +93,7 @@ struct Candidate {
   int task = -1;              ///< the task it ends at, or -1 (a climb-only plan)
   double eta_s = kInf;        ///< at the task's entry
   double arrival_z_m = 0.0;
-  double cost = kInf;         ///< ETA, less the value of altitude when it is scarce
+  double cost = kInf;         ///< ETA, less the value of altitude when it is scarce, plus the wind's cost to go
 };
 
 /// What the wind adds to the tour left after each task (0 in still air, or off).

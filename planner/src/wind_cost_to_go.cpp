@@ -1,7 +1,6 @@
 #include "soarsim/planner/wind_cost_to_go.hpp"
 
 #include <algorithm>
-#include <array>
 
 namespace soarsim::planner {
 
@@ -41,18 +40,11 @@ double WindCostToGo::at_s(const Vec2& p_m) const {
 }
 
 double WindCostToGo::least_s() const {
-  if (!active()) return 0.0;
-  // Piecewise linear in the point's place: its least is at an end, or where
-  // either tour's two orders take as long (the middle, in still air).
-  const double span = highest_m_ - lowest_m_;
-  const double wind_even =
-      (highest_m_ / downwind_mps_ + lowest_m_ / upwind_mps_ + span / upwind_mps_ - span / downwind_mps_) /
-      (1.0 / upwind_mps_ + 1.0 / downwind_mps_);
-  const std::array<double, 4> candidates = {lowest_m_, highest_m_, 0.5 * (lowest_m_ + highest_m_),
-                                            std::clamp(wind_even, lowest_m_, highest_m_)};
-  double least = at_along_s(candidates[0]);
-  for (const double a : candidates) least = std::min(least, at_along_s(a));
-  return least;
+  // Over the span the term only grows downwind: from the upwind end to the
+  // middle at 1 / (V - W) - 1 / V a metre, then at 1 / (V - W) + 1 / V until the
+  // windy tour's two orders take as long (S (V + W) / 2V from the upwind end),
+  // then at 1 / V - 1 / (V + W). Its least is at the upwind end.
+  return active() ? at_along_s(lowest_m_) : 0.0;
 }
 
 }  // namespace soarsim::planner

@@ -44,6 +44,10 @@ double joining_direction(const GliderState& s, const Vec2& centre) {
 /// The step the fence guard looks ahead at the first update (no previous one).
 constexpr double kFirstStep_s = 0.1;
 
+/// A stalled climb that sank this much over its window, at least, was in a
+/// thermal that died (the default stall gain, 5 m; a top wobbles less).
+constexpr double kSankAtLeast_m = 5.0;
+
 }  // namespace
 
 Autopilot::Autopilot(const AutopilotParams& params, const GliderParams& glider,
@@ -433,15 +437,7 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
     }
   }
   if (stalled(tick)) {
-    // A climb that lost the lift (off the thermal, or the thermal died) does not
-    // know where the centre is: only one that stalled at the top reports it. At
-    // a top the circle holds its height; one that sank through the window, with
-    // lift even all round (none), was in a thermal that died.
-    AutopilotEvent stall{AutopilotEventKind::climb_stalled, active_, wp, std::nullopt};
-    const bool sank = tick.state.z_m - stall_window_start_z_m_ < -params_.stall_min_gain_m;
-    stall.lost = centring_.last_lift_offset() > 0.3 || sank;
-    if (!stall.lost) stall.centred_m = centring_.centred_at(believed);
-    end_climb(stall, tick, out);
+    end_climb(stall_event(tick, wp, believed), tick, out);
     return false;
   }
   if (centring_.circle(tick.t_s, tick.step_s, tick.here_m, climb_rate_mps_)) {
@@ -458,6 +454,20 @@ void Autopilot::circle_held(const Tick& tick, const Waypoint& wp, AutopilotOutpu
   centring_.hold(tick.step_s);
   command_climbing_circle(tick, wp, climbing_radius_m(tick.t_s, wp.horizontal_at(tick.t_s) + centring_.offset_m()),
                           out);
+}
+
+AutopilotEvent Autopilot::stall_event(const Tick& tick, const Waypoint& wp, const Vec2& believed) const {
+  // A climb that lost the lift (off the thermal, or the thermal died) does not
+  // know where the centre is: only one that stalled at the top reports it. At
+  // a top the circle holds its height; one that sank through the window, with
+  // lift even all round (none), was in a thermal that died. (Sank by at least
+  // kSankAtLeast_m: with a stall gain of 0 a top's wobble is no death.)
+  AutopilotEvent stall{AutopilotEventKind::climb_stalled, active_, wp, std::nullopt};
+  const double sank_m = std::max(params_.stall_min_gain_m, kSankAtLeast_m);
+  const bool sank = tick.state.z_m - stall_window_start_z_m_ < -sank_m;
+  stall.lost = centring_.last_lift_offset() > 0.3 || sank;
+  if (!stall.lost) stall.centred_m = centring_.centred_at(believed);
+  return stall;
 }
 
 bool Autopilot::stalled(const Tick& tick) {

@@ -62,8 +62,9 @@ class ToppedThermal final : public AirSource {
   Vec2 wind_;
 };
 
-/// Lift strongest at the centre and none at radius_m (so each orbit off the core
-/// feels more lift on one side), in still air, until dies_s.
+/// Lift strongest at the centre and none at radius_m, in still air, until dies_s
+/// (with the fixed climb rate an orbit off the core feels lift on one side only
+/// where its circle crosses radius_m).
 class ConeThermal final : public AirSource {
  public:
   ConeThermal(Vec2 centre, double radius_m, double w_mps, double dies_s)
@@ -91,6 +92,7 @@ struct Flight {
   double max_orbit_error_m = 0.0;
 
   explicit Flight(GliderState s) : state(s) {}
+  Flight(GliderState s, const AutopilotParams& p) : params(p), state(s) {}
 
   void fly(double seconds, const AirSource& air) {
     const int steps = static_cast<int>(std::lround(seconds / 0.1));
@@ -362,6 +364,22 @@ TEST(Autopilot, AClimbThatStallsAtTheThermalsTopReportsTheCentreItClimbedRound) 
     // It stalls within two stall windows of reaching the top, as a climb that gains nothing.
     EXPECT_LT(f.t_s - (top_m - 300.0) / f.glider.climb_rate_mps, 15.0 + 2.0 * f.params.stall_window_s);
   }
+}
+
+// With a stall gain of 0 a climb at a top stalls once a window ends lower than
+// it began, by centimetres: that is still a top, not a death.
+TEST(Autopilot, WithNoStallGainAClimbAtItsTopStillStallsAtTheTop) {
+  AutopilotParams params;
+  params.stall_min_gain_m = 0.0;
+  Flight f(GliderState{-150.0, 0.0, 300.0, 0.0}, params);
+  const auto [entry, exit] = climb_waypoints(5, 0.0, 0.0, 300.0, 1400.0);
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}},
+                       f.state);
+  const ToppedThermal air(Vec2(0.0, 0.0), 140.0, 3.0, 352.0, 1e9, Vec2::Zero());
+  while (f.count(AutopilotEventKind::climb_stalled) == 0 && f.t_s < 900.0) f.fly(0.1, air);
+  ASSERT_EQ(f.count(AutopilotEventKind::climb_stalled), 1);
+  EXPECT_NEAR(f.state.z_m, 352.0, 5.0);
+  EXPECT_FALSE(f.events.back().lost);
 }
 
 // A thermal that dies under a circling UAV: the climb stalls with its lift lost,

@@ -178,7 +178,8 @@ struct LocalPlannerParams {
               "second pass identifies a thermal to climb in"),
         param("wind_cost_to_go", &P::wind_cost_to_go, "", R::any(),
               "ours: in a wind, a plan's cost adds what the wind adds to the least time of the "
-              "tour left after its task (reaching both ends of the remaining PoIs along the wind), "
+              "tour left after its task (reaching both ends of the remaining tasks, PoIs and thermal "
+              "points, along the wind), "
               "so a UAV does not work downwind first and leave the PoIs upwind for last"),
     };
   }

@@ -39,8 +39,8 @@ class WindCostToGo {
   /// The cost to go, in seconds, of a plan that ends at p (a point between the
   /// ends of the span along the wind); 0 when inactive.
   double at_s(const Vec2& p_m) const;
-  /// Its least value for any point between the ends: a bound for plans that
-  /// have not reached their task yet.
+  /// Its least value for any point between the ends, at the upwind end (it
+  /// only grows downwind): a bound for plans that have not reached their task.
   double least_s() const;
 
   /// Off in still air, in a wind of 0.9 V or more, and before any point.

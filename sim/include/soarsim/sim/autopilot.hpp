@@ -236,6 +236,8 @@ class Autopilot {
   // The climb's parts.
   void circle_held(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
   bool stalled(const Tick& tick);
+  /// The stall of a climb that stalled now: lost, or at the top with its centre.
+  AutopilotEvent stall_event(const Tick& tick, const planner::Waypoint& wp, const Vec2& believed) const;
   void end_climb(AutopilotEvent event, const Tick& tick, AutopilotOutput& out);
   void restart_stall_window(const Tick& tick);
   void command_climbing_circle(const Tick& tick, const planner::Waypoint& wp, double radius_m,

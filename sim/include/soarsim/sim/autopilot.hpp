@@ -81,7 +81,7 @@ struct AutopilotEvent {
   /// and did not lose the lift.
   std::optional<Vec2> centred_m = std::nullopt;
   /// A stalled climb whose last orbit felt lift on one side only (off the thermal),
-  /// or that sank by more than stall_min_gain_m over its window (the thermal
+  /// or that sank by more than stall_min_gain_m, and 5 m, over its window (the thermal
   /// died): not at its top, where the circle holds its height with the little
   /// lift left all round it.
   bool lost = false;

@@ -339,13 +339,19 @@ TEST(LocalPathPlanner, AClimbEndsWhereItsThermalDriftsOutOfTheArea) {
   EXPECT_FALSE(planner.plan(v).feasible);
 }
 
+/// PoIs 0 and 1 at x = -500 and +500 m, for a UAV at the origin.
+World two_pois_500_m_either_side() {
+  World w;
+  w.points.add_poi(Vec2(-500, 0));
+  w.points.add_poi(Vec2(500, 0));
+  return w;
+}
+
 TEST(LocalPathPlanner, InAWindTheDownwindPoiIsNearerAndItsEtaIsAtGroundSpeed) {
   // Two PoIs 500 m away either side; 4 m/s toward +x: the downwind one is reached
   // at 13.89 + 4 m/s, and its altitude loss is the sink over that shorter time.
   // By ETA alone (no cost to go) it is the one planned.
-  World w;
-  w.points.add_poi(Vec2(-500, 0));
-  w.points.add_poi(Vec2(500, 0));
+  const World w = two_pois_500_m_either_side();
   PlannerView v = w.view(Vec3(0, 0, 500));
   v.wind_mps = Vec2(4.0, 0.0);
   LocalPlannerParams by_eta;
@@ -366,9 +372,7 @@ TEST(LocalPathPlanner, InAWindTheUpwindPoiComesFirstWhenTheTourThroughBothIsQuic
   // 1000 / 17.89 = 106.5 s for both, downwind first 500 / 17.89 + 1000 / 9.89 =
   // 129.1 s: with the wind's cost to go the plan takes the upwind one, though it
   // is further by air, and its ETA is still its own (at 9.89 m/s).
-  World w;
-  w.points.add_poi(Vec2(-500, 0));
-  w.points.add_poi(Vec2(500, 0));
+  const World w = two_pois_500_m_either_side();
   PlannerView v = w.view(Vec3(0, 0, 500));
   v.wind_mps = Vec2(4.0, 0.0);
   const LocalPlan p = LocalPathPlanner{LocalPlannerParams{}, GlidePerformance{}}.plan(v);

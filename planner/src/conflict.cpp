@@ -30,7 +30,19 @@ TimedState state_at(const Trajectory& trajectory, double t_s) {
   s.t_s = t_s;
   s.position_m = a.position_m + f * (b.position_m - a.position_m);
   s.heading_rad = wrap_pi(a.heading_rad + f * wrap_pi(b.heading_rad - a.heading_rad));
+  s.vertical_spread_m = a.vertical_spread_m + f * (b.vertical_spread_m - a.vertical_spread_m);
   return s;
+}
+
+double vertical_spread_m(double doubt_mps, double doubt_s, double elapsed_s) {
+  if (!(doubt_s > 0.0) || !(elapsed_s > 0.0)) return 0.0;
+  return std::abs(doubt_mps) * doubt_s * -std::expm1(-elapsed_s / doubt_s);
+}
+
+void spread_vertically(PredictedPath& path, double doubt_mps, double doubt_s) {
+  if (path.samples.empty()) return;
+  const double t0 = path.samples.front().t_s;
+  for (TimedState& s : path.samples) s.vertical_spread_m = vertical_spread_m(doubt_mps, doubt_s, s.t_s - t0);
 }
 
 namespace {
@@ -249,8 +261,9 @@ struct PathBox {
 PathBox box_of(const PredictedPath& p) {
   PathBox b;
   for (const TimedState& s : p.samples) {
-    b.lo = b.lo.cwiseMin(s.position_m);
-    b.hi = b.hi.cwiseMax(s.position_m);
+    const Vec3 spread(0.0, 0.0, s.vertical_spread_m);
+    b.lo = b.lo.cwiseMin(s.position_m - spread);
+    b.hi = b.hi.cwiseMax(s.position_m + spread);
   }
   return b;
 }
@@ -272,7 +285,10 @@ std::optional<Conflict> first_conflict(const PredictedPath& pa, const PredictedP
   const std::size_t n = std::min(a.size(), b.size());
   for (std::size_t k = 0; k < n; ++k) {
     const bool same_thermal = a[k].climbing_in.valid() && a[k].climbing_in == b[k].climbing_in;
-    const SeparationMinima rule = same_thermal ? SeparationMinima{minima.horizontal_m, thermal_vertical_m} : minima;
+    const SeparationMinima rule =
+        same_thermal ? SeparationMinima{minima.horizontal_m, thermal_vertical_m}
+                     : SeparationMinima{minima.horizontal_m,
+                                        minima.vertical_m + a[k].vertical_spread_m + b[k].vertical_spread_m};
     if (!separation_lost(a[k].position_m, b[k].position_m, rule)) continue;
     Conflict c;
     c.a = std::min(pa.uav, pb.uav);

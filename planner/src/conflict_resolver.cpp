@@ -139,6 +139,8 @@ DeconflictionProblem ConflictResolver::problem_for(double now_s, std::span<const
     d.id = u.id;
     d.start = TimedState{now_s, u.now.position_m, u.now.heading_rad, ThermalId::none()};
     d.goal_m = goal_along(u, now_s);
+    d.vertical_doubt_mps = u.vertical_doubt_mps;
+    d.vertical_doubt_s = params_.vertical_doubt_s;
     problem.uavs.push_back(d);
     problem.wind_mps += u.wind_mps;
   }

@@ -574,7 +574,14 @@ std::vector<AnytimePoint> merge_progress(const std::vector<std::vector<AnytimePo
   return out;
 }
 
-PredictedPath as_obstacle(UavId id, const Trajectory& t) { return PredictedPath{id, t}; }
+/// A UAV planned before, as the next one's obstacle: its altitudes as doubtful as its start's.
+PredictedPath as_obstacle(const DeconflictionUav& uav, const Trajectory& t) {
+  PredictedPath path{uav.id, t};
+  for (TimedState& s : path.samples) {
+    s.vertical_spread_m = vertical_spread_m(uav.vertical_doubt_mps, uav.vertical_doubt_s, s.t_s - uav.start.t_s);
+  }
+  return path;
+}
 
 /// One step of dt steered straight for goal: the heading error taken out in
 /// half a second, within the turn-rate limit.
@@ -617,7 +624,7 @@ bool plan_one_after_another(const DeconflictionProblem& p, const DeconflictionPa
   for (const std::size_t a : order) {
     curves.emplace_back();
     if (!plan_group(p, params, {a}, obstacles, seed, out, curves.back())) return false;
-    obstacles.push_back(as_obstacle(p.uavs[a].id, out.trajectories[a]));
+    obstacles.push_back(as_obstacle(p.uavs[a], out.trajectories[a]));
   }
   out.progress = merge_progress(curves);
   return true;

@@ -194,10 +194,16 @@ class Search {
     request.climb_rate_mps = u.climb_rate_mps;
     request.top_m = u.exit_m;
     request.lowest_entry_z_m = glider_.min_altitude_m + params_.exit_tolerance_m;
+    request.margin_m = view_.slot_margin_m;
     others_.clear();
     if (view_.access != nullptr) {
       for (const ClimbSlot& o : view_.access->all()) {
-        if (o.thermal == u.thermal->id && o.uav != view_.self.id) others_.push_back(o);
+        if (o.thermal != u.thermal->id) continue;
+        if (o.uav == view_.self.id) {
+          request.keeps_place = true;
+        } else {
+          others_.push_back(o);
+        }
       }
     }
     std::optional<ClimbSlot> slot = earliest_safe_slot(request, others_, view_.d_safety_m);

@@ -23,8 +23,10 @@ PathIndex::PathIndex(std::span<const PredictedPath> paths, const SeparationMinim
       piece.t1_s = t[last].t_s;
       piece.lo = piece.hi = t[first].position_m;
       for (std::size_t i = first; i <= last; ++i) {
-        piece.lo = piece.lo.cwiseMin(t[i].position_m);
-        piece.hi = piece.hi.cwiseMax(t[i].position_m);
+        // An altitude that may be off (vertical_spread_m) reaches that much further.
+        const Vec3 spread(0.0, 0.0, t[i].vertical_spread_m);
+        piece.lo = piece.lo.cwiseMin(t[i].position_m - spread);
+        piece.hi = piece.hi.cwiseMax(t[i].position_m + spread);
       }
       if (piece.lo.allFinite() && piece.hi.allFinite()) pieces_.push_back(piece);
       if (last + 1 >= t.size()) break;

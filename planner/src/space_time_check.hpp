@@ -36,7 +36,7 @@ class SpaceTimeCheck {
         guard_(p.area ? std::optional<FenceGuard>(std::in_place, *p.area, p.glider.airspeed_mps, p.max_turn_rate_radps)
                       : std::nullopt),
         minima_{p.separation.horizontal_m + margin_m, p.separation.vertical_m + margin_m},
-        index_(obstacles_, minima_),
+        index_(obstacles_, {minima_.horizontal_m, minima_.vertical_m + largest_spread_m(p)}),
         recovery_s_(recovery_s) {
     if (recovery_s_ > 0.0) note_starts_within_minima();
     for (std::size_t a = 0; a < p.uavs.size(); ++a) {
@@ -76,9 +76,12 @@ class SpaceTimeCheck {
       if (out) return Verdict::outside_area;
     }
     // Only the obstacles near it then (PathIndex), each at its position at s's time.
+    const double own_spread_m = spread_m(a, s.t_s);
     const bool lost = index_.any(s.position_m, s.t_s, [&](std::size_t k) {
-      return separation_lost(s.position_m, position_at(obstacles_[k].samples, s.t_s),
-                             minima_at(start_gap_m(a, problem_.uavs.size() + k), s.t_s));
+      const Place o = place_at(obstacles_[k].samples, s.t_s);
+      SeparationMinima m = minima_at(start_gap_m(a, problem_.uavs.size() + k), s.t_s);
+      m.vertical_m += own_spread_m + o.vertical_spread_m;
+      return separation_lost(s.position_m, o.position_m, m);
     });
     return lost ? Verdict::separation : Verdict::valid;
   }
@@ -94,7 +97,8 @@ class SpaceTimeCheck {
       if (!valid(agents[i], uav_index[i])) return false;
       for (std::size_t j = i + 1; j < agents.size(); ++j) {
         if (done[j]) continue;
-        const SeparationMinima m = minima_at(start_gap_m(uav_index[i], uav_index[j]), agents[i].t_s);
+        SeparationMinima m = minima_at(start_gap_m(uav_index[i], uav_index[j]), agents[i].t_s);
+        m.vertical_m += spread_m(uav_index[i], agents[i].t_s) + spread_m(uav_index[j], agents[j].t_s);
         if (separation_lost(agents[i].position_m, agents[j].position_m, m)) return false;
       }
     }
@@ -104,6 +108,20 @@ class SpaceTimeCheck {
   const DeconflictionProblem& problem() const { return problem_; }
 
  private:
+  /// How far problem UAV a's altitude at t_s may be off (DeconflictionUav::vertical_doubt_mps).
+  double spread_m(std::size_t a, double t_s) const {
+    const DeconflictionUav& u = problem_.uavs[a];
+    return vertical_spread_m(u.vertical_doubt_mps, u.vertical_doubt_s, t_s - u.start.t_s);
+  }
+
+  /// The most any problem UAV's altitude may ever be off: the obstacles' index
+  /// reaches that much further vertically (theirs are in their samples).
+  static double largest_spread_m(const DeconflictionProblem& p) {
+    double most = 0.0;
+    for (const DeconflictionUav& u : p.uavs) most = std::max(most, std::abs(u.vertical_doubt_mps) * u.vertical_doubt_s);
+    return most;
+  }
+
   double allowance_m(std::size_t a) const {
     if (!problem_.area) return std::numeric_limits<double>::infinity();
     const double out_m = problem_.area->distance_outside_m(horizontal(problem_.uavs[a].start.position_m));
@@ -140,19 +158,25 @@ class SpaceTimeCheck {
       for (std::size_t b = a + 1; b < n; ++b) note(b, problem_.uavs[b].start.position_m);
       for (std::size_t k = 0; k < obstacles_.size(); ++k) {
         const Trajectory& t = obstacles_[k].samples;
-        if (!t.empty() && t.front().t_s <= start_s_ && start_s_ <= t.back().t_s) note(n + k, position_at(t, start_s_));
+        if (!t.empty() && t.front().t_s <= start_s_ && start_s_ <= t.back().t_s) note(n + k, place_at(t, start_s_).position_m);
       }
     }
   }
 
-  /// The position on t at t_s, linear between samples (t_s within t's span).
-  static Vec3 position_at(const Trajectory& t, double t_s) {
+  /// Where a path is at a time, and how far its altitude may be off there.
+  struct Place {
+    Vec3 position_m;
+    double vertical_spread_m;
+  };
+  /// The place on t at t_s, linear between samples (t_s within t's span).
+  static Place place_at(const Trajectory& t, double t_s) {
     const auto it = std::upper_bound(t.begin(), t.end(), t_s, [](double v, const TimedState& x) { return v < x.t_s; });
-    if (it == t.end()) return t.back().position_m;
-    if (it == t.begin()) return t.front().position_m;
+    if (it == t.end()) return {t.back().position_m, t.back().vertical_spread_m};
+    if (it == t.begin()) return {t.front().position_m, t.front().vertical_spread_m};
     const TimedState& a = *(it - 1);
     const double f = (t_s - a.t_s) / (it->t_s - a.t_s);
-    return a.position_m + f * (it->position_m - a.position_m);
+    return {a.position_m + f * (it->position_m - a.position_m),
+            a.vertical_spread_m + f * (it->vertical_spread_m - a.vertical_spread_m)};
   }
 
   const DeconflictionProblem& problem_;

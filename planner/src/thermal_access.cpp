@@ -50,19 +50,21 @@ std::optional<ClimbSlot> earliest_safe_slot(const ClimbRequest& r,
     if (s.entry_z_m < r.lowest_entry_z_m || s.entry_z_m >= s.top_m) return std::nullopt;
     return s;
   }
+  const double checked_m = r.keeps_place ? d_safety_m : d_safety_m + r.margin_m;
   const auto safe = [&](const ClimbSlot& s) {
     return std::all_of(others.begin(), others.end(),
-                       [&](const ClimbSlot& o) { return slots_compatible(s, o, d_safety_m); });
+                       [&](const ClimbSlot& o) { return slots_compatible(s, o, checked_m); });
   };
-  // Candidate entry times: now, when each other climber has risen d_safety above
-  // where this one would be, and when each leaves.
+  // Candidate entry times: now, when each other climber has risen d_safety (and
+  // the margin) above where this one would be, and when each leaves.
+  const double behind_m = d_safety_m + r.margin_m;
   std::vector<double> candidates = {r.arrival_s};
   for (const ClimbSlot& o : others) {
     if (o.thermal != r.thermal) continue;
     candidates.push_back(o.exit_s() + 1e-6);
     // o.z_at(t) = arrival_z - sink (t - arrival) + d  =>  linear in t while o climbs.
     const double rate = o.climb_rate_mps + r.sink_mps;
-    const double t = (r.arrival_z_m + r.sink_mps * r.arrival_s + d_safety_m - o.entry_z_m +
+    const double t = (r.arrival_z_m + r.sink_mps * r.arrival_s + behind_m - o.entry_z_m +
                       o.climb_rate_mps * o.entry_s) / rate;
     if (t > r.arrival_s) candidates.push_back(t + 1e-6);
   }

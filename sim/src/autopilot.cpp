@@ -253,6 +253,12 @@ bool Autopilot::circle_in_fence(const Vec2& centre, double radius_m) const {
 double Autopilot::measure_climb_rate(double t_s, const GliderState& state) {
   const double step_s = last_t_s_ >= 0.0 && t_s > last_t_s_ ? t_s - last_t_s_ : 0.0;
   climb_rate_mps_ = step_s > 0.0 ? (state.z_m - last_z_m_) / step_s : 0.0;
+  if (step_s > 0.0) {
+    // The first rate measured starts the smoothing (not the 0 before it).
+    const double gain = vario_started_ ? std::min(1.0, step_s / kVarioTime_s) : 1.0;
+    vertical_rate_mps_ += gain * (climb_rate_mps_ - vertical_rate_mps_);
+    vario_started_ = true;
+  }
   last_z_m_ = state.z_m;
   last_t_s_ = t_s;
   return step_s;

@@ -286,6 +286,14 @@ void Engine::control() {
 void Engine::gate_thermal_entry(std::size_t i) {
   Uav& u = uavs_[i];
   const planner::Waypoint* w = u.autopilot.active_waypoint();
+  // A hold that ends in this step goes on to the entry after it in the same step
+  // (a slot's wait, on a circle that may reach the thermal's): the gate is the entry's.
+  const std::vector<planner::Waypoint>& plan = u.autopilot.plan().waypoints;
+  const std::size_t next = u.autopilot.active_index() + 1;
+  if (w != nullptr && w->kind == planner::WaypointKind::hold && next < plan.size() &&
+      plan[next].kind == planner::WaypointKind::thermal_entry) {
+    w = &plan[next];
+  }
   std::optional<double> clearance;
   if (!u.failed && w != nullptr && w->kind == planner::WaypointKind::thermal_entry) {
     for (std::size_t k = 0; k < uavs_.size(); ++k) {

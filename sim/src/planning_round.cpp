@@ -79,6 +79,7 @@ planner::PlannerView PlanningRound::view_of(double t_s, std::size_t uav) const {
   v.assigner = &belief_->assigner();
   v.access = &belief_->thermal_manager().access();
   v.d_safety_m = scenario_->separation.d_safety_m;
+  v.slot_margin_m = scenario_->separation.slot_margin_m;
   v.horizontal_separation_m = scenario_->separation.minima.horizontal_m;
   v.team_size = static_cast<int>(active_count(uavs()));
   v.wind_mps = belief_->wind().for_uav(v.self.id);
@@ -115,6 +116,7 @@ void PlanningRound::plan_cooperatively(double t_s, const std::vector<std::size_t
 const planner::PredictedPath& PlanningRound::check_path(std::size_t i) {
   if (!check_paths_[i]) {
     check_paths_[i] = predicted_path(uavs()[i], glide_, scenario_->deconfliction.plan_check_s, believed_lift());
+    spread_by_doubt(*check_paths_[i], uavs()[i]);
   }
   return *check_paths_[i];
 }
@@ -123,6 +125,15 @@ planner::BelievedLift PlanningRound::believed_lift() const {
   return [&believed = belief_->thermal_manager().thermals()](const Vec2& p, double t_s) {
     return planner::believed_vertical_wind(believed, p, t_s);
   };
+}
+
+// Lift or sink nobody believes in, where its variometer shows it now, puts the
+// path's altitudes in doubt (conflict.hpp's vertical spread).
+double PlanningRound::spread_by_doubt(planner::PredictedPath& path, const Uav& u) const {
+  const planner::ConflictResolutionParams& cfg = scenario_->deconfliction;
+  const double doubt_mps = vertical_doubt_mps(u, path, cfg.vertical_doubt_floor_mps);
+  planner::spread_vertically(path, doubt_mps, cfg.vertical_doubt_s);
+  return doubt_mps;
 }
 
 // A UAV that can reach nothing is logged once per episode.
@@ -152,9 +163,10 @@ bool PlanningRound::defer(double t_s, std::size_t uav, const planner::FlightPlan
   for (std::size_t o = 0; o < uavs().size(); ++o) {
     if (o != uav && !uavs()[o].failed) others.push_back(check_path(o));
   }
-  const planner::PredictedPath next =
+  planner::PredictedPath next =
       planner::predict_path(u.report, plan, glide_, u.autopilot.params(), cfg.plan_check_s, 1.0, 1,
                             std::nullopt, u.autopilot.wind_estimate(), believed_lift());
+  spread_by_doubt(next, u);
   if (!resolver_.turns_into_traffic(next, check_path(uav), others)) {
     u.deferred_since_s = -1.0;
     return false;
@@ -173,8 +185,9 @@ void PlanningRound::resolve_conflicts(std::int64_t tick, double t_s) {
   for (const Uav& u : uavs()) {
     if (u.failed) continue;
     const planner::TimedState now{t, u.report.position_m, u.report.heading_rad, ThermalId::none()};
-    traffic.push_back({u.id, now, predicted_path(u, glide_, scenario_->deconfliction.horizon_s, lift),
-                       u.activity(t), u.autopilot.wind_estimate()});
+    planner::PredictedPath path = predicted_path(u, glide_, scenario_->deconfliction.horizon_s, lift);
+    const double doubt_mps = spread_by_doubt(path, u);
+    traffic.push_back({u.id, now, std::move(path), u.activity(t), u.autopilot.wind_estimate(), doubt_mps});
   }
   const std::uint64_t round_seed = scenario_->simulation.seed ^ mix64(static_cast<std::uint64_t>(tick));
   for (const planner::ConflictGroup& group : resolver_.groups(t, traffic)) {
@@ -197,6 +210,7 @@ void PlanningRound::apply(double t_s, const planner::GroupResolution& r, double 
     Uav& u = uavs()[static_cast<std::size_t>(r.replanned[k].value())];
     u.autopilot.set_maneuver(t, r.result.maneuvers[k]);
     u.maneuver_path = r.result.trajectories[k];
+    u.maneuver_thermals = belief_->thermal_manager().thermals();
     double duration_s = 0.0;
     for (const planner::ManeuverSegment& segment : r.result.maneuvers[k]) duration_s += segment.duration_s;
     recorder_->add(ManeuverEvent{t, u.id, duration_s, static_cast<std::int64_t>(r.result.maneuvers[k].size())});

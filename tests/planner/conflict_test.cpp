@@ -49,6 +49,42 @@ FlightPlan straight_to(const Vec2& goal) {
   return p;
 }
 
+TEST(Conflict, AVerticalSpreadGrowsFromNothingTowardTheDoubtTimesItsTime) {
+  // 2 m/s of doubt held for 10 s: at most 20 m off, 1 - 1/e of that after 10 s.
+  EXPECT_EQ(vertical_spread_m(2.0, 10.0, 0.0), 0.0);
+  EXPECT_NEAR(vertical_spread_m(2.0, 10.0, 10.0), 20.0 * (1.0 - std::exp(-1.0)), 1e-12);
+  EXPECT_NEAR(vertical_spread_m(2.0, 10.0, 1000.0), 20.0, 1e-9);
+  EXPECT_NEAR(vertical_spread_m(2.0, 10.0, 1.0), 1.903, 1e-3);  // about the rate, at first
+  // Sink nobody believes in is as doubtful as lift; no time, no doubt.
+  EXPECT_EQ(vertical_spread_m(-2.0, 10.0, 7.0), vertical_spread_m(2.0, 10.0, 7.0));
+  EXPECT_EQ(vertical_spread_m(2.0, 0.0, 7.0), 0.0);
+  EXPECT_EQ(vertical_spread_m(2.0, 10.0, -1.0), 0.0);
+}
+
+// Mission 4870 of stress seed 1: two gliders head-on, 30 m apart in height, the
+// lower one climbing at 2 m/s in lift nobody believed in. Predicted gliding, they
+// passed as clear by height; they met 2.3 m apart, 24 m in height.
+TEST(Conflict, HeadOnPathsClearByHeightConflictWhenOnesAltitudeIsInDoubt) {
+  const GlidePerformance g;
+  const UavReport a{UavId{0}, 0.0, Vec3(0, 0, 300), 0.0, true};
+  const UavReport b{UavId{1}, 0.0, Vec3(600, 0, 331), kPi, true};
+  std::vector<PredictedPath> paths = {predict_path(a, straight_to({2000, 0}), g, GuidanceParams{}, 60, 1),
+                                      predict_path(b, straight_to({-2000, 0}), g, GuidanceParams{}, 60, 1)};
+  EXPECT_TRUE(find_conflicts(paths, SeparationMinima{}).empty());  // 31 m apart in height
+  // They pass at 21.6 s: 2 m/s of doubt held for 10 s spreads a's altitude by
+  // 17.3 m at 20 s, past the 6 m the 31 m gap leaves over the 25 m minimum.
+  spread_vertically(paths[0], 2.0, 10.0);
+  EXPECT_NEAR(paths[0].samples[20].vertical_spread_m, 20.0 * (1.0 - std::exp(-2.0)), 1e-9);
+  const std::vector<Conflict> doubted = find_conflicts(paths, SeparationMinima{});
+  ASSERT_EQ(doubted.size(), 1u);
+  EXPECT_EQ(doubted[0].t_s, 20.0);  // the first sample under 50 m (44 m), 31 m apart in height
+  // conflicts_with_any reads the spreads the same way (and its boxes reach that far).
+  EXPECT_TRUE(conflicts_with_any(paths[1], std::span(paths).first(1), SeparationMinima{}));
+  // A doubt too small to close the gap changes nothing.
+  spread_vertically(paths[0], 0.5, 10.0);
+  EXPECT_TRUE(find_conflicts(paths, SeparationMinima{}).empty());
+}
+
 TEST(Conflict, PredictedHeadOnPathsConflictAndParallelOnesDoNot) {
   const GlidePerformance g;
   const UavReport a{UavId{0}, 0.0, Vec3(0, 0, 300), 0.0, true};

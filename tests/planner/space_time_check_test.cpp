@@ -92,5 +92,33 @@ TEST(SpaceTimeCheck, APairThatStartsWithinTheMinimaMayOnlyOpenItsHorizontalDista
   EXPECT_EQ(SpaceTimeCheck(alone, 4.0, {traffic}, 0.0).verdict(me_at(0.0, 0.0), 0), SpaceTimeCheck::Verdict::separation);
 }
 
+TEST(SpaceTimeCheck, AltitudesInDoubtGrowTheVerticalMinimumByBothSpreads) {
+  // A UAV flying east at 400 m under traffic flying the same line 32 m higher:
+  // clear by height (25 + 4 m). Its variometer disagrees with its prediction by
+  // 1 m/s (held for 10 s): after t its altitude may be off by 10 (1 - exp(-t/10)) m.
+  DeconflictionProblem p;
+  p.uavs = {{UavId{0}, TimedState{0.0, Vec3(0.0, 0.0, 400.0), 0.0, ThermalId::none()}, Vec2(500.0, 0.0)}};
+  PredictedPath traffic;
+  traffic.uav = UavId{1};
+  for (int k = 0; k <= 30; ++k) {
+    traffic.samples.push_back(TimedState{double(k), Vec3(10.0 * k, 0.0, 432.0), 0.0, ThermalId::none()});
+  }
+  const auto me_at = [](double t_s) { return TimedState{t_s, Vec3(10.0 * t_s, 0.0, 400.0), 0.0, ThermalId::none()}; };
+  EXPECT_EQ(SpaceTimeCheck(p, 4.0, {traffic}, 0.0).verdict(me_at(20.0), 0), SpaceTimeCheck::Verdict::valid);
+  p.uavs[0].vertical_doubt_mps = -1.0;
+  p.uavs[0].vertical_doubt_s = 10.0;
+  const SpaceTimeCheck doubted(p, 4.0, {traffic}, 0.0);
+  // 3 m of room: spent once 10 (1 - exp(-t/10)) passes 3, at t = 3.57 s.
+  EXPECT_EQ(doubted.verdict(me_at(3.4), 0), SpaceTimeCheck::Verdict::valid);
+  EXPECT_EQ(doubted.verdict(me_at(3.8), 0), SpaceTimeCheck::Verdict::separation);
+  // The traffic's own spread counts the same: 1.6 m of it leaves room, and 1.7 m
+  // more of mine (0.2 m/s of doubt, at 20 s) fills it.
+  p.uavs[0].vertical_doubt_mps = 0.0;
+  for (TimedState& s : traffic.samples) s.vertical_spread_m = 1.6;
+  EXPECT_EQ(SpaceTimeCheck(p, 4.0, {traffic}, 0.0).verdict(me_at(20.0), 0), SpaceTimeCheck::Verdict::valid);
+  p.uavs[0].vertical_doubt_mps = 0.2;
+  EXPECT_EQ(SpaceTimeCheck(p, 4.0, {traffic}, 0.0).verdict(me_at(20.0), 0), SpaceTimeCheck::Verdict::separation);
+}
+
 }  // namespace
 }  // namespace soarsim::planner

@@ -55,6 +55,60 @@ TEST(ThermalAccess, EntriesAreSpacedByDSafety) {
   EXPECT_DOUBLE_EQ(now->entry_s, 0.0);
 }
 
+ClimbRequest arriving(int uav, double arrival_s, double arrival_z_m, double margin_m) {
+  ClimbRequest r;
+  r.uav = UavId{uav};
+  r.thermal = ThermalId{0};
+  r.arrival_s = arrival_s;
+  r.arrival_z_m = arrival_z_m;
+  r.sink_mps = 1.11;
+  r.climb_rate_mps = 1.9;
+  r.top_m = 1000.0;
+  r.lowest_entry_z_m = 90.0;
+  r.margin_m = margin_m;
+  return r;
+}
+
+// Stress missions 5181 and 9675 of seed 2: two UAVs waiting at one thermal
+// swapped places at every replanning, and lost separation on their circles.
+TEST(ThermalAccess, AUavAheadThatReplansALittleLaterAndLowerKeepsItsPlace) {
+  for (const double margin_m : {0.0, 10.0}) {
+    // UAV 0 arrives first, at t = 0 at 300 m; UAV 1 at the same time and height
+    // is timed behind it, d_safety plus the margin below.
+    const std::optional<ClimbSlot> ahead = earliest_safe_slot(arriving(0, 0.0, 300.0, margin_m), {}, 25.0);
+    ASSERT_TRUE(ahead.has_value());
+    const std::optional<ClimbSlot> behind =
+        earliest_safe_slot(arriving(1, 0.0, 300.0, margin_m), std::span<const ClimbSlot>(&*ahead, 1), 25.0);
+    ASSERT_TRUE(behind.has_value());
+    EXPECT_NEAR(ahead->z_at(behind->entry_s) - behind->entry_z_m, 25.0 + margin_m, 1e-3);
+    // UAV 0 replans a second later, 2 m lower, keeping its place.
+    ClimbRequest again = arriving(0, 1.0, 298.0, margin_m);
+    again.keeps_place = true;
+    const std::optional<ClimbSlot> replanned =
+        earliest_safe_slot(again, std::span<const ClimbSlot>(&*behind, 1), 25.0);
+    ASSERT_TRUE(replanned.has_value());
+    if (margin_m == 0.0) {
+      EXPECT_GT(replanned->entry_s, behind->entry_s);  // timed at exactly d_safety: it goes behind
+    } else {
+      EXPECT_DOUBLE_EQ(replanned->entry_s, 1.0);  // straight in, still ahead
+      EXPECT_TRUE(slots_compatible(*replanned, *behind, 25.0));
+    }
+  }
+}
+
+TEST(ThermalAccess, AUavNewToAThermalKeepsTheMarginFromEverySlotThere) {
+  const ClimbSlot first = slot(0, 0, 300);
+  // 30 m below the climber: clear of d_safety (25 m), not of the 10 m margin too.
+  EXPECT_DOUBLE_EQ(earliest_safe_slot(arriving(1, 0.0, 270.0, 0.0), std::span<const ClimbSlot>(&first, 1), 25.0)->entry_s, 0.0);
+  const std::optional<ClimbSlot> s = earliest_safe_slot(arriving(1, 0.0, 270.0, 10.0), std::span<const ClimbSlot>(&first, 1), 25.0);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_NEAR(first.z_at(s->entry_s) - s->entry_z_m, 35.0, 1e-3);
+  // One whose plan already held a slot there is checked at d_safety alone.
+  ClimbRequest placed = arriving(1, 0.0, 270.0, 10.0);
+  placed.keeps_place = true;
+  EXPECT_DOUBLE_EQ(earliest_safe_slot(placed, std::span<const ClimbSlot>(&first, 1), 25.0)->entry_s, 0.0);
+}
+
 TEST(ThermalAccess, WaitingThatWouldGoTooLowIsRefused) {
   const ClimbSlot first = slot(0, 0, 300, 0.3);
   ClimbRequest r;

@@ -130,6 +130,8 @@ TEST(DeconflictionFlight, NoUavEntersAThermalWhereAnotherCirclesWithinTheVertica
   // its entry at 91 s some 14 m below UAV 2, which has circled in that thermal
   // since 59 s. The Thermal Manager's gate makes it wait outside; it climbs once
   // UAV 2 is far enough above.
+  // Slots timed at exactly d_safety behind a climber (the default, no margin:
+  // the gate is what keeps them apart here; with a margin the slots alone do).
   const Scenario s = load_scenario(test::source_path("tests/data/stress/mission_3947.yaml"), {});
   const RunResult r = Engine(s).run();
   EXPECT_EQ(r.summary.separation_losses, 0);
@@ -164,6 +166,16 @@ TEST(DeconflictionFlight, NoUavEntersAThermalWhereAnotherCirclesWithinTheVertica
     EXPECT_TRUE(closed) << "refused at " << t;
   }
   EXPECT_GE(refused, 1);
+  // With a 10 m slot margin the slots alone keep them apart: the gate refuses
+  // nobody, and nobody loses separation.
+  Scenario with_margin = s;
+  with_margin.separation.slot_margin_m = 10.0;
+  const RunResult margin = Engine(with_margin).run();
+  EXPECT_EQ(margin.summary.separation_losses, 0);
+  const EventTable& events = margin.log.table("waypoint_reached");
+  for (std::size_t k = 0; k < events.rows(); ++k) {
+    EXPECT_NE(events.at(k, events.column("event")), static_cast<double>(AutopilotEventKind::entry_refused));
+  }
 }
 
 TEST(DeconflictionFlight, WithoutDeconflictionTheSameMissionLosesSeparation) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "soarsim/common/angles.hpp"
@@ -128,6 +129,54 @@ TEST(EngineControl, TheResultAtTheEndIsWhatRunGives) {
   EXPECT_TRUE(test::same_events(a.log, b.log));
   EXPECT_EQ(a.summary.elapsed_s, b.summary.elapsed_s);
   EXPECT_EQ(a.points.size(), b.points.size());
+}
+
+// Stress mission 4205 (seed 1, with a slot margin): a UAV's wait on a circle
+// over the thermal ended, and in the same step it went on to its entry and
+// climbed, 24.7 m above a climber: the gate had been read for the hold.
+TEST(EngineControl, AHoldThatEndsAtAClosedEntryGateWaitsOutside) {
+  const std::string two = R"(
+simulation: {seed: 3, duration_limit_s: 120}
+thermals: {still_air: true}
+deconfliction: {enabled: false}
+uavs: {list: [{x_m: 1000, y_m: 1000, z_m: 600, heading_rad: 0}, {x_m: 1000, y_m: 1100, z_m: 610, heading_rad: 0}]}
+pois: {list: [{x_m: 1800, y_m: 1800}]}
+)";
+  Engine engine(scenario(two));
+  planner::Waypoint entry = waypoint(planner::WaypointKind::thermal_entry, 1000.0, 1000.0, 600.0);
+  entry.thermal = ThermalId{0};
+  planner::Waypoint exit = waypoint(planner::WaypointKind::thermal_exit, 1000.0, 1000.0, 2000.0);
+  exit.thermal = ThermalId{0};
+  engine.set_external_plan(0, {entry, exit});
+  // UAV 1 waits on a circle round the thermal's centre until t = 20 s, then is
+  // to enter it: UAV 0 circles there then, 10 m below (in still air both sink).
+  planner::Waypoint hold = waypoint(planner::WaypointKind::hold, 1000.0, 1000.0, 610.0);
+  hold.hold_until_s = 20.0;
+  // Its entry lies by where the hold's circle passes at 20 s (973, 1029): reached
+  // in the step the hold ends.
+  planner::Waypoint its_entry = entry;
+  its_entry.position_m = Vec3(980.0, 1020.0, 600.0);
+  planner::Waypoint its_exit = exit;
+  its_exit.position_m = Vec3(980.0, 1020.0, 2000.0);
+  engine.set_external_plan(1, {hold, its_entry, its_exit});
+  double entered_gap_m = std::numeric_limits<double>::infinity();
+  bool refused = false;
+  while (engine.time_s() < 40.0) {
+    const bool climbing = engine.autopilot(1).mode() == FlightMode::climb;
+    engine.step();
+    if (!climbing && engine.autopilot(1).mode() == FlightMode::climb) {
+      entered_gap_m = std::abs(engine.gliders()[1].z_m - engine.gliders()[0].z_m);
+    }
+  }
+  const RunResult r = engine.result();
+  const EventTable& reached = r.log.table("waypoint_reached");
+  for (std::size_t k = 0; k < reached.rows(); ++k) {
+    refused = refused || (reached.at(k, reached.column("uav")) == 1.0 &&
+                          reached.at(k, reached.column("event")) == static_cast<double>(AutopilotEventKind::entry_refused));
+  }
+  EXPECT_TRUE(refused);
+  // It enters only once the gap is d_safety or more (or not within these 40 s).
+  EXPECT_GE(entered_gap_m, engine.scenario().separation.d_safety_m);
 }
 
 }  // namespace

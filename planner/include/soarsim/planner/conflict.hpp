@@ -48,6 +48,10 @@ struct TimedState {
   Vec3 position_m = Vec3::Zero();
   double heading_rad = 0.0;
   ThermalId climbing_in;  ///< circling in this thermal (predictions only)
+  /// How far the altitude may be off, either way (predictions only):
+  /// vertical_spread_m. Separation checks grow the vertical minimum by both
+  /// states' spreads.
+  double vertical_spread_m = 0.0;
 };
 
 using Trajectory = std::vector<TimedState>;
@@ -60,6 +64,17 @@ struct PredictedPath {
 
 /// The state on a trajectory at t_s (linear between samples; the last beyond it).
 TimedState state_at(const Trajectory& trajectory, double t_s);
+
+/// How far a UAV's predicted altitude may be off, either way, elapsed_s ahead,
+/// when its variometer and its prediction disagree by doubt_mps now (lift or
+/// sink nobody believes in): that rate, fading over doubt_s,
+/// |doubt_mps| doubt_s (1 - exp(-elapsed_s / doubt_s)); 0 for doubt_s 0. Air that
+/// surprised a glider now is likely to go on doing so for a while (a thermal
+/// nobody has found is crossed in tens of seconds), but not for ever.
+double vertical_spread_m(double doubt_mps, double doubt_s, double elapsed_s);
+
+/// Sets every sample's vertical_spread_m, from the path's first time.
+void spread_vertically(PredictedPath& path, double doubt_mps, double doubt_s);
 
 /// The circle a UAV is flying (its autopilot's), for predictions: a circle
 /// through the UAV's position would be wrong by up to a diameter, and a search
@@ -118,10 +133,11 @@ struct Conflict {
   double vertical_m = 0.0;
 };
 
-/// Every pair that loses separation (the first time for each pair), in order of (a, b).
-/// Two UAVs predicted in the same thermal follow the Thermal Manager's rule
-/// instead: its d_safety (thermal_vertical_m; 0: never) is their vertical
-/// minimum, which catches a climb that fell behind its slot.
+/// Every pair that loses separation (the first time for each pair), in order of (a, b);
+/// the vertical minimum grows by both samples' vertical spreads. Two UAVs
+/// predicted in the same thermal follow the Thermal Manager's rule instead: its
+/// d_safety (thermal_vertical_m; 0: never) is their vertical minimum, which
+/// catches a climb that fell behind its slot.
 std::vector<Conflict> find_conflicts(std::span<const PredictedPath> paths,
                                      const SeparationMinima& minima,
                                      double thermal_vertical_m = 0.0);

@@ -37,6 +37,12 @@ struct ConflictResolutionParams {
   double min_goal_distance_m = 400.0;  ///< a resolution's goal is at least this far along
   double horizontal_buffer_m = 15.0;   ///< added to the horizontal minimum for prediction
   double vertical_buffer_m = 10.0;     ///< added to the vertical minimum for prediction
+  /// A UAV's variometer disagreeing with its predicted vertical rate (air nobody
+  /// believes in) is held to last about this long: its predicted altitude may be
+  /// off by vertical_spread_m (conflict.hpp) either way. 0: off.
+  double vertical_doubt_s = 10.0;
+  /// ... beyond this (what predictions miss by anyway, the vertical buffer's).
+  double vertical_doubt_floor_mps = 1.0;
   /// A new plan that would lose the (buffered) separation within this many
   /// seconds, where the plan being flown would not, waits: the UAV keeps its plan
   /// until the turn is clear, for at most max_plan_deferral_s (0: off).
@@ -68,6 +74,15 @@ struct ConflictResolutionParams {
               "... and the vertical minimum by this (predictions know only the lift the UAVs "
               "believe in, and none of the air's noise: two UAVs kept apart by height alone "
               "drift several metres together in ten seconds)"),
+        param("vertical_doubt_s", &P::vertical_doubt_s, "s", R::closed(0.0, 600.0),
+              "ours: where a UAV's variometer disagrees with the vertical rate its prediction "
+              "has now (lift or sink nobody believes in), the disagreement is taken to fade over "
+              "this long: its predicted altitude may be off, either way, by up to that rate times "
+              "this, and the vertical minimum against it grows so. 0: off"),
+        param("vertical_doubt_floor_mps", &P::vertical_doubt_floor_mps, "m/s", R::closed(0.0, 100.0),
+              "... counting only what the disagreement exceeds this by (predictions of turns, "
+              "of a climb's rate round its circle and of the believed lift's shape miss by a few "
+              "tenths of a metre per second, which the vertical buffer covers)"),
         param("plan_check_s", &P::plan_check_s, "s", R::closed(0.0, 3600.0),
               "ours: a new plan that would lose the buffered separation within this many "
               "seconds, where the plan being flown would not, waits (the UAV keeps its plan until "
@@ -95,6 +110,9 @@ struct TrafficUav {
   PredictedPath path;  ///< over the horizon, on a 1 s grid from now
   TrafficActivity activity = TrafficActivity::transit;
   Vec2 wind_mps = Vec2::Zero();  ///< the wind its autopilot flies with
+  /// Its variometer less the vertical rate its path predicts now: path's
+  /// vertical spreads come from it (spread_vertically), and so do its maneuvers'.
+  double vertical_doubt_mps = 0.0;
 };
 
 /// UAVs linked by conflicts, and the conflicts among them.

@@ -65,6 +65,12 @@ struct DeconflictionUav {
   UavId id;
   TimedState start;
   Vec2 goal_m = Vec2::Zero();
+  /// Its variometer's disagreement with its predicted vertical rate at the
+  /// start, and how long that is held to last: its planned altitudes are
+  /// vertical_spread_m(vertical_doubt_mps, vertical_doubt_s, t - start) off at
+  /// most, either way, and separation is checked so (conflict.hpp).
+  double vertical_doubt_mps = 0.0;
+  double vertical_doubt_s = 0.0;
 };
 
 /// A flyable piece of trajectory: a turn rate held for a duration.

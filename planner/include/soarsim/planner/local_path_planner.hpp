@@ -198,6 +198,8 @@ struct PlannerView {
   const PointAssigner* assigner = nullptr;
   const ThermalAccess* access = nullptr;
   double d_safety_m = 25.0;
+  /// A slot behind another climber keeps this more than d_safety from it (ClimbRequest::margin_m).
+  double slot_margin_m = 0.0;
   /// The horizontal separation minimum: two UAVs waiting at one thermal at once
   /// hold on circles at least this far apart.
   double horizontal_separation_m = 50.0;

@@ -51,10 +51,20 @@ struct ClimbRequest {
   double climb_rate_mps = paper::kClimbRate_mps;
   double top_m = 0.0;
   double lowest_entry_z_m = 0.0;  ///< waiting must not take it below this
+  /// A slot behind another climber is timed this much more than d_safety below
+  /// it; one that is new to the thermal (keeps_place false) is also checked so
+  /// against every slot there. One that keeps its place (its plan already held a
+  /// slot in this thermal) is checked at d_safety alone: so a UAV ahead that
+  /// replans a little later or lower keeps its place in the queue, where slots
+  /// timed at exactly d_safety behind it made it lose it to the UAV behind, and
+  /// the two swapped at every replanning.
+  double margin_m = 0.0;
+  bool keeps_place = false;
 };
 
-/// The earliest safe slot for request against the slots of the other UAVs, or
-/// none if waiting would take it below lowest_entry_z_m.
+/// The earliest safe slot for request against the slots of the other UAVs (at
+/// d_safety, plus the request's margin as it says), or none if waiting would
+/// take it below lowest_entry_z_m.
 std::optional<ClimbSlot> earliest_safe_slot(const ClimbRequest& request,
                                             std::span<const ClimbSlot> others, double d_safety_m);
 

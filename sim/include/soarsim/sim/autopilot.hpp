@@ -170,6 +170,12 @@ class Autopilot {
   /// The fence guard as it is now (none without a fence): predictions fly with a copy.
   const std::optional<planner::FenceGuard>& fence_guard() const { return guard_; }
 
+  /// Its variometer: the rate it rises (negative: sinks) over the last steps,
+  /// smoothed with time constant kVarioTime_s. Predictions of its path compare it
+  /// with the rate they predict now (lift nobody believes in shows there first).
+  double vertical_rate_mps() const { return vertical_rate_mps_; }
+  static constexpr double kVarioTime_s = 0.5;
+
   /// The guidance it flies with (what predictions of its path read).
   const AutopilotParams& params() const { return params_; }
   FlightMode mode() const { return mode_; }
@@ -273,6 +279,8 @@ class Autopilot {
   double last_z_m_ = 0.0;
   double last_t_s_ = -1.0;
   double climb_rate_mps_ = 0.0;
+  double vertical_rate_mps_ = 0.0;  ///< vertical_rate_mps()
+  bool vario_started_ = false;       ///< a rate has been measured
   double climb_entry_s_ = 0.0;
   double climb_entry_z_m_ = 0.0;
   double stall_window_start_s_ = 0.0;

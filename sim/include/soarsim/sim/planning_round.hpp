@@ -56,6 +56,8 @@ class PlanningRound {
   const planner::PredictedPath& check_path(std::size_t i);
   /// The vertical air the team believes in (its thermals), for predicted paths.
   planner::BelievedLift believed_lift() const;
+  /// Sets u's predicted path's vertical spreads from its doubt (vertical_doubt_mps), and returns that.
+  double spread_by_doubt(planner::PredictedPath& path, const Uav& u) const;
   void resolve_conflicts(std::int64_t tick, double t_s);
   void apply(double t_s, const planner::GroupResolution& r, double wall_us);
   std::vector<Uav>& uavs() { return *uavs_; }

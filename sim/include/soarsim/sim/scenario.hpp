@@ -149,6 +149,11 @@ struct SeparationParams {
   /// ... and the UAV above keeps ahead (holds nobody) while its recent climb
   /// rate is within this of the nominal climb rate.
   double climb_stack_rate_margin_mps = 0.3;
+  /// Ours: the Thermal Manager times a slot behind another climber this much
+  /// more than d_safety_m below it (planner::ClimbRequest::margin_m). 0 (off) by
+  /// default: 10 m ended the swaps it is for, and over 30,000 stress missions lost
+  /// separation as often, elsewhere (README, "Conflicts and deconfliction").
+  double slot_margin_m = 0.0;
 
   static constexpr auto params() {
     using P = SeparationParams;
@@ -169,6 +174,13 @@ struct SeparationParams {
               R::closed(0.0, 20.0),
               "... and the UAV above holds nobody while its recent climb rate is within this of "
               "the nominal climb rate"),
+        param("slot_margin_m", &P::slot_margin_m, "m", R::closed(0.0, 1e4),
+              "ours: the Thermal Manager times a slot behind another climber this much more than "
+              "`d_safety_m` below it, and a UAV new to a thermal keeps it from every slot there; "
+              "one whose plan already held a slot there is checked at `d_safety_m` alone, so a "
+              "UAV ahead that replans a little later or lower keeps its place (timed at exactly "
+              "`d_safety_m`, two waiting UAVs swapped places at every replanning). 0: off, the "
+              "paper's"),
     };
   }
 };

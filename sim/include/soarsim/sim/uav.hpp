@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "soarsim/common/ids.hpp"
 #include "soarsim/planner/conflict.hpp"
@@ -48,6 +49,8 @@ struct Uav {
   Schedule planner_schedule;
   bool infeasible = false;        ///< its last plan was infeasible (logged once per episode)
   planner::Trajectory maneuver_path;  ///< the deconfliction maneuver it flies, if any
+  /// The thermals believed when that maneuver was planned: the lift its altitudes include.
+  std::vector<planner::BelievedThermal> maneuver_thermals;
   bool climb_held = false;        ///< its climb is held level below another UAV
   double deferred_since_s = -1.0; ///< a new plan waiting since (turns_into_traffic), or < 0
   double climb_entry_z_m = 0.0;   ///< altitude at its last climb start
@@ -67,5 +70,12 @@ std::size_t active_count(std::span<const Uav> uavs);
 /// gliding through the lift believed_lift says (none if empty).
 planner::PredictedPath predicted_path(const Uav& uav, const planner::GlidePerformance& glide,
                                       double horizon_s, const planner::BelievedLift& believed_lift = {});
+
+/// How far its variometer (Autopilot::vertical_rate_mps) is from the vertical
+/// rate path predicts over its first step, less floor_mps (what predictions miss
+/// by anyway), signed; 0 within the floor or for a path of one sample. Gliding,
+/// that is air nobody believes in; climbing, a climb whose lift is failing now
+/// (a climb is predicted at its rate over the last stall window).
+double vertical_doubt_mps(const Uav& uav, const planner::PredictedPath& path, double floor_mps);
 
 }  // namespace soarsim::sim

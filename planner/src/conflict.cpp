@@ -35,7 +35,7 @@ TimedState state_at(const Trajectory& trajectory, double t_s) {
 }
 
 double vertical_spread_m(double doubt_mps, double doubt_s, double elapsed_s) {
-  if (!(doubt_s > 0.0) || !(elapsed_s > 0.0)) return 0.0;
+  if (doubt_mps == 0.0 || !(doubt_s > 0.0) || !(elapsed_s > 0.0)) return 0.0;  // most UAVs: no exp
   return std::abs(doubt_mps) * doubt_s * -std::expm1(-elapsed_s / doubt_s);
 }
 

@@ -576,10 +576,8 @@ std::vector<AnytimePoint> merge_progress(const std::vector<std::vector<AnytimePo
 
 /// A UAV planned before, as the next one's obstacle: its altitudes as doubtful as its start's.
 PredictedPath as_obstacle(const DeconflictionUav& uav, const Trajectory& t) {
-  PredictedPath path{uav.id, t};
-  for (TimedState& s : path.samples) {
-    s.vertical_spread_m = vertical_spread_m(uav.vertical_doubt_mps, uav.vertical_doubt_s, s.t_s - uav.start.t_s);
-  }
+  PredictedPath path{uav.id, t};  // planned from its start, so spread from there
+  spread_vertically(path, uav.vertical_doubt_mps, uav.vertical_doubt_s);
   return path;
 }
 

@@ -54,6 +54,7 @@ soarsim_add_test(NAME planner_tests
     planner/thermal_manager_test.cpp
     planner/point_assigner_test.cpp
     planner/thermal_access_test.cpp
+    planner/cooperative_planner_test.cpp
     planner/local_path_planner_test.cpp
     planner/planar_bounds_test.cpp
     planner/ground_glide_test.cpp

@@ -6,10 +6,10 @@ namespace soarsim::planner {
 namespace {
 
 bool slots_still_safe(const LocalPlan& plan, const ThermalAccess& access, UavId uav,
-                      double d_safety_m) {
+                      double d_safety_m, double now_s) {
   for (const ClimbSlot& s : plan.slots) {
     for (const ClimbSlot& other : access.others_in(s.thermal, uav)) {
-      if (!slots_compatible(s, other, d_safety_m)) return false;
+      if (keeps_clear_of(s, other, now_s) && !slots_compatible(s, other, d_safety_m)) return false;
     }
   }
   return true;
@@ -22,7 +22,7 @@ Commitment CooperativePlanner::commit(const PlannerView& view, LocalPlan proposa
   Commitment c;
   std::vector<PointId> refused;
   for (;;) {
-    const bool safe = slots_still_safe(proposal, access, view.self.id, view.d_safety_m);
+    const bool safe = slots_still_safe(proposal, access, view.self.id, view.d_safety_m, view.now_s);
     if (safe) {
       std::vector<AssignmentDecision> d = assigner.offer(proposal.proposals);
       const bool first_refused =

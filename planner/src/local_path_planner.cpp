@@ -195,17 +195,7 @@ class Search {
     request.top_m = u.exit_m;
     request.lowest_entry_z_m = glider_.min_altitude_m + params_.exit_tolerance_m;
     request.margin_m = view_.slot_margin_m;
-    others_.clear();
-    if (view_.access != nullptr) {
-      for (const ClimbSlot& o : view_.access->all()) {
-        if (o.thermal != u.thermal->id) continue;
-        if (o.uav == view_.self.id) {
-          request.keeps_place = true;
-        } else {
-          others_.push_back(o);
-        }
-      }
-    }
+    take_place_in_queue(request);
     std::optional<ClimbSlot> slot = earliest_safe_slot(request, others_, view_.d_safety_m);
     if (!slot || !u.thermal->alive_at(slot->exit_s())) return std::nullopt;
     if (climbs_in_) {
@@ -226,6 +216,28 @@ class Search {
   }
 
  private:
+  /// The request's place in its thermal's queue (when its plans first held a slot
+  /// there; now if they did not) and, in others_, the slots it keeps clear of.
+  void take_place_in_queue(ClimbRequest& request) const {
+    request.queued_s = view_.now_s;
+    others_.clear();
+    if (view_.access == nullptr) return;
+    const std::span<const ClimbSlot> all = view_.access->all();
+    for (const ClimbSlot& o : all) {
+      if (o.thermal != request.thermal || o.uav != request.uav) continue;
+      request.keeps_place = true;
+      request.queued_s = std::min(request.queued_s, o.queued_s);
+    }
+    ClimbSlot mine;
+    mine.uav = request.uav;
+    mine.queued_s = request.queued_s;
+    for (const ClimbSlot& o : all) {
+      if (o.thermal == request.thermal && o.uav != request.uav && keeps_clear_of(mine, o, view_.now_s)) {
+        others_.push_back(o);
+      }
+    }
+  }
+
   /// Go to a task from s: the best feasible, by cost, becomes the best plan.
   void go_to_a_task(const State& s) {
     const double slope = glider_.glide_slope();
@@ -540,6 +552,7 @@ std::optional<Climb> climb_in_progress(const PlannerView& view, const std::vecto
     slot.entry_z_m = root.z_m;
     slot.climb_rate_mps = usable[j].climb_rate_mps;
     slot.top_m = std::max(view.climbing_exit_m, root.z_m);
+    slot.queued_s = view.now_s;  // begun: every other slot keeps clear of it
     const double exit_s = slot.exit_s();
     const Climb climb{static_cast<int>(j), view.now_s, root.z_m, slot};
     root = State{usable[j].thermal->centre_at(exit_s), slot.top_m, exit_s};

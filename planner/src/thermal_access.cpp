@@ -31,6 +31,11 @@ bool slots_compatible(const ClimbSlot& a, const ClimbSlot& b, double d_safety_m)
   return true;
 }
 
+bool keeps_clear_of(const ClimbSlot& mine, const ClimbSlot& other, double now_s) {
+  if (other.entry_s <= now_s) return true;  // a climb begun cannot make way
+  return other.queued_s != mine.queued_s ? other.queued_s < mine.queued_s : other.uav < mine.uav;
+}
+
 std::optional<ClimbSlot> earliest_safe_slot(const ClimbRequest& r,
                                             std::span<const ClimbSlot> others, double d_safety_m) {
   const auto slot_at = [&](double entry_s) {
@@ -41,6 +46,7 @@ std::optional<ClimbSlot> earliest_safe_slot(const ClimbRequest& r,
     s.entry_z_m = r.arrival_z_m - r.sink_mps * (entry_s - r.arrival_s);
     s.climb_rate_mps = r.climb_rate_mps;
     s.top_m = r.top_m;
+    s.queued_s = r.queued_s;
     return s;
   };
   if (std::none_of(others.begin(), others.end(),

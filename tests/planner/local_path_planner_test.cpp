@@ -2,37 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "support/planner_world.hpp"
+
 namespace soarsim::planner {
 namespace {
 
-struct World {
-  MissionPoints points;
-  std::vector<BelievedThermal> thermals;
-  PointAssigner assigner{5.0};
-  ThermalAccess access;
-
-  PlannerView view(Vec3 position, double now = 0.0, int uav = 0) const {
-    PlannerView v;
-    v.now_s = now;
-    v.self = UavReport{UavId{uav}, now, position, 0.0, true};
-    v.points = points.all();
-    v.thermals = thermals;
-    v.assigner = &assigner;
-    v.access = &access;
-    return v;
-  }
-};
+using World = test::PlannerWorld;
 
 BelievedThermal thermal(int id, Vec2 centre, double strength = 3.0) {
-  BelievedThermal t;
-  t.id = ThermalId{id};
-  t.identified = true;
-  t.passes = 2;
-  t.expires_s = 1e9;
-  t.strength_mps = strength;
-  t.radius_m = 80.0;
-  t.reference_centre_m = centre;
-  return t;
+  return test::believed_thermal(id, centre, strength);
 }
 
 LocalPlan plan(const World& w, Vec3 position, double now = 0.0) {
@@ -275,6 +253,50 @@ TEST(LocalPathPlanner, TwoWaitingAtOneThermalAtOnceHoldOnCirclesApart) {
   const LocalPlan clear = plan(w, Vec3(0, 0, 190));
   ASSERT_EQ(clear.slots.size(), 1u);
   EXPECT_NEAR((clear.slots[0].hold_offset_m - first_offset).norm(), 0.0, 1e-9);
+}
+
+/// UAV uav's plan from position at now in w, its slots set in w's Thermal Manager.
+LocalPlan plan_and_hold_slots(World& w, int uav, Vec3 position, double now) {
+  const LocalPlan p = LocalPathPlanner{LocalPlannerParams{}, GlidePerformance{}}.plan(w.view(position, now, uav));
+  w.access.set(UavId{uav}, p.slots);
+  return p;
+}
+
+// Stress missions 5181 and 9675 of seed 2: two UAVs waiting at one thermal
+// swapped places at every replanning (a slot is timed at exactly d_safety behind
+// the UAV ahead, whose replanning a second later and 2 m lower then no longer
+// fitted in front of it), waited longer each time, and lost separation.
+TEST(LocalPathPlanner, AUavAheadInAThermalsQueueKeepsItsPlaceAndTheOneBehindMovesBack) {
+  World w;
+  w.points.add_poi(Vec2(30000, 0));
+  w.thermals.push_back(thermal(0, Vec2(300, 0)));
+  // UAV 1 is first to the thermal (queued at t = 0); UAV 0, a second later at
+  // the same height, is timed d_safety behind it (queued at t = 1).
+  const ClimbSlot first = plan_and_hold_slots(w, 1, Vec3(0, 0, 190), 0.0).slots.at(0);
+  const ClimbSlot behind = plan_and_hold_slots(w, 0, Vec3(0, 0, 190), 1.0).slots.at(0);
+  EXPECT_DOUBLE_EQ(first.queued_s, 0.0);
+  EXPECT_DOUBLE_EQ(behind.queued_s, 1.0);
+  EXPECT_GT(behind.entry_s, first.entry_s);
+  EXPECT_NEAR(first.z_at(behind.entry_s) - behind.entry_z_m, 25.0, 1e-3);
+
+  // UAV 1 replans a second later and 2 m lower: straight in on arrival, still
+  // first, though that no longer fits in front of UAV 0's slot.
+  const ClimbSlot replanned = plan_and_hold_slots(w, 1, Vec3(0, 0, 188), 1.0).slots.at(0);
+  EXPECT_DOUBLE_EQ(replanned.queued_s, 0.0);
+  EXPECT_FALSE(replanned.holds());
+  EXPECT_NEAR(replanned.entry_s, first.entry_s + 1.0, 1e-9);
+  EXPECT_FALSE(slots_compatible(replanned, behind, 25.0));
+  // A UAV new to the thermal with that request would have gone behind UAV 0.
+  World fresh = w;
+  fresh.access.clear(UavId{1});
+  const ClimbSlot newcomer = plan_and_hold_slots(fresh, 2, Vec3(0, 0, 188), 1.0).slots.at(0);
+  EXPECT_GT(newcomer.entry_s, behind.entry_s);
+
+  // UAV 0 replans and moves back behind it, keeping its own place in the queue.
+  const ClimbSlot moved = plan_and_hold_slots(w, 0, Vec3(0, 0, 190), 2.0).slots.at(0);
+  EXPECT_DOUBLE_EQ(moved.queued_s, 1.0);
+  EXPECT_GT(moved.entry_s, behind.entry_s);
+  EXPECT_TRUE(slots_compatible(moved, replanned, 25.0 - 1e-6));
 }
 
 TEST(LocalPathPlanner, TiesAreBrokenByPointOrder) {

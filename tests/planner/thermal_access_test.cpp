@@ -109,6 +109,21 @@ TEST(ThermalAccess, AUavNewToAThermalKeepsTheMarginFromEverySlotThere) {
   EXPECT_DOUBLE_EQ(earliest_safe_slot(placed, std::span<const ClimbSlot>(&first, 1), 25.0)->entry_s, 0.0);
 }
 
+TEST(ThermalAccess, ASlotKeepsClearOfClimbsBegunAndOfSlotsQueuedBeforeIt) {
+  ClimbSlot mine = slot(1, 50, 300);
+  mine.queued_s = 10.0;
+  ClimbSlot other = slot(0, 60, 250);
+  other.queued_s = 5.0;  // queued first
+  EXPECT_TRUE(keeps_clear_of(mine, other, 20.0));
+  EXPECT_FALSE(keeps_clear_of(other, mine, 20.0));  // the earlier need not make way
+  other.queued_s = 10.0;                            // the same time: by UAV id
+  EXPECT_TRUE(keeps_clear_of(mine, other, 20.0));
+  EXPECT_FALSE(keeps_clear_of(other, mine, 20.0));
+  other.queued_s = 15.0;  // queued later ...
+  EXPECT_FALSE(keeps_clear_of(mine, other, 20.0));
+  EXPECT_TRUE(keeps_clear_of(mine, other, 60.0));  // ... but its climb has begun
+}
+
 TEST(ThermalAccess, WaitingThatWouldGoTooLowIsRefused) {
   const ClimbSlot first = slot(0, 0, 300, 0.3);
   ClimbRequest r;

@@ -31,6 +31,9 @@ struct ClimbSlot {
   double hold_from_s = std::numeric_limits<double>::infinity();
   double hold_z_m = 0.0;
   Vec2 hold_offset_m = Vec2::Zero();
+  /// When the UAV was first granted a slot in this thermal, carried over while its
+  /// plans keep one there: its place in the thermal's queue.
+  double queued_s = 0.0;
 
   bool holds() const { return hold_from_s < entry_s; }
   double exit_s() const { return entry_s + std::max(0.0, top_m - entry_z_m) / climb_rate_mps; }
@@ -39,6 +42,13 @@ struct ClimbSlot {
 
 /// Two slots are safe together (any thermals: different thermals always are).
 bool slots_compatible(const ClimbSlot& a, const ClimbSlot& b, double d_safety_m);
+
+/// The thermal's queue: a slot keeps clear of every climb begun by now_s and of
+/// every slot queued before it (equal times by UAV id). A slot queued after it fits
+/// around it instead, so a UAV ahead that replans a little later or lower keeps its
+/// place and the UAV behind moves back; slots that each kept clear of all others
+/// made the two swap places at every replanning, both waiting longer each time.
+bool keeps_clear_of(const ClimbSlot& mine, const ClimbSlot& other, double now_s);
 
 /// A climb the planner wants: it arrives at arrival_s at arrival_z_m and, if it
 /// must wait, circles outside losing sink_mps.
@@ -54,17 +64,16 @@ struct ClimbRequest {
   /// A slot behind another climber is timed this much more than d_safety below
   /// it; one that is new to the thermal (keeps_place false) is also checked so
   /// against every slot there. One that keeps its place (its plan already held a
-  /// slot in this thermal) is checked at d_safety alone: so a UAV ahead that
-  /// replans a little later or lower keeps its place in the queue, where slots
-  /// timed at exactly d_safety behind it made it lose it to the UAV behind, and
-  /// the two swapped at every replanning.
+  /// slot in this thermal) is checked at d_safety alone.
   double margin_m = 0.0;
   bool keeps_place = false;
+  double queued_s = 0.0;  ///< the slot's place in the queue (ClimbSlot::queued_s)
 };
 
 /// The earliest safe slot for request against the slots of the other UAVs (at
 /// d_safety, plus the request's margin as it says), or none if waiting would
-/// take it below lowest_entry_z_m.
+/// take it below lowest_entry_z_m. The caller passes the slots it must keep clear
+/// of (keeps_clear_of).
 std::optional<ClimbSlot> earliest_safe_slot(const ClimbRequest& request,
                                             std::span<const ClimbSlot> others, double d_safety_m);
 

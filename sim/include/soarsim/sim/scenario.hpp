@@ -151,7 +151,8 @@ struct SeparationParams {
   double climb_stack_rate_margin_mps = 0.3;
   /// Ours: the Thermal Manager times a slot behind another climber this much
   /// more than d_safety_m below it (planner::ClimbRequest::margin_m). 0 (off) by
-  /// default: 10 m ended the swaps it is for, and over 30,000 stress missions lost
+  /// default: measured before the thermal's queue (planner::keeps_clear_of), 10 m
+  /// ended the swaps of two waiting UAVs, and over 30,000 stress missions lost
   /// separation as often, elsewhere (README, "Conflicts and deconfliction").
   double slot_margin_m = 0.0;
 
@@ -177,10 +178,8 @@ struct SeparationParams {
         param("slot_margin_m", &P::slot_margin_m, "m", R::closed(0.0, 1e4),
               "ours: the Thermal Manager times a slot behind another climber this much more than "
               "`d_safety_m` below it, and a UAV new to a thermal keeps it from every slot there; "
-              "one whose plan already held a slot there is checked at `d_safety_m` alone, so a "
-              "UAV ahead that replans a little later or lower keeps its place (timed at exactly "
-              "`d_safety_m`, two waiting UAVs swapped places at every replanning). 0: off, the "
-              "paper's"),
+              "one whose plan already held a slot there is checked at `d_safety_m` alone. 0: off, "
+              "the paper's"),
     };
   }
 };

@@ -122,6 +122,7 @@ class Search {
     // Each thermal's nearest task now, for bounds (drift allowed for where used).
     for (const Usable& u : usable_) {
       nearest_task_from_.push_back(nearest_task_m(u.thermal->centre_at(view_.now_s), view_.now_s));
+      queues_.push_back(place_in_queue(u.thermal->id));
     }
   }
 
@@ -195,8 +196,10 @@ class Search {
     request.top_m = u.exit_m;
     request.lowest_entry_z_m = glider_.min_altitude_m + params_.exit_tolerance_m;
     request.margin_m = view_.slot_margin_m;
-    take_place_in_queue(request);
-    std::optional<ClimbSlot> slot = earliest_safe_slot(request, others_, view_.d_safety_m);
+    const QueuePlace& queue = queues_[static_cast<std::size_t>(j)];
+    request.queued_s = queue.queued_s;
+    request.keeps_place = queue.keeps_place;
+    std::optional<ClimbSlot> slot = earliest_safe_slot(request, queue.ahead, view_.d_safety_m);
     if (!slot || !u.thermal->alive_at(slot->exit_s())) return std::nullopt;
     if (climbs_in_) {
       // A climb stays in the area, its circle and the turn away from it included:
@@ -208,7 +211,7 @@ class Search {
         if (request.top_m - z < std::max(params_.exit_tolerance_m, params_.min_climb_gain_m)) {
           return std::nullopt;
         }
-        slot = earliest_safe_slot(request, others_, view_.d_safety_m);
+        slot = earliest_safe_slot(request, queue.ahead, view_.d_safety_m);
         if (!slot || slot->exit_s() > leaves_s + 1e-6) return std::nullopt;
       }
     }
@@ -216,26 +219,30 @@ class Search {
   }
 
  private:
-  /// The request's place in its thermal's queue (when its plans first held a slot
-  /// there; now if they did not) and, in others_, the slots it keeps clear of.
-  void take_place_in_queue(ClimbRequest& request) const {
-    request.queued_s = view_.now_s;
-    others_.clear();
-    if (view_.access == nullptr) return;
+  /// The UAV's place in a thermal's queue, the same for every climb it tries there.
+  struct QueuePlace {
+    double queued_s = 0.0;     ///< when its plans first held a slot there; now if they did not
+    bool keeps_place = false;  ///< its plans held one
+    std::vector<ClimbSlot> ahead;  ///< the other UAVs' slots there it keeps clear of
+  };
+
+  QueuePlace place_in_queue(ThermalId thermal) const {
+    QueuePlace q;
+    q.queued_s = view_.now_s;
+    if (view_.access == nullptr) return q;
     const std::span<const ClimbSlot> all = view_.access->all();
     for (const ClimbSlot& o : all) {
-      if (o.thermal != request.thermal || o.uav != request.uav) continue;
-      request.keeps_place = true;
-      request.queued_s = std::min(request.queued_s, o.queued_s);
+      if (o.thermal != thermal || o.uav != view_.self.id) continue;
+      q.keeps_place = true;
+      q.queued_s = std::min(q.queued_s, o.queued_s);
     }
     ClimbSlot mine;
-    mine.uav = request.uav;
-    mine.queued_s = request.queued_s;
+    mine.uav = view_.self.id;
+    mine.queued_s = q.queued_s;
     for (const ClimbSlot& o : all) {
-      if (o.thermal == request.thermal && o.uav != request.uav && keeps_clear_of(mine, o, view_.now_s)) {
-        others_.push_back(o);
-      }
+      if (o.thermal == thermal && o.uav != view_.self.id && keeps_clear_of(mine, o, view_.now_s)) q.ahead.push_back(o);
     }
+    return q;
   }
 
   /// Go to a task from s: the best feasible, by cost, becomes the best plan.
@@ -333,7 +340,7 @@ class Search {
   double least_to_go_s_ = 0.0;  ///< ... and its least, for bounds
   std::vector<Usable> usable_;
   std::vector<Climb> chain_;
-  mutable std::vector<ClimbSlot> others_;  ///< scratch for try_climb
+  std::vector<QueuePlace> queues_;         ///< per usable thermal
   std::vector<double> nearest_task_from_;  ///< per usable thermal, at now
   Candidate best_;
   Candidate climb_only_;

@@ -592,15 +592,26 @@ bool hold_clear(const ClimbSlot& slot, const Vec2& offset, double radius_m, cons
   return true;
 }
 
-/// Where to hold outside a thermal: on the side the UAV comes from, else turned
-/// a sixth of a turn either way, else as far again out (a circle's width and the
-/// separation minimum), on its way in: the first circle clear of the others
-/// waiting there and inside the area (none: the side it comes from).
+/// The hold outside thermal that the UAV's plans already wait on, if any.
+std::optional<Vec2> hold_kept(ThermalId thermal, const PlannerView& view) {
+  if (view.access == nullptr) return std::nullopt;
+  for (const ClimbSlot& o : view.access->all()) {
+    if (o.uav == view.self.id && o.thermal == thermal && o.holds()) return o.hold_offset_m;
+  }
+  return std::nullopt;
+}
+
+/// Where to hold outside a thermal: where the UAV's plans already hold there,
+/// while that circle is still outside, clear and inside the area (placed afresh
+/// from where the UAV is now on it, the circle would chase the UAV round at every
+/// replanning, away from the path its conflicts were predicted on); else on the
+/// side the UAV comes from, else turned a sixth of a turn either way, else as far
+/// again out (a circle's width and the separation minimum), on its way in: the
+/// first circle clear of the others waiting there and inside the area (none: the
+/// side it comes from).
 Vec2 hold_offset(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& from, const PlannerView& view,
                  const LocalPlannerParams& params, const GlidePerformance& glider) {
   const Vec2 centre = t.centre_at(slot.hold_from_s);
-  Vec2 away = from - centre;
-  away = away.norm() > 1.0 ? Vec2(away.normalized()) : Vec2(1.0, 0.0);
   const double distance_m = t.radius_m + params.hold_offset_m;
   const double radius_m = hold_radius_m(glider.orbit_radius_m, glider.airspeed_mps, view.wind_mps.norm(),
                                         glider.max_turn_rate_radps * glider.airspeed_mps);
@@ -608,11 +619,20 @@ Vec2 hold_offset(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& fr
   // Where the autopilot can fly the circle unmoved (Autopilot::inside_fence).
   const std::optional<PlanarBounds> room =
       view.area ? std::optional(view.area->inset(radius_m + turn_m)) : std::nullopt;
+  const PlanarBounds* inside = room ? &*room : nullptr;
+  const auto usable = [&](const Vec2& offset) {
+    return (inside == nullptr || inside->contains(centre + offset)) && hold_clear(slot, offset, radius_m, view);
+  };
+  if (const std::optional<Vec2> kept = hold_kept(t.id, view); kept && kept->norm() >= distance_m - 1e-9 && usable(*kept)) {
+    return *kept;
+  }
+  Vec2 away = from - centre;
+  away = away.norm() > 1.0 ? Vec2(away.normalized()) : Vec2(1.0, 0.0);
   const double spacing_m = 2.0 * radius_m + view.horizontal_separation_m;
   for (int ring = 0; ring < 3; ++ring) {
     for (const int k : {0, 1, -1}) {
       const Vec2 offset = (distance_m + ring * spacing_m) * (Eigen::Rotation2Dd(k * kPi / 3.0) * away);
-      if ((!room || room->contains(centre + offset)) && hold_clear(slot, offset, radius_m, view)) return offset;
+      if (usable(offset)) return offset;
     }
   }
   return distance_m * away;

@@ -117,9 +117,13 @@ bool holds_below(const StackedUav& lower, std::size_t lower_index, const Stacked
       lower.orbit_radius_m > 0.0 && upper.orbit_radius_m > 0.0 &&
       (upper.orbit_centre_m - lower.orbit_centre_m).norm() - lower.orbit_radius_m - upper.orbit_radius_m <
           rule.horizontal_reach_m;
+  const bool entering_over = upper.entering.valid() && upper.entering == lower.circling_in &&
+                             lower.orbit_radius_m > 0.0 &&
+                             (horizontal(upper.position_m) - lower.orbit_centre_m).norm() - lower.orbit_radius_m <
+                                 rule.horizontal_reach_m;
   const double dx = upper.position_m.x() - lower.position_m.x();
   const double dy = upper.position_m.y() - lower.position_m.y();
-  if (!same_thermal && !orbits_meet && std::hypot(dx, dy) >= rule.horizontal_reach_m) return false;
+  if (!same_thermal && !orbits_meet && !entering_over && std::hypot(dx, dy) >= rule.horizontal_reach_m) return false;
   return above_m < rule.minimum_gap_m ||
          upper.climb_rate_mps < rule.nominal_climb_rate_mps - rule.keep_ahead_margin_mps;
 }
@@ -140,6 +144,20 @@ std::vector<std::optional<HeldClimb>> held_climbs(std::span<const StackedUav> ua
     }
   }
   return held;
+}
+
+std::vector<bool> climbs_making_way(std::span<const StackedUav> uavs,
+                                    std::span<const std::optional<HeldClimb>> held, const ClimbStackRule& rule) {
+  std::vector<bool> out(uavs.size(), false);
+  for (std::size_t upper = 0; upper < uavs.size(); ++upper) {
+    const StackedUav& u = uavs[upper];
+    if (!u.active || !u.circling_in.valid() || u.climb_age_s < rule.make_way_after_s || !(u.climb_rate_mps < 0.0)) {
+      continue;
+    }
+    out[upper] = std::any_of(held.begin(), held.end(),
+                             [&](const std::optional<HeldClimb>& h) { return h && h->above == u.uav; });
+  }
+  return out;
 }
 
 }  // namespace soarsim::planner

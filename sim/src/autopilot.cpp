@@ -60,6 +60,14 @@ const Waypoint* Autopilot::active_waypoint() const {
   return active_ < plan_.waypoints.size() ? &plan_.waypoints[active_] : nullptr;
 }
 
+const Waypoint* Autopilot::entry_ahead() const {
+  const Waypoint* w = active_waypoint();
+  if (w != nullptr && w->kind == WaypointKind::hold && active_ + 1 < plan_.waypoints.size()) {
+    w = &plan_.waypoints[active_ + 1];
+  }
+  return w != nullptr && w->kind == WaypointKind::thermal_entry ? w : nullptr;
+}
+
 std::optional<ClimbState> Autopilot::climb_state() const {
   const Waypoint* w = active_waypoint();
   if (mode_ != FlightMode::climb || w == nullptr || w->kind != WaypointKind::thermal_exit) {
@@ -154,6 +162,7 @@ bool Autopilot::maneuvering(double t_s) const { return t_s < maneuver_end_s_ - 1
 void Autopilot::start_climb(const GliderState& state, double t_s) {
   mode_ = FlightMode::climb;
   held_ = false;
+  make_way_ = false;
   orbit_direction_ = 1.0;
   climb_entry_s_ = t_s;
   climb_entry_z_m_ = state.z_m;
@@ -421,6 +430,11 @@ bool Autopilot::climb_to_exit(const Tick& tick, const Waypoint& wp, AutopilotOut
                                                                  wind_mps_.norm(), glider_.airspeed_mps))) {
     end_climb({AutopilotEventKind::waypoint_reached, active_, wp, centring_.centred_at(believed)},
               tick, out);
+    return false;
+  }
+  if (make_way_) {
+    make_way_ = false;
+    end_climb({AutopilotEventKind::made_way, active_, wp, std::nullopt}, tick, out);
     return false;
   }
   if (held_) {

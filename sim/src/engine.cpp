@@ -285,17 +285,11 @@ void Engine::control() {
 // steps, so a UAV that entered earlier in the tick counts.
 void Engine::gate_thermal_entry(std::size_t i) {
   Uav& u = uavs_[i];
-  const planner::Waypoint* w = u.autopilot.active_waypoint();
   // A hold that ends in this step goes on to the entry after it in the same step
   // (a slot's wait, on a circle that may reach the thermal's): the gate is the entry's.
-  const std::vector<planner::Waypoint>& plan = u.autopilot.plan().waypoints;
-  const std::size_t next = u.autopilot.active_index() + 1;
-  if (w != nullptr && w->kind == planner::WaypointKind::hold && next < plan.size() &&
-      plan[next].kind == planner::WaypointKind::thermal_entry) {
-    w = &plan[next];
-  }
+  const planner::Waypoint* w = u.autopilot.entry_ahead();
   std::optional<double> clearance;
-  if (!u.failed && w != nullptr && w->kind == planner::WaypointKind::thermal_entry) {
+  if (!u.failed && w != nullptr) {
     for (std::size_t k = 0; k < uavs_.size(); ++k) {
       if (k == i || uavs_[k].failed) continue;
       const std::optional<ClimbState> climb = uavs_[k].autopilot.climb_state();
@@ -377,6 +371,9 @@ void Engine::hold_stacked_climbers() {
     s.active = !uavs_[i].failed;
     s.climbing = commands_[i].vertical == VerticalMode::thermal_climb;
     s.circling_in = climb ? climb->thermal : ThermalId::none();
+    s.climb_age_s = climb ? time_s() - climb->entry_s : 0.0;
+    const planner::Waypoint* entry = uavs_[i].autopilot.entry_ahead();
+    s.entering = entry != nullptr ? entry->thermal : ThermalId::none();
     s.position_m = Vec3(g.x_m, g.y_m, g.z_m);
     s.climb_rate_mps = account_.tally(i).smoothed_climb_rate_mps;
     if (circle) {
@@ -385,8 +382,10 @@ void Engine::hold_stacked_climbers() {
     }
   }
   const std::vector<std::optional<planner::HeldClimb>> held = planner::held_climbs(stack, stack_rule_);
+  const std::vector<bool> making_way = planner::climbs_making_way(stack, held, stack_rule_);
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
     Uav& u = uavs_[i];
+    if (making_way[i]) u.autopilot.make_way();
     if (held[i]) {
       commands_[i].vertical = VerticalMode::held_climb;
       if (!u.climb_held) recorder_.add(ClimbHeldEvent{time_s(), u.id, held[i]->above, gliders_[i].z_m, held[i]->gap_m});
@@ -408,7 +407,7 @@ void Engine::on_autopilot_events(std::size_t uav, const AutopilotOutput& out) {
       ++thermal_climbs_;
       u.climb_entry_z_m = g.z_m;
       recorder_.add(ThermalEnteredEvent{t, u.id, thermal, g.z_m});
-    } else if (e.kind == AutopilotEventKind::climb_stalled ||
+    } else if (e.kind == AutopilotEventKind::climb_stalled || e.kind == AutopilotEventKind::made_way ||
                (e.kind == AutopilotEventKind::waypoint_reached &&
                 e.waypoint.kind == planner::WaypointKind::thermal_exit)) {
       const bool stalled = e.kind == AutopilotEventKind::climb_stalled;

@@ -262,6 +262,32 @@ LocalPlan plan_and_hold_slots(World& w, int uav, Vec3 position, double now) {
   return p;
 }
 
+// Stress mission 6591 of seed 1: a UAV holding outside a thermal replanned every
+// second, and each plan put the hold circle on the side the UAV was then, so the
+// circle chased the UAV round, 10 m a second, off the path its conflicts were
+// predicted on (a neighbour's maneuver planned 55.7 m clear passed at 49.9 m).
+TEST(LocalPathPlanner, AUavThatHoldsOutsideAThermalKeepsItsHoldCircleWhenItReplansFromElsewhereOnIt) {
+  World w;
+  add_busy_thermal(w);
+  const LocalPlan first = plan_and_hold_slots(w, 0, Vec3(0, 0, 190), 0.0);
+  ASSERT_EQ(first.slots.size(), 1u);
+  ASSERT_TRUE(first.slots[0].holds());
+  const Vec2 offset = first.slots[0].hold_offset_m;
+  // A quarter of the way round its circle, a few seconds on.
+  const double r = GlidePerformance{}.orbit_radius_m;
+  const Vec3 on_circle(300.0 + offset.x(), offset.y() + r, 188.0);
+  const LocalPlan again = plan_and_hold_slots(w, 0, on_circle, 3.0);
+  ASSERT_EQ(again.slots.size(), 1u);
+  ASSERT_TRUE(again.slots[0].holds());
+  EXPECT_NEAR((again.slots[0].hold_offset_m - offset).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((again.plan.waypoints[1].position_m.head<2>() - Vec2(300, 0) - offset).norm(), 0.0, 1e-9);
+  // A UAV new to the thermal, from there, holds on the side it comes from.
+  w.access.clear(UavId{0});
+  const LocalPlan fresh = plan_and_hold_slots(w, 0, on_circle, 3.0);
+  ASSERT_EQ(fresh.slots.size(), 1u);
+  EXPECT_GT((fresh.slots[0].hold_offset_m - offset).norm(), 1.0);
+}
+
 // Stress missions 5181 and 9675 of seed 2: two UAVs waiting at one thermal
 // swapped places at every replanning (a slot is timed at exactly d_safety behind
 // the UAV ahead, whose replanning a second later and 2 m lower then no longer

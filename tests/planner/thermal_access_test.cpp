@@ -211,5 +211,68 @@ TEST(HeldClimbs, ClimbersOnOrbitsThatComeCloseAreOneStackThoughTheirThermalsDiff
   EXPECT_FALSE(held_climbs(s, rule)[0].has_value());
 }
 
+TEST(HeldClimbs, AUavGlidingInAboveAClimberHoldsItOnceWithinReachOfItsCircle) {
+  // Mission 3023 of stress seed 1: a maneuver made UAV 1 late for its slot, and it
+  // glides in sinking 1 m/s, 34 m above UAV 0 rising 1.9 m/s on its 30 m circle.
+  // Not circling yet, 85 m across: only its way into the same thermal makes the two one stack.
+  const ClimbStackRule rule;
+  StackedUav below = climber(0, Vec3(30, 0, 376), 7, 1.9);
+  below.orbit_centre_m = Vec2(0, 0);
+  below.orbit_radius_m = 30.0;
+  StackedUav above = climber(1, Vec3(-85, 0, 410), 0, -1.0, false);
+  above.circling_in = ThermalId::none();
+  std::vector<StackedUav> s = {below, above};
+  EXPECT_FALSE(held_climbs(s, rule)[0].has_value());  // bound elsewhere, 115 m away
+  s[1].entering = ThermalId{7};
+  ASSERT_TRUE(held_climbs(s, rule)[0].has_value());
+  EXPECT_EQ(held_climbs(s, rule)[0]->above, UavId{1});
+  EXPECT_DOUBLE_EQ(held_climbs(s, rule)[0]->gap_m, 34.0);
+  // Farther out than the reach from the climber's circle: not yet.
+  s[1].position_m.x() = -(30.0 + rule.horizontal_reach_m + 1.0);
+  EXPECT_FALSE(held_climbs(s, rule)[0].has_value());
+  // Bound for another thermal, however near: the horizontal test alone, as before.
+  s[1].position_m.x() = -85.0;
+  s[1].entering = ThermalId{8};
+  EXPECT_FALSE(held_climbs(s, rule)[0].has_value());
+  // Entering below the climber: nothing to hold.
+  s[1].entering = ThermalId{7};
+  s[1].position_m.z() = 350.0;
+  EXPECT_FALSE(held_climbs(s, rule)[0].has_value());
+}
+
+TEST(HeldClimbs, AClimberSinkingOntoOneItHoldsBelowMakesWay) {
+  // Stress mission 4819 of seed 1: UAV 1 sank at 1.3 m/s off the core, 35 m above
+  // UAV 0, which it held level in good lift; held, UAV 0 could not get out of its way.
+  const ClimbStackRule rule;
+  std::vector<StackedUav> s = {climber(0, Vec3(0, 0, 886), 3, 1.9), climber(1, Vec3(40, 0, 921), 3, -1.3)};
+  s[1].climb_age_s = rule.make_way_after_s;
+  std::vector<std::optional<HeldClimb>> held = held_climbs(s, rule);
+  ASSERT_TRUE(held[0].has_value());
+  EXPECT_EQ(climbs_making_way(s, held, rule), (std::vector<bool>{false, true}));
+  // A climb just begun still has the glide's sink in its rate (mission 9645: a UAV
+  // made way at once, replanned into the thermal and made way again, sinking on).
+  s[1].climb_age_s = rule.make_way_after_s - 1.0;
+  EXPECT_EQ(climbs_making_way(s, held, rule), (std::vector<bool>{false, false}));
+  s[1].climb_age_s = rule.make_way_after_s;
+  // Not sinking (slower than nominal, so still holding): it climbs on.
+  s[1].climb_rate_mps = 0.5;
+  held = held_climbs(s, rule);
+  ASSERT_TRUE(held[0].has_value());
+  EXPECT_EQ(climbs_making_way(s, held, rule), (std::vector<bool>{false, false}));
+  // Sinking, but holding nobody (far above the stacking gap): its own stall rule decides.
+  s[1].climb_rate_mps = -1.3;
+  s[1].position_m.z() = 886.0 + rule.vertical_gap_m + 1.0;
+  held = held_climbs(s, rule);
+  EXPECT_FALSE(held[0].has_value());
+  EXPECT_EQ(climbs_making_way(s, held, rule), (std::vector<bool>{false, false}));
+  // Not circling in a thermal (gliding past): nothing to end.
+  s[1].position_m.z() = 921.0;
+  s[1].circling_in = ThermalId::none();
+  s[1].climbing = false;
+  held = held_climbs(s, rule);
+  ASSERT_TRUE(held[0].has_value());  // within 65 m, sinking: it holds the climber below
+  EXPECT_EQ(climbs_making_way(s, held, rule), (std::vector<bool>{false, false}));
+}
+
 }  // namespace
 }  // namespace soarsim::planner

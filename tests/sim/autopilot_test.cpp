@@ -200,6 +200,30 @@ TEST(Autopilot, ClimbsInAThermalToTheExitThenLeaves) {
   EXPECT_GT(f.state.z_m, 400.0);
 }
 
+TEST(Autopilot, AClimbThatMakesWayEndsWhereItIsAndFliesOnAlongItsPlan) {
+  Flight f(GliderState{-500.0, 0.0, 300.0, 0.0});
+  auto [entry, exit] = climb_waypoints(7, 0.0, 0.0, 280.0, 500.0);
+  f.autopilot.make_way();  // no climb in progress: nothing to end, nothing kept for later
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal_to_point,
+                                  {start_at(f.state), entry, exit, point(800.0, 0.0, 3)}},
+                       f.state);
+  const DiscThermal air(Vec2(0.0, 0.0), 80.0, 3.0);
+  while (f.count(AutopilotEventKind::climb_started) == 0 && f.t_s < 200.0) f.fly(0.1, air);
+  ASSERT_EQ(f.count(AutopilotEventKind::climb_started), 1);
+  f.fly(30.0, air);
+  ASSERT_TRUE(f.autopilot.climb_state().has_value());  // the request before the climb was dropped
+  const double made_way_z = f.state.z_m;
+  f.autopilot.make_way();
+  f.fly(0.1, air);
+  EXPECT_EQ(f.count(AutopilotEventKind::made_way), 1);
+  EXPECT_FALSE(f.autopilot.climb_state().has_value());
+  EXPECT_EQ(f.autopilot.mode(), FlightMode::glide);
+  EXPECT_LT(f.state.z_m, made_way_z + 1.0);  // well short of the exit: it ended where it was
+  ASSERT_NE(f.autopilot.active_waypoint(), nullptr);
+  EXPECT_EQ(f.autopilot.active_waypoint()->kind, WaypointKind::poi);
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_stalled), 0);
+}
+
 TEST(Autopilot, OrbitConvergesOnTheRadiusAroundADriftingCentre) {
   Flight f(GliderState{-300.0, 50.0, 300.0, 0.0});
   Waypoint entry;

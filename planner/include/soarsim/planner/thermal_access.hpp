@@ -94,12 +94,14 @@ class ThermalAccess {
 /// The vertical rule in flight. Slots assume every climber reaches its exit
 /// altitude; one that stops short (a top lower than believed, weaker lift)
 /// would be caught by the climber below. So a climber is held level while a UAV
-/// above it (circling in the same thermal, within horizontal_reach_m, or on an
-/// orbit that comes within horizontal_reach_m of its own) is less
+/// above it (circling in the same thermal, within horizontal_reach_m, on an
+/// orbit that comes within horizontal_reach_m of its own, or on its way into the
+/// same thermal and within horizontal_reach_m of the climber's circle) is less
 /// than vertical_gap_m higher and not climbing nearly as fast, or less than
 /// minimum_gap_m higher whatever its rate (a climb already in progress can be
 /// extended past the slots others planned around); it climbs on once that UAV
-/// has gone or climbs again. No UAV enters a thermal where another circles less
+/// has gone or climbs again; and a UAV above that holds it and sinks makes way
+/// (climbs_making_way). No UAV enters a thermal where another circles less
 /// than minimum_gap_m above or below it (the engine's entry gate,
 /// sim::Autopilot::gate_entry): it waits outside.
 struct ClimbStackRule {
@@ -112,6 +114,11 @@ struct ClimbStackRule {
   /// climber below whatever the two climb at (climbing on would keep the gap
   /// below the minimum at best).
   double minimum_gap_m = 25.0;
+  /// A climber sinking onto one it holds makes way (climbs_making_way) once its
+  /// climb has lasted this long: before, its recent climb rate still carries the
+  /// glide's sink (three time constants of the engine's 5 s low-pass), and a UAV
+  /// just in would leave, replan into the thermal and leave again.
+  double make_way_after_s = 15.0;
 };
 
 /// One UAV as the stacking rule sees it.
@@ -120,6 +127,11 @@ struct StackedUav {
   bool active = true;       ///< false once out of the mission
   bool climbing = false;    ///< climbing in a thermal now (its autopilot commands a climb)
   ThermalId circling_in;    ///< the thermal it circles in (climbing or held), or none
+  /// The thermal whose entry it flies to next (or waits outside), or none. A UAV
+  /// gliding in above a climber, later than its slot (a maneuver on the way),
+  /// sinks toward the climber rising under it: the slot that kept them apart
+  /// assumed it would enter on time.
+  ThermalId entering;
   Vec3 position_m = Vec3::Zero();
   /// The circle it flies while circling (orbit_radius_m 0: not circling). Two
   /// beliefs of one thermal, or two thermals side by side, put two climbers on
@@ -127,6 +139,7 @@ struct StackedUav {
   Vec2 orbit_centre_m = Vec2::Zero();
   double orbit_radius_m = 0.0;
   double climb_rate_mps = 0.0;  ///< recent climb rate (low-passed over a few seconds)
+  double climb_age_s = 0.0;     ///< how long its climb has lasted (circling in a thermal)
 };
 
 /// Who holds a climber level: the UAV above and the gap to it.
@@ -139,5 +152,14 @@ struct HeldClimb {
 /// Among UAVs at exactly one altitude the higher index counts as above.
 std::vector<std::optional<HeldClimb>> held_climbs(std::span<const StackedUav> uavs,
                                                   const ClimbStackRule& rule);
+
+/// For each UAV (same order), whether it ends its climb now to make way: it
+/// circles in a thermal (for at least the rule's make_way_after_s), holds a
+/// climber below it (held, from held_climbs) and sinks (its recent climb rate
+/// below zero: off the core, or above the top). The
+/// climber below is held level and cannot get out of its way; sinking on, it
+/// would come down onto it (stress missions 4819 of seed 1 and 2572 of seed 3).
+std::vector<bool> climbs_making_way(std::span<const StackedUav> uavs,
+                                    std::span<const std::optional<HeldClimb>> held, const ClimbStackRule& rule);
 
 }  // namespace soarsim::planner

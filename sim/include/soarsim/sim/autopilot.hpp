@@ -66,9 +66,10 @@ enum class AutopilotEventKind : std::uint8_t {
   climb_started,     ///< reached a thermal entry: circling and climbing
   climb_stalled,     ///< left a thermal early: no height gained over the stall window
   entry_refused,     ///< reached a thermal entry the Thermal Manager closed: waits outside
+  made_way,          ///< left a climb early, sinking onto a climber it held below (make_way)
 };
-inline constexpr std::array<std::string_view, 4> kAutopilotEventKindNames = {
-    "waypoint_reached", "climb_started", "climb_stalled", "entry_refused"};
+inline constexpr std::array<std::string_view, 5> kAutopilotEventKindNames = {
+    "waypoint_reached", "climb_started", "climb_stalled", "entry_refused", "made_way"};
 constexpr std::span<const std::string_view> enum_names(AutopilotEventKind) {
   return kAutopilotEventKindNames;
 }
@@ -128,6 +129,10 @@ class Autopilot {
   /// or releases it. While held the autopilot circles on and learns nothing from
   /// its altitude: the stall window and any search for lift wait.
   void hold_climb(bool held) { held_ = held && climb_state().has_value(); }
+  /// The engine ends the climb in progress at the next step, where the UAV is
+  /// (planner::climbs_making_way): it glides on along its plan, and what it
+  /// believes of the thermal is unchanged. No climb: nothing.
+  void make_way() { make_way_ = climb_state().has_value(); }
 
   /// The Thermal Manager's gate on the thermal entry ahead (paper §V: no UAV
   /// enters a thermal where the vertical separation would be violated). Closed
@@ -184,6 +189,10 @@ class Autopilot {
   std::size_t active_index() const { return active_; }
   /// The waypoint being flown to, or nullptr once the plan is finished.
   const planner::Waypoint* active_waypoint() const;
+  /// The thermal entry flown to next: the active waypoint, or the one after a
+  /// hold that waits for it (a hold ending in this step goes on to it in the
+  /// same step); nullptr if neither is an entry.
+  const planner::Waypoint* entry_ahead() const;
   /// The climb in progress, if circling in a thermal.
   std::optional<ClimbState> climb_state() const;
   /// The circle being flown at t_s (in a climb, a search or a hold), for predictions.
@@ -285,6 +294,7 @@ class Autopilot {
   double climb_entry_z_m_ = 0.0;
   double stall_window_start_s_ = 0.0;
   bool held_ = false;  ///< hold_climb(true): see there
+  bool make_way_ = false;  ///< make_way(): see there
   std::optional<double> entry_clearance_m_;  ///< gate_entry: closed, wait this far clear
   bool waiting_outside_ = false;        ///< circling outside a closed entry
   double stall_window_start_z_m_ = 0.0;

@@ -66,8 +66,9 @@ struct WaypointReachedEvent {
     using R = WaypointReachedEvent;
     return std::tuple{time_field<R>(), field("uav", &R::uav, "", ""),
                       field("event", &R::event, "",
-                            "reached, climb started, climb stalled or entry refused (the Thermal Manager "
-                            "closed it: waiting outside)"),
+                            "reached, climb started, climb stalled, entry refused (the Thermal Manager "
+                            "closed it: waiting outside) or made way (left a climb early, sinking onto a "
+                            "climber it held below)"),
                       field("kind", &R::kind, "", "the waypoint's kind"),
                       field("point", &R::point, "", "its PoI or thermal point"),
                       field("thermal", &R::thermal, "", "its believed thermal"),

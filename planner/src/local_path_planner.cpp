@@ -592,7 +592,7 @@ bool hold_clear(const ClimbSlot& slot, const Vec2& offset, double radius_m, cons
   return true;
 }
 
-/// The hold outside thermal that the UAV's plans already wait on, if any.
+/// The offset of the hold outside the thermal that the UAV's plans already wait on, if any.
 std::optional<Vec2> hold_kept(ThermalId thermal, const PlannerView& view) {
   if (view.access == nullptr) return std::nullopt;
   for (const ClimbSlot& o : view.access->all()) {

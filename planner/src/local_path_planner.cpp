@@ -620,10 +620,11 @@ Vec2 hold_offset(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& fr
   const std::optional<PlanarBounds> room =
       view.area ? std::optional(view.area->inset(radius_m + turn_m)) : std::nullopt;
   const PlanarBounds* inside = room ? &*room : nullptr;
-  const auto usable = [&](const Vec2& offset) {
+  // A circle at offset fits: inside the area and clear of the others waiting there.
+  const auto fits = [&](const Vec2& offset) {
     return (inside == nullptr || inside->contains(centre + offset)) && hold_clear(slot, offset, radius_m, view);
   };
-  if (const std::optional<Vec2> kept = hold_kept(t.id, view); kept && kept->norm() >= distance_m - 1e-9 && usable(*kept)) {
+  if (const std::optional<Vec2> kept = hold_kept(t.id, view); kept && kept->norm() >= distance_m - 1e-9 && fits(*kept)) {
     return *kept;
   }
   Vec2 away = from - centre;
@@ -632,7 +633,7 @@ Vec2 hold_offset(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& fr
   for (int ring = 0; ring < 3; ++ring) {
     for (const int k : {0, 1, -1}) {
       const Vec2 offset = (distance_m + ring * spacing_m) * (Eigen::Rotation2Dd(k * kPi / 3.0) * away);
-      if (usable(offset)) return offset;
+      if (fits(offset)) return offset;
     }
   }
   return distance_m * away;

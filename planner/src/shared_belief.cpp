@@ -16,6 +16,13 @@ SharedBelief::Learnt SharedBelief::learn(double t_s, std::span<const DetectionRe
     learnt.updates = thermal_manager_.learn(detections);
     for (const ThermalUpdate& u : learnt.updates) share(t_s, u, reports);
   }
+  // Centres move with every pass, centring and drift: two beliefs may meet.
+  learnt.merged = thermal_manager_.merge_coincident(t_s);
+  for (const ThermalMerge& m : learnt.merged) {
+    forget_points(points_.drop_thermal_points(m.absorbed));
+    if (m.thermal.identified) forget_points(points_.drop_thermal_points(m.thermal.id));
+    points_changed_ = true;
+  }
   learnt.forgotten = thermal_manager_.expire(t_s);
   for (const ThermalId gone : learnt.forgotten) {
     forget_points(points_.drop_thermal_points(gone));

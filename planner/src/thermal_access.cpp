@@ -93,6 +93,12 @@ void ThermalAccess::set(UavId uav, std::vector<ClimbSlot> slots) {
   });
 }
 
+void ThermalAccess::rename(ThermalId from, ThermalId to) {
+  for (ClimbSlot& s : slots_) {
+    if (s.thermal == from) s.thermal = to;
+  }
+}
+
 std::vector<ClimbSlot> ThermalAccess::others_in(ThermalId thermal, UavId uav) const {
   std::vector<ClimbSlot> out;
   for (const ClimbSlot& s : slots_) {

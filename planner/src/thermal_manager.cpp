@@ -135,6 +135,58 @@ std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport
   return updates;
 }
 
+std::optional<std::pair<std::size_t, std::size_t>> ThermalManager::coincident_pair(double t_s) const {
+  const double reach_sq = params_.association_distance_m * params_.association_distance_m;
+  for (std::size_t i = 0; i < thermals_.size(); ++i) {
+    const Vec2 a = thermals_[i].centre_at(t_s);
+    for (std::size_t j = i + 1; j < thermals_.size(); ++j) {
+      if ((thermals_[j].centre_at(t_s) - a).squaredNorm() < reach_sq) return std::pair{i, j};
+    }
+  }
+  return std::nullopt;
+}
+
+void ThermalManager::merge(std::size_t kept, std::size_t absorbed) {
+  BelievedThermal& k = thermals_[kept];
+  const BelievedThermal& a = thermals_[absorbed];
+  Track& track = tracks_[kept];
+  track.centre.absorb(tracks_[absorbed].centre);
+  // As over passes: the centroid keeps the most it saw, the EKF its latest estimate.
+  if (params_.estimator == thermals::EstimatorKind::ekf) {
+    if (a.last_pass_s > k.last_pass_s) {
+      track.ekf = tracks_[absorbed].ekf;
+      k.strength_mps = a.strength_mps;
+      k.radius_m = a.radius_m;
+    }
+  } else {
+    k.strength_mps = std::max(k.strength_mps, a.strength_mps);
+    k.radius_m = std::max(k.radius_m, a.radius_m);
+  }
+  k.passes += a.passes;
+  k.identified = k.identified || a.identified;
+  k.first_detected_s = std::min(k.first_detected_s, a.first_detected_s);
+  k.last_pass_s = std::max(k.last_pass_s, a.last_pass_s);
+  k.last_observed_s = std::max(k.last_observed_s, a.last_observed_s);
+  k.believed_top_m = std::min(k.believed_top_m, a.believed_top_m);
+  k.lost = k.lost && a.lost;  // lift seen in either is lift there
+  k.reference_time_s = track.centre.reference_time_s();
+  k.reference_centre_m = track.centre.centre_at(k.reference_time_s);
+  k.drift_mps = track.centre.drift_mps();
+  access_.rename(a.id, k.id);
+  thermals_.erase(thermals_.begin() + static_cast<std::ptrdiff_t>(absorbed));
+  tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(absorbed));
+}
+
+std::vector<ThermalMerge> ThermalManager::merge_coincident(double t_s) {
+  std::vector<ThermalMerge> merges;
+  while (const auto pair = coincident_pair(t_s)) {
+    const ThermalId absorbed = thermals_[pair->second].id;
+    merge(pair->first, pair->second);
+    merges.push_back({absorbed, thermals_[pair->first]});
+  }
+  return merges;
+}
+
 void ThermalManager::climb_stalled(ThermalId id, double z_m, bool lost) {
   for (BelievedThermal& t : thermals_) {
     if (t.id != id) continue;

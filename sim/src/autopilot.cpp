@@ -128,6 +128,9 @@ void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
   // A plan that only says "hold where you are" leaves a hold in progress where it is.
   const bool hold_in_place = plan.kind == planner::PlanKind::hold && mode_ == FlightMode::hold;
   const Vec2 kept_centre = hold_centre_;
+  // Where the climb in progress believes its thermal now (its circle is offset from there).
+  const Vec2 climbed_centre_m = climbing_same ? current->horizontal_at(plan.created_s) : Vec2::Zero();
+  const Vec2 climbed_drift_mps = climbing_same ? current->drift_mps : Vec2::Zero();
   plan_ = std::move(plan);
   active_ = first;
   if (hold_in_place) {
@@ -138,6 +141,11 @@ void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
   }
   if (climbing_same) {
     active_ = first + 1;  // keep climbing toward the new plan's exit
+    const Waypoint* exit = active_waypoint();
+    if (climb_renamed_ && centring_.centred() && exit != nullptr && exit->kind == WaypointKind::thermal_exit) {
+      centring_.rebase(exit->horizontal_at(plan_.created_s) - climbed_centre_m, exit->drift_mps - climbed_drift_mps);
+    }
+    climb_renamed_ = false;
     return;
   }
   if ((same && (mode_ == FlightMode::hold || mode_ == FlightMode::glide)) || holding_on) return;  // same leg
@@ -145,6 +153,14 @@ void Autopilot::set_plan(planner::FlightPlan plan, const GliderState& state) {
   waiting_outside_ = false;
   start_leg(position_of(state));
   if (active_waypoint() == nullptr) begin_orbit(state, position_of(state), plan_.created_s);
+}
+
+void Autopilot::rename_thermal(ThermalId from, ThermalId to) {
+  const std::optional<ClimbState> climb = climb_state();
+  if (climb && (climb->thermal == from || climb->thermal == to)) climb_renamed_ = true;
+  for (Waypoint& w : plan_.waypoints) {
+    if (w.thermal == from) w.thermal = to;
+  }
 }
 
 void Autopilot::start_leg(const Vec2& from) { leg_start_ = from; }
@@ -163,6 +179,7 @@ void Autopilot::start_climb(const GliderState& state, double t_s) {
   mode_ = FlightMode::climb;
   held_ = false;
   make_way_ = false;
+  climb_renamed_ = false;
   orbit_direction_ = 1.0;
   climb_entry_s_ = t_s;
   climb_entry_z_m_ = state.z_m;

@@ -240,7 +240,8 @@ void Engine::detect() {
 }
 
 // 3. learn: the tick's detections become shared belief (SharedBelief), each
-// update scored against the truth and logged.
+// update scored against the truth and logged; beliefs merged into one are one
+// thermal in every UAV's plan from now on.
 void Engine::learn() {
   const double t = time_s();
   std::vector<planner::UavReport> reports;  // where the detecting UAVs are (only then needed)
@@ -253,6 +254,13 @@ void Engine::learn() {
     const BeliefScorer::Scored scored = scorer_.score(u);
     recorder_.add(scored.detected);
     if (scored.identified) recorder_.add(*scored.identified);
+  }
+  for (const planner::ThermalMerge& m : learnt.merged) {
+    for (Uav& u : uavs_) u.autopilot.rename_thermal(m.absorbed, m.thermal.id);
+    const planner::BelievedThermal& b = m.thermal;
+    const Vec2 c = b.centre_at(t);
+    recorder_.add(ThermalMergedEvent{t, m.absorbed, b.id, b.passes, b.identified, c.x(), c.y(), b.strength_mps, b.radius_m,
+                                     b.drift_mps.x(), b.drift_mps.y()});
   }
   for (const ThermalId gone : learnt.forgotten) recorder_.add(ThermalForgottenEvent{t, gone});
   for (const ThermalId id : learnt.points_expired) recorder_.add(ThermalPointsExpiredEvent{t, id});

@@ -143,7 +143,7 @@ json wind_json(const RunFile& run, const Scenario& parsed, double t_end_s, const
 }
 
 /// The believed thermals: estimates [t, x, y, r, drift x, drift y, identified] from
-/// the first detection on, until forgotten.
+/// the first detection on, until forgotten or merged into another.
 json beliefs_json(const EventLog& events) {
   struct Belief {
     double from = 0.0;
@@ -161,10 +161,18 @@ json beliefs_json(const EventLog& events) {
     beliefs[e.thermal.value()].estimates.push_back(
         {e.t_s, e.x_m, e.y_m, e.radius_m, e.drift_x_mps, e.drift_y_mps, true});
   }
+  for (const ThermalMergedEvent& m : events.of<ThermalMergedEvent>()) {
+    beliefs[m.thermal.value()].until = m.t_s;
+    beliefs[m.into.value()].estimates.push_back(
+        {m.t_s, m.x_m, m.y_m, m.radius_m, m.drift_x_mps, m.drift_y_mps, m.identified});
+  }
   for (const ThermalForgottenEvent& f : events.of<ThermalForgottenEvent>()) beliefs[f.thermal.value()].until = f.t_s;
   json out = json::array();
-  for (const auto& [id, b] : beliefs) {
+  for (auto& [id, b] : beliefs) {
     if (b.estimates.empty()) continue;
+    // The page reads each belief's estimates in time order (a merge's among its passes').
+    std::stable_sort(b.estimates.begin(), b.estimates.end(),
+                     [](const json& x, const json& y) { return x[0].get<double>() < y[0].get<double>(); });
     out.push_back({{"id", id}, {"from", b.from}, {"until", b.until ? json(*b.until) : json(nullptr)},
                    {"estimates", b.estimates}});
   }

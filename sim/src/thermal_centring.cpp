@@ -17,6 +17,11 @@ constexpr double kEvenLiftMps = 0.2;
 ThermalCentring::ThermalCentring(const planner::GuidanceParams& params, double airspeed_mps)
     : params_(params), orbit_s_(kTwoPi * params.orbit_radius_m / airspeed_mps) {}
 
+void ThermalCentring::rebase(const Vec2& shift_m, const Vec2& drift_shift_mps) {
+  offset_m_ -= shift_m;
+  drift_mps_ -= drift_shift_mps;
+}
+
 void ThermalCentring::start(double t_s) {
   offset_m_ = Vec2::Zero();
   drift_mps_ = Vec2::Zero();

@@ -136,6 +136,17 @@ TEST(ThermalAccess, WaitingThatWouldGoTooLowIsRefused) {
   EXPECT_FALSE(earliest_safe_slot(r, std::span<const ClimbSlot>(&first, 1), 25.0).has_value());
 }
 
+TEST(ThermalAccess, RenamingAThermalMovesItsSlotsAndNoOthers) {
+  ThermalAccess access;
+  access.set(UavId{0}, {ClimbSlot{UavId{0}, ThermalId{2}, 10.0, 300.0}, ClimbSlot{UavId{0}, ThermalId{5}, 90.0, 400.0}});
+  access.set(UavId{1}, {ClimbSlot{UavId{1}, ThermalId{5}, 20.0, 320.0}});
+  access.rename(ThermalId{5}, ThermalId{2});
+  EXPECT_EQ(access.others_in(ThermalId{2}, UavId{9}).size(), 3u);
+  EXPECT_TRUE(access.others_in(ThermalId{5}, UavId{9}).empty());
+  access.rename(ThermalId{7}, ThermalId{2});  // no slots there: nothing
+  EXPECT_EQ(access.all().size(), 3u);
+}
+
 TEST(ThermalAccess, SlotsPerUavAreReplaced) {
   ThermalAccess access;
   access.set(UavId{0}, {slot(0, 0, 300)});

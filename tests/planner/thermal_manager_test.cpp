@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "soarsim/planner/points.hpp"
+#include "soarsim/planner/shared_belief.hpp"
+#include "soarsim/planner/thermal_access.hpp"
 #include "soarsim/thermals/updraft.hpp"
 
 namespace soarsim::planner {
@@ -128,6 +130,121 @@ TEST(ThermalManager, BeliefExpiresAfterItsLifetimeAndIdsAreNotReused) {
   EXPECT_TRUE(tm.thermals().empty());
   const std::vector<DetectionReport> again = {pass_through(Vec2(500, 500), 0.0, 300.0)};
   EXPECT_EQ(tm.learn(again).at(0).thermal.id, ThermalId{1});
+}
+
+/// A wide thermal's first passes can fall farther apart than the association
+/// distance (two beliefs); once their centres come within it they are one.
+TEST(ThermalManager, BeliefsWhoseCentresComeWithinTheAssociationDistanceBecomeTheOlderOne) {
+  ThermalManager tm(ThermalManagerParams{});
+  const std::vector<DetectionReport> two = {pass_through(Vec2(500, 500), 0.0, 0.0, 0),
+                                            pass_through(Vec2(500, 670), 0.0, 0.0, 1)};
+  tm.learn(two);
+  ASSERT_EQ(tm.thermals().size(), 2u);
+  tm.access().set(UavId{3}, {ClimbSlot{UavId{3}, ThermalId{1}, 50.0, 300.0}});
+  tm.access().set(UavId{4}, {ClimbSlot{UavId{4}, ThermalId{0}, 60.0, 320.0}});
+  EXPECT_TRUE(tm.merge_coincident(30.0).empty()) << "170 m apart: two thermals";
+  tm.climb_stalled(ThermalId{1}, 700.0, false);
+
+  // A climber centres belief 1 on lift 60 m from belief 0's centre.
+  tm.centred(ThermalId{1}, 40.0, Vec2(500, 560), 5.0);
+  const auto merges = tm.merge_coincident(40.0);
+  ASSERT_EQ(merges.size(), 1u);
+  EXPECT_EQ(merges[0].absorbed, ThermalId{1});
+  const BelievedThermal& one = merges[0].thermal;
+  EXPECT_EQ(one.id, ThermalId{0});
+  EXPECT_EQ(one.passes, 2);
+  EXPECT_FALSE(one.identified) << "neither belief was identified";
+  EXPECT_EQ(one.believed_top_m, 700.0);
+  EXPECT_EQ(one.detected_by, UavId{0});
+  ASSERT_EQ(tm.thermals().size(), 1u);
+  EXPECT_EQ(tm.thermals()[0].id, ThermalId{0});
+  EXPECT_EQ(tm.find(ThermalId{1}), nullptr);
+  // Its centre is fitted to both beliefs' measurements: between them, nearest
+  // the centring (the tightest).
+  const Vec2 c = one.centre_at(40.0);
+  EXPECT_GT(c.y(), 500.0);
+  EXPECT_LT((c - Vec2(500, 560)).norm(), 20.0);
+  // The absorbed belief's slots are the merged one's: one queue.
+  EXPECT_EQ(tm.access().others_in(ThermalId{0}, UavId{9}).size(), 2u);
+  EXPECT_TRUE(tm.access().others_in(ThermalId{1}, UavId{9}).empty());
+  // A later pass there is a pass through it again, and identifies it.
+  const std::vector<DetectionReport> again = {pass_through(Vec2(500, 560), 1.57, 90.0, 2)};
+  const ThermalUpdate u = tm.learn(again).at(0);
+  EXPECT_EQ(u.thermal.id, ThermalId{0});
+  EXPECT_EQ(u.kind, ThermalUpdate::Kind::identification);
+  EXPECT_EQ(tm.created(), 2) << "no id is reused";
+}
+
+TEST(ThermalManager, SeveralBeliefsOfOneThermalChainIntoOne) {
+  ThermalManagerParams params;
+  params.association_distance_m = 60.0;
+  ThermalManager tm(params);
+  const std::vector<DetectionReport> three = {pass_through(Vec2(500, 500), 0.0, 0.0, 0),
+                                              pass_through(Vec2(500, 580), 0.0, 0.0, 1),
+                                              pass_through(Vec2(500, 660), 0.0, 0.0, 2)};
+  tm.learn(three);
+  ASSERT_EQ(tm.thermals().size(), 3u);
+  EXPECT_TRUE(tm.merge_coincident(30.0).empty());
+  tm.centred(ThermalId{1}, 40.0, Vec2(500, 540), 1.0);
+  tm.centred(ThermalId{2}, 40.0, Vec2(500, 570), 1.0);
+  const auto merges = tm.merge_coincident(40.0);
+  ASSERT_EQ(merges.size(), 2u);
+  EXPECT_EQ(merges[0].absorbed, ThermalId{1});
+  EXPECT_EQ(merges[1].absorbed, ThermalId{2});
+  EXPECT_EQ(merges[1].thermal.passes, 3);
+  ASSERT_EQ(tm.thermals().size(), 1u);
+  EXPECT_EQ(tm.thermals()[0].id, ThermalId{0});
+}
+
+TEST(ThermalManager, AMergeKeepsWhatEitherBeliefKnew) {
+  ThermalManager tm(ThermalManagerParams{});
+  const std::vector<DetectionReport> first = {pass_through(Vec2(500, 500), 0.0, 0.0, 0)};
+  tm.learn(first);
+  const std::vector<DetectionReport> second = {pass_through(Vec2(500, 500), 1.57, 30.0, 1)};
+  tm.learn(second);  // belief 0, identified
+  const std::vector<DetectionReport> apart = {pass_through(Vec2(500, 680), 0.0, 40.0, 2)};
+  tm.learn(apart);  // belief 1, 180 m off
+  tm.climb_stalled(ThermalId{0}, 0.0, true);
+  ASSERT_TRUE(tm.find(ThermalId{0})->lost);
+  const double first_detected_s = tm.find(ThermalId{0})->first_detected_s;
+  tm.centred(ThermalId{1}, 70.0, Vec2(500, 520), 2.0);
+  const auto merges = tm.merge_coincident(70.0);
+  ASSERT_EQ(merges.size(), 1u);
+  const BelievedThermal& one = merges[0].thermal;
+  EXPECT_TRUE(one.identified);
+  EXPECT_EQ(one.passes, 3);
+  EXPECT_FALSE(one.lost) << "lift was centred on there since";
+  EXPECT_EQ(one.first_detected_s, first_detected_s);
+  EXPECT_EQ(one.last_observed_s, 70.0);
+}
+
+/// How many open thermal points the belief has for thermal.
+int open_points_of(const SharedBelief& b, ThermalId thermal) {
+  int n = 0;
+  for (std::size_t i = 0; i < b.points().size(); ++i) {
+    const MissionPoint& p = b.points()[i];
+    if (p.kind == PointKind::thermal_point && p.thermal == thermal && p.open()) ++n;
+  }
+  return n;
+}
+
+TEST(SharedBelief, ABeliefMergedIntoAnotherLosesItsThermalPoints) {
+  SharedBelief belief(SharedBeliefParams{}, {});
+  const std::vector<UavReport> reports = {UavReport{UavId{0}, 0.0, Vec3(500, 300, 500)},
+                                          UavReport{UavId{1}, 0.0, Vec3(500, 870, 500)}};
+  const std::vector<DetectionReport> two = {pass_through(Vec2(500, 500), 0.0, 0.0, 0),
+                                            pass_through(Vec2(500, 670), 0.0, 0.0, 1)};
+  SharedBelief::Learnt learnt = belief.learn(30.0, two, reports);
+  ASSERT_EQ(learnt.updates.size(), 2u);
+  EXPECT_TRUE(learnt.merged.empty());
+  EXPECT_EQ(open_points_of(belief, ThermalId{0}), 3);
+  EXPECT_EQ(open_points_of(belief, ThermalId{1}), 3);
+  belief.thermal_manager().centred(ThermalId{1}, 35.0, Vec2(500, 560), 5.0);
+  learnt = belief.learn(36.0, {}, reports);
+  ASSERT_EQ(learnt.merged.size(), 1u);
+  EXPECT_EQ(learnt.merged[0].absorbed, ThermalId{1});
+  EXPECT_EQ(open_points_of(belief, ThermalId{1}), 0);
+  EXPECT_EQ(open_points_of(belief, ThermalId{0}), 3) << "still unidentified: its points are still to fly";
 }
 
 TEST(ThermalManager, EkfEstimatorIsSelectable) {

@@ -467,6 +467,37 @@ TEST(Autopilot, SearchFindsAThermalAwayFromItsBeliefAndCentresOnIt) {
   EXPECT_LT(std::hypot(f.state.x_m - 160.0, f.state.y_m), 80.0);  // circling in the lift
 }
 
+TEST(Autopilot, AClimbWhoseBeliefIsMergedIntoAnotherKeepsCirclingInTheLiftItFound) {
+  // Centred on lift 160 m east of belief 3; belief 3 becomes part of belief 1,
+  // whose centre is 100 m east of belief 3's.
+  Flight f(GliderState{-300.0, 0.0, 300.0, 0.0});
+  const auto [entry, exit] = climb_waypoints(3, 0.0, 0.0, 0.0, 5000.0);
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}}, f.state);
+  const DiscThermal air(Vec2(160.0, 0.0), 80.0, 3.0);
+  f.fly(400.0, air);
+  ASSERT_EQ(f.autopilot.mode(), FlightMode::climb);
+  const Vec2 circle = f.autopilot.circling(f.t_s)->centre_m;
+  ASSERT_LT((circle - Vec2(160.0, 0.0)).norm(), 40.0);
+
+  f.autopilot.rename_thermal(ThermalId{2}, ThermalId{0});  // other beliefs: nothing
+  EXPECT_EQ(f.autopilot.climb_state()->thermal, ThermalId{3});
+  f.autopilot.rename_thermal(ThermalId{3}, ThermalId{1});
+  EXPECT_EQ(f.autopilot.climb_state()->thermal, ThermalId{1});
+  for (const Waypoint& w : f.autopilot.plan().waypoints) {
+    if (w.kind != WaypointKind::start) EXPECT_EQ(w.thermal, ThermalId{1});
+  }
+  const auto [merged_entry, merged_exit] = climb_waypoints(1, 100.0, 0.0, 0.0, 5000.0);
+  f.autopilot.set_plan(
+      FlightPlan{UavId{0}, f.t_s, PlanKind::thermal, {start_at(f.state), merged_entry, merged_exit}}, f.state);
+  EXPECT_EQ(f.autopilot.mode(), FlightMode::climb);
+  EXPECT_LT((f.autopilot.circling(f.t_s)->centre_m - circle).norm(), 1e-9) << "the circle stays on the lift";
+  const double z0 = f.state.z_m;
+  f.fly(60.0, air);
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_stalled), 0);
+  EXPECT_GT(f.state.z_m, z0 + 60.0);
+  EXPECT_LT(std::hypot(f.state.x_m - 160.0, f.state.y_m), 80.0);
+}
+
 TEST(Autopilot, ReplanningTheSameThermalKeepsClimbing) {
   Flight f(GliderState{-100.0, 0.0, 300.0, 0.0});
   Waypoint entry;

@@ -178,6 +178,32 @@ TEST(DeconflictionFlight, NoUavEntersAThermalWhereAnotherCirclesWithinTheVertica
   }
 }
 
+TEST(DeconflictionFlight, TwoBeliefsOfOneWideThermalBecomeOneAndItsClimbersKeepSeparation) {
+  // Stress mission 5058 (seed 2): a thermal 150 m wide, whose first two passes
+  // fell 165 m apart, beyond the 150 m association distance: two beliefs. Their
+  // centres later came within it; before they were merged, one UAV entered one
+  // 14 m below a climber in the other (the gate and the slots compare thermals)
+  // and the two lost separation at 177 s.
+  const Scenario s = load_scenario(test::source_path("tests/data/stress/mission_5058_seed_2.yaml"), {});
+  const RunResult r = Engine(s).run();
+  EXPECT_EQ(r.summary.separation_losses, 0);
+  EXPECT_TRUE(r.summary.mission_complete);
+  const EventTable& merged = r.log.table("thermal_merged");
+  ASSERT_GE(merged.rows(), 1u);
+  for (std::size_t m = 0; m < merged.rows(); ++m) {
+    const double t = merged.at(m, merged.column("t_s")), absorbed = merged.at(m, merged.column("thermal"));
+    EXPECT_LT(merged.at(m, merged.column("into")), absorbed) << "the older belief is kept";
+    // From the merge on, no UAV enters, waits for, climbs in or leaves the absorbed belief.
+    for (const char* name : {"thermal_entered", "thermal_exited", "waypoint_reached", "thermal_wait"}) {
+      const EventTable& e = r.log.table(name);
+      for (std::size_t k = 0; k < e.rows(); ++k) {
+        if (e.at(k, e.column("t_s")) < t) continue;
+        EXPECT_NE(e.at(k, e.column("thermal")), absorbed) << name << " at " << e.at(k, e.column("t_s"));
+      }
+    }
+  }
+}
+
 TEST(DeconflictionFlight, WithoutDeconflictionTheSameMissionLosesSeparation) {
   // Five UAVs starting at one altitude (seed 5): with the deconfliction off one
   // pair loses separation, and it is counted; with it on, none does.

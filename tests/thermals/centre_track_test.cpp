@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "soarsim/common/angles.hpp"
 
@@ -28,6 +29,25 @@ TEST(CentreTrack, OnePassGivesItsCentreAndNoDrift) {
   track.add(pass_at(Vec2(100, 200), 0.0, 0.0, 50.0));
   EXPECT_LT((track.centre_at(50.0) - Vec2(100, 200)).norm(), 1e-6);
   EXPECT_EQ(track.drift_mps(), Vec2::Zero());
+}
+
+TEST(CentreTrack, ATrackThatAbsorbsAnotherFitsAsIfItHadEveryPassInTimeOrder) {
+  const Vec2 c(300, 400), v(1.0, -0.5);
+  const auto at = [&](double heading, double t) { return pass_at(c + v * t, heading, 0.0, t); };
+  CentreTrack all, first, second;
+  for (const auto& [heading, t] : {std::pair{0.0, 0.0}, {1.57, 40.0}, {0.7, 80.0}, {2.2, 120.0}}) all.add(at(heading, t));
+  first.add(at(0.0, 0.0));
+  first.add(at(0.7, 80.0));
+  second.add(at(1.57, 40.0));
+  second.add(at(2.2, 120.0));
+  first.absorb(second);
+  EXPECT_EQ(first.passes(), 4u);
+  EXPECT_EQ(first.reference_time_s(), 0.0);
+  EXPECT_LT((first.centre_at(100.0) - all.centre_at(100.0)).norm(), 1e-9);
+  EXPECT_LT((first.drift_mps() - all.drift_mps()).norm(), 1e-9);
+  CentreTrack empty;
+  first.absorb(empty);
+  EXPECT_EQ(first.passes(), 4u);
 }
 
 TEST(CentreTrack, InABelievedWindOnePassDriftsWithItAndLaterPassesStillDecide) {

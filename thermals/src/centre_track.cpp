@@ -1,6 +1,7 @@
 #include "soarsim/thermals/centre_track.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 
 namespace soarsim::thermals {
 
@@ -8,6 +9,14 @@ void CentreTrack::add(const PassEstimate& pass) {
   Eigen::Matrix2d cov = pass.centre_covariance;
   cov += 1e-6 * Eigen::Matrix2d::Identity();  // keep it invertible
   passes_.push_back({pass.t_s, pass.centre_m, cov.inverse()});
+  refit();
+}
+
+void CentreTrack::absorb(const CentreTrack& other) {
+  if (other.passes_.empty()) return;
+  passes_.insert(passes_.end(), other.passes_.begin(), other.passes_.end());
+  std::stable_sort(passes_.begin(), passes_.end(),
+                   [](const Measurement& a, const Measurement& b) { return a.t_s < b.t_s; });
   refit();
 }
 

@@ -37,11 +37,12 @@ class SharedBelief {
   /// What a learn step changed, in order, for the log.
   struct Learnt {
     std::vector<ThermalUpdate> updates;     ///< detections, identifications, refinements
+    std::vector<ThermalMerge> merged;       ///< beliefs found to be one thermal
     std::vector<ThermalId> forgotten;       ///< beliefs expired
     std::vector<ThermalId> points_expired;  ///< thermals whose points were not flown in time
   };
   /// The tick's detections (in ascending UAV id) become belief: first detections
-  /// get thermal points, identified and forgotten thermals lose theirs, and
+  /// get thermal points, identified, merged-away and forgotten thermals lose theirs, and
   /// thermal points older than the mission's tp_max_age_s are dropped.
   /// reports: every UAV's, by id (where a detecting UAV is).
   Learnt learn(double t_s, std::span<const DetectionReport> detections,

@@ -83,6 +83,8 @@ class ThermalAccess {
   /// Replaces a UAV's slots.
   void set(UavId uav, std::vector<ClimbSlot> slots);
   void clear(UavId uav) { set(uav, {}); }
+  /// The slots in thermal from are in thermal to (two beliefs of one thermal merged).
+  void rename(ThermalId from, ThermalId to);
   /// Every slot of the other UAVs in the thermal.
   std::vector<ClimbSlot> others_in(ThermalId thermal, UavId uav) const;
   std::span<const ClimbSlot> all() const { return slots_; }

@@ -5,7 +5,10 @@
 /// fall near a believed thermal starts a new one (a first detection); a pass near
 /// one is a pass through it again: a second pass identifies it (refined centre,
 /// strength, radius, and the drift from the passes' centres and times), later
-/// passes keep refining. Believed thermals move with their estimated drift and
+/// passes keep refining. Two beliefs whose centres come within the association
+/// distance of each other (a wide thermal's first passes, too far apart to
+/// associate, then refined toward its core) are one thermal and become one.
+/// Believed thermals move with their estimated drift and
 /// are forgotten belief_lifetime_s after their first detection. Every UAV reads
 /// the same store: what one detects, all know at once.
 
@@ -15,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "soarsim/common/geometry.hpp"
@@ -58,7 +62,7 @@ struct ThermalManagerParams {
   thermals::EstimatorKind estimator = thermals::EstimatorKind::centroid;
   thermals::CentroidParams centroid;
   thermals::EkfParams ekf;
-  double association_distance_m = 150.0;  ///< a pass this near a believed centre is a re-pass
+  double association_distance_m = 150.0;  ///< a pass this near a believed centre is a re-pass; beliefs this near merge
   double belief_lifetime_s = paper::kThermalLifetime_s;  ///< belief ages like the thermals
   double drift_sigma_mps = paper::kDriftSpeed_mps;  ///< prior on the drift (Table I drift as its scale)
 
@@ -69,7 +73,7 @@ struct ThermalManagerParams {
         param("estimator", &P::estimator, "", R::any(),
               "`centroid` (the paper's, after Allen) or `ekf` (ArduPilot's 4-state EKF)"),
         param("association_distance_m", &P::association_distance_m, "m", R::open_closed(0.0, 1e5),
-              "a pass this near a believed centre is a pass through it again"),
+              "a pass this near a believed centre is a pass through it again; two beliefs this near are one"),
         param("belief_lifetime_s", &P::belief_lifetime_s, "s", R::open_closed(0.0, 1e7),
               "believed thermals are forgotten this long after their first detection (default: "
               "`thermals.lifetime_s`)"),
@@ -109,6 +113,12 @@ constexpr std::span<const std::string_view> enum_names(ThermalUpdate::Kind) {
   return kThermalUpdateKindNames;
 }
 
+/// Two beliefs found to be one thermal (ThermalManager::merge_coincident).
+struct ThermalMerge {
+  ThermalId absorbed;      ///< the newer belief, gone
+  BelievedThermal thermal;  ///< the older one after the merge: its id is kept
+};
+
 class ThermalManager {
  public:
   explicit ThermalManager(const ThermalManagerParams& params) : params_(params) {}
@@ -123,6 +133,13 @@ class ThermalManager {
   /// A UAV circling in the thermal centred on its lift at centre_m at t_s: one
   /// more measurement of its centre track (sigma_m each way).
   void centred(ThermalId id, double t_s, const Vec2& centre_m, double sigma_m);
+
+  /// Beliefs whose centres are within association_distance_m of each other at
+  /// t_s are one thermal: no pass could tell them apart, as a pass there would be
+  /// associated with either. Each such pair becomes the older belief (the lower
+  /// id), with both beliefs' passes and centrings, and the newer one's climb
+  /// slots. Returns the merges in order (several chain into one).
+  std::vector<ThermalMerge> merge_coincident(double t_s);
 
   /// Believed thermals created so far (ids issued).
   std::int64_t created() const { return ids_.issued(); }
@@ -159,6 +176,10 @@ class ThermalManager {
   /// Another pass through thermals_[index]: it is identified, and its estimate and
   /// drift refined. Returns what update.kind says of it.
   ThermalUpdate::Kind pass_again(std::size_t index, const thermals::PassEstimate& pass, double t_s);
+  /// thermals_[absorbed] is thermals_[kept] (kept < absorbed): merged into kept, and erased.
+  void merge(std::size_t kept, std::size_t absorbed);
+  /// The first pair of beliefs (i < j) within association_distance_m of each other at t_s.
+  std::optional<std::pair<std::size_t, std::size_t>> coincident_pair(double t_s) const;
 
   ThermalManagerParams params_;
   IdSource<ThermalId> ids_;

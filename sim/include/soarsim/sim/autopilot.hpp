@@ -116,6 +116,12 @@ class Autopilot {
   /// replanning every second does not interrupt a climb or an orbit.
   void set_plan(planner::FlightPlan plan, const GliderState& state);
 
+  /// Thermal from is now thermal to (two beliefs merged): its plan's waypoints,
+  /// and so a climb in progress, say so. A climb in either that has centred on
+  /// its lift keeps its circle there when the next plan puts the thermal's centre
+  /// where the merged belief has it (the merge moved the belief, not the lift).
+  void rename_thermal(ThermalId from, ThermalId to);
+
   /// This step's command from the current state; advances past reached waypoints.
   AutopilotOutput update(double t_s, const GliderState& state);
 
@@ -288,6 +294,7 @@ class Autopilot {
   double last_z_m_ = 0.0;
   double last_t_s_ = -1.0;
   double climb_rate_mps_ = 0.0;
+  bool climb_renamed_ = false;  ///< the climb's thermal was merged into another (rename_thermal)
   double vertical_rate_mps_ = 0.0;  ///< vertical_rate_mps()
   bool vario_started_ = false;       ///< a rate has been measured
   double climb_entry_s_ = 0.0;

@@ -353,6 +353,30 @@ struct ThermalForgottenEvent {
   }
 };
 
+struct ThermalMergedEvent {
+  double t_s = 0.0;
+  ThermalId thermal;
+  ThermalId into;
+  std::int64_t passes = 0;
+  bool identified = false;
+  double x_m = 0.0, y_m = 0.0, w_mps = 0.0, radius_m = 0.0, drift_x_mps = 0.0, drift_y_mps = 0.0;
+  static constexpr RecordInfo info{
+      "thermal_merged",
+      "two beliefs whose centres came within the association distance: one thermal, the older id kept"};
+  static constexpr auto fields() {
+    using R = ThermalMergedEvent;
+    return std::tuple{time_field<R>(), field("thermal", &R::thermal, "", "belief id merged away"),
+                      field("into", &R::into, "", "belief id it became part of"),
+                      field("passes", &R::passes, "", "the merged belief's passes"),
+                      field("identified", &R::identified, "", "either belief was identified"),
+                      field("x_m", &R::x_m, "m", "merged centre now"), field("y_m", &R::y_m, "m", ""),
+                      field("w_mps", &R::w_mps, "m/s", "merged strength"),
+                      field("radius_m", &R::radius_m, "m", "merged radius"),
+                      field("drift_x_mps", &R::drift_x_mps, "m/s", "merged drift"),
+                      field("drift_y_mps", &R::drift_y_mps, "m/s", "")};
+  }
+};
+
 struct ThermalPointsExpiredEvent {
   double t_s = 0.0;
   ThermalId thermal;
@@ -507,7 +531,8 @@ using EventLog = RecordTables<
     PoiVisitedEvent, UavFailedEvent, WaypointReachedEvent, ThermalPointVisitedEvent,
     ThermalDetectedEvent, ThermalIdentifiedEvent, AssignmentEvent, ThermalWaitEvent,
     ClimbHeldEvent, WindEstimatedEvent, ThermalEnteredEvent, ThermalExitedEvent, NoFeasiblePlanEvent,
-    RrtResolutionEvent, ManeuverEvent, SeparationLossEvent, AreaExitEvent, ThermalForgottenEvent, ThermalPointsExpiredEvent,
+    RrtResolutionEvent, ManeuverEvent, SeparationLossEvent, AreaExitEvent, ThermalForgottenEvent, ThermalMergedEvent,
+    ThermalPointsExpiredEvent,
     PlanDeferredEvent, ThermalBornEvent, ThermalDiedEvent, ThermalLeftEvent, ThermalBirthSkippedEvent,
     FlightPlanEvent, FlightPlanWaypointEvent>;
 

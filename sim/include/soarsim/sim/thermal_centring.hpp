@@ -38,6 +38,10 @@ class ThermalCentring {
   /// A new climb at t_s: the first orbit is flown where the thermal is believed.
   void start(double t_s);
 
+  /// The believed centre moved by shift_m and its drift by drift_shift_mps (a
+  /// replanned climb, a refined or merged belief): the circle stays where it is.
+  void rebase(const Vec2& shift_m, const Vec2& drift_shift_mps);
+
   /// The circle's offset from the believed centre.
   const Vec2& offset_m() const { return offset_m_; }
   /// What centring adds to the believed drift.

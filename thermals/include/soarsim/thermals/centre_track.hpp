@@ -30,6 +30,9 @@ class CentreTrack {
 
   /// Adds one pass's centre and refits.
   void add(const PassEstimate& pass);
+  /// Adds every centre other measured (two tracks of one thermal become one) and
+  /// refits; the measurements stay in time order.
+  void absorb(const CentreTrack& other);
   /// The drift believed before passes show it (the believed wind); refits.
   void set_drift_prior(const Vec2& mean_mps);
 

@@ -61,6 +61,7 @@ BelievedThermal& ThermalManager::believe_new(const DetectionReport& report, cons
   t.drift_mps = track.centre.drift_mps();  // the prior (the wind) until a second pass
   thermals_.push_back(t);
   tracks_.push_back(track);
+  observed_.push_back(t.id);
   return thermals_.back();
 }
 
@@ -71,6 +72,7 @@ ThermalUpdate::Kind ThermalManager::pass_again(std::size_t index, const PassEsti
   track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m), pass.centre_m};
   ++t.passes;
   t.last_pass_s = t.last_observed_s = t_s;
+  observed_.push_back(t.id);
   t.lost = false;  // seen again
   // Passes off the centre see less than the peak and a shorter chord: keep the most.
   const bool ekf = params_.estimator == thermals::EstimatorKind::ekf;
@@ -137,9 +139,12 @@ std::vector<ThermalUpdate> ThermalManager::learn(std::span<const DetectionReport
 
 std::optional<std::pair<std::size_t, std::size_t>> ThermalManager::coincident_pair(double t_s) const {
   const double reach_sq = params_.association_distance_m * params_.association_distance_m;
+  const auto observed = [&](ThermalId id) { return std::find(observed_.begin(), observed_.end(), id) != observed_.end(); };
   for (std::size_t i = 0; i < thermals_.size(); ++i) {
     const Vec2 a = thermals_[i].centre_at(t_s);
+    const bool seen = observed(thermals_[i].id);
     for (std::size_t j = i + 1; j < thermals_.size(); ++j) {
+      if (!seen && !observed(thermals_[j].id)) continue;
       if ((thermals_[j].centre_at(t_s) - a).squaredNorm() < reach_sq) return std::pair{i, j};
     }
   }
@@ -173,6 +178,7 @@ void ThermalManager::merge(std::size_t kept, std::size_t absorbed) {
   k.reference_centre_m = track.centre.centre_at(k.reference_time_s);
   k.drift_mps = track.centre.drift_mps();
   access_.rename(a.id, k.id);
+  observed_.push_back(k.id);  // its centre moved: it may meet another
   thermals_.erase(thermals_.begin() + static_cast<std::ptrdiff_t>(absorbed));
   tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(absorbed));
 }
@@ -184,6 +190,7 @@ std::vector<ThermalMerge> ThermalManager::merge_coincident(double t_s) {
     merge(pair->first, pair->second);
     merges.push_back({absorbed, thermals_[pair->first]});
   }
+  observed_.clear();
   return merges;
 }
 
@@ -213,6 +220,7 @@ void ThermalManager::centred(ThermalId id, double t_s, const Vec2& centre_m, dou
     t.drift_mps = track.centre.drift_mps();
     track.ekf.centre_m = track.centre.centre_at(t_s);
     t.last_observed_s = std::max(t.last_observed_s, t_s);
+    observed_.push_back(id);
     t.lost = false;
   }
 }

@@ -175,6 +175,28 @@ TEST(ThermalManager, BeliefsWhoseCentresComeWithinTheAssociationDistanceBecomeTh
   EXPECT_EQ(tm.created(), 2) << "no id is reused";
 }
 
+TEST(ThermalManager, BeliefsThatOnlyDriftTogetherUnseenStayTwo) {
+  // Belief 0 drifts east at about 2 m/s (two passes 120 m apart a minute apart);
+  // belief 1 was seen once, 400 m east of it, and stays. Their extrapolated
+  // centres meet, but nobody has seen either there: two thermals' drifts can be
+  // believed wrong, so that is no evidence that they are one.
+  ThermalManager tm(ThermalManagerParams{});
+  const std::vector<DetectionReport> first = {pass_through(Vec2(500, 500), 1.57, 0.0, 0),
+                                              pass_through(Vec2(900, 500), 1.57, 0.0, 1)};
+  tm.learn(first);
+  const std::vector<DetectionReport> second = {pass_through(Vec2(620, 500), 0.0, 60.0, 0)};
+  tm.learn(second);
+  ASSERT_EQ(tm.thermals().size(), 2u);
+  EXPECT_TRUE(tm.merge_coincident(90.0).empty());
+  const double t = 200.0;
+  ASSERT_LT((tm.find(ThermalId{0})->centre_at(t) - tm.find(ThermalId{1})->centre_at(t)).norm(), 150.0);
+  EXPECT_TRUE(tm.merge_coincident(t).empty());
+  EXPECT_EQ(tm.thermals().size(), 2u);
+  // Once a climber centres on one there, they are one.
+  tm.centred(ThermalId{1}, t, tm.find(ThermalId{1})->centre_at(t), 10.0);
+  EXPECT_EQ(tm.merge_coincident(t).size(), 1u);
+}
+
 TEST(ThermalManager, SeveralBeliefsOfOneThermalChainIntoOne) {
   ThermalManagerParams params;
   params.association_distance_m = 60.0;

@@ -5,9 +5,10 @@
 /// fall near a believed thermal starts a new one (a first detection); a pass near
 /// one is a pass through it again: a second pass identifies it (refined centre,
 /// strength, radius, and the drift from the passes' centres and times), later
-/// passes keep refining. Two beliefs whose centres come within the association
-/// distance of each other (a wide thermal's first passes, too far apart to
-/// associate, then refined toward its core) are one thermal and become one.
+/// passes keep refining. Two beliefs whose centres a pass or a centring brings
+/// within the association distance of each other (a wide thermal's first passes,
+/// too far apart to associate, then refined toward its core) are one thermal and
+/// become one.
 /// Believed thermals move with their estimated drift and
 /// are forgotten belief_lifetime_s after their first detection. Every UAV reads
 /// the same store: what one detects, all know at once.
@@ -134,11 +135,14 @@ class ThermalManager {
   /// more measurement of its centre track (sigma_m each way).
   void centred(ThermalId id, double t_s, const Vec2& centre_m, double sigma_m);
 
-  /// Beliefs whose centres are within association_distance_m of each other at
-  /// t_s are one thermal: no pass could tell them apart, as a pass there would be
+  /// Two beliefs whose centres are within association_distance_m of each other
+  /// at t_s, one of them observed (a pass or a centring) since the last call, are
+  /// one thermal: no pass could tell them apart, as a pass there would be
   /// associated with either. Each such pair becomes the older belief (the lower
   /// id), with both beliefs' passes and centrings, and the newer one's climb
-  /// slots. Returns the merges in order (several chain into one).
+  /// slots. Returns the merges in order (several chain into one). Two beliefs
+  /// that only drift together, neither seen there, stay apart: their centres
+  /// are then extrapolations, and two thermals' drifts can be believed wrong.
   std::vector<ThermalMerge> merge_coincident(double t_s);
 
   /// Believed thermals created so far (ids issued).
@@ -187,6 +191,7 @@ class ThermalManager {
   std::vector<Track> tracks_;  ///< parallel to thermals_
   ThermalAccess access_;
   Vec2 drift_prior_mps_ = Vec2::Zero();
+  std::vector<ThermalId> observed_;  ///< beliefs passed through or centred on since the last merge check
 };
 
 }  // namespace soarsim::planner

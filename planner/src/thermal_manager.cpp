@@ -7,6 +7,17 @@ namespace soarsim::planner {
 
 using thermals::PassEstimate;
 
+namespace {
+
+/// The belief's centre and drift are its centre track's.
+void fit_to_track(BelievedThermal& t, const thermals::CentreTrack& track) {
+  t.reference_time_s = track.reference_time_s();
+  t.reference_centre_m = track.centre_at(t.reference_time_s);
+  t.drift_mps = track.drift_mps();
+}
+
+}  // namespace
+
 const BelievedThermal* ThermalManager::find(ThermalId id) const {
   for (const BelievedThermal& t : thermals_) {
     if (t.id == id) return &t;
@@ -56,9 +67,7 @@ BelievedThermal& ThermalManager::believe_new(const DetectionReport& report, cons
   track.centre.set_drift_prior(drift_prior_mps_);
   track.centre.add(pass);
   track.ekf = {pass.strength_mps, thermals::gaussian_radius_from_allen(pass.radius_m), pass.centre_m};
-  t.reference_time_s = track.centre.reference_time_s();
-  t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
-  t.drift_mps = track.centre.drift_mps();  // the prior (the wind) until a second pass
+  fit_to_track(t, track.centre);  // its drift: the prior (the wind) until a second pass
   thermals_.push_back(t);
   tracks_.push_back(track);
   observed_.push_back(t.id);
@@ -78,9 +87,7 @@ ThermalUpdate::Kind ThermalManager::pass_again(std::size_t index, const PassEsti
   const bool ekf = params_.estimator == thermals::EstimatorKind::ekf;
   t.strength_mps = ekf ? pass.strength_mps : std::max(t.strength_mps, pass.strength_mps);
   t.radius_m = ekf ? pass.radius_m : std::max(t.radius_m, pass.radius_m);
-  t.reference_time_s = track.centre.reference_time_s();
-  t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
-  t.drift_mps = track.centre.drift_mps();
+  fit_to_track(t, track.centre);
   const ThermalUpdate::Kind kind =
       t.identified ? ThermalUpdate::Kind::refinement : ThermalUpdate::Kind::identification;
   t.identified = true;
@@ -174,9 +181,7 @@ void ThermalManager::merge(std::size_t kept, std::size_t absorbed) {
   k.last_observed_s = std::max(k.last_observed_s, a.last_observed_s);
   k.believed_top_m = std::min(k.believed_top_m, a.believed_top_m);
   k.lost = k.lost && a.lost;  // lift seen in either is lift there
-  k.reference_time_s = track.centre.reference_time_s();
-  k.reference_centre_m = track.centre.centre_at(k.reference_time_s);
-  k.drift_mps = track.centre.drift_mps();
+  fit_to_track(k, track.centre);
   access_.rename(a.id, k.id);
   observed_.push_back(k.id);  // its centre moved: it may meet another
   thermals_.erase(thermals_.begin() + static_cast<std::ptrdiff_t>(absorbed));
@@ -185,6 +190,7 @@ void ThermalManager::merge(std::size_t kept, std::size_t absorbed) {
 
 std::vector<ThermalMerge> ThermalManager::merge_coincident(double t_s) {
   std::vector<ThermalMerge> merges;
+  if (observed_.empty()) return merges;  // most ticks: nothing seen, nothing to check
   while (const auto pair = coincident_pair(t_s)) {
     const ThermalId absorbed = thermals_[pair->second].id;
     merge(pair->first, pair->second);
@@ -215,9 +221,7 @@ void ThermalManager::centred(ThermalId id, double t_s, const Vec2& centre_m, dou
     Track& track = tracks_[i];
     track.centre.add(m);
     BelievedThermal& t = thermals_[i];
-    t.reference_time_s = track.centre.reference_time_s();
-    t.reference_centre_m = track.centre.centre_at(t.reference_time_s);
-    t.drift_mps = track.centre.drift_mps();
+    fit_to_track(t, track.centre);
     track.ekf.centre_m = track.centre.centre_at(t_s);
     t.last_observed_s = std::max(t.last_observed_s, t_s);
     observed_.push_back(id);

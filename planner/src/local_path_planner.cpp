@@ -592,6 +592,56 @@ bool hold_clear(const ClimbSlot& slot, const Vec2& offset, double radius_m, cons
   return true;
 }
 
+/// The closest two centres come over [from_s, to_s], each moving at its own
+/// velocity from where it is at from_s.
+double closest_approach_m(const Vec2& a_m, const Vec2& a_mps, const Vec2& b_m, const Vec2& b_mps, double from_s,
+                          double to_s) {
+  const Vec2 gap = b_m - a_m;
+  const Vec2 closing = b_mps - a_mps;
+  const double speed2 = closing.squaredNorm();
+  const double at_s = speed2 > 0.0 ? std::clamp(-gap.dot(closing) / speed2, 0.0, to_s - from_s) : 0.0;
+  return (gap + closing * at_s).norm();
+}
+
+/// Where the climber of slot `o` reports circling in its thermal, if it has begun.
+const ClimbCircle* reported_circle(const ClimbSlot& o, const PlannerView& view) {
+  for (const ClimbCircle& c : view.climb_circles) {
+    if (c.uav == o.uav && c.thermal == o.thermal) return &c;
+  }
+  return nullptr;
+}
+
+/// Whether a hold on the circle at offset (from t's centre; a UAV on it flies
+/// within reach_m of that centre) keeps view.hold_clearance_m from the circle of every other UAV's climb that
+/// it could meet in altitude (within d_safety) while it waits: a climb in t,
+/// where its climber reports circling or, not begun, on an orbit round the
+/// believed centre; and a climb in another belief where its climber circles
+/// (two beliefs of one thermal, before they merge).
+bool hold_clear_of_climbs(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& offset, double reach_m,
+                          const PlannerView& view, double orbit_radius_m) {
+  if (view.access == nullptr) return true;
+  for (const ClimbSlot& o : view.access->all()) {
+    if (o.uav == view.self.id) continue;
+    const ClimbCircle* reported = reported_circle(o, view);
+    if (o.thermal != t.id && reported == nullptr) continue;
+    const double from_s = std::max(slot.hold_from_s, o.entry_s);
+    const double to_s = std::min(slot.entry_s, o.exit_s());
+    if (from_s >= to_s) continue;
+    // It rises to o.z_at(to_s) from o.z_at(from_s), or from where it is if it
+    // has fallen behind its slot; the waiting UAV descends from hold_z_m to its entry.
+    const double low_m = reported != nullptr ? std::min(o.z_at(from_s), reported->z_m) : o.z_at(from_s);
+    if (low_m >= slot.hold_z_m + view.d_safety_m || o.z_at(to_s) <= slot.entry_z_m - view.d_safety_m) continue;
+    const ClimbCircle c = reported != nullptr
+                              ? *reported
+                              : ClimbCircle{o.uav, o.thermal, view.now_s, t.centre_at(view.now_s), t.drift_mps,
+                                            orbit_radius_m, o.z_at(view.now_s)};
+    const double apart_m = closest_approach_m(t.centre_at(from_s) + offset, t.drift_mps, c.centre_at(from_s),
+                                              c.drift_mps, from_s, to_s);
+    if (apart_m < reach_m + c.radius_m + view.hold_clearance_m) return false;
+  }
+  return true;
+}
+
 /// The offset of the hold outside the thermal that the UAV's plans already wait on, if any.
 std::optional<Vec2> hold_kept(ThermalId thermal, const PlannerView& view) {
   if (view.access == nullptr) return std::nullopt;
@@ -607,22 +657,27 @@ std::optional<Vec2> hold_kept(ThermalId thermal, const PlannerView& view) {
 /// replanning, away from the path its conflicts were predicted on); else on the
 /// side the UAV comes from, else turned a sixth of a turn either way, else as far
 /// again out (a circle's width and the separation minimum), on its way in: the
-/// first circle clear of the others waiting there and inside the area (none: the
-/// side it comes from).
+/// first circle clear of the others waiting there and of the climbers' circles
+/// (hold_clear_of_climbs), and inside the area (none: the side it comes from).
 Vec2 hold_offset(const ClimbSlot& slot, const BelievedThermal& t, const Vec2& from, const PlannerView& view,
                  const LocalPlannerParams& params, const GlidePerformance& glider) {
   const Vec2 centre = t.centre_at(slot.hold_from_s);
-  const double distance_m = t.radius_m + params.hold_offset_m;
   const double radius_m = hold_radius_m(glider.orbit_radius_m, glider.airspeed_mps, view.wind_mps.norm(),
                                         glider.max_turn_rate_radps * glider.airspeed_mps);
   const double turn_m = glider.tightest_turn_radius_m();
+  // A UAV joins its hold from wherever it is: it flies within a turn of the circle.
+  const double reach_m = radius_m + turn_m;
+  // Outside the believed radius, and clear of a climber's orbit round the believed centre.
+  const double distance_m =
+      std::max(t.radius_m + params.hold_offset_m, glider.orbit_radius_m + reach_m + view.hold_clearance_m);
   // Where the autopilot can fly the circle unmoved (Autopilot::inside_fence).
   const std::optional<PlanarBounds> room =
       view.area ? std::optional(view.area->inset(radius_m + turn_m)) : std::nullopt;
   const PlanarBounds* inside = room ? &*room : nullptr;
   // A circle at offset fits: inside the area and clear of the others waiting there.
   const auto fits = [&](const Vec2& offset) {
-    return (inside == nullptr || inside->contains(centre + offset)) && hold_clear(slot, offset, radius_m, view);
+    return (inside == nullptr || inside->contains(centre + offset)) && hold_clear(slot, offset, radius_m, view) &&
+           hold_clear_of_climbs(slot, t, offset, reach_m, view, glider.orbit_radius_m);
   };
   if (const std::optional<Vec2> kept = hold_kept(t.id, view); kept && kept->norm() >= distance_m - 1e-9 && fits(*kept)) {
     return *kept;

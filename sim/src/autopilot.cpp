@@ -394,13 +394,16 @@ bool Autopilot::fly_to_entry(const Tick& tick, const Waypoint& wp, AutopilotOutp
   const double to_centre_m = (target - tick.here_m).norm();
   const bool reached = to_centre_m <= params_.orbit_radius_m;
   // A closed gate stops the UAV where its circle outside begins (its far side,
-  // and a turn's width to join it), before it is over the climbers it waits for.
-  const auto wait_from_m = [&] {
-    return params_.orbit_radius_m + *entry_clearance_m_ + 2.0 * hold_radius_m() + glider_.min_turn_radius_m();
-  };
-  if (entry_clearance_m_ && (waiting_outside_ || to_centre_m <= wait_from_m())) {
-    wait_outside(tick, wp, target, out);
-    return true;
+  // and a turn's width to join it), before it is over the climber it waits for
+  // or over the believed centre it would fly on to.
+  if (entry_gate_) {
+    const double wait_from_m = entry_gate_->clearance_m + 2.0 * hold_radius_m() + glider_.min_turn_radius_m();
+    const double to_climber_m = (entry_gate_->climber_centre_m - tick.here_m).norm();
+    if (waiting_outside_ || to_centre_m <= params_.orbit_radius_m + wait_from_m ||
+        to_climber_m <= entry_gate_->climber_radius_m + wait_from_m) {
+      wait_outside(tick, wp, out);
+      return true;
+    }
   }
   waiting_outside_ = false;
   if (reached) {
@@ -414,13 +417,14 @@ bool Autopilot::fly_to_entry(const Tick& tick, const Waypoint& wp, AutopilotOutp
   return true;
 }
 
-void Autopilot::wait_outside(const Tick& tick, const Waypoint& wp, const Vec2& centre, AutopilotOutput& out) {
+void Autopilot::wait_outside(const Tick& tick, const Waypoint& wp, AutopilotOutput& out) {
   if (!waiting_outside_) {
-    const Vec2 from = tick.here_m - centre;
+    const Vec2& climber = entry_gate_->climber_centre_m;
+    const Vec2 from = tick.here_m - climber;
     const Vec2 away = from.norm() > 1.0 ? Vec2(from.normalized())
                                         : Vec2(-std::cos(tick.state.heading_rad), -std::sin(tick.state.heading_rad));
-    const double distance_m = params_.orbit_radius_m + *entry_clearance_m_ + hold_radius_m();
-    begin_orbit(tick.state, centre + distance_m * away, tick.t_s);
+    const double distance_m = entry_gate_->climber_radius_m + entry_gate_->clearance_m + hold_radius_m();
+    begin_orbit(tick.state, climber + distance_m * away, tick.t_s);
     waiting_outside_ = true;
     out.events.push_back({AutopilotEventKind::entry_refused, active_, wp, std::nullopt});
   }

@@ -296,19 +296,32 @@ void Engine::gate_thermal_entry(std::size_t i) {
   // A hold that ends in this step goes on to the entry after it in the same step
   // (a slot's wait, on a circle that may reach the thermal's): the gate is the entry's.
   const planner::Waypoint* w = u.autopilot.entry_ahead();
-  std::optional<double> clearance;
-  if (!u.failed && w != nullptr) {
-    for (std::size_t k = 0; k < uavs_.size(); ++k) {
-      if (k == i || uavs_[k].failed) continue;
-      const std::optional<ClimbState> climb = uavs_[k].autopilot.climb_state();
-      if (climb && climb->thermal == w->thermal &&
-          std::abs(gliders_[k].z_m - gliders_[i].z_m) < stack_rule_.minimum_gap_m) {
-        clearance = scenario_.separation.minima.horizontal_m;
-        break;
-      }
+  if (u.failed || w == nullptr) {
+    u.autopilot.gate_entry(std::nullopt);
+    return;
+  }
+  // Closed by the climber nearest to it (where it circles) that it would meet:
+  // within the vertical minimum either way, or below it by less than the stack's
+  // vertical gap (entering above, it would hold that climber level, and sinking
+  // while it finds the core, come down onto it before it could make way).
+  std::optional<EntryGate> gate;
+  const Vec2 here(gliders_[i].x_m, gliders_[i].y_m);
+  for (std::size_t k = 0; k < uavs_.size(); ++k) {
+    if (k == i || uavs_[k].failed) continue;
+    const std::optional<ClimbState> climb = uavs_[k].autopilot.climb_state();
+    const double above_m = gliders_[i].z_m - gliders_[k].z_m;  // this UAV over the climber
+    if (!climb || climb->thermal != w->thermal ||
+        !(std::abs(above_m) < stack_rule_.minimum_gap_m || (above_m > 0.0 && above_m < stack_rule_.vertical_gap_m))) {
+      continue;
+    }
+    const std::optional<planner::Circling> circle = uavs_[k].autopilot.circling(time_s());
+    if (!circle) continue;
+    if (!gate || (circle->centre_m - here).norm() < (gate->climber_centre_m - here).norm()) {
+      gate = EntryGate{scenario_.separation.minima.horizontal_m, circle->centre_m,
+                       std::max(circle->radius_m, circle->max_radius_m)};
     }
   }
-  u.autopilot.gate_entry(clearance);
+  u.autopilot.gate_entry(gate);
 }
 
 void Engine::override_command(std::size_t uav, GliderCommand command) {

@@ -81,13 +81,29 @@ planner::PlannerView PlanningRound::view_of(double t_s, std::size_t uav) const {
   v.d_safety_m = scenario_->separation.d_safety_m;
   v.slot_margin_m = scenario_->separation.slot_margin_m;
   v.horizontal_separation_m = scenario_->separation.minima.horizontal_m;
+  v.hold_clearance_m = scenario_->separation.minima.horizontal_m + scenario_->separation.climb_stack_margin_m;
+  v.climb_circles = climb_circles_;
   v.team_size = static_cast<int>(active_count(uavs()));
   v.wind_mps = belief_->wind().for_uav(v.self.id);
   v.area = scenario_->environment.area();
   return v;
 }
 
+void PlanningRound::report_climb_circles(double t_s) {
+  climb_circles_.clear();
+  for (const Uav& u : uavs()) {
+    if (u.failed) continue;
+    const std::optional<ClimbState> climb = u.autopilot.climb_state();
+    const std::optional<planner::Circling> circle = u.autopilot.circling(t_s);
+    if (!climb || !circle) continue;
+    climb_circles_.push_back(planner::ClimbCircle{u.id, climb->thermal, t_s, circle->centre_m, circle->drift_mps,
+                                                  std::max(circle->radius_m, circle->max_radius_m),
+                                                  u.report.position_m.z()});
+  }
+}
+
 void PlanningRound::plan_cooperatively(double t_s, const std::vector<std::size_t>& due) {
+  report_climb_circles(t_s);
   // Propose: every due UAV plans from the same snapshot of belief.
   std::vector<planner::LocalPlan> proposals;
   std::vector<std::uint64_t> counts;

@@ -217,6 +217,16 @@ TEST(LocalPathPlanner, WaitsOutsideWhenTheThermalManagerSaysSo) {
   EXPECT_TRUE(slots_compatible(p.slots[0], busy, 25.0 - 1e-6));
 }
 
+/// How far from a believed centre a hold circle is placed first: outside the
+/// thermal's radius (80 m here) by hold_offset_m, and far enough for a UAV on
+/// it (its circle and a turn to join it) to keep the hold clearance from a
+/// climber's orbit round the centre.
+double first_hold_distance_m() {
+  const GlidePerformance g;
+  return std::max(80.0 + LocalPlannerParams{}.hold_offset_m,
+                  2.0 * g.orbit_radius_m + g.tightest_turn_radius_m() + PlannerView{}.hold_clearance_m);
+}
+
 TEST(LocalPathPlanner, TwoWaitingAtOneThermalAtOnceHoldOnCirclesApart) {
   // As above, and a third UAV already waits where this one would: on the side
   // it comes from, at the same time and altitudes. This one holds on a circle
@@ -228,7 +238,7 @@ TEST(LocalPathPlanner, TwoWaitingAtOneThermalAtOnceHoldOnCirclesApart) {
   ASSERT_EQ(alone.slots.size(), 1u);
   ASSERT_TRUE(alone.slots[0].holds());
   const Vec2 first_offset = alone.slots[0].hold_offset_m;
-  EXPECT_NEAR(first_offset.x(), -(80.0 + LocalPlannerParams{}.hold_offset_m), 1e-9);  // the side it comes from
+  EXPECT_NEAR(first_offset.x(), -first_hold_distance_m(), 1e-9);  // the side it comes from
   EXPECT_NEAR(first_offset.y(), 0.0, 1e-9);
   EXPECT_NEAR(alone.plan.waypoints[1].position_m.x(), 300.0 + first_offset.x(), 1e-9);
 
@@ -243,7 +253,7 @@ TEST(LocalPathPlanner, TwoWaitingAtOneThermalAtOnceHoldOnCirclesApart) {
   const Vec2 offset = p.slots[0].hold_offset_m;
   const double spacing_m = 2.0 * GlidePerformance{}.orbit_radius_m + PlannerView{}.horizontal_separation_m;
   EXPECT_GE((offset - waiting.hold_offset_m).norm(), spacing_m);
-  EXPECT_GE(offset.norm(), 80.0 + LocalPlannerParams{}.hold_offset_m - 1e-9);
+  EXPECT_GE(offset.norm(), first_hold_distance_m() - 1e-9);
   EXPECT_NEAR((p.plan.waypoints[1].position_m.head<2>() - Vec2(300, 0) - offset).norm(), 0.0, 1e-9);
 
   // Held far above this one's altitudes, the other is no obstacle: the side it comes from again.
@@ -253,6 +263,35 @@ TEST(LocalPathPlanner, TwoWaitingAtOneThermalAtOnceHoldOnCirclesApart) {
   const LocalPlan clear = plan(w, Vec3(0, 0, 190));
   ASSERT_EQ(clear.slots.size(), 1u);
   EXPECT_NEAR((clear.slots[0].hold_offset_m - first_offset).norm(), 0.0, 1e-9);
+}
+
+// Stress mission 3335 of seed 3: a UAV held outside a thermal 145 m from its
+// believed centre, just clear of a climber's orbit round that centre on paper;
+// the climber circled nearer (centring), the hold drifted with the belief and
+// the UAV joining its circle swung in a turn's width toward the climber: they
+// passed at 49.98 m, 24 m apart in altitude. A hold keeps clear of where the
+// climbers report circling, with the turn to join it.
+TEST(LocalPathPlanner, AHoldKeepsClearOfTheCircleAClimberReports) {
+  World w;
+  const ClimbSlot busy = add_busy_thermal(w);
+  const LocalPlan unreported = plan(w, Vec3(0, 0, 190));
+  ASSERT_EQ(unreported.slots.size(), 1u);
+  ASSERT_TRUE(unreported.slots[0].holds());
+  EXPECT_NEAR(unreported.slots[0].hold_offset_m.x(), -first_hold_distance_m(), 1e-9);
+
+  // The climber reports its circle centred 100 m west of the believed centre,
+  // on the side this UAV comes from.
+  const GlidePerformance g;
+  const ClimbCircle circle{busy.uav, busy.thermal, 0.0, Vec2(200, 0), Vec2::Zero(), g.orbit_radius_m, 150.0};
+  PlannerView v = w.view(Vec3(0, 0, 190));
+  v.climb_circles = std::span(&circle, 1);
+  const LocalPlan p = LocalPathPlanner{LocalPlannerParams{}, g}.plan(v);
+  ASSERT_EQ(p.slots.size(), 1u);
+  ASSERT_TRUE(p.slots[0].holds());
+  const Vec2 hold_centre = Vec2(300, 0) + p.slots[0].hold_offset_m;
+  const double needed_m = 2.0 * g.orbit_radius_m + g.tightest_turn_radius_m() + v.hold_clearance_m;
+  EXPECT_GE((hold_centre - circle.centre_m).norm(), needed_m - 1e-9);
+  EXPECT_NEAR((p.plan.waypoints[1].position_m.head<2>() - hold_centre).norm(), 0.0, 1e-9);
 }
 
 /// UAV uav's plan from position at now in w, its slots set in w's Thermal Manager.

@@ -319,7 +319,7 @@ TEST(Autopilot, AClosedEntryIsWaitedOutsideAndFlownIntoOnceOpen) {
   const auto [entry, exit] = climb_waypoints(4, 0.0, 0.0, 380.0, 5000.0);
   f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}}, f.state);
   const DiscThermal air(Vec2(0.0, 0.0), 120.0, 3.0, Vec2::Zero());
-  f.autopilot.gate_entry(50.0);
+  f.autopilot.gate_entry(EntryGate{50.0, Vec2(0.0, 0.0), f.params.orbit_radius_m});
   double closest_m = 1e9;
   for (int k = 0; k < 1500; ++k) {  // 150 s: there at about 40 s, then waiting
     f.fly(0.1, air);
@@ -335,6 +335,31 @@ TEST(Autopilot, AClosedEntryIsWaitedOutsideAndFlownIntoOnceOpen) {
   f.fly(60.0, air);
   EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
   EXPECT_EQ(f.autopilot.mode(), FlightMode::climb);
+}
+
+// The climber that closes an entry may circle far off the believed centre (its
+// centring moved it 100 m, toward the UAV arriving, in stress mission 5597 of
+// seed 2): a UAV waiting clear of the believed centre's circle would wait beside
+// the climber's. It waits clear of where the climber circles.
+TEST(Autopilot, AClosedEntryIsWaitedOutsideClearOfWhereItsClimberCircles) {
+  Flight f(GliderState{-600.0, 0.0, 400.0, 0.0});
+  const auto [entry, exit] = climb_waypoints(4, 0.0, 0.0, 380.0, 5000.0);
+  f.autopilot.set_plan(FlightPlan{UavId{0}, 0.0, PlanKind::thermal, {start_at(f.state), entry, exit}}, f.state);
+  const DiscThermal air(Vec2(0.0, 0.0), 120.0, 3.0, Vec2::Zero());
+  const Vec2 climber(-100.0, 0.0);  // centred 100 m off, on the side the UAV comes from
+  const double clearance_m = 65.0;
+  f.autopilot.gate_entry(EntryGate{clearance_m, climber, f.params.orbit_radius_m});
+  double closest_m = 1e9;
+  for (int k = 0; k < 1500; ++k) {
+    f.fly(0.1, air);
+    closest_m = std::min(closest_m, std::hypot(f.state.x_m - climber.x(), f.state.y_m - climber.y()));
+  }
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 0);
+  EXPECT_EQ(f.count(AutopilotEventKind::entry_refused), 1);
+  EXPECT_GT(closest_m, f.params.orbit_radius_m + clearance_m - 3.0) << closest_m;
+  f.autopilot.gate_entry(std::nullopt);
+  f.fly(60.0, air);
+  EXPECT_EQ(f.count(AutopilotEventKind::climb_started), 1);
 }
 
 TEST(Autopilot, CentringFollowsADriftTheBeliefGotWrong) {

@@ -125,6 +125,34 @@ double altitude_at(const std::vector<TrackSample>& track, double t_s) {
   return track.back().z_m;
 }
 
+/// The altitudes at t_s of the UAVs (uav aside) circling in thermal then: entered, not yet left.
+std::vector<double> climbers_at(const RunResult& r, double thermal, double t_s, double uav) {
+  const EventTable& entered = r.log.table("thermal_entered");
+  const EventTable& exited = r.log.table("thermal_exited");
+  std::vector<double> out;
+  for (std::size_t e = 0; e < entered.rows(); ++e) {
+    const double other = entered.at(e, entered.column("uav"));
+    const double since_s = entered.at(e, entered.column("t_s"));
+    if (other == uav || entered.at(e, entered.column("thermal")) != thermal || since_s > t_s) continue;
+    bool left = false;
+    for (std::size_t x = 0; x < exited.rows(); ++x) {
+      left = left || (exited.at(x, exited.column("uav")) == other && exited.at(x, exited.column("t_s")) <= t_s &&
+                      exited.at(x, exited.column("t_s")) >= since_s);
+    }
+    if (!left) out.push_back(altitude_at(r.log.tracks[static_cast<std::size_t>(other)], t_s));
+  }
+  return out;
+}
+
+/// The gate's rule (sim::Engine::gate_thermal_entry): a UAV at z_m may not
+/// enter above a climber at other_z_m by less than the stack's vertical gap,
+/// nor come within the vertical minimum of it either way.
+bool gate_closes(const Scenario& s, double z_m, double other_z_m) {
+  const double minimum_m = std::max(s.separation.minima.vertical_m, s.separation.d_safety_m);
+  const double above_m = z_m - other_z_m;
+  return std::abs(above_m) < minimum_m || (above_m > 0.0 && above_m < minimum_m + s.separation.climb_stack_margin_m);
+}
+
 TEST(DeconflictionFlight, NoUavEntersAThermalWhereAnotherCirclesWithinTheVerticalMinimum) {
   // Stress mission 3947 (seed 1): three UAVs, one strong thermal. UAV 0 reaches
   // its entry at 91 s some 14 m below UAV 2, which has circled in that thermal
@@ -136,32 +164,17 @@ TEST(DeconflictionFlight, NoUavEntersAThermalWhereAnotherCirclesWithinTheVertica
   const RunResult r = Engine(s).run();
   EXPECT_EQ(r.summary.separation_losses, 0);
   EXPECT_TRUE(r.summary.mission_complete);
-  const double gap_m = std::max(s.separation.minima.vertical_m, s.separation.d_safety_m);
   const EventTable& reached = r.log.table("waypoint_reached");
-  const EventTable& entered = r.log.table("thermal_entered");
-  const EventTable& exited = r.log.table("thermal_exited");
   int refused = 0;
   for (std::size_t k = 0; k < reached.rows(); ++k) {
     if (reached.at(k, reached.column("event")) != static_cast<double>(AutopilotEventKind::entry_refused)) continue;
     ++refused;
     const double t = reached.at(k, reached.column("t_s")), z = reached.at(k, reached.column("z_m"));
-    const double thermal = reached.at(k, reached.column("thermal"));
-    const double uav = reached.at(k, reached.column("uav"));
-    // Another UAV circles in that thermal then, within the vertical minimum.
+    // Another UAV circles in that thermal then, and the gate's rule closes it.
     bool closed = false;
-    for (std::size_t e = 0; e < entered.rows(); ++e) {
-      const double other = entered.at(e, entered.column("uav"));
-      if (other == uav || entered.at(e, entered.column("thermal")) != thermal ||
-          entered.at(e, entered.column("t_s")) > t) {
-        continue;
-      }
-      bool out = false;
-      for (std::size_t x = 0; x < exited.rows(); ++x) {
-        out = out || (exited.at(x, exited.column("uav")) == other && exited.at(x, exited.column("t_s")) <= t &&
-                      exited.at(x, exited.column("t_s")) >= entered.at(e, entered.column("t_s")));
-      }
-      const double other_z = altitude_at(r.log.tracks[static_cast<std::size_t>(other)], t);
-      closed = closed || (!out && std::abs(other_z - z) < gap_m);
+    for (const double other_z : climbers_at(r, reached.at(k, reached.column("thermal")), t,
+                                            reached.at(k, reached.column("uav")))) {
+      closed = closed || gate_closes(s, z, other_z);
     }
     EXPECT_TRUE(closed) << "refused at " << t;
   }
@@ -202,6 +215,41 @@ TEST(DeconflictionFlight, TwoBeliefsOfOneWideThermalBecomeOneAndItsClimbersKeepS
       }
     }
   }
+}
+
+TEST(DeconflictionFlight, NoUavEntersAThermalJustAboveAClimberThatItWouldHold) {
+  // Stress mission 7030 (seed 3), as it flew once holds kept clear of the
+  // climbers' circles but the gate still opened at the vertical minimum: UAV 1
+  // entered thermal 1 at 94.8 s 25 m above UAV 6, which was circling off the
+  // core, sinking. UAV 1 held it level and, sinking while it found the core,
+  // came down onto it: 49.8 m and 22.5 m at 98 s. The gate keeps a UAV out above
+  // a climber by less than the stack's vertical gap (40 m), as well as within
+  // the vertical minimum either way.
+  const Scenario s = load_scenario(test::source_path("tests/data/stress/mission_7030_seed_3.yaml"), {});
+  const RunResult r = Engine(s).run();
+  EXPECT_EQ(r.summary.separation_losses, 0);
+  EXPECT_TRUE(r.summary.mission_complete);
+  const EventTable& entered = r.log.table("thermal_entered");
+  ASSERT_GE(entered.rows(), 2u);
+  for (std::size_t k = 0; k < entered.rows(); ++k) {
+    const double t = entered.at(k, entered.column("t_s")), z = entered.at(k, entered.column("z_m"));
+    for (const double other_z : climbers_at(r, entered.at(k, entered.column("thermal")), t,
+                                            entered.at(k, entered.column("uav")))) {
+      EXPECT_FALSE(gate_closes(s, z, other_z)) << "entered at " << t << " at " << z << " m, a climber at " << other_z;
+    }
+  }
+}
+
+TEST(DeconflictionFlight, AUavWaitingOutsideAThermalKeepsClearOfWhereItsClimbersCircle) {
+  // Stress mission 3335 (seed 3): UAV 9 held 145 m from the believed centre of
+  // thermal 0, just clear on paper of a climber's orbit round it; UAV 1 climbed
+  // on a circle its centring had moved nearer, and UAV 9, joining its hold
+  // circle, swung a turn's width toward it: 49.98 m and 24.0 m at 52.2 s.
+  const Scenario s = load_scenario(test::source_path("tests/data/stress/mission_3335_seed_3.yaml"), {});
+  const RunResult r = Engine(s).run();
+  EXPECT_EQ(r.summary.separation_losses, 0);
+  EXPECT_TRUE(r.summary.mission_complete);
+  EXPECT_GE(r.log.table("thermal_wait").rows(), 1u);
 }
 
 TEST(DeconflictionFlight, WithoutDeconflictionTheSameMissionLosesSeparation) {

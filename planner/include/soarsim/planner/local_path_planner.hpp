@@ -203,6 +203,14 @@ struct PlannerView {
   /// The horizontal separation minimum: two UAVs waiting at one thermal at once
   /// hold on circles at least this far apart.
   double horizontal_separation_m = 50.0;
+  /// A hold circle keeps this clear of every climber's circle it could meet in
+  /// altitude while it waits (the climb stack rule's horizontal reach: the
+  /// minimum plus its margin), so a UAV waiting there never holds a climber.
+  double hold_clearance_m = 65.0;
+  /// Where the climbs in progress circle, as their climbers report them: the
+  /// other UAVs' circles that holds keep clear of (a climber's centring moves its
+  /// circle off the believed centre, toward where the lift is).
+  std::span<const ClimbCircle> climb_circles;
   int team_size = 1;  ///< active UAVs sharing the remaining PoIs
   /// The wind the UAV believes (WindBelief::for_uav): legs are costed by their air
   /// distance (ground_glide.hpp), so headwind legs take longer and lose more height.

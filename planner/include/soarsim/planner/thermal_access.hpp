@@ -40,6 +40,21 @@ struct ClimbSlot {
   double z_at(double t_s) const;
 };
 
+/// Where a climb in progress circles, as its climber reports it (its
+/// autopilot's circle, centring included): a slot says when and how high a UAV
+/// climbs; this says where, once it has begun.
+struct ClimbCircle {
+  UavId uav;
+  ThermalId thermal;
+  double t_s = 0.0;
+  Vec2 centre_m = Vec2::Zero();   ///< at t_s
+  Vec2 drift_mps = Vec2::Zero();  ///< how the centre moves
+  double radius_m = 0.0;          ///< the largest it may grow to (a search's circle grows)
+  double z_m = 0.0;               ///< the climber's altitude at t_s
+
+  Vec2 centre_at(double t) const { return centre_m + drift_mps * (t - t_s); }
+};
+
 /// Two slots are safe together (any thermals: different thermals always are).
 bool slots_compatible(const ClimbSlot& a, const ClimbSlot& b, double d_safety_m);
 

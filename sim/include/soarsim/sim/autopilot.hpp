@@ -96,6 +96,14 @@ struct ClimbState {
   double exit_z_m = 0.0;
 };
 
+/// A closed thermal entry (Autopilot::gate_entry): the circle of the climber
+/// it would meet, and how far clear of it to wait.
+struct EntryGate {
+  double clearance_m = 0.0;
+  Vec2 climber_centre_m = Vec2::Zero();
+  double climber_radius_m = 0.0;
+};
+
 /// The command for one step and what happened while computing it.
 struct AutopilotOutput {
   GliderCommand command;
@@ -142,12 +150,13 @@ class Autopilot {
 
   /// The Thermal Manager's gate on the thermal entry ahead (paper §V: no UAV
   /// enters a thermal where the vertical separation would be violated). Closed
-  /// (clearance_m set), a UAV does not fly on to its entry: it circles outside,
-  /// on the side it came from, its circle clearance_m clear of the climbers'
-  /// circle round the thermal's believed centre, from where that circle begins
+  /// (a gate set), a UAV does not fly on to its entry: it circles outside, on
+  /// the side it came from, its circle the gate's clearance_m clear of the
+  /// circle of the climber it would meet (where that climber circles: centring
+  /// moves a circle off the believed centre), from where its own circle begins
   /// (or at once, if it is nearer), until the gate opens (then it flies back in)
   /// or a new plan takes it elsewhere. Open: nullopt.
-  void gate_entry(std::optional<double> clearance_m) { entry_clearance_m_ = clearance_m; }
+  void gate_entry(std::optional<EntryGate> gate) { entry_gate_ = gate; }
 
   /// The UAV is out of the mission: the command is frozen from now on.
   void fail() { mode_ = FlightMode::failed; }
@@ -248,7 +257,7 @@ class Autopilot {
   bool fly_to_point(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
   bool fly_to_entry(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
   /// The entry's gate is closed: circle outside it (gate_entry).
-  void wait_outside(const Tick& tick, const planner::Waypoint& wp, const Vec2& centre, AutopilotOutput& out);
+  void wait_outside(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
   bool climb_to_exit(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
   bool hold_at(const Tick& tick, const planner::Waypoint& wp, AutopilotOutput& out);
 
@@ -302,7 +311,7 @@ class Autopilot {
   double stall_window_start_s_ = 0.0;
   bool held_ = false;  ///< hold_climb(true): see there
   bool make_way_ = false;  ///< make_way(): see there
-  std::optional<double> entry_clearance_m_;  ///< gate_entry: closed, wait this far clear
+  std::optional<EntryGate> entry_gate_;  ///< gate_entry: closed, wait clear of its climber
   bool waiting_outside_ = false;        ///< circling outside a closed entry
   double stall_window_start_z_m_ = 0.0;
 };

@@ -50,6 +50,8 @@ class PlanningRound {
   void plan_nearest_first(double t_s, const std::vector<std::size_t>& due);
   void plan_cooperatively(double t_s, const std::vector<std::size_t>& due);
   planner::PlannerView view_of(double t_s, std::size_t uav) const;
+  /// Where every climb in progress circles at t_s, as its UAV reports it.
+  void report_climb_circles(double t_s);
   void note_feasibility(double t_s, std::size_t uav, bool feasible);
   bool defer(double t_s, std::size_t uav, const planner::FlightPlan& plan);
   /// UAV i's path over plan_check_s, predicted once per round until its plan changes.
@@ -73,6 +75,7 @@ class PlanningRound {
   const CycleClock* clock_;
   PlanningStats stats_;
   std::vector<std::optional<planner::PredictedPath>> check_paths_;  ///< this round's, per UAV
+  std::vector<planner::ClimbCircle> climb_circles_;                 ///< this round's (report_climb_circles)
 };
 
 }  // namespace soarsim::sim

@@ -605,10 +605,9 @@ double closest_approach_m(const Vec2& a_m, const Vec2& a_mps, const Vec2& b_m, c
 
 /// Where the climber of slot `o` reports circling in its thermal, if it has begun.
 const ClimbCircle* reported_circle(const ClimbSlot& o, const PlannerView& view) {
-  for (const ClimbCircle& c : view.climb_circles) {
-    if (c.uav == o.uav && c.thermal == o.thermal) return &c;
-  }
-  return nullptr;
+  const auto c = std::lower_bound(view.climb_circles.begin(), view.climb_circles.end(), o.uav,
+                                  [](const ClimbCircle& x, UavId u) { return x.uav < u; });
+  return c != view.climb_circles.end() && c->uav == o.uav && c->thermal == o.thermal ? &*c : nullptr;
 }
 
 /// Whether a hold on the circle at offset (from t's centre; a UAV on it flies
@@ -621,16 +620,17 @@ bool hold_clear_of_climbs(const ClimbSlot& slot, const BelievedThermal& t, const
                           const PlannerView& view, double orbit_radius_m) {
   if (view.access == nullptr) return true;
   for (const ClimbSlot& o : view.access->all()) {
-    if (o.uav == view.self.id) continue;
-    const ClimbCircle* reported = reported_circle(o, view);
-    if (o.thermal != t.id && reported == nullptr) continue;
+    const bool here = o.thermal == t.id;
+    if (o.uav == view.self.id || (!here && o.entry_s > view.now_s)) continue;
     const double from_s = std::max(slot.hold_from_s, o.entry_s);
     const double to_s = std::min(slot.entry_s, o.exit_s());
-    if (from_s >= to_s) continue;
     // It rises to o.z_at(to_s) from o.z_at(from_s), or from where it is if it
     // has fallen behind its slot; the waiting UAV descends from hold_z_m to its entry.
+    if (from_s >= to_s || o.z_at(to_s) <= slot.entry_z_m - view.d_safety_m) continue;
+    const ClimbCircle* reported = reported_circle(o, view);
+    if (!here && reported == nullptr) continue;
     const double low_m = reported != nullptr ? std::min(o.z_at(from_s), reported->z_m) : o.z_at(from_s);
-    if (low_m >= slot.hold_z_m + view.d_safety_m || o.z_at(to_s) <= slot.entry_z_m - view.d_safety_m) continue;
+    if (low_m >= slot.hold_z_m + view.d_safety_m) continue;
     const ClimbCircle c = reported != nullptr
                               ? *reported
                               : ClimbCircle{o.uav, o.thermal, view.now_s, t.centre_at(view.now_s), t.drift_mps,

@@ -209,7 +209,7 @@ struct PlannerView {
   double hold_clearance_m = 65.0;
   /// Where the climbs in progress circle, as their climbers report them: the
   /// other UAVs' circles that holds keep clear of (a climber's centring moves its
-  /// circle off the believed centre, toward where the lift is).
+  /// circle off the believed centre, toward where the lift is). In ascending UAV id.
   std::span<const ClimbCircle> climb_circles;
   int team_size = 1;  ///< active UAVs sharing the remaining PoIs
   /// The wind the UAV believes (WindBelief::for_uav): legs are costed by their air

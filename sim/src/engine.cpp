@@ -287,7 +287,8 @@ void Engine::control() {
 }
 
 // The Thermal Manager lets no UAV into a thermal where another circles within
-// the vertical minimum of it (paper §V; d_safety counts too): the slots were
+// the vertical minimum of it (paper §V; d_safety counts too), or below it within
+// the climb stack's vertical gap: the slots were
 // planned, but a climber held by the stack, or a UAV whose maneuvers kept an old
 // plan, can be where no slot put it. The gate is read as the UAV's autopilot
 // steps, so a UAV that entered earlier in the tick counts.

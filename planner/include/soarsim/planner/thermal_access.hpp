@@ -119,8 +119,8 @@ class ThermalAccess {
 /// extended past the slots others planned around); it climbs on once that UAV
 /// has gone or climbs again; and a UAV above that holds it and sinks makes way
 /// (climbs_making_way). No UAV enters a thermal where another circles less
-/// than minimum_gap_m above or below it (the engine's entry gate,
-/// sim::Autopilot::gate_entry): it waits outside.
+/// than minimum_gap_m above or below it, or less than vertical_gap_m below it
+/// (the engine's entry gate, sim::Autopilot::gate_entry): it waits outside.
 struct ClimbStackRule {
   double horizontal_reach_m = 65.0;  ///< the horizontal minimum plus the stacking margin
   double vertical_gap_m = 40.0;      ///< max(vertical minimum, d_safety) plus the stacking margin

@@ -311,15 +311,11 @@ void Engine::gate_thermal_entry(std::size_t i) {
     if (k == i || uavs_[k].failed) continue;
     const std::optional<ClimbState> climb = uavs_[k].autopilot.climb_state();
     const double above_m = gliders_[i].z_m - gliders_[k].z_m;  // this UAV over the climber
-    if (!climb || climb->thermal != w->thermal ||
-        !(std::abs(above_m) < stack_rule_.minimum_gap_m || (above_m > 0.0 && above_m < stack_rule_.vertical_gap_m))) {
-      continue;
-    }
+    if (!climb || climb->thermal != w->thermal || !stack_rule_.bars_entry(above_m)) continue;
     const std::optional<planner::Circling> circle = uavs_[k].autopilot.circling(time_s());
     if (!circle) continue;
     if (!gate || (circle->centre_m - here).norm() < (gate->climber_centre_m - here).norm()) {
-      gate = EntryGate{scenario_.separation.minima.horizontal_m, circle->centre_m,
-                       std::max(circle->radius_m, circle->max_radius_m)};
+      gate = EntryGate{scenario_.separation.minima.horizontal_m, circle->centre_m, circle->largest_radius_m()};
     }
   }
   u.autopilot.gate_entry(gate);

@@ -97,7 +97,7 @@ void PlanningRound::report_climb_circles(double t_s) {
     const std::optional<planner::Circling> circle = u.autopilot.circling(t_s);
     if (!climb || !circle) continue;
     climb_circles_.push_back(planner::ClimbCircle{u.id, climb->thermal, t_s, circle->centre_m, circle->drift_mps,
-                                                  std::max(circle->radius_m, circle->max_radius_m),
+                                                  circle->largest_radius_m(),
                                                   u.report.position_m.z()});
   }
 }

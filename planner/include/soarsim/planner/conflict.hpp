@@ -7,6 +7,7 @@
 /// pairs that would lose separation are conflicts. Two UAVs circling in the same
 /// thermal are the Thermal Manager's: its vertical rules apply to them instead.
 
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <span>
@@ -91,6 +92,9 @@ struct Circling {
   /// (a UAV still searching for the core, or off it, sinks); none: the glider's
   /// climb rate. Predicted for as long as this circle lasts.
   std::optional<double> vertical_mps;
+
+  /// The largest the circle gets: a search's grown one, or its radius.
+  double largest_radius_m() const { return std::max(radius_m, max_radius_m); }
 };
 
 /// The path a UAV flies along its plan over horizon_s, every step_s, as its

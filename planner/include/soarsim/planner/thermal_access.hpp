@@ -7,6 +7,7 @@
 /// altitude and stay at least d_safety apart. A plan that enters a thermal gets
 /// the earliest safe entry time; the UAV circles outside and waits until then.
 
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <span>
@@ -136,6 +137,12 @@ struct ClimbStackRule {
   /// glide's sink (three time constants of the engine's 5 s low-pass), and a UAV
   /// just in would leave, replan into the thermal and leave again.
   double make_way_after_s = 15.0;
+
+  /// The entry gate's window: a UAV above_m over a climber in the thermal it
+  /// enters (negative: below it) may not enter.
+  bool bars_entry(double above_m) const {
+    return std::abs(above_m) < minimum_gap_m || (above_m > 0.0 && above_m < vertical_gap_m);
+  }
 };
 
 /// One UAV as the stacking rule sees it.
